@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+project(homotopath VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HOMOTOPATH_BUILD_CLI "Build the homotopath command-line tool" ON)
+option(HOMOTOPATH_BUILD_TESTS "Build the test suite" ON)
+option(HOMOTOPATH_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(HOMOTOPATH_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HOMOTOPATH_WERROR "Treat warnings as errors" OFF)
+set(HOMOTOPATH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+add_library(homotopath_warnings INTERFACE)
+target_compile_options(homotopath_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${HOMOTOPATH_WERROR}>:-Werror>)
+if(HOMOTOPATH_SANITIZE)
+  add_compile_options(-fsanitize=${HOMOTOPATH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HOMOTOPATH_SANITIZE})
+endif()
+
+# The numerical core and the host planner: no I/O, no third-party dependency.
+add_library(homotopath
+  src/obstacle_field.cpp
+  src/homotopy_system.cpp
+  src/sphere_tracker.cpp
+  src/problem.cpp
+  src/path_check.cpp
+  src/planner.cpp)
+add_library(homotopath::homotopath ALIAS homotopath)
+target_include_directories(homotopath PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# -fopenmp-simd only honours '#pragma omp simd' (vectorised reductions); no OpenMP runtime.
+target_compile_options(homotopath PRIVATE -fopenmp-simd $<BUILD_INTERFACE:homotopath_warnings>)
+target_link_libraries(homotopath PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
+set_target_properties(homotopath PROPERTIES EXPORT_NAME homotopath POSITION_INDEPENDENT_CODE ON)
+
+set(HOMOTOPATH_EXPORT_TARGETS homotopath)
+
+add_subdirectory(io)
+if(HOMOTOPATH_BUILD_CLI)
+  add_subdirectory(render)
+  add_subdirectory(apps/cli)
+endif()
+if(HOMOTOPATH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HOMOTOPATH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(HOMOTOPATH_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Installation and find_package(homotopath).
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/homotopath DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${HOMOTOPATH_EXPORT_TARGETS} EXPORT homotopathTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT homotopathTargets NAMESPACE homotopath::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)
+configure_package_config_file(cmake/homotopathConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/homotopathConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/homotopathConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/homotopathConfig.cmake
+  ${PROJECT_BINARY_DIR}/homotopathConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)

@@ -1,0 +1,43 @@
+// Exact verification of a polyline against the true obstacle shapes: closed-form
+// segment-circle and segment-rectangle distances, no sampling.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "homotopath/problem.hpp"
+
+namespace homotopath {
+
+/// Distance from segment [a, b] to the obstacle's true shape; 0 when they touch
+/// or intersect. For a segment that enters the shape, the result is minus the
+/// depth of the deepest point (a convex minimisation along the segment).
+double segment_distance(Vec2d a, Vec2d b, const Obstacle& obstacle);
+
+/// Distance from a point to the obstacle's true shape, negative inside (signed).
+double point_distance(Vec2d p, const Obstacle& obstacle);
+
+struct PathCheck {
+  bool ok = false;              ///< all of the conditions below hold
+  bool starts_at_start = false;
+  bool ends_at_goal = false;
+  bool collision_free = false;  ///< min_clearance >= 0
+  bool inside_bounds = false;   ///< every vertex inside the bounds (or no bounds)
+  /// Smallest distance from the polyline to any true obstacle minus the robot
+  /// radius; +infinity without obstacles.
+  double min_clearance = 0;
+  std::size_t closest_segment = 0;  ///< segment index (vertex index if one point)
+  long closest_obstacle = -1;       ///< obstacle index, -1 without obstacles
+  std::string message;              ///< what failed, naming segment and obstacle
+};
+
+/// Checks a path: endpoints equal to start and goal (within `endpoint_tolerance`,
+/// world units), clearance >= 0 along every segment, vertices inside the bounds.
+PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
+                     double endpoint_tolerance = 1e-9);
+
+/// Sum of segment lengths.
+double path_length(const std::vector<Vec2d>& path);
+
+}  // namespace homotopath

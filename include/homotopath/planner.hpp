@@ -1,0 +1,94 @@
+// The EHPPM planner on a world-unit Problem: normalisation, obstacle model,
+// homotopy, spherical tracking, and exact verification of the result.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "homotopath/problem.hpp"
+#include "homotopath/sphere_tracker.hpp"
+
+namespace homotopath {
+
+/// Why a plan ended. `goal_reached` is the only success.
+enum class PlanReason {
+  goal_reached,
+  corrector_failed,
+  max_steps,
+  left_workspace,
+  closed_curve,
+  collision,          ///< a step entered an obstacle model, or the path failed the exact check
+  singular_point,
+  time_limit,
+  start_inside_model, ///< the start is free but inside an obstacle's planning model
+  goal_inside_model,
+};
+const char* to_string(PlanReason reason);
+
+/// The uniform scale and shift between world and normalised coordinates:
+/// normalised = (world - offset) * scale.
+struct Normalisation {
+  Vec2d offset{};
+  double scale = 1;
+  Vec2d to_normalised(Vec2d p) const { return {(p.x - offset.x) * scale, (p.y - offset.y) * scale}; }
+  Vec2d to_world(Vec2d p) const { return {p.x / scale + offset.x, p.y / scale + offset.y}; }
+};
+
+/// One obstacle as the planner models it, in world units (for pictures and reports).
+struct ModelObstacle {
+  ObstacleShape shape = ObstacleShape::circle;
+  Vec2d center{};
+  double radius = 0;             ///< circle: true radius + robot radius
+  double alpha = 0, beta = 0;    ///< super-ellipse semi-axes
+  double angle_deg = 0;
+  int eta = 2;
+  double repulsion = 0;          ///< p_i actually used (normalised units)
+};
+
+struct PlanStats {
+  long steps = 0;
+  long newton_iterations = 0;
+  long reversals = 0;
+  long rotations = 0;
+  double time_ms = 0;
+};
+
+struct PlanResult {
+  bool success = false;
+  PlanReason reason = PlanReason::corrector_failed;
+  std::string detail;              ///< human-readable explanation
+  std::vector<Vec2d> path;         ///< world units; on success from start exactly to goal exactly
+  std::vector<double> lambda;      ///< homotopy parameter of each path point
+  double length = 0;
+  double min_clearance = 0;        ///< see PathCheck::min_clearance
+  PlanStats stats;
+  PlannerParameters parameters;    ///< the values actually used
+  Normalisation normalisation;
+  std::vector<ModelObstacle> model;
+};
+
+struct PlanOptions {
+  double time_limit_s = 10;  ///< wall-clock budget; <= 0 means none (max_steps still applies)
+  /// Called after every tracking step, in normalised coordinates (the trace).
+  std::function<void(const StepRecord<double>&)> on_step;
+};
+
+/// The semi-axes (alpha, beta) of the smallest super-ellipse of sharpness eta
+/// with equal margins, alpha = a + r + m and beta = b + r + m, that contains
+/// the rectangle of half-sizes (a, b) inflated by r (a rounded rectangle).
+Vec2d containing_super_ellipse(double half_width, double half_height, double inflation, int eta);
+
+/// The normalisation the planner uses for this problem.
+Normalisation normalisation_for(const Problem& problem);
+
+/// The obstacle models the planner builds for this problem (world units).
+std::vector<ModelObstacle> obstacle_models(const Problem& problem,
+                                           const PlannerParameters& parameters);
+
+/// Plans a path. Throws InvalidInput (and only that) for invalid input; every
+/// other outcome is a PlanResult. A success has passed check_path().
+PlanResult plan(const Problem& problem, const PlannerParameters& parameters = {},
+                const PlanOptions& options = {});
+
+}  // namespace homotopath

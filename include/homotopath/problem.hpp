@@ -1,0 +1,110 @@
+// A planning problem in world units (e.g. metres) and the planner's parameters.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "homotopath/point.hpp"
+
+namespace homotopath {
+
+using Vec2d = Vec2<double>;
+
+enum class ObstacleShape { circle, rectangle };
+
+/// A true obstacle shape. The robot is a disc of Problem::robot_radius.
+struct Obstacle {
+  ObstacleShape shape = ObstacleShape::circle;
+  Vec2d center{};
+  double radius = 0;         ///< circle radius
+  Vec2d size{};              ///< rectangle full width and height
+  double angle_deg = 0;      ///< rectangle rotation about its centre, counter-clockwise
+  /// p_i of eq. 4 in normalised units; empty means the default for the shape
+  /// (1e-4 for circles, 1 for rectangles, Section VII-C).
+  std::optional<double> repulsion;
+
+  static Obstacle circle(Vec2d c, double r, std::optional<double> p = {}) {
+    Obstacle o;
+    o.center = c;
+    o.radius = r;
+    o.repulsion = p;
+    return o;
+  }
+  static Obstacle rectangle(Vec2d c, Vec2d size, double angle_deg = 0,
+                            std::optional<double> p = {}) {
+    Obstacle o;
+    o.shape = ObstacleShape::rectangle;
+    o.center = c;
+    o.size = size;
+    o.angle_deg = angle_deg;
+    o.repulsion = p;
+    return o;
+  }
+};
+
+struct Bounds {
+  Vec2d min{};
+  Vec2d max{};
+};
+
+struct Problem {
+  std::string name;
+  Vec2d start{};
+  Vec2d goal{};
+  double robot_radius = 0;
+  std::optional<Bounds> bounds;  ///< the robot's centre must stay inside
+  std::vector<Obstacle> obstacles;
+};
+
+enum class PlannerMode { paper };
+
+/// How a rectangle becomes a super-ellipse (eq. 6).
+enum class RectangleModel {
+  contain,  ///< the smallest equal-margin super-ellipse containing the inflated rectangle
+  paper,    ///< alpha = w/2 + robot radius, beta = h/2 + robot radius: lies inside, clips corners
+};
+
+/// Planner parameters with the paper's values as defaults. Lengths (r0,
+/// workspace_margin) are in normalised units, where the workspace is the unit square.
+struct PlannerParameters {
+  PlannerMode mode = PlannerMode::paper;
+  double m1 = 1;                 ///< slope of L1 (eq. 9); Section VII-B prefers m1 = 1, m2 = 4
+  double m2 = 4;                 ///< slope of L2 (eq. 10)
+  double r0 = 0.01;              ///< initial sphere radius
+  double delta = 2;              ///< maximum growth factor of eq. 37
+  double tolerance = 1e-6;       ///< err of eq. 26
+  int max_newton = 40;           ///< jmax
+  double rotation_deg = 45;      ///< theta of the reversal correction
+  bool variable_radius = true;   ///< eq. 37 (true) or fixed radius r0
+  int eta = 2;                   ///< super-ellipse sharpness of eq. 6
+  long max_steps = 100000;
+  RectangleModel rectangle_model = RectangleModel::contain;
+  double reversal_angle_deg = 60;  ///< eq. 28 tolerance, see TrackerOptions
+  double workspace_margin = 0.5;   ///< without bounds: how far the curve may leave the map's box
+};
+
+/// Invalid input: names the field ("obstacles[3].radius") and what is wrong.
+class InvalidInput : public std::invalid_argument {
+ public:
+  InvalidInput(std::string field, const std::string& message)
+      : std::invalid_argument(field.empty() ? message : field + ": " + message),
+        field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+/// Throws InvalidInput for a problem or parameters the planner cannot accept:
+/// non-finite numbers, radius or size <= 0, start == goal, start or goal inside an
+/// inflated obstacle or outside the bounds, bounds with min >= max, m1 == m2,
+/// r0 <= 0, max_newton < 1, and the other parameter ranges.
+void validate(const Problem& problem, const PlannerParameters& parameters);
+
+const char* to_string(ObstacleShape shape);
+const char* to_string(RectangleModel model);
+const char* to_string(PlannerMode mode);
+
+}  // namespace homotopath

@@ -1,0 +1,184 @@
+// Spherical predictor-corrector tracking of the homotopy curve (Sections IV-VI).
+//
+// Each step intersects the curve H = 0 with a sphere S (eqs. 14, 15): an Euler
+// predictor along the tangent (eqs. 18-24), a Newton-Raphson corrector on
+// HS = (H1, H2, S) (eqs. 25, 26), reversal detection by the sphere's normals
+// (eqs. 27, 28), correction by rotating the predictor in the plane H1 = 0
+// (eqs. 29-36) and a variable radius (eq. 37) with the centre shift (eq. 38).
+//
+// The tracker is made of small parts (predictor, corrector, radius policy,
+// reversal guard) with a step-by-step API. It performs no I/O, throws nothing
+// and allocates nothing.
+#pragma once
+
+#include <cstdint>
+
+#include "homotopath/homotopy_system.hpp"
+#include "homotopath/point.hpp"
+
+namespace homotopath {
+
+/// How a trace ended, or `tracking` while it runs.
+enum class TrackStatus : std::uint8_t {
+  tracking,          ///< still running
+  success,           ///< the sphere reached the goal B
+  corrector_failed,  ///< Newton failed, and so did both rotated predictors
+  max_steps,         ///< the step budget ran out
+  left_workspace,    ///< an accepted point left the workspace box
+  closed_curve,      ///< the curve came back to the start (an isolated closed curve)
+  collision,         ///< an accepted point lies inside an obstacle model (the step jumped)
+  singular_point,    ///< the tangent vanished (J has rank < 2 at the accepted point)
+  time_limit,        ///< stopped by the caller's stop condition
+};
+
+/// The name used in result files and messages, e.g. "corrector_failed".
+const char* to_string(TrackStatus status);
+
+/// Parameters of the tracker, with the paper's values as defaults (Section VII-A).
+template <class T>
+struct TrackerOptions {
+  T r0 = T(0.01);              ///< initial (and minimum) sphere radius
+  T delta = T(2);              ///< maximum growth factor Delta of eq. 37
+  bool variable_radius = true; ///< eq. 37 and eq. 38; false keeps r = r0
+  T tolerance = T(1e-6);       ///< err of eq. 26 on ||HS||
+  int max_newton = 40;         ///< jmax of the corrector
+  T rotation_deg = T(45);      ///< theta of the reversal correction (eq. 34)
+  /// Newton's point counts as a reversal when its sphere normal is within this
+  /// angle of the normal at the previous point (eq. 28: "equal angles").
+  T reversal_angle_deg = T(60);
+  long max_steps = 100000;
+};
+
+/// The box the accepted points must stay in (normalised coordinates).
+template <class T>
+struct Workspace {
+  T x_min = T(-1e30), y_min = T(-1e30), x_max = T(1e30), y_max = T(1e30);
+  bool contains(T x, T y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+};
+
+/// Euler predictor (eqs. 18-24). The tangent is the kernel of the 2x3 Jacobian,
+/// written as -sg (dH1 x dH2): it equals (dx/drho, dy/drho, mu) of eqs. 20 and 23
+/// without dividing by the determinant, so it stays defined at turning points.
+template <class T>
+struct EulerPredictor {
+  static Point3<T> tangent(const HomotopyValue<T>& v, T sg) { return cross(v.dh1, v.dh2) * (-sg); }
+  /// p = c + r t/|t| (eq. 24).
+  static Point3<T> predict(const Point3<T>& centre, T radius, const Point3<T>& unit_tangent) {
+    return centre + unit_tangent * radius;
+  }
+};
+
+template <class T>
+struct CorrectorResult {
+  Point3<T> point{};
+  int iterations = 0;  ///< Newton updates performed
+  T residual{};        ///< ||HS|| at `point`
+  bool converged = false;
+};
+
+/// Newton-Raphson on HS = (H1, H2, S) (eqs. 25, 26).
+template <class T>
+struct NewtonCorrector {
+  T tolerance = T(1e-6);
+  int max_iterations = 40;
+  CorrectorResult<T> correct(const HomotopySystem<T>& system, const Point3<T>& centre, T radius,
+                             const Point3<T>& guess) const;
+};
+
+/// Sphere radius policy: eq. 37 or a fixed radius.
+template <class T>
+struct RadiusPolicy {
+  T r0 = T(0.01);
+  T delta = T(2);
+  bool variable = true;
+  /// r_{i+1} = r0 (1 - (1 - Delta) exp(-|mu_i| / |mu_{i+1}|)) (eq. 37).
+  T next(T mu_previous, T mu_new) const;
+};
+
+/// Reversal detection by the sphere's normal vectors (eqs. 27, 28).
+template <class T>
+struct ReversalGuard {
+  T cos_angle = T(0.5);
+  /// `back` is the unit normal of the sphere towards the previous point.
+  bool is_reversal(const Point3<T>& centre, const Point3<T>& point, const Point3<T>& back) const;
+};
+
+/// Where the tracker is: the last accepted point and the next sphere.
+template <class T>
+struct TrackerState {
+  Point3<T> point{};         ///< last accepted point on the curve
+  Point3<T> previous{};      ///< the accepted point before it
+  bool has_previous = false;
+  Point3<T> centre{};        ///< centre of the next sphere (eq. 38)
+  T radius{};                ///< radius of the next sphere (eq. 37)
+  Point3<T> unit_tangent{};  ///< oriented unit tangent at `point`
+  T mu{};                    ///< dlambda/drho of the unnormalised tangent at `point`
+  long steps = 0;
+  long newton_iterations = 0;
+  long reversals = 0;
+  long rotations = 0;
+  TrackStatus status = TrackStatus::tracking;
+};
+
+/// One row of the per-step trace.
+template <class T>
+struct StepRecord {
+  long step = 0;
+  Point3<T> centre{};
+  T radius{};
+  Point3<T> predictor{};  ///< the Euler predictor (before any rotation)
+  Point3<T> point{};      ///< the accepted point (meaningful when `accepted`)
+  int newton_iterations = 0;  ///< summed over the predictor and any rotations
+  bool reversal = false;      ///< a reversal was detected in this step
+  int rotations = 0;          ///< rotated predictors tried in this step
+  T mu{};                     ///< mu at the step's base point (the one the predictor used)
+  bool accepted = false;
+};
+
+template <class T>
+class SphereTracker {
+ public:
+  /// The system must outlive the tracker.
+  SphereTracker(const HomotopySystem<T>& system, const TrackerOptions<T>& options,
+                const Workspace<T>& workspace = {});
+
+  /// Starts again from (A, 0) with r = r0.
+  void reset();
+
+  /// One sphere step. Returns `tracking` while the curve continues; when the
+  /// step accepted a point (see `record->accepted`), it is `state().point`.
+  TrackStatus step(StepRecord<T>* record = nullptr);
+
+  /// Ends the trace with `time_limit` (for the caller's stop condition).
+  void stop() {
+    if (state_.status == TrackStatus::tracking) state_.status = TrackStatus::time_limit;
+  }
+
+  const TrackerState<T>& state() const { return state_; }
+  const TrackerOptions<T>& options() const { return options_; }
+  const HomotopySystem<T>& system() const { return *system_; }
+
+ private:
+  bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out) const;
+  Point3<T> back_normal() const;
+  void accept(const Point3<T>& x, const HomotopyValue<T>& v);
+
+  const HomotopySystem<T>* system_;
+  TrackerOptions<T> options_;
+  Workspace<T> workspace_;
+  NewtonCorrector<T> corrector_;
+  RadiusPolicy<T> radius_policy_;
+  ReversalGuard<T> reversal_guard_;
+  TrackerState<T> state_;
+};
+
+extern template struct NewtonCorrector<float>;
+extern template struct NewtonCorrector<double>;
+extern template struct RadiusPolicy<float>;
+extern template struct RadiusPolicy<double>;
+extern template struct ReversalGuard<float>;
+extern template struct ReversalGuard<double>;
+extern template class SphereTracker<float>;
+extern template class SphereTracker<double>;
+
+}  // namespace homotopath

@@ -1,0 +1,12 @@
+find_package(nlohmann_json 3 REQUIRED)
+add_library(homotopath_io src/map_file.cpp)
+add_library(homotopath::io ALIAS homotopath_io)
+target_include_directories(homotopath_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(homotopath_io PUBLIC homotopath PRIVATE nlohmann_json::nlohmann_json
+                      $<BUILD_INTERFACE:homotopath_warnings>)
+set_target_properties(homotopath_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+install(DIRECTORY include/homotopath DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(HOMOTOPATH_EXPORT_TARGETS ${HOMOTOPATH_EXPORT_TARGETS} homotopath_io PARENT_SCOPE)
+set(HOMOTOPATH_IO_EXPORTED 1 PARENT_SCOPE)

@@ -1,0 +1,133 @@
+#include "homotopath/obstacle_field.hpp"
+
+#include <cmath>
+
+namespace homotopath {
+
+namespace {
+
+// s^(2 eta - 1) and s^(2 eta) for an integer eta >= 1, by products.
+template <class T>
+inline void odd_even_powers(T s, int eta, T& odd, T& even) {
+  const T s2 = s * s;
+  T q = T(1);
+  for (int k = 1; k < eta; ++k) q *= s2;
+  odd = s * q;
+  even = s2 * q;
+}
+
+}  // namespace
+
+template <class T>
+ObstacleField<T>::ObstacleField(CircleBuffer<T> circles, SuperEllipseBuffer<T> ellipses, int eta)
+    : circles_(circles), ellipses_(ellipses), eta_(eta < 1 ? 1 : eta) {}
+
+template <class T>
+bool ObstacleField<T>::add_circle(T cx, T cy, T radius, T repulsion) {
+  if (circle_count_ >= circles_.capacity) return false;
+  const std::size_t i = circle_count_++;
+  circles_.cx[i] = cx;
+  circles_.cy[i] = cy;
+  circles_.radius_sq[i] = radius * radius;
+  circles_.repulsion[i] = repulsion;
+  return true;
+}
+
+template <class T>
+bool ObstacleField<T>::add_super_ellipse(T cx, T cy, T alpha, T beta, T psi, T repulsion) {
+  if (ellipse_count_ >= ellipses_.capacity) return false;
+  const std::size_t i = ellipse_count_++;
+  ellipses_.cx[i] = cx;
+  ellipses_.cy[i] = cy;
+  ellipses_.cos_psi[i] = std::cos(psi);
+  ellipses_.sin_psi[i] = std::sin(psi);
+  ellipses_.inv_alpha[i] = T(1) / alpha;
+  ellipses_.inv_beta[i] = T(1) / beta;
+  ellipses_.repulsion[i] = repulsion;
+  return true;
+}
+
+template <class T>
+FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
+  T w = 0, wx = 0, wy = 0;
+  {
+    // Circles, eq. 5: d(p/C)/dx = -2 p (x - x_i) / C^2. One division per obstacle;
+    // the arrays are contiguous and the reduction is declared so the loop vectorises.
+    const T* __restrict cx = circles_.cx;
+    const T* __restrict cy = circles_.cy;
+    const T* __restrict r2 = circles_.radius_sq;
+    const T* __restrict p = circles_.repulsion;
+    const std::size_t n = circle_count_;
+#pragma omp simd reduction(+ : w, wx, wy)
+    for (std::size_t i = 0; i < n; ++i) {
+      const T dx = x - cx[i];
+      const T dy = y - cy[i];
+      const T inv = T(1) / (dx * dx + dy * dy - r2[i]);
+      const T term = p[i] * inv;
+      const T g = T(-2) * term * inv;
+      w += term;
+      wx += g * dx;
+      wy += g * dy;
+    }
+  }
+  {
+    // Super-ellipses, eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos.
+    const SuperEllipseBuffer<T>& e = ellipses_;
+    const T two_eta = T(2 * eta_);
+    for (std::size_t i = 0; i < ellipse_count_; ++i) {
+      const T dx = x - e.cx[i];
+      const T dy = y - e.cy[i];
+      const T su = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
+      const T sv = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
+      T u_odd, u_even, v_odd, v_even;
+      odd_even_powers(su, eta_, u_odd, u_even);
+      odd_even_powers(sv, eta_, v_odd, v_even);
+      const T inv = T(1) / (u_even + v_even - T(1));
+      const T term = e.repulsion[i] * inv;
+      // dR/du, dR/dv, then the chain rule through the rotation.
+      const T dr_du = two_eta * u_odd * e.inv_alpha[i];
+      const T dr_dv = two_eta * v_odd * e.inv_beta[i];
+      const T dr_dx = dr_du * e.cos_psi[i] - dr_dv * e.sin_psi[i];
+      const T dr_dy = dr_du * e.sin_psi[i] + dr_dv * e.cos_psi[i];
+      const T g = -term * inv;
+      w += term;
+      wx += g * dr_dx;
+      wy += g * dr_dy;
+    }
+  }
+  return {w, wx, wy};
+}
+
+template <class T>
+T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
+  const T dx = x - circles_.cx[i];
+  const T dy = y - circles_.cy[i];
+  return dx * dx + dy * dy - circles_.radius_sq[i];
+}
+
+template <class T>
+T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
+  const SuperEllipseBuffer<T>& e = ellipses_;
+  const T dx = x - e.cx[i];
+  const T dy = y - e.cy[i];
+  const T su = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
+  const T sv = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
+  T u_odd, u_even, v_odd, v_even;
+  odd_even_powers(su, eta_, u_odd, u_even);
+  odd_even_powers(sv, eta_, v_odd, v_even);
+  return u_even + v_even - T(1);
+}
+
+template <class T>
+ObstacleHit ObstacleField<T>::first_containing(T x, T y) const {
+  for (std::size_t i = 0; i < circle_count_; ++i)
+    if (circle_function(i, x, y) <= T(0)) return {true, true, i};
+  for (std::size_t i = 0; i < ellipse_count_; ++i)
+    if (super_ellipse_function(i, x, y) <= T(0)) return {true, false, i};
+  return {};
+}
+
+template class ObstacleField<float>;
+template class ObstacleField<double>;
+
+}  // namespace homotopath

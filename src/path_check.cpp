@@ -1,0 +1,200 @@
+#include "homotopath/path_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace homotopath {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Vec2d sub(Vec2d a, Vec2d b) { return {a.x - b.x, a.y - b.y}; }
+double dot2(Vec2d a, Vec2d b) { return a.x * b.x + a.y * b.y; }
+double len2(Vec2d a) { return std::sqrt(dot2(a, a)); }
+
+double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
+  const Vec2d ab = sub(b, a), ap = sub(p, a);
+  const double l2 = dot2(ab, ab);
+  double t = l2 > 0 ? dot2(ap, ab) / l2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return len2({ap.x - t * ab.x, ap.y - t * ab.y});
+}
+
+// The rectangle frame: u along the rotated width, v along the height.
+struct Frame {
+  Vec2d c;
+  double cs, sn, hw, hh;
+  Vec2d to_local(Vec2d p) const {
+    const Vec2d d = sub(p, c);
+    return {d.x * cs + d.y * sn, -d.x * sn + d.y * cs};
+  }
+};
+
+Frame frame_of(const Obstacle& o) {
+  const double psi = o.angle_deg * kPi / 180;
+  return {o.center, std::cos(psi), std::sin(psi), o.size.x / 2, o.size.y / 2};
+}
+
+// Signed distance to the axis-aligned box [-hw, hw] x [-hh, hh].
+double box_signed_distance(Vec2d p, double hw, double hh) {
+  const double qx = std::fabs(p.x) - hw, qy = std::fabs(p.y) - hh;
+  const double outside = len2({std::max(qx, 0.0), std::max(qy, 0.0)});
+  return outside + std::min(std::max(qx, qy), 0.0);
+}
+
+// Liang-Barsky: the parameter interval of segment a + t (b - a) inside the box.
+bool clip_to_box(Vec2d a, Vec2d b, double hw, double hh, double& t0, double& t1) {
+  t0 = 0;
+  t1 = 1;
+  const double d[2] = {b.x - a.x, b.y - a.y};
+  const double s[2] = {a.x, a.y};
+  const double h[2] = {hw, hh};
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0) {
+      if (std::fabs(s[k]) > h[k]) return false;
+      continue;
+    }
+    double ta = (-h[k] - s[k]) / d[k], tb = (h[k] - s[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+double segment_box_distance(Vec2d a, Vec2d b, double hw, double hh) {
+  double t0, t1;
+  if (clip_to_box(a, b, hw, hh, t0, t1)) {
+    // Inside, the signed distance max(|u| - hw, |v| - hh) is piecewise linear in t:
+    // its minimum is at the clip ends or where a piece changes.
+    const Vec2d d = sub(b, a);
+    double candidates[8] = {t0, t1};
+    int n = 2;
+    if (d.x != 0) candidates[n++] = -a.x / d.x;
+    if (d.y != 0) candidates[n++] = -a.y / d.y;
+    for (int su = -1; su <= 1; su += 2)
+      for (int sv = -1; sv <= 1; sv += 2) {
+        // su u - hw = sv v - hh
+        const double den = su * d.x - sv * d.y;
+        if (den != 0) candidates[n++] = (sv * a.y - su * a.x + hw - hh) / den;
+      }
+    double best = 0;
+    for (int i = 0; i < n; ++i) {
+      const double t = candidates[i];
+      if (t < t0 || t > t1) continue;
+      best = std::min(best, box_signed_distance({a.x + t * d.x, a.y + t * d.y}, hw, hh));
+    }
+    return best;
+  }
+  double best = std::min(box_signed_distance(a, hw, hh), box_signed_distance(b, hw, hh));
+  const Vec2d corners[4] = {{hw, hh}, {-hw, hh}, {-hw, -hh}, {hw, -hh}};
+  for (const Vec2d& c : corners) best = std::min(best, point_segment_distance(c, a, b));
+  return best;
+}
+
+// A lower bound of the distance from any point of the box [lo, hi] to the obstacle.
+double box_lower_bound(Vec2d lo, Vec2d hi, const Obstacle& o) {
+  const double dx = std::max({lo.x - o.center.x, 0.0, o.center.x - hi.x});
+  const double dy = std::max({lo.y - o.center.y, 0.0, o.center.y - hi.y});
+  const double reach = o.shape == ObstacleShape::circle ? o.radius : len2(o.size) / 2;
+  return std::sqrt(dx * dx + dy * dy) - reach;
+}
+
+}  // namespace
+
+double point_distance(Vec2d p, const Obstacle& o) {
+  if (o.shape == ObstacleShape::circle) return len2(sub(p, o.center)) - o.radius;
+  const Frame f = frame_of(o);
+  return box_signed_distance(f.to_local(p), f.hw, f.hh);
+}
+
+double segment_distance(Vec2d a, Vec2d b, const Obstacle& o) {
+  if (o.shape == ObstacleShape::circle) return point_segment_distance(o.center, a, b) - o.radius;
+  const Frame f = frame_of(o);
+  return segment_box_distance(f.to_local(a), f.to_local(b), f.hw, f.hh);
+}
+
+double path_length(const std::vector<Vec2d>& path) {
+  double s = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) s += len2(sub(path[i], path[i - 1]));
+  return s;
+}
+
+PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
+                     double endpoint_tolerance) {
+  PathCheck c;
+  c.min_clearance = std::numeric_limits<double>::infinity();
+  if (path.empty()) {
+    c.message = "the path is empty";
+    return c;
+  }
+  const auto near = [&](Vec2d p, Vec2d q) { return len2(sub(p, q)) <= endpoint_tolerance; };
+  c.starts_at_start = near(path.front(), problem.start);
+  c.ends_at_goal = near(path.back(), problem.goal);
+
+  c.inside_bounds = true;
+  long outside_vertex = -1;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Vec2d p = path[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      c.message = "vertex " + std::to_string(i) + " is not finite";
+      return c;
+    }
+    if (problem.bounds && outside_vertex < 0) {
+      const Bounds& b = *problem.bounds;
+      if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y) {
+        c.inside_bounds = false;
+        outside_vertex = static_cast<long>(i);
+      }
+    }
+  }
+
+  // Segments in groups of kGroup share a bounding box; an obstacle whose lower
+  // bound to that box is no better than the best clearance so far cannot change
+  // the minimum, so it is skipped. The result is still exact.
+  constexpr std::size_t kGroup = 8;
+  const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < segments; g += kGroup) {
+    const std::size_t end = std::min(segments, g + kGroup);
+    Vec2d lo = path[g], hi = path[g];
+    for (std::size_t i = g; i <= std::min(end, path.size() - 1); ++i) {
+      lo = {std::min(lo.x, path[i].x), std::min(lo.y, path[i].y)};
+      hi = {std::max(hi.x, path[i].x), std::max(hi.y, path[i].y)};
+    }
+    for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+      const Obstacle& o = problem.obstacles[k];
+      if (box_lower_bound(lo, hi, o) >= best) continue;
+      for (std::size_t i = g; i < end; ++i) {
+        const Vec2d a = path[i], b = path.size() > 1 ? path[i + 1] : path[i];
+        const double d = segment_distance(a, b, o);
+        if (d < best) {
+          best = d;
+          c.closest_segment = i;
+          c.closest_obstacle = static_cast<long>(k);
+        }
+      }
+    }
+  }
+  c.min_clearance = best - problem.robot_radius;
+  c.collision_free = !(c.min_clearance < 0);
+
+  if (!c.starts_at_start) {
+    c.message = "the path does not begin at the start";
+  } else if (!c.ends_at_goal) {
+    c.message = "the path does not end at the goal";
+  } else if (!c.collision_free) {
+    c.message = "segment " + std::to_string(c.closest_segment) + " cuts obstacle " +
+                std::to_string(c.closest_obstacle) + " (clearance " +
+                std::to_string(c.min_clearance) + ")";
+  } else if (!c.inside_bounds) {
+    c.message = "vertex " + std::to_string(outside_vertex) + " lies outside the bounds";
+  }
+  c.ok = c.starts_at_start && c.ends_at_goal && c.collision_free && c.inside_bounds;
+  return c;
+}
+
+}  // namespace homotopath

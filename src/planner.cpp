@@ -1,0 +1,264 @@
+#include "homotopath/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "homotopath/obstacle_store.hpp"
+#include "homotopath/path_check.hpp"
+
+namespace homotopath {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double default_repulsion(const Obstacle& o) {
+  return o.shape == ObstacleShape::circle ? 1e-4 : 1.0;
+}
+
+double power(double s, int n) {
+  double r = 1;
+  for (int k = 0; k < n; ++k) r *= s;
+  return r;
+}
+
+// Largest value of the super-ellipse function over the quarter arc of the
+// rounded corner: (a + r cos t, b + r sin t), t in [0, pi/2].
+double corner_arc_max(double a, double b, double r, double alpha, double beta, int eta) {
+  const auto f = [&](double t) {
+    return power((a + r * std::cos(t)) / alpha, 2 * eta) +
+           power((b + r * std::sin(t)) / beta, 2 * eta);
+  };
+  if (r == 0) return f(0);
+  constexpr int kSamples = 256;
+  int best = 0;
+  double best_value = -1;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double v = f(kPi / 2 * i / kSamples);
+    if (v > best_value) best_value = v, best = i;
+  }
+  // Golden-section refinement around the best sample.
+  double lo = kPi / 2 * std::max(0, best - 1) / kSamples;
+  double hi = kPi / 2 * std::min(kSamples, best + 1) / kSamples;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 60; ++it) {
+    const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+    if (f(m1) > f(m2)) hi = m2; else lo = m1;
+  }
+  return std::max(best_value, f((lo + hi) / 2));
+}
+
+}  // namespace
+
+const char* to_string(PlanReason reason) {
+  switch (reason) {
+    case PlanReason::goal_reached: return "goal_reached";
+    case PlanReason::corrector_failed: return "corrector_failed";
+    case PlanReason::max_steps: return "max_steps";
+    case PlanReason::left_workspace: return "left_workspace";
+    case PlanReason::closed_curve: return "closed_curve";
+    case PlanReason::collision: return "collision";
+    case PlanReason::singular_point: return "singular_point";
+    case PlanReason::time_limit: return "time_limit";
+    case PlanReason::start_inside_model: return "start_inside_model";
+    case PlanReason::goal_inside_model: return "goal_inside_model";
+  }
+  return "unknown";
+}
+
+Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
+  // Bisection on the common margin m: the arc must satisfy R <= 1.
+  const auto contains = [&](double m) {
+    return corner_arc_max(a, b, r, a + r + m, b + r + m, eta) <= 1.0;
+  };
+  double lo = 0, hi = std::max(a, b) + r;
+  while (!contains(hi)) hi *= 2;
+  for (int it = 0; it < 80; ++it) {
+    const double mid = (lo + hi) / 2;
+    (contains(mid) ? hi : lo) = mid;
+  }
+  const double m = hi * (1 + 1e-9);
+  return {a + r + m, b + r + m};
+}
+
+Normalisation normalisation_for(const Problem& p) {
+  Vec2d lo, hi;
+  if (p.bounds) {
+    lo = p.bounds->min;
+    hi = p.bounds->max;
+  } else {
+    lo = {std::min(p.start.x, p.goal.x), std::min(p.start.y, p.goal.y)};
+    hi = {std::max(p.start.x, p.goal.x), std::max(p.start.y, p.goal.y)};
+    for (const Obstacle& o : p.obstacles) {
+      const double reach = (o.shape == ObstacleShape::circle ? o.radius
+                                                             : std::hypot(o.size.x, o.size.y) / 2) +
+                           p.robot_radius;
+      lo = {std::min(lo.x, o.center.x - reach), std::min(lo.y, o.center.y - reach)};
+      hi = {std::max(hi.x, o.center.x + reach), std::max(hi.y, o.center.y + reach)};
+    }
+  }
+  Normalisation n;
+  n.offset = lo;
+  n.scale = 1.0 / std::max(hi.x - lo.x, hi.y - lo.y);
+  return n;
+}
+
+std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParameters& k) {
+  std::vector<ModelObstacle> out;
+  out.reserve(p.obstacles.size());
+  for (const Obstacle& o : p.obstacles) {
+    ModelObstacle m;
+    m.shape = o.shape;
+    m.center = o.center;
+    m.repulsion = o.repulsion.value_or(default_repulsion(o));
+    m.eta = k.eta;
+    if (o.shape == ObstacleShape::circle) {
+      m.radius = o.radius + p.robot_radius;
+    } else {
+      m.angle_deg = o.angle_deg;
+      if (k.rectangle_model == RectangleModel::contain) {
+        const Vec2d ab = containing_super_ellipse(o.size.x / 2, o.size.y / 2, p.robot_radius, k.eta);
+        m.alpha = ab.x;
+        m.beta = ab.y;
+      } else {
+        m.alpha = o.size.x / 2 + p.robot_radius;
+        m.beta = o.size.y / 2 + p.robot_radius;
+      }
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
+  validate(problem, k);
+  const auto t_begin = std::chrono::steady_clock::now();
+
+  PlanResult result;
+  result.parameters = k;
+  result.normalisation = normalisation_for(problem);
+  result.model = obstacle_models(problem, k);
+  const Normalisation& nz = result.normalisation;
+
+  std::size_t circles = 0;
+  for (const Obstacle& o : problem.obstacles) circles += o.shape == ObstacleShape::circle;
+  ObstacleStore<double> store(circles, problem.obstacles.size() - circles);
+  ObstacleField<double> field = store.field(k.eta);
+  for (const ModelObstacle& m : result.model) {
+    const Vec2d c = nz.to_normalised(m.center);
+    if (m.shape == ObstacleShape::circle)
+      field.add_circle(c.x, c.y, m.radius * nz.scale, m.repulsion);
+    else
+      field.add_super_ellipse(c.x, c.y, m.alpha * nz.scale, m.beta * nz.scale,
+                              m.angle_deg * kPi / 180, m.repulsion);
+  }
+
+  const Vec2d a = nz.to_normalised(problem.start), b = nz.to_normalised(problem.goal);
+  const HomotopySystem<double> system(field, a, b, k.m1, k.m2);
+
+  Workspace<double> ws;
+  if (problem.bounds) {
+    const Vec2d lo = nz.to_normalised(problem.bounds->min), hi = nz.to_normalised(problem.bounds->max);
+    ws = {lo.x, lo.y, hi.x, hi.y};
+  } else {
+    // The box of start, goal and obstacles is [0, 1] x [0, h] or [0, w] x [0, 1].
+    Vec2d hi{0, 0};
+    hi = {std::max({a.x, b.x}), std::max({a.y, b.y})};
+    for (const ModelObstacle& m : result.model) {
+      const Vec2d c = nz.to_normalised(m.center);
+      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
+    }
+    hi = {std::max(hi.x, 1.0), std::max(hi.y, 1.0)};
+    ws = {-k.workspace_margin, -k.workspace_margin, hi.x + k.workspace_margin,
+          hi.y + k.workspace_margin};
+  }
+
+  TrackerOptions<double> to;
+  to.r0 = k.r0;
+  to.delta = k.delta;
+  to.variable_radius = k.variable_radius;
+  to.tolerance = k.tolerance;
+  to.max_newton = k.max_newton;
+  to.rotation_deg = k.rotation_deg;
+  to.reversal_angle_deg = k.reversal_angle_deg;
+  to.max_steps = k.max_steps;
+
+  std::vector<Point3<double>> curve;
+  TrackStatus status = TrackStatus::tracking;
+  if (field.first_containing(a.x, a.y).inside) {
+    result.reason = PlanReason::start_inside_model;
+    result.detail = "the start lies inside the planning model of an obstacle";
+  } else if (field.first_containing(b.x, b.y).inside) {
+    result.reason = PlanReason::goal_inside_model;
+    result.detail = "the goal lies inside the planning model of an obstacle";
+  } else {
+    SphereTracker<double> tracker(system, to, ws);
+    curve.push_back(tracker.state().point);
+    const bool timed = options.time_limit_s > 0;
+    const auto deadline =
+        t_begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(timed ? options.time_limit_s : 0));
+    StepRecord<double> rec;
+    status = tracker.state().status;
+    while (status == TrackStatus::tracking) {
+      if (timed && std::chrono::steady_clock::now() > deadline) {
+        tracker.stop();
+        status = tracker.state().status;
+        break;
+      }
+      status = tracker.step(&rec);
+      if (rec.accepted) curve.push_back(tracker.state().point);
+      if (options.on_step) options.on_step(rec);
+    }
+    const TrackerState<double>& s = tracker.state();
+    result.stats.steps = s.steps;
+    result.stats.newton_iterations = s.newton_iterations;
+    result.stats.reversals = s.reversals;
+    result.stats.rotations = s.rotations;
+    switch (status) {
+      case TrackStatus::success: result.reason = PlanReason::goal_reached; break;
+      case TrackStatus::corrector_failed: result.reason = PlanReason::corrector_failed; break;
+      case TrackStatus::max_steps: result.reason = PlanReason::max_steps; break;
+      case TrackStatus::left_workspace: result.reason = PlanReason::left_workspace; break;
+      case TrackStatus::closed_curve: result.reason = PlanReason::closed_curve; break;
+      case TrackStatus::collision: result.reason = PlanReason::collision; break;
+      case TrackStatus::singular_point: result.reason = PlanReason::singular_point; break;
+      case TrackStatus::time_limit:
+      case TrackStatus::tracking: result.reason = PlanReason::time_limit; break;
+    }
+    if (status != TrackStatus::success)
+      result.detail = std::string("tracking stopped at step ") + std::to_string(s.steps) + ": " +
+                      to_string(status);
+  }
+
+  result.path.reserve(curve.size());
+  result.lambda.reserve(curve.size());
+  for (const Point3<double>& q : curve) {
+    result.path.push_back(nz.to_world({q.x, q.y}));
+    result.lambda.push_back(q.lambda);
+  }
+  if (!result.path.empty()) result.path.front() = problem.start;
+  if (status == TrackStatus::success) result.path.back() = problem.goal;
+
+  if (!result.path.empty()) {
+    const PathCheck check = check_path(problem, result.path);
+    result.min_clearance = check.min_clearance;
+    result.length = path_length(result.path);
+    if (status == TrackStatus::success) {
+      if (check.ok) {
+        result.success = true;
+        result.detail = "reached the goal; the path passed the exact check";
+      } else {
+        result.reason = PlanReason::collision;
+        result.detail = "the traced curve failed the exact check: " + check.message;
+      }
+    }
+  }
+  result.stats.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count();
+  return result;
+}
+
+}  // namespace homotopath

@@ -1,0 +1,105 @@
+#include "homotopath/problem.hpp"
+
+#include <cmath>
+
+#include "homotopath/path_check.hpp"
+
+namespace homotopath {
+
+const char* to_string(ObstacleShape shape) {
+  return shape == ObstacleShape::circle ? "circle" : "rectangle";
+}
+const char* to_string(RectangleModel model) {
+  return model == RectangleModel::contain ? "contain" : "paper";
+}
+const char* to_string(PlannerMode) { return "paper"; }
+
+namespace {
+
+void require_finite(double v, const std::string& field) {
+  if (!std::isfinite(v)) throw InvalidInput(field, "must be a finite number");
+}
+void require_finite(Vec2d v, const std::string& field) {
+  require_finite(v.x, field + "[0]");
+  require_finite(v.y, field + "[1]");
+}
+void require_positive(double v, const std::string& field) {
+  require_finite(v, field);
+  if (!(v > 0)) throw InvalidInput(field, "must be > 0 (got " + std::to_string(v) + ")");
+}
+
+std::string obstacle_field(std::size_t i) { return "obstacles[" + std::to_string(i) + "]"; }
+
+void check_point_free(const Problem& p, Vec2d q, const std::string& field) {
+  if (p.bounds) {
+    const Bounds& b = *p.bounds;
+    if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y)
+      throw InvalidInput(field, "lies outside the bounds");
+  }
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    const double d = point_distance(q, p.obstacles[i]) - p.robot_radius;
+    if (d < 0)
+      throw InvalidInput(field, "lies inside obstacle " + std::to_string(i) +
+                                    " inflated by the robot radius (clearance " +
+                                    std::to_string(d) + ")");
+  }
+}
+
+}  // namespace
+
+void validate(const Problem& p, const PlannerParameters& k) {
+  require_finite(p.start, "start");
+  require_finite(p.goal, "goal");
+  require_finite(p.robot_radius, "robot_radius");
+  if (p.robot_radius < 0) throw InvalidInput("robot_radius", "must be >= 0");
+  if (p.bounds) {
+    require_finite(p.bounds->min, "bounds.min");
+    require_finite(p.bounds->max, "bounds.max");
+    if (!(p.bounds->min.x < p.bounds->max.x) || !(p.bounds->min.y < p.bounds->max.y))
+      throw InvalidInput("bounds", "min must be smaller than max in both coordinates");
+  }
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    const Obstacle& o = p.obstacles[i];
+    const std::string f = obstacle_field(i);
+    require_finite(o.center, f + ".center");
+    if (o.shape == ObstacleShape::circle) {
+      require_positive(o.radius, f + ".radius");
+    } else {
+      require_positive(o.size.x, f + ".size[0]");
+      require_positive(o.size.y, f + ".size[1]");
+      require_finite(o.angle_deg, f + ".angle_deg");
+    }
+    if (o.repulsion) require_finite(*o.repulsion, f + ".repulsion");
+  }
+  if (p.start.x == p.goal.x && p.start.y == p.goal.y)
+    throw InvalidInput("goal", "equals the start");
+  check_point_free(p, p.start, "start");
+  check_point_free(p, p.goal, "goal");
+
+  const std::string pl = "planner.";
+  require_finite(k.m1, pl + "m1");
+  require_finite(k.m2, pl + "m2");
+  if (k.m1 == k.m2) throw InvalidInput(pl + "m2", "must differ from m1 (the lines must cross only at the goal)");
+  // eq. 30 divides by b + m1 (a - x0) - y0: the start must not lie on L1.
+  const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
+  if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
+                             (std::fabs(p.goal.x - p.start.x) + std::fabs(p.goal.y - p.start.y))))
+    throw InvalidInput(pl + "m1", "puts the start on the line L1 through the goal (eq. 30 undefined)");
+  require_positive(k.r0, pl + "r0");
+  require_finite(k.delta, pl + "delta");
+  if (k.delta < 1) throw InvalidInput(pl + "delta", "must be >= 1 (eq. 37 keeps r in [r0, delta r0])");
+  require_positive(k.tolerance, pl + "tolerance");
+  if (k.max_newton < 1) throw InvalidInput(pl + "max_newton", "must be >= 1");
+  require_finite(k.rotation_deg, pl + "rotation_deg");
+  if (!(k.rotation_deg > 0 && k.rotation_deg < 180))
+    throw InvalidInput(pl + "rotation_deg", "must be in (0, 180)");
+  if (k.eta < 1 || k.eta > 32) throw InvalidInput(pl + "eta", "must be an integer in [1, 32]");
+  if (k.max_steps < 1) throw InvalidInput(pl + "max_steps", "must be >= 1");
+  require_finite(k.reversal_angle_deg, pl + "reversal_angle_deg");
+  if (!(k.reversal_angle_deg > 0 && k.reversal_angle_deg < 180))
+    throw InvalidInput(pl + "reversal_angle_deg", "must be in (0, 180)");
+  require_finite(k.workspace_margin, pl + "workspace_margin");
+  if (k.workspace_margin < 0) throw InvalidInput(pl + "workspace_margin", "must be >= 0");
+}
+
+}  // namespace homotopath

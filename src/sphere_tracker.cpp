@@ -1,0 +1,236 @@
+#include "homotopath/sphere_tracker.hpp"
+
+#include <cmath>
+
+namespace homotopath {
+
+const char* to_string(TrackStatus status) {
+  switch (status) {
+    case TrackStatus::tracking: return "tracking";
+    case TrackStatus::success: return "success";
+    case TrackStatus::corrector_failed: return "corrector_failed";
+    case TrackStatus::max_steps: return "max_steps";
+    case TrackStatus::left_workspace: return "left_workspace";
+    case TrackStatus::closed_curve: return "closed_curve";
+    case TrackStatus::collision: return "collision";
+    case TrackStatus::singular_point: return "singular_point";
+    case TrackStatus::time_limit: return "time_limit";
+  }
+  return "unknown";
+}
+
+template <class T>
+CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
+                                               const Point3<T>& centre, T radius,
+                                               const Point3<T>& guess) const {
+  CorrectorResult<T> r;
+  Point3<T> x = guess;
+  for (int j = 0;; ++j) {
+    const HomotopyValue<T> v = system.evaluate(x);
+    const Point3<T> s = x - centre;
+    const T sphere = dot(s, s) - radius * radius;
+    const T res = std::sqrt(v.h1 * v.h1 + v.h2 * v.h2 + sphere * sphere);
+    r.point = x;
+    r.iterations = j;
+    r.residual = res;
+    if (!std::isfinite(res)) return r;
+    if (res < tolerance) {
+      r.converged = true;
+      return r;
+    }
+    if (j == max_iterations) return r;
+    // Rows a, b, c of the 3x3 Jacobian of HS; its inverse has columns
+    // (b x c, c x a, a x b) / det.
+    const Point3<T>& a = v.dh1;
+    const Point3<T>& b = v.dh2;
+    const Point3<T> c = s * T(2);
+    const Point3<T> bc = cross(b, c);
+    const T det = dot(a, bc);
+    const T scale = norm(a) * norm(b) * norm(c);
+    if (!(std::fabs(det) > scale * T(1e-13))) return r;
+    const Point3<T> step = (bc * v.h1 + cross(c, a) * v.h2 + cross(a, b) * sphere) * (T(1) / det);
+    x = x - step;
+  }
+}
+
+template <class T>
+T RadiusPolicy<T>::next(T mu_previous, T mu_new) const {
+  if (!variable) return r0;
+  const T den = std::fabs(mu_new);
+  if (!(den > T(0))) return r0;  // exp(-inf) = 0
+  return r0 * (T(1) - (T(1) - delta) * std::exp(-std::fabs(mu_previous) / den));
+}
+
+template <class T>
+bool ReversalGuard<T>::is_reversal(const Point3<T>& centre, const Point3<T>& point,
+                                   const Point3<T>& back) const {
+  // Eq. 28 compares the direction angles of the two normals; equal angles
+  // (within the guard's angle) mean Newton found the point behind.
+  const Point3<T> n = point - centre;
+  const T len = norm(n);
+  if (!(len > T(0))) return true;
+  return dot(n, back) > cos_angle * len;
+}
+
+template <class T>
+SphereTracker<T>::SphereTracker(const HomotopySystem<T>& system, const TrackerOptions<T>& options,
+                                const Workspace<T>& workspace)
+    : system_(&system), options_(options), workspace_(workspace) {
+  corrector_.tolerance = options.tolerance;
+  corrector_.max_iterations = options.max_newton;
+  radius_policy_.r0 = options.r0;
+  radius_policy_.delta = options.delta;
+  radius_policy_.variable = options.variable_radius;
+  const T pi = T(3.14159265358979323846);
+  reversal_guard_.cos_angle = std::cos(options.reversal_angle_deg * pi / T(180));
+  reset();
+}
+
+template <class T>
+void SphereTracker<T>::reset() {
+  state_ = TrackerState<T>{};
+  const Point3<T> a = system_->start_point();
+  state_.point = a;
+  state_.centre = a;
+  state_.radius = options_.r0;
+  const HomotopyValue<T> v = system_->evaluate(a);
+  const Point3<T> t = EulerPredictor<T>::tangent(v, system_->sg());
+  const T len = norm(t);
+  state_.mu = t.lambda;
+  if (!(len > T(0)) || !std::isfinite(len)) {
+    state_.status = TrackStatus::singular_point;
+    return;
+  }
+  state_.unit_tangent = t * (T(1) / len);
+}
+
+template <class T>
+Point3<T> SphereTracker<T>::back_normal() const {
+  // At the first step there is no previous point: the point behind lies
+  // against the tangent.
+  if (state_.has_previous) {
+    const Point3<T> d = state_.previous - state_.centre;
+    const T len = norm(d);
+    if (len > T(0)) return d * (T(1) / len);
+  }
+  return state_.unit_tangent * T(-1);
+}
+
+template <class T>
+bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out) const {
+  const CorrectorResult<T> c = corrector_.correct(*system_, state_.centre, state_.radius, guess);
+  rec.newton_iterations += c.iterations;
+  if (!c.converged) return false;
+  if (reversal_guard_.is_reversal(state_.centre, c.point, back_normal())) {
+    rec.reversal = true;
+    return false;
+  }
+  out = c.point;
+  return true;
+}
+
+template <class T>
+void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
+  TrackerState<T>& s = state_;
+  const Point3<T> t = EulerPredictor<T>::tangent(v, system_->sg());
+  const T len = norm(t);
+  const T r_new = radius_policy_.next(s.mu, t.lambda);
+  // Eq. 38: move the centre along the last chord by the change of radius.
+  Point3<T> centre = x;
+  const Point3<T> chord = x - s.point;
+  const T chord_len = norm(chord);
+  if (radius_policy_.variable && chord_len > T(0))
+    centre = x + chord * ((r_new - s.radius) / chord_len);
+  s.previous = s.point;
+  s.has_previous = true;
+  s.point = x;
+  s.centre = centre;
+  s.radius = r_new;
+  s.mu = t.lambda;
+  if (!(len > T(0)) || !std::isfinite(len)) {
+    s.status = TrackStatus::singular_point;
+    return;
+  }
+  s.unit_tangent = t * (T(1) / len);
+}
+
+template <class T>
+TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
+  TrackerState<T>& s = state_;
+  if (s.status != TrackStatus::tracking) return s.status;
+  if (s.steps >= options_.max_steps) return s.status = TrackStatus::max_steps;
+  ++s.steps;
+
+  StepRecord<T> rec;
+  rec.step = s.steps;
+  rec.centre = s.centre;
+  rec.radius = s.radius;
+  rec.mu = s.mu;
+
+  // The path ends when the sphere reaches B.
+  const Point3<T> goal = system_->goal_point();
+  if (norm(goal - s.centre) <= s.radius) {
+    rec.predictor = goal;
+    rec.point = goal;
+    rec.accepted = true;
+    s.previous = s.point;
+    s.has_previous = true;
+    s.point = goal;
+    s.status = TrackStatus::success;
+    if (record) *record = rec;
+    return s.status;
+  }
+
+  rec.predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
+  Point3<T> x{};
+  bool ok = attempt(rec.predictor, rec, x);
+  // Correction (eqs. 29-36): rotate the predictor about the centre in the
+  // (x, y) plane, clockwise first, and put it back on H1 = 0 with eq. 30.
+  const T pi = T(3.14159265358979323846);
+  const T theta = options_.rotation_deg * pi / T(180);
+  for (int k = 0; !ok && k < 2; ++k) {
+    const T angle = k == 0 ? -theta : theta;
+    const T ca = std::cos(angle), sa = std::sin(angle);
+    const T dx = rec.predictor.x - s.centre.x;
+    const T dy = rec.predictor.y - s.centre.y;
+    Point3<T> rotated{s.centre.x + ca * dx - sa * dy, s.centre.y + sa * dx + ca * dy, T(0)};
+    rotated.lambda = system_->lambda_on_plane(rotated.x, rotated.y);
+    ++rec.rotations;
+    ok = attempt(rotated, rec, x);
+  }
+  s.newton_iterations += rec.newton_iterations;
+  s.rotations += rec.rotations;
+  if (rec.reversal) ++s.reversals;
+  if (!ok) {
+    s.status = TrackStatus::corrector_failed;
+    if (record) *record = rec;
+    return s.status;
+  }
+
+  rec.point = x;
+  rec.accepted = true;
+  accept(x, system_->evaluate(x));
+  if (s.status == TrackStatus::tracking) {
+    const Point3<T> start = system_->start_point();
+    if (!workspace_.contains(x.x, x.y)) {
+      s.status = TrackStatus::left_workspace;
+    } else if (system_->field().first_containing(x.x, x.y).inside) {
+      s.status = TrackStatus::collision;
+    } else if (s.steps > 2 && norm(x - start) < s.radius) {
+      s.status = TrackStatus::closed_curve;
+    }
+  }
+  if (record) *record = rec;
+  return s.status;
+}
+
+template struct NewtonCorrector<float>;
+template struct NewtonCorrector<double>;
+template struct RadiusPolicy<float>;
+template struct RadiusPolicy<double>;
+template struct ReversalGuard<float>;
+template struct ReversalGuard<double>;
+template class SphereTracker<float>;
+template class SphereTracker<double>;
+
+}  // namespace homotopath

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary for every tests/test_*.cpp; each file owns its own fixtures.
+file(GLOB HOMOTOPATH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(homotopath_tests ${HOMOTOPATH_TEST_SOURCES})
+target_link_libraries(homotopath_tests PRIVATE homotopath::homotopath homotopath::io
+                      GTest::gtest GTest::gtest_main homotopath_warnings)
+if(TARGET homotopath::render)
+  target_link_libraries(homotopath_tests PRIVATE homotopath::render)
+  target_compile_definitions(homotopath_tests PRIVATE HOMOTOPATH_HAVE_RENDER=1)
+endif()
+target_compile_definitions(homotopath_tests PRIVATE
+  HOMOTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HOMOTOPATH_CLI="$<$<TARGET_EXISTS:homotopath_cli>:$<TARGET_FILE:homotopath_cli>>")
+gtest_discover_tests(homotopath_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
