@@ -11,6 +11,7 @@ endif()
 option(HOMOTOPATH_BUILD_CLI "Build the homotopath command-line tool" ON)
 option(HOMOTOPATH_BUILD_TESTS "Build the test suite" ON)
 option(HOMOTOPATH_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(HOMOTOPATH_BUILD_EXAMPLES "Build the examples" ON)
 option(HOMOTOPATH_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(HOMOTOPATH_WERROR "Treat warnings as errors" OFF)
 set(HOMOTOPATH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
@@ -23,6 +24,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 add_library(homotopath_warnings INTERFACE)
 target_compile_options(homotopath_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${HOMOTOPATH_WERROR}>:-Werror>)
+if(HOMOTOPATH_BUILD_FUZZ)
+  # Coverage instrumentation for every library the fuzz targets reach.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(HOMOTOPATH_SANITIZE)
   add_compile_options(-fsanitize=${HOMOTOPATH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${HOMOTOPATH_SANITIZE})
@@ -35,13 +41,14 @@ add_library(homotopath
   src/sphere_tracker.cpp
   src/problem.cpp
   src/path_check.cpp
-  src/planner.cpp)
+  src/planner.cpp
+  src/generators.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # -fopenmp-simd only honours '#pragma omp simd' (vectorised reductions); no OpenMP runtime.
-target_compile_options(homotopath PRIVATE -fopenmp-simd $<BUILD_INTERFACE:homotopath_warnings>)
+target_compile_options(homotopath PRIVATE -fopenmp-simd)
 target_link_libraries(homotopath PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
 set_target_properties(homotopath PROPERTIES EXPORT_NAME homotopath POSITION_INDEPENDENT_CODE ON)
 
@@ -51,6 +58,9 @@ add_subdirectory(io)
 if(HOMOTOPATH_BUILD_CLI)
   add_subdirectory(render)
   add_subdirectory(apps/cli)
+endif()
+if(HOMOTOPATH_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 if(HOMOTOPATH_BUILD_TESTS)
   enable_testing()

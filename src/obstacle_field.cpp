@@ -120,8 +120,26 @@ T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
 
 template <class T>
 ObstacleHit ObstacleField<T>::first_containing(T x, T y) const {
-  for (std::size_t i = 0; i < circle_count_; ++i)
-    if (circle_function(i, x, y) <= T(0)) return {true, true, i};
+  // The smallest circle value (eq. 5) by a vectorised reduction, with the same
+  // operations as circle_function(): only when some C_i <= 0 is the first index
+  // looked for. A NaN value never counts, as in the scan.
+  T c_min = T(1);
+  {
+    const T* __restrict cx = circles_.cx;
+    const T* __restrict cy = circles_.cy;
+    const T* __restrict r2 = circles_.radius_sq;
+    const std::size_t n = circle_count_;
+#pragma omp simd reduction(min : c_min)
+    for (std::size_t i = 0; i < n; ++i) {
+      const T dx = x - cx[i];
+      const T dy = y - cy[i];
+      const T c = dx * dx + dy * dy - r2[i];
+      c_min = c < c_min ? c : c_min;
+    }
+  }
+  if (!(c_min > T(0)))
+    for (std::size_t i = 0; i < circle_count_; ++i)
+      if (circle_function(i, x, y) <= T(0)) return {true, true, i};
   for (std::size_t i = 0; i < ellipse_count_; ++i)
     if (super_ellipse_function(i, x, y) <= T(0)) return {true, false, i};
   return {};

@@ -24,30 +24,23 @@ double power(double s, int n) {
   return r;
 }
 
-// Largest value of the super-ellipse function over the quarter arc of the
-// rounded corner: (a + r cos t, b + r sin t), t in [0, pi/2].
-double corner_arc_max(double a, double b, double r, double alpha, double beta, int eta) {
-  const auto f = [&](double t) {
-    return power((a + r * std::cos(t)) / alpha, 2 * eta) +
-           power((b + r * std::sin(t)) / beta, 2 * eta);
-  };
-  if (r == 0) return f(0);
-  constexpr int kSamples = 256;
-  int best = 0;
-  double best_value = -1;
-  for (int i = 0; i <= kSamples; ++i) {
-    const double v = f(kPi / 2 * i / kSamples);
-    if (v > best_value) best_value = v, best = i;
+// The margin m >= 0 at which the point (p, q) lies on the super-ellipse with
+// semi-axes (A + m, B + m): g(m) = (p/(A+m))^(2 eta) + (q/(B+m))^(2 eta) - 1 = 0.
+// g is convex and decreasing in m, so Newton from m = 0 climbs to the root from
+// below without overshooting.
+double margin_through(double p, double q, double A, double B, int eta) {
+  double m = 0;
+  for (int it = 0; it < 100; ++it) {
+    const double u = p / (A + m), v = q / (B + m);
+    const double pu = power(u, 2 * eta), pv = power(v, 2 * eta);
+    const double g = pu + pv - 1;
+    if (g <= 0) break;
+    const double dg = -2 * eta * (pu / (A + m) + pv / (B + m));
+    const double next = m - g / dg;
+    if (!(next > m * (1 + 1e-15))) break;
+    m = next;
   }
-  // Golden-section refinement around the best sample.
-  double lo = kPi / 2 * std::max(0, best - 1) / kSamples;
-  double hi = kPi / 2 * std::min(kSamples, best + 1) / kSamples;
-  const double g = (std::sqrt(5.0) - 1) / 2;
-  for (int it = 0; it < 60; ++it) {
-    const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
-    if (f(m1) > f(m2)) hi = m2; else lo = m1;
-  }
-  return std::max(best_value, f((lo + hi) / 2));
+  return m;
 }
 
 }  // namespace
@@ -69,18 +62,22 @@ const char* to_string(PlanReason reason) {
 }
 
 Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
-  // Bisection on the common margin m: the arc must satisfy R <= 1.
-  const auto contains = [&](double m) {
-    return corner_arc_max(a, b, r, a + r + m, b + r + m, eta) <= 1.0;
-  };
-  double lo = 0, hi = std::max(a, b) + r;
-  while (!contains(hi)) hi *= 2;
-  for (int it = 0; it < 80; ++it) {
-    const double mid = (lo + hi) / 2;
-    (contains(mid) ? hi : lo) = mid;
+  // The inflated rectangle's corner is a quarter arc of radius r about (a, b).
+  // The polygon of kTangents + 1 tangent lines to that arc contains it, and the
+  // super-ellipse is convex: containing the polygon's vertices is enough. They lie
+  // r / cos(pi / (4 kTangents)) from the corner, which overstates r by 0.12%.
+  constexpr int kTangents = 16;
+  const double A = a + r, B = b + r;
+  const double step = kPi / 2 / kTangents;
+  const double reach = r / std::cos(step / 2);
+  double m = std::max(margin_through(A, b, A, B, eta), margin_through(a, B, A, B, eta));
+  for (int j = 0; j < kTangents; ++j) {
+    const double t = (j + 0.5) * step;
+    m = std::max(m, margin_through(a + reach * std::cos(t), b + reach * std::sin(t), A, B, eta));
   }
-  const double m = hi * (1 + 1e-9);
-  return {a + r + m, b + r + m};
+  // Newton stops just below each root: a relative nudge puts every vertex inside.
+  m = m * (1 + 1e-9) + 1e-12 * (A + B);
+  return {A + m, B + m};
 }
 
 Normalisation normalisation_for(const Problem& p) {
@@ -195,6 +192,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
     result.detail = "the goal lies inside the planning model of an obstacle";
   } else {
     SphereTracker<double> tracker(system, to, ws);
+    curve.reserve(256);  // typical maps need 100-400 steps: few reallocations
     curve.push_back(tracker.state().point);
     const bool timed = options.time_limit_s > 0;
     const auto deadline =
@@ -202,13 +200,17 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
                       std::chrono::duration<double>(timed ? options.time_limit_s : 0));
     StepRecord<double> rec;
     status = tracker.state().status;
-    while (status == TrackStatus::tracking) {
-      if (timed && std::chrono::steady_clock::now() > deadline) {
+    // The clock is read every kClockStride steps: reading it costs about as much
+    // as a step on a small map, and a step is bounded (3 (max_newton + 1) evaluations).
+    constexpr long kClockStride = 8;
+    for (long n = 0; status == TrackStatus::tracking; ++n) {
+      if (timed && n % kClockStride == 0 && std::chrono::steady_clock::now() > deadline) {
         tracker.stop();
         status = tracker.state().status;
         break;
       }
       status = tracker.step(&rec);
+      if (rec.step == 0) break;  // the budget ended before a step
       if (rec.accepted) curve.push_back(tracker.state().point);
       if (options.on_step) options.on_step(rec);
     }

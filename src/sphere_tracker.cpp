@@ -33,6 +33,7 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
     r.point = x;
     r.iterations = j;
     r.residual = res;
+    r.value = v;
     if (!std::isfinite(res)) return r;
     if (res < tolerance) {
       r.converged = true;
@@ -117,7 +118,8 @@ Point3<T> SphereTracker<T>::back_normal() const {
 }
 
 template <class T>
-bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out) const {
+bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
+                               HomotopyValue<T>& value) const {
   const CorrectorResult<T> c = corrector_.correct(*system_, state_.centre, state_.radius, guess);
   rec.newton_iterations += c.iterations;
   if (!c.converged) return false;
@@ -126,6 +128,7 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
     return false;
   }
   out = c.point;
+  value = c.value;
   return true;
 }
 
@@ -157,6 +160,7 @@ void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
 template <class T>
 TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   TrackerState<T>& s = state_;
+  if (record) *record = StepRecord<T>{};  // step == 0: no step was taken
   if (s.status != TrackStatus::tracking) return s.status;
   if (s.steps >= options_.max_steps) return s.status = TrackStatus::max_steps;
   ++s.steps;
@@ -183,7 +187,8 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   rec.predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   Point3<T> x{};
-  bool ok = attempt(rec.predictor, rec, x);
+  HomotopyValue<T> vx{};  // H at x, from the corrector's last evaluation
+  bool ok = attempt(rec.predictor, rec, x, vx);
   // Correction (eqs. 29-36): rotate the predictor about the centre in the
   // (x, y) plane, clockwise first, and put it back on H1 = 0 with eq. 30.
   const T pi = T(3.14159265358979323846);
@@ -196,7 +201,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     Point3<T> rotated{s.centre.x + ca * dx - sa * dy, s.centre.y + sa * dx + ca * dy, T(0)};
     rotated.lambda = system_->lambda_on_plane(rotated.x, rotated.y);
     ++rec.rotations;
-    ok = attempt(rotated, rec, x);
+    ok = attempt(rotated, rec, x, vx);
   }
   s.newton_iterations += rec.newton_iterations;
   s.rotations += rec.rotations;
@@ -209,7 +214,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   rec.point = x;
   rec.accepted = true;
-  accept(x, system_->evaluate(x));
+  accept(x, vx);
   if (s.status == TrackStatus::tracking) {
     const Point3<T> start = system_->start_point();
     if (!workspace_.contains(x.x, x.y)) {

@@ -15,3 +15,12 @@ target_compile_definitions(homotopath_tests PRIVATE
   HOMOTOPATH_CLI="$<$<TARGET_EXISTS:homotopath_cli>:$<TARGET_FILE:homotopath_cli>>")
 gtest_discover_tests(homotopath_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# find_package(homotopath) from an installed tree, as a consumer would use it.
+add_test(NAME cmake_export
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+    -DCOMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
+set_tests_properties(cmake_export PROPERTIES LABELS export TIMEOUT 600)

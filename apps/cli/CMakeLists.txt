@@ -3,6 +3,7 @@ add_executable(homotopath_cli main.cpp)
 set_target_properties(homotopath_cli PROPERTIES OUTPUT_NAME homotopath)
 target_link_libraries(homotopath_cli PRIVATE homotopath::homotopath homotopath::io CLI11::CLI11
                       homotopath_warnings)
+target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_VERSION="${PROJECT_VERSION}")
 if(TARGET homotopath::render)
   target_link_libraries(homotopath_cli PRIVATE homotopath::render)
   target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_HAVE_RENDER=1)

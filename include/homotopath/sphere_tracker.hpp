@@ -74,6 +74,7 @@ struct CorrectorResult {
   int iterations = 0;  ///< Newton updates performed
   T residual{};        ///< ||HS|| at `point`
   bool converged = false;
+  HomotopyValue<T> value{};  ///< H and its Jacobian at `point` (saves the caller an evaluation)
 };
 
 /// Newton-Raphson on HS = (H1, H2, S) (eqs. 25, 26).
@@ -147,6 +148,7 @@ class SphereTracker {
 
   /// One sphere step. Returns `tracking` while the curve continues; when the
   /// step accepted a point (see `record->accepted`), it is `state().point`.
+  /// When no step was taken (the trace had ended), `record->step` is 0.
   TrackStatus step(StepRecord<T>* record = nullptr);
 
   /// Ends the trace with `time_limit` (for the caller's stop condition).
@@ -159,7 +161,8 @@ class SphereTracker {
   const HomotopySystem<T>& system() const { return *system_; }
 
  private:
-  bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out) const;
+  bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
+               HomotopyValue<T>& value) const;
   Point3<T> back_normal() const;
   void accept(const Point3<T>& x, const HomotopyValue<T>& v);
 

@@ -1,0 +1,17 @@
+find_package(benchmark REQUIRED)
+
+# Google Benchmark suite: whole plans (worked example, shipped maps, random circles)
+# and the per-iteration cost of the Newton corrector (paper Figs. 24a and 34).
+option(HOMOTOPATH_BENCH_MAPS "Benchmark every maps/*.json (needs homotopath::io)" ON)
+
+file(GLOB HOMOTOPATH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+add_executable(homotopath_bench ${HOMOTOPATH_BENCH_SOURCES})
+target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath benchmark::benchmark
+                      homotopath_warnings)
+if(HOMOTOPATH_BENCH_MAPS AND TARGET homotopath::io)
+  target_link_libraries(homotopath_bench PRIVATE homotopath::io)
+  target_compile_definitions(homotopath_bench PRIVATE HOMOTOPATH_BENCH_MAPS=1)
+endif()
+# Default map directory; the HOMOTOPATH_MAPS_DIR environment variable overrides it.
+target_compile_definitions(homotopath_bench PRIVATE
+  HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")

@@ -1,0 +1,101 @@
+// Whole-plan benchmarks: homotopath::plan() including the exact path check, on the
+// worked example (Section VII-A), on every maps/*.json found at run time, and on
+// random circles 10, 20, ..., 200 with fixed and variable radius (Fig. 24a).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench_common.hpp"
+#include "homotopath/planner.hpp"
+
+#if HOMOTOPATH_BENCH_MAPS
+#include <exception>
+#include <iostream>
+
+#include "homotopath/io/map_file.hpp"
+#endif
+
+namespace hp = homotopath;
+
+namespace {
+
+// Plans once per iteration and reports what the last plan did, so that the table
+// shows whether a time belongs to a success or to an early failure.
+void run_plans(benchmark::State& state, const hp::Problem& problem,
+               const hp::PlannerParameters& parameters) {
+  hp::PlanResult r;
+  for (auto _ : state) {
+    r = hp::plan(problem, parameters);
+    benchmark::DoNotOptimize(r.path.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["success"] = r.success ? 1 : 0;
+  state.counters["steps"] = static_cast<double>(r.stats.steps);
+  state.counters["newton"] = static_cast<double>(r.stats.newton_iterations);
+  state.counters["rotations"] = static_cast<double>(r.stats.rotations);
+  state.counters["obstacles"] = static_cast<double>(problem.obstacles.size());
+  if (!r.success) state.SetLabel(hp::to_string(r.reason));
+}
+
+void BM_WorkedExample(benchmark::State& state) {
+  const hp::Problem p = hp::bench::worked_example_problem();
+  run_plans(state, p, hp::bench::worked_example_parameters());
+}
+BENCHMARK(BM_WorkedExample)->Unit(benchmark::kMicrosecond);
+
+// Fig. 24a: plan time against the number of random circles; the same map for both
+// radius modes. Arguments: circle count, variable radius (0 = fixed r0, 1 = eq. 37).
+void BM_RandomCircles(benchmark::State& state) {
+  const hp::Problem p = hp::bench::random_problem(static_cast<int>(state.range(0)));
+  hp::PlannerParameters k;  // the paper's defaults: m1 = 1, m2 = 4, r0 = 0.01, Delta = 2
+  k.variable_radius = state.range(1) != 0;
+  run_plans(state, p, k);
+}
+BENCHMARK(BM_RandomCircles)
+    ->ArgNames({"n", "variable"})
+    ->ArgsProduct({benchmark::CreateDenseRange(10, 200, 10), {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+
+#if HOMOTOPATH_BENCH_MAPS
+// One benchmark per maps/*.json, with the parameters the file sets.
+void register_map_benchmarks() {
+  const char* env = std::getenv("HOMOTOPATH_MAPS_DIR");
+  const std::filesystem::path dir = env && *env ? env : HOMOTOPATH_MAPS_DIR;
+  std::error_code ec;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& f : files) {
+    try {
+      const hp::io::MapFile map = hp::io::read_map_file(f.string());
+      const std::string name = "BM_Map/" + f.stem().string();
+      benchmark::RegisterBenchmark(name.c_str(),
+                                   [map](benchmark::State& state) {
+                                     run_plans(state, map.problem, map.parameters);
+                                   })
+          ->Unit(benchmark::kMicrosecond);
+    } catch (const std::exception& e) {
+      std::cerr << "homotopath_bench: skipping " << f.string() << ": " << e.what() << "\n";
+    }
+  }
+}
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+#if HOMOTOPATH_BENCH_MAPS
+  register_map_benchmarks();
+#endif
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

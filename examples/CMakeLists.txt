@@ -1,0 +1,2 @@
+add_executable(example_plan_room plan_room.cpp)
+target_link_libraries(example_plan_room PRIVATE homotopath::homotopath homotopath_warnings)

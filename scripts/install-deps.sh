@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian packages homotopath needs, only those that are missing.
+# Usage: scripts/install-deps.sh [--test]   (--test adds the test-suite tools)
+set -euo pipefail
+
+packages=(build-essential cmake pkg-config nlohmann-json3-dev libcli11-dev libcairo2-dev
+          libgtest-dev libbenchmark-dev)
+if [[ "${1:-}" == "--test" ]]; then
+  packages+=(clang libclang-rt-dev clang-format)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+"${sudo_cmd[@]}" apt-get update
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"

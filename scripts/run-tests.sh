@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# One command: install what is missing, build with warnings as errors, plan the
+# shipped indoor room, and run the whole test suite:
+#   1. unit, CLI and shipped-map tests, and the find_package consumer (Release);
+#   2. the same unit tests under AddressSanitizer and UndefinedBehaviorSanitizer;
+#   3. a short libFuzzer run on the map parser (clang);
+#   4. a smoke run of the benchmarks and a clang-format check.
+# Options: --long-fuzz SECONDS  fuzz for longer than the default 20 s.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+fuzz_seconds=20
+while (($#)); do
+  case "$1" in
+    --long-fuzz) fuzz_seconds="$2"; shift 2 ;;
+    *) echo "run-tests: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+jobs="$(nproc)"
+
+scripts/install-deps.sh --test
+
+echo "== release build"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON
+cmake --build build -j"$jobs"
+mkdir -p out
+build/bin/homotopath plan maps/indoor-room.json -o out/indoor-room.result.json --png out/indoor-room.png
+(cd build && ctest --output-on-failure -j"$jobs")
+
+echo "== sanitizers (address, undefined)"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMOTOPATH_WERROR=ON \
+  -DHOMOTOPATH_SANITIZE=address,undefined -DHOMOTOPATH_BUILD_BENCH=OFF
+cmake --build build-asan -j"$jobs"
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --output-on-failure -j"$jobs" -L unit)
+
+echo "== fuzzing the map parser for ${fuzz_seconds} s"
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DHOMOTOPATH_BUILD_FUZZ=ON -DHOMOTOPATH_BUILD_TESTS=ON -DHOMOTOPATH_BUILD_BENCH=OFF \
+  -DHOMOTOPATH_BUILD_CLI=OFF -DHOMOTOPATH_FUZZ_SECONDS="$fuzz_seconds"
+cmake --build build-fuzz -j"$jobs" --target fuzz_map_parser
+(cd build-fuzz && ctest --output-on-failure -L fuzz)
+
+echo "== benchmark smoke run"
+build/bin/homotopath_bench --benchmark_min_time=0.01 --benchmark_filter='WorkedExample' >/dev/null
+
+echo "== clang-format"
+git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
+
+echo "run-tests: all passed"

@@ -1,0 +1,140 @@
+// Analytic derivatives of W (eqs. 4-6) and of H (eq. 13) against central finite
+// differences, for circles and rotated super-ellipses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "homotopath/generators.hpp"
+#include "homotopath/homotopy_system.hpp"
+#include "homotopath/obstacle_store.hpp"
+
+namespace homotopath {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Relative agreement with a central difference of step h (error O(h^2)).
+void expect_gradient_matches(const ObstacleField<double>& f, double x, double y) {
+  const double h = 1e-6;
+  const FieldValue<double> v = f.evaluate(x, y);
+  const double fd_x = (f.evaluate(x + h, y).w - f.evaluate(x - h, y).w) / (2 * h);
+  const double fd_y = (f.evaluate(x, y + h).w - f.evaluate(x, y - h).w) / (2 * h);
+  const double scale = std::abs(v.dw_dx) + std::abs(v.dw_dy) + 1e-12;
+  EXPECT_NEAR(v.dw_dx, fd_x, 1e-6 * scale) << "at (" << x << ", " << y << ")";
+  EXPECT_NEAR(v.dw_dy, fd_y, 1e-6 * scale) << "at (" << x << ", " << y << ")";
+}
+
+// Random points of the unit square that lie outside every obstacle by a margin
+// (the field is singular on the boundaries).
+template <class Check>
+void at_free_points(const ObstacleField<double>& f, int count, Check check) {
+  SplitMix64 rng(7);
+  int done = 0;
+  for (int tries = 0; done < count && tries < 100000; ++tries) {
+    const double x = rng.uniform(0, 1), y = rng.uniform(0, 1);
+    bool free = true;
+    for (std::size_t i = 0; i < f.circle_count(); ++i) free &= f.circle_function(i, x, y) > 0.01;
+    for (std::size_t i = 0; i < f.super_ellipse_count(); ++i)
+      free &= f.super_ellipse_function(i, x, y) > 0.1;
+    if (!free) continue;
+    check(x, y);
+    ++done;
+  }
+  EXPECT_EQ(done, count);
+}
+
+TEST(Jacobian, CircleFieldGradient) {
+  ObstacleStore<double> store(3, 0);
+  ObstacleField<double> f = store.field();
+  f.add_circle(0.3, 0.4, 0.1, 1e-3);
+  f.add_circle(0.7, 0.2, 0.05, -2e-3);
+  f.add_circle(0.6, 0.8, 0.15, 5e-4);
+  at_free_points(f, 200, [&](double x, double y) { expect_gradient_matches(f, x, y); });
+}
+
+class RotatedRectangleJacobian : public ::testing::TestWithParam<int> {};
+
+TEST_P(RotatedRectangleJacobian, SuperEllipseFieldGradient) {
+  ObstacleStore<double> store(0, 3);
+  ObstacleField<double> f = store.field(GetParam());
+  f.add_super_ellipse(0.3, 0.3, 0.15, 0.05, 30 * kPi / 180, 1.0);
+  f.add_super_ellipse(0.7, 0.6, 0.1, 0.2, -65 * kPi / 180, -0.5);
+  f.add_super_ellipse(0.2, 0.8, 0.05, 0.05, 0, 2.0);
+  at_free_points(f, 200, [&](double x, double y) { expect_gradient_matches(f, x, y); });
+}
+
+INSTANTIATE_TEST_SUITE_P(Eta, RotatedRectangleJacobian, ::testing::Values(1, 2, 3, 4));
+
+TEST(Jacobian, SuperEllipseMatchesEquation6) {
+  // R = (u/alpha)^(2 eta) + (v/beta)^(2 eta) - 1, u and v in the rotated frame.
+  ObstacleStore<double> store(0, 1);
+  ObstacleField<double> f = store.field(2);
+  const double psi = 0.4, alpha = 0.2, beta = 0.1;
+  f.add_super_ellipse(0.5, 0.5, alpha, beta, psi, 1.0);
+  const double x = 0.83, y = 0.41;
+  const double u = (x - 0.5) * std::cos(psi) + (y - 0.5) * std::sin(psi);
+  const double v = -(x - 0.5) * std::sin(psi) + (y - 0.5) * std::cos(psi);
+  EXPECT_NEAR(f.super_ellipse_function(0, x, y),
+              std::pow(u / alpha, 4) + std::pow(v / beta, 4) - 1, 1e-12);
+  EXPECT_NEAR(f.evaluate(x, y).w, 1.0 / (std::pow(u / alpha, 4) + std::pow(v / beta, 4) - 1), 1e-12);
+}
+
+TEST(Jacobian, HomotopyJacobianMatchesFiniteDifferences) {
+  ObstacleStore<double> store(2, 1);
+  ObstacleField<double> f = store.field(2);
+  f.add_circle(0.3, 0.4, 0.1, 1e-3);
+  f.add_circle(0.7, 0.3, 0.08, -1e-3);
+  f.add_super_ellipse(0.6, 0.75, 0.12, 0.05, 0.7, 1.0);
+  const HomotopySystem<double> sys(f, {0.05, 0.1}, {0.95, 0.9}, 1, 4);
+  const double h = 1e-6;
+  at_free_points(f, 100, [&](double x, double y) {
+    const double lambda = 0.37;
+    const HomotopyValue<double> v = sys.evaluate({x, y, lambda});
+    const auto fd = [&](Point3<double> d) {
+      const HomotopyValue<double> p = sys.evaluate(Point3<double>{x, y, lambda} + d * h);
+      const HomotopyValue<double> m = sys.evaluate(Point3<double>{x, y, lambda} - d * h);
+      return std::pair{(p.h1 - m.h1) / (2 * h), (p.h2 - m.h2) / (2 * h)};
+    };
+    const Point3<double> e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const double a1[3] = {v.dh1.x, v.dh1.y, v.dh1.lambda};
+    const double a2[3] = {v.dh2.x, v.dh2.y, v.dh2.lambda};
+    for (int k = 0; k < 3; ++k) {
+      const auto [d1, d2] = fd(e[k]);
+      EXPECT_NEAR(a1[k], d1, 1e-6 * (1 + std::abs(a1[k])));
+      EXPECT_NEAR(a2[k], d2, 1e-6 * (1 + std::abs(a2[k])));
+    }
+  });
+}
+
+TEST(Jacobian, TangentIsInTheKernel) {
+  ObstacleStore<double> store(1, 1);
+  ObstacleField<double> f = store.field(2);
+  f.add_circle(0.4, 0.5, 0.1, 1e-3);
+  f.add_super_ellipse(0.7, 0.3, 0.1, 0.05, 0.3, 1.0);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  const HomotopyValue<double> v = sys.evaluate({0.2, 0.3, 0.25});
+  const Point3<double> cross_product = cross(v.dh1, v.dh2);
+  EXPECT_NEAR(dot(cross_product, v.dh1), 0, 1e-12);
+  EXPECT_NEAR(dot(cross_product, v.dh2), 0, 1e-12);
+  // mu of eq. 20 with n = 2: sg (-1)^3 det(dH/d(x, y)).
+  const double det = v.dh1.x * v.dh2.y - v.dh1.y * v.dh2.x;
+  EXPECT_NEAR(-sys.sg() * cross_product.lambda, sys.sg() * -1 * det, 1e-12);
+}
+
+TEST(Jacobian, FloatFieldAgreesWithDouble) {
+  ObstacleStore<double> sd(1, 1);
+  ObstacleStore<float> sf(1, 1);
+  ObstacleField<double> fd = sd.field(2);
+  ObstacleField<float> ff = sf.field(2);
+  fd.add_circle(0.4, 0.5, 0.1, 1e-3);
+  ff.add_circle(0.4f, 0.5f, 0.1f, 1e-3f);
+  fd.add_super_ellipse(0.7, 0.3, 0.1, 0.05, 0.3, 1.0);
+  ff.add_super_ellipse(0.7f, 0.3f, 0.1f, 0.05f, 0.3f, 1.0f);
+  const FieldValue<double> a = fd.evaluate(0.2, 0.3);
+  const FieldValue<float> b = ff.evaluate(0.2f, 0.3f);
+  EXPECT_NEAR(a.w, b.w, 1e-5 * std::abs(a.w));
+  EXPECT_NEAR(a.dw_dx, b.dw_dx, 1e-4 * std::abs(a.dw_dx));
+}
+
+}  // namespace
+}  // namespace homotopath

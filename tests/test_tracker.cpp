@@ -1,0 +1,146 @@
+// The tracker's parts and its honest endings: every status is reachable and
+// nothing runs past its budget.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "homotopath/obstacle_store.hpp"
+#include "homotopath/planner.hpp"
+#include "homotopath/sphere_tracker.hpp"
+
+namespace homotopath {
+namespace {
+
+TEST(RadiusPolicy, StaysWithinR0AndDeltaR0) {
+  RadiusPolicy<double> p;
+  p.r0 = 0.01;
+  p.delta = 2;
+  for (double a : {0.0, 0.1, 1.0, 10.0})
+    for (double b : {1e-9, 0.1, 1.0, 10.0}) {
+      const double r = p.next(a, b);
+      EXPECT_GE(r, 0.01);
+      EXPECT_LE(r, 0.02);
+    }
+  EXPECT_DOUBLE_EQ(p.next(1.0, 0.0), 0.01);  // mu = 0: exp(-inf) = 0
+  EXPECT_NEAR(p.next(2.76462, 2.739132), 0.013644, 1e-6);  // eq. 54
+  p.variable = false;
+  EXPECT_DOUBLE_EQ(p.next(2.76462, 2.739132), 0.01);
+}
+
+TEST(ReversalGuard, DetectsThePointBehind) {
+  ReversalGuard<double> g;  // 60 degrees
+  const Point3<double> c{0, 0, 0}, back{-1, 0, 0};
+  EXPECT_TRUE(g.is_reversal(c, {-0.01, 0.001, 0}, back));
+  EXPECT_FALSE(g.is_reversal(c, {0.01, 0.001, 0}, back));
+  EXPECT_FALSE(g.is_reversal(c, {0, 0.01, 0}, back));  // 90 degrees off: not behind
+}
+
+TEST(NewtonCorrector, ConvergesOnTheSphereAndTheCurve) {
+  ObstacleStore<double> store(1, 0);
+  ObstacleField<double> f = store.field();
+  f.add_circle(0.5, 0.5, 0.1, 1e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  NewtonCorrector<double> n;
+  n.tolerance = 1e-12;
+  const CorrectorResult<double> r = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  ASSERT_TRUE(r.converged);
+  EXPECT_NEAR(norm(r.point), 0.05, 1e-10);
+  const HomotopyValue<double> v = sys.evaluate(r.point);
+  EXPECT_NEAR(v.h1, 0, 1e-12);
+  EXPECT_NEAR(v.h2, 0, 1e-12);
+  EXPECT_LT(r.iterations, 10);
+  // An impossible budget reports failure rather than a bad point.
+  n.max_iterations = 1;
+  n.tolerance = 1e-300;
+  EXPECT_FALSE(n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03}).converged);
+}
+
+Problem one_circle() {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  p.obstacles = {Obstacle::circle({0.5, 0.5}, 0.1, 1e-3)};
+  return p;
+}
+
+TEST(TrackerEndings, MaxSteps) {
+  PlannerParameters k;
+  k.max_steps = 5;
+  const PlanResult r = plan(one_circle(), k);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::max_steps);
+  EXPECT_EQ(r.stats.steps, 5);
+  EXPECT_EQ(r.path.size(), 6u);  // the start and five accepted points
+}
+
+TEST(TrackerEndings, TimeLimitStopsTheTrace) {
+  PlanOptions o;
+  o.time_limit_s = 1e-9;
+  const PlanResult r = plan(one_circle(), PlannerParameters{}, o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::time_limit);
+}
+
+TEST(TrackerEndings, LeftWorkspace) {
+  // A strong repulsion pushes the curve out of the tight bounds.
+  Problem p = one_circle();
+  p.obstacles[0].repulsion = 0.5;
+  const PlanResult r = plan(p);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::left_workspace) << to_string(r.reason);
+}
+
+TEST(TrackerEndings, StartInsideTheModelOnly) {
+  // The start is free of the true rectangle but inside its containing super-ellipse.
+  Problem p;
+  p.start = {0.21, 0.5};
+  p.goal = {1, 1};
+  p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
+  const PlanResult r = plan(p);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::start_inside_model);
+}
+
+TEST(TrackerEndings, StopEndsWithTimeLimit) {
+  ObstacleStore<double> store(0, 0);
+  ObstacleField<double> f = store.field();
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  SphereTracker<double> t(sys, TrackerOptions<double>{});
+  EXPECT_EQ(t.step(), TrackStatus::tracking);
+  t.stop();
+  EXPECT_EQ(t.step(), TrackStatus::time_limit);
+  EXPECT_STREQ(to_string(TrackStatus::time_limit), "time_limit");
+}
+
+TEST(TrackerEndings, FloatTrackerReachesTheGoal) {
+  StaticObstacleStore<float, 3, 0> store;
+  ObstacleField<float> f = store.field();
+  f.add_circle(0.2f, 0.2f, 0.1f, 1e-3f);
+  f.add_circle(0.5f, 0.5f, 0.1f, -1e-3f);
+  f.add_circle(0.8f, 0.8f, 0.1f, 1e-3f);
+  const HomotopySystem<float> sys(f, {0, 0}, {1, 1}, 4, 1);
+  TrackerOptions<float> o;
+  o.tolerance = 1e-5f;  // float carries about 7 digits
+  SphereTracker<float> t(sys, o);
+  TrackStatus s = TrackStatus::tracking;
+  while (s == TrackStatus::tracking) s = t.step();
+  EXPECT_EQ(s, TrackStatus::success);
+  EXPECT_EQ(t.state().point.x, 1.0f);
+}
+
+TEST(TrackerEndings, ReasonNamesAreDistinct) {
+  const PlanReason all[] = {PlanReason::goal_reached,      PlanReason::corrector_failed,
+                            PlanReason::max_steps,         PlanReason::left_workspace,
+                            PlanReason::closed_curve,      PlanReason::collision,
+                            PlanReason::singular_point,    PlanReason::time_limit,
+                            PlanReason::start_inside_model, PlanReason::goal_inside_model};
+  for (PlanReason a : all)
+    for (PlanReason b : all)
+      if (a != b) {
+        EXPECT_STRNE(to_string(a), to_string(b));
+      }
+}
+
+}  // namespace
+}  // namespace homotopath
