@@ -26,7 +26,9 @@ target_compile_options(homotopath_warnings INTERFACE -Wall -Wextra -Wpedantic -W
                        $<$<BOOL:${HOMOTOPATH_WERROR}>:-Werror>)
 if(HOMOTOPATH_BUILD_FUZZ)
   # Coverage instrumentation for every library the fuzz targets reach.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # Instrumentation defeats the vectoriser; clang would warn about every simd loop.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -Wno-pass-failed)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(HOMOTOPATH_SANITIZE)

@@ -41,8 +41,8 @@ void set_counters(benchmark::State& state, std::size_t obstacles) {
   state.counters["obstacles"] = static_cast<double>(obstacles);
   // Time per obstacle: should be flat if the cost is linear.
   state.counters["per_obstacle"] = benchmark::Counter(
-      static_cast<double>(obstacles), benchmark::Counter::kIsIterationInvariantRate |
-                                          benchmark::Counter::kInvert);
+      static_cast<double>(obstacles),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_FieldEvaluate(benchmark::State& state) {
@@ -55,6 +55,25 @@ void BM_FieldEvaluate(benchmark::State& state) {
     benchmark::DoNotOptimize(v);
   }
   set_counters(state, rf.field.size());
+}
+
+// The same for rotated super-ellipses (eq. 6, eta = 2): rectangles of the indoor maps.
+void BM_FieldEvaluateSuperEllipses(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  hp::ObstacleStore<double> store(0, n);
+  hp::ObstacleField<double> field = store.field(2);
+  hp::SplitMix64 rng(n);
+  for (std::size_t i = 0; i < n; ++i)
+    field.add_super_ellipse(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0.01, 0.1),
+                            rng.uniform(0.005, 0.05), rng.uniform(0, 3.14159), 1.0);
+  double x = 0.5, y = 0.45;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(y);
+    const hp::FieldValue<double> v = field.evaluate(x, y);
+    benchmark::DoNotOptimize(v);
+  }
+  set_counters(state, field.size());
 }
 
 // One Newton iteration as the corrector performs it: evaluate H and its Jacobian,
@@ -75,8 +94,7 @@ void BM_NewtonIteration(benchmark::State& state) {
     const hp::Point3<double> bc = hp::cross(v.dh2, c);
     const double det = hp::dot(v.dh1, bc);
     const hp::Point3<double> step =
-        (bc * v.h1 + hp::cross(c, v.dh1) * v.h2 + hp::cross(v.dh1, v.dh2) * sphere) *
-        (1.0 / det);
+        (bc * v.h1 + hp::cross(c, v.dh1) * v.h2 + hp::cross(v.dh1, v.dh2) * sphere) * (1.0 / det);
     hp::Point3<double> next = x - step;
     benchmark::DoNotOptimize(next);
   }
@@ -103,6 +121,7 @@ void BM_CorrectOneIteration(benchmark::State& state) {
 }
 
 BENCHMARK(BM_FieldEvaluate)->ArgName("n")->DenseRange(10, 200, 10);
+BENCHMARK(BM_FieldEvaluateSuperEllipses)->ArgName("n")->Arg(10)->Arg(20)->Arg(50)->Arg(200);
 BENCHMARK(BM_NewtonIteration)->ArgName("n")->DenseRange(10, 200, 10);
 BENCHMARK(BM_CorrectOneIteration)->ArgName("n")->DenseRange(10, 200, 10);
 

@@ -75,11 +75,9 @@ void register_map_benchmarks() {
     try {
       const hp::io::MapFile map = hp::io::read_map_file(f.string());
       const std::string name = "BM_Map/" + f.stem().string();
-      benchmark::RegisterBenchmark(name.c_str(),
-                                   [map](benchmark::State& state) {
-                                     run_plans(state, map.problem, map.parameters);
-                                   })
-          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(name.c_str(), [map](benchmark::State& state) {
+        run_plans(state, map.problem, map.parameters);
+      })->Unit(benchmark::kMicrosecond);
     } catch (const std::exception& e) {
       std::cerr << "homotopath_bench: skipping " << f.string() << ": " << e.what() << "\n";
     }

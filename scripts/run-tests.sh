@@ -8,6 +8,7 @@
 # Options: --long-fuzz SECONDS  fuzz for longer than the default 20 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root="$PWD"
 
 fuzz_seconds=20
 while (($#)); do
@@ -32,6 +33,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMOTOPATH_WERROR=O
   -DHOMOTOPATH_SANITIZE=address,undefined -DHOMOTOPATH_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   ctest --output-on-failure -j"$jobs" -L unit)
 
 echo "== fuzzing the map parser for ${fuzz_seconds} s"

@@ -1,6 +1,7 @@
 #include "homotopath/obstacle_field.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace homotopath {
 
@@ -14,6 +15,45 @@ inline void odd_even_powers(T s, int eta, T& odd, T& even) {
   for (int k = 1; k < eta; ++k) q *= s2;
   odd = s * q;
   even = s2 * q;
+}
+
+// p_i / R_i and the gradient of that term for super-ellipses [begin, begin + n)
+// (eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos). Eta > 0 fixes eta at
+// compile time so that the loop vectorises; Eta == 0 uses the run-time `eta`.
+template <class T, int Eta>
+inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n,
+                                int eta, T x, T y, T* __restrict term, T* __restrict gx,
+                                T* __restrict gy) {
+  const int k_eta = Eta > 0 ? Eta : eta;
+  const T two_eta = T(2 * k_eta);
+  const T* __restrict ex = e.cx + begin;
+  const T* __restrict ey = e.cy + begin;
+  const T* __restrict ec = e.cos_psi + begin;
+  const T* __restrict es = e.sin_psi + begin;
+  const T* __restrict ea = e.inv_alpha + begin;
+  const T* __restrict eb = e.inv_beta + begin;
+  const T* __restrict ep = e.repulsion + begin;
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) {
+    const T dx = x - ex[i];
+    const T dy = y - ey[i];
+    const T su = (dx * ec[i] + dy * es[i]) * ea[i];
+    const T sv = (-dx * es[i] + dy * ec[i]) * eb[i];
+    T u_odd, u_even, v_odd, v_even;
+    odd_even_powers(su, k_eta, u_odd, u_even);
+    odd_even_powers(sv, k_eta, v_odd, v_even);
+    const T inv = T(1) / (u_even + v_even - T(1));
+    const T t = ep[i] * inv;
+    // dR/du, dR/dv, then the chain rule through the rotation.
+    const T dr_du = two_eta * u_odd * ea[i];
+    const T dr_dv = two_eta * v_odd * eb[i];
+    const T dr_dx = dr_du * ec[i] - dr_dv * es[i];
+    const T dr_dy = dr_du * es[i] + dr_dv * ec[i];
+    const T g = -t * inv;
+    term[i] = t;
+    gx[i] = g * dr_dx;
+    gy[i] = g * dr_dy;
+  }
 }
 
 }  // namespace
@@ -71,28 +111,23 @@ FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
     }
   }
   {
-    // Super-ellipses, eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos.
-    const SuperEllipseBuffer<T>& e = ellipses_;
-    const T two_eta = T(2 * eta_);
-    for (std::size_t i = 0; i < ellipse_count_; ++i) {
-      const T dx = x - e.cx[i];
-      const T dy = y - e.cy[i];
-      const T su = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
-      const T sv = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
-      T u_odd, u_even, v_odd, v_even;
-      odd_even_powers(su, eta_, u_odd, u_even);
-      odd_even_powers(sv, eta_, v_odd, v_even);
-      const T inv = T(1) / (u_even + v_even - T(1));
-      const T term = e.repulsion[i] * inv;
-      // dR/du, dR/dv, then the chain rule through the rotation.
-      const T dr_du = two_eta * u_odd * e.inv_alpha[i];
-      const T dr_dv = two_eta * v_odd * e.inv_beta[i];
-      const T dr_dx = dr_du * e.cos_psi[i] - dr_dv * e.sin_psi[i];
-      const T dr_dy = dr_du * e.sin_psi[i] + dr_dv * e.cos_psi[i];
-      const T g = -term * inv;
-      w += term;
-      wx += g * dr_dx;
-      wy += g * dr_dy;
+    // Super-ellipses (eq. 6) in chunks: the terms are computed by a vectorised loop,
+    // then added in index order, so the sums are the same as those of a plain loop.
+    constexpr std::size_t kChunk = 32;
+    T term[kChunk], gx[kChunk], gy[kChunk];
+    for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
+      const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
+      switch (eta_) {
+        case 1: super_ellipse_terms<T, 1>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+        case 2: super_ellipse_terms<T, 2>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+        case 3: super_ellipse_terms<T, 3>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+        default: super_ellipse_terms<T, 0>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        w += term[i];
+        wx += gx[i];
+        wy += gy[i];
+      }
     }
   }
   return {w, wx, wy};
@@ -143,6 +178,39 @@ ObstacleHit ObstacleField<T>::first_containing(T x, T y) const {
   for (std::size_t i = 0; i < ellipse_count_; ++i)
     if (super_ellipse_function(i, x, y) <= T(0)) return {true, false, i};
   return {};
+}
+
+template <class T>
+T ObstacleField<T>::clearance(T x, T y) const {
+  T best = std::numeric_limits<T>::infinity();
+  {
+    const T* __restrict cx = circles_.cx;
+    const T* __restrict cy = circles_.cy;
+    const T* __restrict r2 = circles_.radius_sq;
+    const std::size_t n = circle_count_;
+    // One sqrt per circle; the reduction is declared so the loop vectorises.
+    T best_gap = std::numeric_limits<T>::infinity();
+#pragma omp simd reduction(min : best_gap)
+    for (std::size_t i = 0; i < n; ++i) {
+      const T dx = x - cx[i];
+      const T dy = y - cy[i];
+      const T gap = std::sqrt(dx * dx + dy * dy) - std::sqrt(r2[i]);
+      best_gap = gap < best_gap ? gap : best_gap;
+    }
+    best = best_gap;
+  }
+  const SuperEllipseBuffer<T>& e = ellipses_;
+  for (std::size_t i = 0; i < ellipse_count_; ++i) {
+    const T dx = x - e.cx[i];
+    const T dy = y - e.cy[i];
+    const T u = std::fabs(dx * e.cos_psi[i] + dy * e.sin_psi[i]) - T(1) / e.inv_alpha[i];
+    const T v = std::fabs(-dx * e.sin_psi[i] + dy * e.cos_psi[i]) - T(1) / e.inv_beta[i];
+    const T out_u = u > T(0) ? u : T(0), out_v = v > T(0) ? v : T(0);
+    const T d = (u > T(0) || v > T(0)) ? std::sqrt(out_u * out_u + out_v * out_v)
+                                         : (u > v ? u : v);
+    best = d < best ? d : best;
+  }
+  return best;
 }
 
 template class ObstacleField<float>;

@@ -57,6 +57,8 @@ const char* to_string(PlanReason reason) {
     case PlanReason::time_limit: return "time_limit";
     case PlanReason::start_inside_model: return "start_inside_model";
     case PlanReason::goal_inside_model: return "goal_inside_model";
+    case PlanReason::step_size_too_small: return "step_size_too_small";
+    case PlanReason::no_path_exists: return "no_path_exists";
   }
   return "unknown";
 }
@@ -227,6 +229,9 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
       case TrackStatus::closed_curve: result.reason = PlanReason::closed_curve; break;
       case TrackStatus::collision: result.reason = PlanReason::collision; break;
       case TrackStatus::singular_point: result.reason = PlanReason::singular_point; break;
+      case TrackStatus::step_size_too_small:
+        result.reason = PlanReason::step_size_too_small;
+        break;
       case TrackStatus::time_limit:
       case TrackStatus::tracking: result.reason = PlanReason::time_limit; break;
     }

@@ -15,6 +15,7 @@ const char* to_string(TrackStatus status) {
     case TrackStatus::collision: return "collision";
     case TrackStatus::singular_point: return "singular_point";
     case TrackStatus::time_limit: return "time_limit";
+    case TrackStatus::step_size_too_small: return "step_size_too_small";
   }
   return "unknown";
 }
@@ -28,7 +29,9 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
   for (int j = 0;; ++j) {
     const HomotopyValue<T> v = system.evaluate(x);
     const Point3<T> s = x - centre;
-    const T sphere = dot(s, s) - radius * radius;
+    // Scaled, S / (2r) ~ |x - c| - r near the sphere, with Jacobian row (x - c) / r.
+    const T sphere_scale = scale_sphere ? T(1) / (T(2) * radius) : T(1);
+    const T sphere = (dot(s, s) - radius * radius) * sphere_scale;
     const T res = std::sqrt(v.h1 * v.h1 + v.h2 * v.h2 + sphere * sphere);
     r.point = x;
     r.iterations = j;
@@ -44,7 +47,7 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
     // (b x c, c x a, a x b) / det.
     const Point3<T>& a = v.dh1;
     const Point3<T>& b = v.dh2;
-    const Point3<T> c = s * T(2);
+    const Point3<T> c = s * (T(2) * sphere_scale);
     const Point3<T> bc = cross(b, c);
     const T det = dot(a, bc);
     const T scale = norm(a) * norm(b) * norm(c);
@@ -79,6 +82,7 @@ SphereTracker<T>::SphereTracker(const HomotopySystem<T>& system, const TrackerOp
     : system_(&system), options_(options), workspace_(workspace) {
   corrector_.tolerance = options.tolerance;
   corrector_.max_iterations = options.max_newton;
+  corrector_.scale_sphere = options.step_control == StepControl::adaptive;
   radius_policy_.r0 = options.r0;
   radius_policy_.delta = options.delta;
   radius_policy_.variable = options.variable_radius;
@@ -137,13 +141,22 @@ void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
   TrackerState<T>& s = state_;
   const Point3<T> t = EulerPredictor<T>::tangent(v, system_->sg());
   const T len = norm(t);
-  const T r_new = radius_policy_.next(s.mu, t.lambda);
-  // Eq. 38: move the centre along the last chord by the change of radius.
   Point3<T> centre = x;
-  const Point3<T> chord = x - s.point;
-  const T chord_len = norm(chord);
-  if (radius_policy_.variable && chord_len > T(0))
-    centre = x + chord * ((r_new - s.radius) / chord_len);
+  T r_new;
+  if (options_.step_control == StepControl::adaptive) {
+    // Grow after an easy step, shrink after a laboured one; the clearance bound
+    // is applied before the next prediction.
+    const int its = last_newton_iterations_;
+    const T factor = its <= 2 ? options_.growth : its <= 4 ? T(1) : T(0.7);
+    r_new = std::fmin(options_.r_max, s.radius * factor);
+  } else {
+    r_new = radius_policy_.next(s.mu, t.lambda);
+    // Eq. 38: move the centre along the last chord by the change of radius.
+    const Point3<T> chord = x - s.point;
+    const T chord_len = norm(chord);
+    if (radius_policy_.variable && chord_len > T(0))
+      centre = x + chord * ((r_new - s.radius) / chord_len);
+  }
   s.previous = s.point;
   s.has_previous = true;
   s.point = x;
@@ -158,6 +171,44 @@ void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
 }
 
 template <class T>
+void SphereTracker<T>::finish_at_goal(StepRecord<T>& rec) {
+  TrackerState<T>& s = state_;
+  const Point3<T> goal = system_->goal_point();
+  rec.predictor = goal;
+  rec.point = goal;
+  rec.accepted = true;
+  s.previous = s.point;
+  s.has_previous = true;
+  s.point = goal;
+  s.status = TrackStatus::success;
+}
+
+template <class T>
+bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
+                                              HomotopyValue<T>& vx) const {
+  const TrackerState<T>& s = state_;
+  const Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
+  const int before = rec.newton_iterations;
+  bool ok = attempt(predictor, rec, x, vx);
+  // Correction (eqs. 29-36): rotate the predictor about the centre in the
+  // (x, y) plane, clockwise first, and put it back on H1 = 0 with eq. 30.
+  const T pi = T(3.14159265358979323846);
+  const T theta = options_.rotation_deg * pi / T(180);
+  for (int k = 0; !ok && k < 2; ++k) {
+    const T angle = k == 0 ? -theta : theta;
+    const T ca = std::cos(angle), sa = std::sin(angle);
+    const T dx = predictor.x - s.centre.x;
+    const T dy = predictor.y - s.centre.y;
+    Point3<T> rotated{s.centre.x + ca * dx - sa * dy, s.centre.y + sa * dx + ca * dy, T(0)};
+    rotated.lambda = system_->lambda_on_plane(rotated.x, rotated.y);
+    ++rec.rotations;
+    ok = attempt(rotated, rec, x, vx);
+  }
+  last_newton_iterations_ = rec.newton_iterations - before;
+  return ok;
+}
+
+template <class T>
 TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   TrackerState<T>& s = state_;
   if (record) *record = StepRecord<T>{};  // step == 0: no step was taken
@@ -167,20 +218,27 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   StepRecord<T> rec;
   rec.step = s.steps;
+  rec.mu = s.mu;
+  const bool adaptive = options_.step_control == StepControl::adaptive;
+  if (adaptive) {
+    // The sphere must stay inside the free space, so that neither the accepted
+    // point nor the chord to it can cross an obstacle.
+    const T room = options_.clearance_fraction * system_->field().clearance(s.point.x, s.point.y);
+    if (room < s.radius) s.radius = room;
+    if (!(s.radius >= options_.r_min)) {
+      s.status = TrackStatus::step_size_too_small;
+      rec.centre = s.centre;
+      rec.radius = s.radius;
+      if (record) *record = rec;
+      return s.status;
+    }
+  }
   rec.centre = s.centre;
   rec.radius = s.radius;
-  rec.mu = s.mu;
 
   // The path ends when the sphere reaches B.
-  const Point3<T> goal = system_->goal_point();
-  if (norm(goal - s.centre) <= s.radius) {
-    rec.predictor = goal;
-    rec.point = goal;
-    rec.accepted = true;
-    s.previous = s.point;
-    s.has_previous = true;
-    s.point = goal;
-    s.status = TrackStatus::success;
+  if (norm(system_->goal_point() - s.centre) <= s.radius) {
+    finish_at_goal(rec);
     if (record) *record = rec;
     return s.status;
   }
@@ -188,26 +246,29 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   rec.predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   Point3<T> x{};
   HomotopyValue<T> vx{};  // H at x, from the corrector's last evaluation
-  bool ok = attempt(rec.predictor, rec, x, vx);
-  // Correction (eqs. 29-36): rotate the predictor about the centre in the
-  // (x, y) plane, clockwise first, and put it back on H1 = 0 with eq. 30.
-  const T pi = T(3.14159265358979323846);
-  const T theta = options_.rotation_deg * pi / T(180);
-  for (int k = 0; !ok && k < 2; ++k) {
-    const T angle = k == 0 ? -theta : theta;
-    const T ca = std::cos(angle), sa = std::sin(angle);
-    const T dx = rec.predictor.x - s.centre.x;
-    const T dy = rec.predictor.y - s.centre.y;
-    Point3<T> rotated{s.centre.x + ca * dx - sa * dy, s.centre.y + sa * dx + ca * dy, T(0)};
-    rotated.lambda = system_->lambda_on_plane(rotated.x, rotated.y);
-    ++rec.rotations;
-    ok = attempt(rotated, rec, x, vx);
+  bool ok = correct_with_rotations(rec, x, vx);
+  // Adaptive: halve the radius and try again from the same point.
+  while (!ok && adaptive) {
+    s.radius *= T(0.5);
+    ++rec.shrinks;
+    if (!(s.radius >= options_.r_min)) break;
+    rec.radius = s.radius;
+    if (norm(system_->goal_point() - s.centre) <= s.radius) {
+      finish_at_goal(rec);
+      s.newton_iterations += rec.newton_iterations;
+      s.rotations += rec.rotations;
+      s.shrinks += rec.shrinks;
+      if (record) *record = rec;
+      return s.status;
+    }
+    ok = correct_with_rotations(rec, x, vx);
   }
+  s.shrinks += rec.shrinks;
   s.newton_iterations += rec.newton_iterations;
   s.rotations += rec.rotations;
   if (rec.reversal) ++s.reversals;
   if (!ok) {
-    s.status = TrackStatus::corrector_failed;
+    s.status = adaptive ? TrackStatus::step_size_too_small : TrackStatus::corrector_failed;
     if (record) *record = rec;
     return s.status;
   }

@@ -24,3 +24,6 @@ add_test(NAME cmake_export
     -DCOMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(cmake_export PROPERTIES LABELS export TIMEOUT 600)
+if(TARGET homotopath_cli)
+  add_dependencies(homotopath_tests homotopath_cli)  # the CLI tests run the real binary
+endif()

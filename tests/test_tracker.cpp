@@ -134,7 +134,8 @@ TEST(TrackerEndings, ReasonNamesAreDistinct) {
                             PlanReason::max_steps,         PlanReason::left_workspace,
                             PlanReason::closed_curve,      PlanReason::collision,
                             PlanReason::singular_point,    PlanReason::time_limit,
-                            PlanReason::start_inside_model, PlanReason::goal_inside_model};
+                            PlanReason::start_inside_model, PlanReason::goal_inside_model,
+                            PlanReason::step_size_too_small, PlanReason::no_path_exists};
   for (PlanReason a : all)
     for (PlanReason b : all)
       if (a != b) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -241,7 +242,7 @@ int run_render(const RenderCommand& command) {
 
 struct GenerateCommand {
   int count = 0;
-  std::uint64_t seed = 0;
+  std::string seed;  // parsed here: CLI11 would wrap "-1" around to 2^64 - 1
   double r_min = 0.002;
   double r_max = 0.05;
   std::string output;
@@ -254,9 +255,16 @@ int run_generate_random_circles(const GenerateCommand& command) {
     throw UsageError("--rmin: must be in (0, " + format_short(kMaxGeneratorRadius) + "]");
   if (!(command.r_max >= command.r_min) || !(command.r_max <= kMaxGeneratorRadius))
     throw UsageError("--rmax: must be in [rmin, " + format_short(kMaxGeneratorRadius) + "]");
+  const bool seed_is_digits = !command.seed.empty() && command.seed.size() <= 20 &&
+                              command.seed.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long seed =
+      seed_is_digits ? std::strtoull(command.seed.c_str(), nullptr, 10) : 0;
+  if (!seed_is_digits || errno == ERANGE)
+    throw UsageError("--seed: must be an integer in [0, 2^64), got '" + command.seed + "'");
   homotopath::RandomCirclesOptions options;
   options.count = command.count;
-  options.seed = command.seed;
+  options.seed = static_cast<std::uint64_t>(seed);
   options.r_min = command.r_min;
   options.r_max = command.r_max;
   homotopath::Problem problem;

@@ -78,6 +78,11 @@ class ObstacleField {
   /// The first obstacle whose model function is <= 0 at (x, y).
   ObstacleHit first_containing(T x, T y) const;
 
+  /// A lower bound of the distance from (x, y) to the nearest obstacle model:
+  /// exact for circles, the distance to the bounding box for super-ellipses
+  /// (which contains them). <= 0 inside a circle or a box; +inf without obstacles.
+  T clearance(T x, T y) const;
+
   const CircleBuffer<T>& circles() const { return circles_; }
   const SuperEllipseBuffer<T>& super_ellipses() const { return ellipses_; }
 

@@ -23,6 +23,8 @@ enum class PlanReason {
   time_limit,
   start_inside_model, ///< the start is free but inside an obstacle's planning model
   goal_inside_model,
+  step_size_too_small,  ///< adaptive step control: the radius fell below its minimum
+  no_path_exists,       ///< auto mode: the free space does not connect start and goal
 };
 const char* to_string(PlanReason reason);
 

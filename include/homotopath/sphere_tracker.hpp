@@ -29,6 +29,18 @@ enum class TrackStatus : std::uint8_t {
   collision,         ///< an accepted point lies inside an obstacle model (the step jumped)
   singular_point,    ///< the tangent vanished (J has rank < 2 at the accepted point)
   time_limit,        ///< stopped by the caller's stop condition
+  step_size_too_small,  ///< adaptive step control: the radius fell below r_min
+};
+
+/// How the sphere radius is chosen.
+enum class StepControl : std::uint8_t {
+  /// The paper: eq. 37 (or a fixed r0) with the centre shift of eq. 38; a failed
+  /// corrector ends the trace.
+  paper,
+  /// Never jumps: the sphere around the last point stays inside the free space
+  /// (r <= clearance_fraction * clearance), the radius halves when the corrector
+  /// fails and grows when Newton converges fast; r < r_min ends the trace.
+  adaptive,
 };
 
 /// The name used in result files and messages, e.g. "corrector_failed".
@@ -47,6 +59,12 @@ struct TrackerOptions {
   /// angle of the normal at the previous point (eq. 28: "equal angles").
   T reversal_angle_deg = T(60);
   long max_steps = 100000;
+  StepControl step_control = StepControl::paper;
+  // Adaptive step control only:
+  T r_min = T(1e-7);              ///< smallest radius before step_size_too_small
+  T r_max = T(0.05);              ///< largest radius
+  T clearance_fraction = T(0.5);  ///< r <= this times the clearance of the last point
+  T growth = T(1.5);              ///< radius factor after an easy step (<= 2 Newton updates)
 };
 
 /// The box the accepted points must stay in (normalised coordinates).
@@ -82,6 +100,9 @@ template <class T>
 struct NewtonCorrector {
   T tolerance = T(1e-6);
   int max_iterations = 40;
+  /// Divide S by 2r, so that its residual is a distance like H's and the
+  /// tolerance means the same for every radius (the paper uses S as it is).
+  bool scale_sphere = false;
   CorrectorResult<T> correct(const HomotopySystem<T>& system, const Point3<T>& centre, T radius,
                              const Point3<T>& guess) const;
 };
@@ -118,6 +139,7 @@ struct TrackerState {
   long newton_iterations = 0;
   long reversals = 0;
   long rotations = 0;
+  long shrinks = 0;
   TrackStatus status = TrackStatus::tracking;
 };
 
@@ -132,6 +154,7 @@ struct StepRecord {
   int newton_iterations = 0;  ///< summed over the predictor and any rotations
   bool reversal = false;      ///< a reversal was detected in this step
   int rotations = 0;          ///< rotated predictors tried in this step
+  int shrinks = 0;            ///< adaptive step control: radius halvings in this step
   T mu{};                     ///< mu at the step's base point (the one the predictor used)
   bool accepted = false;
 };
@@ -163,6 +186,8 @@ class SphereTracker {
  private:
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
                HomotopyValue<T>& value) const;
+  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx) const;
+  void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
   void accept(const Point3<T>& x, const HomotopyValue<T>& v);
 
@@ -173,6 +198,7 @@ class SphereTracker {
   RadiusPolicy<T> radius_policy_;
   ReversalGuard<T> reversal_guard_;
   TrackerState<T> state_;
+  mutable int last_newton_iterations_ = 0;  // of the last corrector run, for the adaptive radius
 };
 
 extern template struct NewtonCorrector<float>;

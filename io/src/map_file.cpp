@@ -127,6 +127,15 @@ std::string bare_json_message(const std::string& what) {
     const std::size_t colon = message.find(": ");
     if (colon != std::string::npos) message = message.substr(colon + 2);
   }
+  // "; last read: '...'" quotes the lexer's buffer, which often begins well
+  // before the error: the line and column say more.
+  const std::string last_read = "; last read: '";
+  const std::size_t quote_start = message.find(last_read);
+  if (quote_start != std::string::npos) {
+    const std::size_t quote_end = message.find("'; ", quote_start + last_read.size());
+    message.erase(quote_start,
+                  quote_end == std::string::npos ? std::string::npos : quote_end + 1 - quote_start);
+  }
   return message;
 }
 
@@ -157,6 +166,7 @@ class DocumentBuilder {
       return false;
     }
     frame.key = name;
+    frame.key_pending = true;
     return true;
   }
   bool parse_error(std::size_t position, const std::string& token,
@@ -168,7 +178,11 @@ class DocumentBuilder {
         e.id == kNumberOverflow ? std::max<std::size_t>(token.size(), 1) : std::size_t{1};
     error_offset_ = position >= back ? position - back : 0;
     error_offset_known_ = true;
-    error_field_ = frames_.empty() ? "" : frames_.back().field;
+    // Name the value being read: a key was read but not its value, or an array item.
+    if (!frames_.empty()) {
+      const Frame& frame = frames_.back();
+      error_field_ = frame.container->is_array() || frame.key_pending ? next_field() : frame.field;
+    }
     error_message_ = bare_json_message(e.what());
     return false;
   }
@@ -185,6 +199,7 @@ class DocumentBuilder {
     std::string field;  // path of the container
     std::string key;    // objects: the key of the next value
     std::size_t count = 0;
+    bool key_pending = false;  // objects: `key` was read, its value not yet
   };
 
   // Path of the value about to be added.
@@ -202,6 +217,7 @@ class DocumentBuilder {
     }
     Frame& frame = frames_.back();
     ++frame.count;
+    frame.key_pending = false;
     if (frame.container->is_object()) {
       Json& slot = (*frame.container)[frame.key];
       slot = std::move(value);
@@ -219,7 +235,7 @@ class DocumentBuilder {
     std::string field = next_field();
     // The parent is not modified while this child is open, so the pointer stays valid.
     Json* slot = insert(std::move(container));
-    frames_.push_back({slot, std::move(field), {}, 0});
+    frames_.push_back({slot, std::move(field), {}, 0, false});
     return true;
   }
   bool close() {

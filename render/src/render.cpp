@@ -102,6 +102,14 @@ std::vector<Vec2d> super_ellipse_points(const ModelObstacle& m, int count) {
   return out;
 }
 
+/// The bounds when they describe a real rectangle, else null.
+const Bounds* usable_bounds(const Problem& problem) {
+  if (!problem.bounds) return nullptr;
+  const Bounds& b = *problem.bounds;
+  const bool ok = finite(b.min) && finite(b.max) && b.min.x < b.max.x && b.min.y < b.max.y;
+  return ok ? &b : nullptr;
+}
+
 bool well_formed(const Obstacle& o) {
   if (!finite(o.center) || !std::isfinite(o.angle_deg)) return false;
   if (o.shape == ObstacleShape::circle) return std::isfinite(o.radius) && o.radius > 0;
@@ -247,9 +255,10 @@ struct Layout {
   double scale = 1;  ///< device units per world unit, both axes
   int decimals = 0;  ///< of the tick labels
   std::vector<double> x_ticks, y_ticks;
+  double tick_len = 0, tick_gap = 0;
+  double x_label_y = 0, x_title_y = 0, y_title_x = 0;  ///< centres of axis text
   Font tick_font, axis_font, legend_font, marker_font;
   std::vector<LegendItem> legend;
-  double legend_row_h = 0;
   std::vector<CaptionLine> caption;
 
   double to_x(double x) const { return plot_x + (x - view.x0) * scale; }
@@ -259,13 +268,10 @@ struct Layout {
 Box view_box(const Problem& problem, const PlanResult* result,
              const std::vector<ModelObstacle>& models) {
   Box box;
-  const bool bounded = problem.bounds && finite(problem.bounds->min) &&
-                       finite(problem.bounds->max) &&
-                       problem.bounds->min.x < problem.bounds->max.x &&
-                       problem.bounds->min.y < problem.bounds->max.y;
-  if (bounded) {
-    box.add(problem.bounds->min);
-    box.add(problem.bounds->max);
+  const Bounds* bounds = usable_bounds(problem);
+  if (bounds) {
+    box.add(bounds->min);
+    box.add(bounds->max);
   } else {
     box.add(problem.start);
     box.add(problem.goal);
@@ -297,7 +303,7 @@ Box view_box(const Problem& problem, const PlanResult* result,
     box.y1 = c + min_side / 2;
   }
   // A small margin keeps the bounds line, markers and labels off the frame.
-  const double margin = (bounded ? 0.03 : 0.06) * std::max(box.width(), box.height());
+  const double margin = (bounds ? 0.03 : 0.06) * std::max(box.width(), box.height());
   return {box.x0 - margin, box.y0 - margin, box.x1 + margin, box.y1 + margin};
 }
 
@@ -359,7 +365,8 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
   const Font detail_font{12 * u};
 
   L.view = view_box(problem, result, models);
-  const double tick_len = 5 * u, tick_gap = 4 * u;
+  L.tick_len = 5 * u;
+  L.tick_gap = 4 * u;
 
   // The tick step depends on the scale, the scale on the margins, the margins on the
   // tick labels: guess the plot width, then measure the labels once.
@@ -374,7 +381,7 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
     label_w = std::max(label_w, text_width(cr, L.tick_font, format_number(t, L.decimals)));
   const double y_title_w = text_width(cr, L.axis_font, "y");
 
-  const double left = 14 * u + y_title_w + 10 * u + label_w + tick_gap + tick_len;
+  const double left = 14 * u + y_title_w + 10 * u + label_w + L.tick_gap + L.tick_len;
   const double right = 22 * u;  // room for the last x label's right half
   const double top = 16 * u;
   const double avail_w = L.width - left - right;
@@ -391,22 +398,23 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
   L.plot_y = top;
   L.scale = L.plot_w / L.view.width();
 
-  double y = L.plot_y + L.plot_h + tick_len + tick_gap + L.tick_font.size * 0.6;  // x labels
-  y += L.tick_font.size * 0.6 + 8 * u + L.axis_font.size * 0.5;                   // x title centre
-  y += L.axis_font.size * 0.5;
+  L.y_title_x = L.plot_x - L.tick_len - L.tick_gap - label_w - 10 * u;
+  L.x_label_y = L.plot_y + L.plot_h + L.tick_len + L.tick_gap + L.tick_font.size * 0.6;
+  L.x_title_y = L.x_label_y + L.tick_font.size * 0.6 + 8 * u + L.axis_font.size * 0.5;
+  double y = L.x_title_y + L.axis_font.size * 0.5;
 
   // Legend: rows of [swatch label], wrapped to the plot width and centred under it.
   std::vector<LegendItem> items;
   items.push_back({Swatch::filled, "obstacle"});
   if (options.show_model && !models.empty()) items.push_back({Swatch::dashed, "planning model"});
-  if (problem.bounds) items.push_back({Swatch::bounds, "bounds"});
+  if (usable_bounds(problem)) items.push_back({Swatch::bounds, "bounds"});
   if (result && result->path.size() >= 2)
     items.push_back(result->success ? LegendItem{Swatch::line, "path"}
                                     : LegendItem{Swatch::partial_line, "partial path"});
   items.push_back({Swatch::start, "start (A)"});
   items.push_back({Swatch::goal, "goal (B)"});
   const double swatch_w = 22 * u, swatch_gap = 6 * u, item_gap = 20 * u;
-  L.legend_row_h = 20 * u;
+  const double row_h = 20 * u;
   const double row_limit = std::max(L.plot_w, L.width * 0.8);
   std::vector<std::vector<LegendItem>> rows(1);
   std::vector<double> row_w(1, 0);
@@ -425,7 +433,7 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
   const double centre_x = L.plot_x + L.plot_w / 2;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     double x = centre_x - row_w[r] / 2;
-    const double row_y = y + L.legend_row_h * (r + 0.5);
+    const double row_y = y + row_h * (r + 0.5);
     for (LegendItem& item : rows[r]) {
       item.x = x;
       item.y = row_y;
@@ -433,7 +441,7 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
       x += swatch_w + swatch_gap + text_width(cr, L.legend_font, item.label) + item_gap;
     }
   }
-  y += L.legend_row_h * rows.size();
+  y += row_h * rows.size();
 
   if (options.show_caption) {
     const std::string title = options.title.empty() ? problem.name : options.title;
@@ -613,41 +621,32 @@ void draw_endpoints(cairo_t* cr, const Layout& L, const Problem& problem,
 }
 
 void draw_axes(cairo_t* cr, const Layout& L) {
-  const double u = L.unit, tick_len = 5 * u, tick_gap = 4 * u;
   const double bottom = L.plot_y + L.plot_h;
-  cairo_set_line_width(cr, 1.0 * u);
+  cairo_set_line_width(cr, 1.0 * L.unit);
   set_colour(cr, kBlack);
   cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
   cairo_stroke(cr);
 
-  cairo_set_line_width(cr, 0.9 * u);
+  cairo_set_line_width(cr, 0.9 * L.unit);
   for (double t : L.x_ticks) {
-    const double x = L.to_x(t);
-    cairo_move_to(cr, x, bottom);
-    cairo_line_to(cr, x, bottom + tick_len);
+    cairo_move_to(cr, L.to_x(t), bottom);
+    cairo_line_to(cr, L.to_x(t), bottom + L.tick_len);
   }
   for (double t : L.y_ticks) {
-    const double y = L.to_y(t);
-    cairo_move_to(cr, L.plot_x, y);
-    cairo_line_to(cr, L.plot_x - tick_len, y);
+    cairo_move_to(cr, L.plot_x, L.to_y(t));
+    cairo_line_to(cr, L.plot_x - L.tick_len, L.to_y(t));
   }
   cairo_stroke(cr);
 
   set_colour(cr, kText);
-  const double label_y = bottom + tick_len + tick_gap + L.tick_font.size * 0.6;
   for (double t : L.x_ticks)
-    draw_text(cr, L.tick_font, format_number(t, L.decimals), L.to_x(t), label_y, Align::centre);
-  double label_w = 0;
-  for (double t : L.y_ticks) {
-    const std::string text = format_number(t, L.decimals);
-    label_w = std::max(label_w, text_width(cr, L.tick_font, text));
-    draw_text(cr, L.tick_font, text, L.plot_x - tick_len - tick_gap, L.to_y(t), Align::end);
-  }
+    draw_text(cr, L.tick_font, format_number(t, L.decimals), L.to_x(t), L.x_label_y, Align::centre);
+  for (double t : L.y_ticks)
+    draw_text(cr, L.tick_font, format_number(t, L.decimals), L.plot_x - L.tick_len - L.tick_gap,
+              L.to_y(t), Align::end);
   set_colour(cr, kBlack);
-  const double x_title_y = label_y + L.tick_font.size * 0.6 + 8 * u + L.axis_font.size * 0.5;
-  draw_text(cr, L.axis_font, "x", L.plot_x + L.plot_w / 2, x_title_y, Align::centre);
-  draw_text(cr, L.axis_font, "y", L.plot_x - tick_len - tick_gap - label_w - 10 * u,
-            L.plot_y + L.plot_h / 2, Align::end);
+  draw_text(cr, L.axis_font, "x", L.plot_x + L.plot_w / 2, L.x_title_y, Align::centre);
+  draw_text(cr, L.axis_font, "y", L.y_title_x, L.plot_y + L.plot_h / 2, Align::end);
 }
 
 void draw_grid(cairo_t* cr, const Layout& L) {
@@ -756,9 +755,10 @@ void draw_figure(cairo_t* cr, const Layout& L, const Problem& problem, const Pla
   cairo_save(cr);
   cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
   cairo_clip(cr);
-  if (problem.bounds && finite(problem.bounds->min) && finite(problem.bounds->max)) {
+  const Bounds* bounds = usable_bounds(problem);
+  if (bounds) {
     // Shade what lies outside the bounds, where the robot's centre may not go.
-    const Bounds& b = *problem.bounds;
+    const Bounds& b = *bounds;
     set_colour(cr, kOutside);
     cairo_paint(cr);
     cairo_rectangle(cr, L.to_x(b.min.x), L.to_y(b.max.y), (b.max.x - b.min.x) * L.scale,
@@ -769,8 +769,8 @@ void draw_figure(cairo_t* cr, const Layout& L, const Problem& problem, const Pla
   draw_grid(cr, L);
   draw_obstacles(cr, L, problem);
   if (options.show_model) draw_models(cr, L, models);
-  if (problem.bounds && finite(problem.bounds->min) && finite(problem.bounds->max)) {
-    const Bounds& b = *problem.bounds;
+  if (bounds) {
+    const Bounds& b = *bounds;
     cairo_rectangle(cr, L.to_x(b.min.x), L.to_y(b.max.y), (b.max.x - b.min.x) * L.scale,
                     (b.max.y - b.min.y) * L.scale);
     set_colour(cr, kBounds);

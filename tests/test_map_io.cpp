@@ -1,0 +1,619 @@
+// Map, result and CSV files: parsing, messages for bad input, round trips.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "homotopath/io/map_file.hpp"
+#include "homotopath/path_check.hpp"
+
+namespace {
+
+using homotopath::Obstacle;
+using homotopath::PlannerParameters;
+using homotopath::Problem;
+using homotopath::io::MapError;
+using homotopath::io::parse_map;
+
+const std::string kDataDir = std::string(HOMOTOPATH_SOURCE_DIR) + "/tests/data";
+
+// One bad map file of tests/data/bad/cases.txt.
+struct BadMapCase {
+  std::string name;      // tests/data/bad/NAME.json
+  std::string field;     // the field MapError names; empty for none
+  std::string fragment;  // part of the message
+};
+
+// Test names and failure messages show the case by its name.
+void PrintTo(const BadMapCase& c, std::ostream* out) {
+  *out << c.name;
+}
+
+std::vector<BadMapCase> read_bad_map_cases() {
+  std::vector<BadMapCase> cases;
+  std::ifstream in(kDataDir + "/bad/cases.txt");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    BadMapCase c;
+    std::getline(fields, c.name, '\t');
+    std::getline(fields, c.field, '\t');
+    std::getline(fields, c.fragment, '\t');
+    if (c.field == "-") c.field.clear();
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+std::string case_name(const testing::TestParamInfo<BadMapCase>& info) {
+  return info.param.name;
+}
+
+const char* kMinimalMap = R"({"start": [0, 0], "goal": [1, 1]})";
+
+// Parses `text` expecting a MapError; returns it.
+MapError parse_error_of(const std::string& text, const std::string& source = "test.json") {
+  try {
+    parse_map(text, source);
+  } catch (const MapError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no MapError for: " << text;
+  return MapError("", "", "");
+}
+
+MapError set_error_of(const std::string& assignment) {
+  PlannerParameters parameters;
+  try {
+    homotopath::io::set_parameter(parameters, assignment);
+  } catch (const MapError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no MapError for --set " << assignment;
+  return MapError("", "", "");
+}
+
+// A temporary file, removed at the end of the test.
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string("homotopath-io-") + std::to_string(::getpid()) + "-" +
+                       info->test_suite_name() + "-" + info->name() + "-" +
+                       std::to_string(counter_++) + ".json";
+    for (char& ch : name)
+      if (ch == '/') ch = '_';
+    path_ = (std::filesystem::temp_directory_path() / name).string();
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  std::string path_;
+};
+
+Problem mixed_problem() {
+  Problem p;
+  p.name = "round \"trip\" \xc3\xa9";
+  p.start = {0.1 + 0.2, 1.0 / 3.0};
+  p.goal = {9.87654321e-3 + 5, 7.0 / 3.0};
+  p.robot_radius = 0.0123456789012345;
+  p.bounds = homotopath::Bounds{{-1e-3, -0.5}, {6.1, 3.3}};
+  p.obstacles.push_back(Obstacle::circle({2.5, 1.1}, 0.3));
+  p.obstacles.push_back(Obstacle::circle({4.0, 0.2}, 0.1, -2.5e-4));
+  p.obstacles.push_back(Obstacle::rectangle({1.2, 2.4}, {0.7, 0.2}, 33.3));
+  p.obstacles.push_back(Obstacle::rectangle({5.0, 2.9}, {0.4, 0.1}, -12, 0.75));
+  return p;
+}
+
+PlannerParameters unusual_parameters() {
+  PlannerParameters k;
+  k.m1 = 4.25;
+  k.m2 = 1.0 / 7.0;
+  k.r0 = 0.007;
+  k.delta = 1.5;
+  k.tolerance = 1e-9;
+  k.max_newton = 17;
+  k.rotation_deg = 30;
+  k.variable_radius = false;
+  k.eta = 3;
+  k.max_steps = 1234567;
+  k.rectangle_model = homotopath::RectangleModel::paper;
+  k.reversal_angle_deg = 45.5;
+  k.workspace_margin = 0.25;
+  return k;
+}
+
+void expect_same_parameters(const PlannerParameters& a, const PlannerParameters& b) {
+  EXPECT_EQ(a.mode, b.mode);
+  EXPECT_EQ(a.m1, b.m1);
+  EXPECT_EQ(a.m2, b.m2);
+  EXPECT_EQ(a.r0, b.r0);
+  EXPECT_EQ(a.delta, b.delta);
+  EXPECT_EQ(a.tolerance, b.tolerance);
+  EXPECT_EQ(a.max_newton, b.max_newton);
+  EXPECT_EQ(a.rotation_deg, b.rotation_deg);
+  EXPECT_EQ(a.variable_radius, b.variable_radius);
+  EXPECT_EQ(a.eta, b.eta);
+  EXPECT_EQ(a.max_steps, b.max_steps);
+  EXPECT_EQ(a.rectangle_model, b.rectangle_model);
+  EXPECT_EQ(a.reversal_angle_deg, b.reversal_angle_deg);
+  EXPECT_EQ(a.workspace_margin, b.workspace_margin);
+}
+
+// ---- good maps ------------------------------------------------------------
+
+TEST(MapIo, RoundTripKeepsEveryValueExactly) {
+  const Problem original = mixed_problem();
+  const PlannerParameters parameters = unusual_parameters();
+  const homotopath::io::MapFile map =
+      parse_map(homotopath::io::map_to_json(original, &parameters), "round-trip");
+  const Problem& p = map.problem;
+  EXPECT_EQ(p.name, original.name);
+  EXPECT_EQ(p.start.x, original.start.x);
+  EXPECT_EQ(p.start.y, original.start.y);
+  EXPECT_EQ(p.goal.x, original.goal.x);
+  EXPECT_EQ(p.goal.y, original.goal.y);
+  EXPECT_EQ(p.robot_radius, original.robot_radius);
+  ASSERT_TRUE(p.bounds.has_value());
+  EXPECT_EQ(p.bounds->min.x, original.bounds->min.x);
+  EXPECT_EQ(p.bounds->max.y, original.bounds->max.y);
+  ASSERT_EQ(p.obstacles.size(), original.obstacles.size());
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    SCOPED_TRACE(i);
+    const Obstacle& a = p.obstacles[i];
+    const Obstacle& b = original.obstacles[i];
+    EXPECT_EQ(a.shape, b.shape);
+    EXPECT_EQ(a.center.x, b.center.x);
+    EXPECT_EQ(a.center.y, b.center.y);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.size.x, b.size.x);
+    EXPECT_EQ(a.size.y, b.size.y);
+    EXPECT_EQ(a.angle_deg, b.angle_deg);
+    EXPECT_EQ(a.repulsion, b.repulsion);
+  }
+  expect_same_parameters(map.parameters, parameters);
+}
+
+TEST(MapIo, WrittenMapIsIdenticalAfterASecondRoundTrip) {
+  const std::string once = homotopath::io::map_to_json(mixed_problem());
+  const std::string twice = homotopath::io::map_to_json(parse_map(once).problem);
+  EXPECT_EQ(once, twice);
+}
+
+TEST(MapIo, OptionalValuesTakeTheirDefaults) {
+  const homotopath::io::MapFile map = parse_map(
+      R"({"start": [0, 0], "goal": [1, 1],
+          "obstacles": [{"type": "circle", "center": [0.5, 0.5], "radius": 0.1},
+                        {"type": "rectangle", "center": [0.2, 0.7], "size": [0.1, 0.2]}]})");
+  EXPECT_TRUE(map.problem.name.empty());
+  EXPECT_EQ(map.problem.robot_radius, 0);
+  EXPECT_FALSE(map.problem.bounds.has_value());
+  ASSERT_EQ(map.problem.obstacles.size(), 2u);
+  EXPECT_FALSE(map.problem.obstacles[0].repulsion.has_value());
+  EXPECT_FALSE(map.problem.obstacles[1].repulsion.has_value());
+  EXPECT_EQ(map.problem.obstacles[1].angle_deg, 0);
+  expect_same_parameters(map.parameters, PlannerParameters{});
+}
+
+TEST(MapIo, ReadsTheIssueExampleMap) {
+  const homotopath::io::MapFile map = parse_map(R"({
+    "name": "paper-three-circles",
+    "start": [0, 0], "goal": [1, 1],
+    "robot_radius": 0.0,
+    "bounds": {"min": [0, 0], "max": [1, 1]},
+    "obstacles": [
+      {"type": "circle", "center": [0.2, 0.2], "radius": 0.1, "repulsion": 0.001},
+      {"type": "rectangle", "center": [0.5, 0.5], "size": [0.3, 0.1], "angle_deg": 30, "repulsion": 1}
+    ],
+    "planner": {"mode": "paper", "m1": 4, "m2": 1, "r0": 0.01, "delta": 2,
+                "tolerance": 1e-6, "max_newton": 40, "rotation_deg": 45,
+                "variable_radius": true, "eta": 2, "max_steps": 100000,
+                "rectangle_model": "paper", "reversal_angle_deg": 50, "workspace_margin": 0.1}
+  })");
+  EXPECT_EQ(map.problem.name, "paper-three-circles");
+  EXPECT_EQ(map.problem.obstacles[0].repulsion, 0.001);
+  EXPECT_EQ(map.problem.obstacles[1].shape, homotopath::ObstacleShape::rectangle);
+  EXPECT_EQ(map.problem.obstacles[1].angle_deg, 30);
+  EXPECT_EQ(map.parameters.m1, 4);
+  EXPECT_EQ(map.parameters.m2, 1);
+  EXPECT_EQ(map.parameters.max_steps, 100000);
+  EXPECT_EQ(map.parameters.rectangle_model, homotopath::RectangleModel::paper);
+  EXPECT_EQ(map.parameters.reversal_angle_deg, 50);
+  EXPECT_EQ(map.parameters.workspace_margin, 0.1);
+}
+
+TEST(MapIo, IntegersWrittenAsWholeFloatsAreAccepted) {
+  const homotopath::io::MapFile map = parse_map(
+      R"({"start": [0, 0], "goal": [1, 1], "planner": {"max_steps": 1e5, "max_newton": 40.0}})");
+  EXPECT_EQ(map.parameters.max_steps, 100000);
+  EXPECT_EQ(map.parameters.max_newton, 40);
+}
+
+TEST(MapIo, ReadsTheShippedTestMap) {
+  const homotopath::io::MapFile map = homotopath::io::read_map_file(kDataDir + "/small_map.json");
+  EXPECT_EQ(map.problem.name, "test-small");
+  EXPECT_EQ(map.problem.obstacles.size(), 2u);
+}
+
+// ---- bad maps: one test per file of tests/data/bad ---------------------------
+
+class BadMapFile : public testing::TestWithParam<BadMapCase> {};
+
+TEST_P(BadMapFile, IsRejectedNamingFileAndField) {
+  const BadMapCase& c = GetParam();
+  const std::string path = kDataDir + "/bad/" + c.name + ".json";
+  try {
+    homotopath::io::read_map_file(path);
+    FAIL() << path << " was accepted";
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.field(), c.field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(MapIo, BadMapFile, testing::ValuesIn(read_bad_map_cases()), case_name);
+
+TEST(MapIo, BadMapCaseListIsComplete) {
+  // Every file in tests/data/bad is a case, and there are cases at all.
+  const std::vector<BadMapCase> cases = read_bad_map_cases();
+  EXPECT_GE(cases.size(), 40u);
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kDataDir + "/bad"))
+    files += entry.path().extension() == ".json" ? 1 : 0;
+  EXPECT_EQ(files, cases.size());
+}
+
+TEST(MapIo, MissingFileIsNamed) {
+  const std::string path = kDataDir + "/does-not-exist.json";
+  try {
+    homotopath::io::read_map_file(path);
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIo, DirectoryIsNotAMap) {
+  try {
+    homotopath::io::read_map_file(kDataDir);
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.file(), kDataDir);
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIo, SyntaxErrorHasLineAndColumn) {
+  const MapError e = parse_error_of("{\n  \"start\": [0, 0],\n  \"goal\" [1, 1]\n}\n", "a.json");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 10);  // the '[' where ':' belongs
+  EXPECT_EQ(std::string(e.what()).rfind("a.json:3:10: goal: ", 0), 0u) << e.what();
+}
+
+TEST(MapIo, SyntaxErrorLineAndColumnFromTheShippedBadFile) {
+  try {
+    homotopath::io::read_map_file(kDataDir + "/bad/malformed_json.json");
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.column(), 10);
+  }
+}
+
+TEST(MapIo, NumberOverflowPointsAtTheNumber) {
+  const MapError e = parse_error_of("{\"start\": [0, 0],\n \"goal\": [1e999, 1]}");
+  EXPECT_EQ(e.field(), "goal[0]");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.column(), 11);
+}
+
+TEST(MapIo, TrailingGarbageIsASyntaxError) {
+  const MapError e = parse_error_of(std::string(kMinimalMap) + "\n x");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.column(), 2);
+}
+
+TEST(MapIo, InvalidUtf8IsASyntaxError) {
+  const MapError e = parse_error_of("{\"name\": \"\xff\", \"start\": [0, 0], \"goal\": [1, 1]}");
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_GT(e.column(), 0);
+}
+
+TEST(MapIo, UnknownKeySuggestsTheNearestKnownOne) {
+  const MapError e =
+      parse_error_of(R"({"start": [0, 0], "goal": [1, 1], "planner": {"rotaton_deg": 30}})");
+  EXPECT_EQ(e.field(), "planner.rotaton_deg");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'rotation_deg'"), std::string::npos)
+      << e.what();
+}
+
+TEST(MapIo, UnknownKeyFarFromAnyListsTheKnownOnes) {
+  const MapError e = parse_error_of(R"({"start": [0, 0], "goal": [1, 1], "zzzzzzzz": 1})");
+  EXPECT_NE(std::string(e.what()).find("robot_radius"), std::string::npos) << e.what();
+}
+
+TEST(MapIo, IntegerOutOfRangeIsRejected) {
+  const MapError e =
+      parse_error_of(R"({"start": [0, 0], "goal": [1, 1], "planner": {"max_newton": 1e12}})");
+  EXPECT_EQ(e.field(), "planner.max_newton");
+  EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+}
+
+TEST(MapIo, ValidationErrorsAreMapErrorsWithTheFileName) {
+  const MapError e = parse_error_of(
+      R"({"start": [0, 0], "goal": [1, 1], "planner": {"delta": 0.5}})", "maps/x.json");
+  EXPECT_EQ(e.file(), "maps/x.json");
+  EXPECT_EQ(e.field(), "planner.delta");
+  EXPECT_EQ(std::string(e.what()).rfind("maps/x.json: planner.delta: must be >= 1", 0), 0u)
+      << e.what();
+}
+
+TEST(MapIo, OverridesApplyBeforeValidation) {
+  const std::string text = R"({"start": [0, 0], "goal": [1, 1], "planner": {"m1": 2, "m2": 2}})";
+  EXPECT_THROW(parse_map(text), MapError);
+  const homotopath::io::MapFile map = parse_map(text, "x.json", {"m2=3"});
+  EXPECT_EQ(map.parameters.m2, 3);
+}
+
+TEST(MapIo, MapErrorMessageHasTheKnownParts) {
+  EXPECT_STREQ(MapError("f.json", "obstacles[3].radius", "must be > 0").what(),
+               "f.json: obstacles[3].radius: must be > 0");
+  EXPECT_STREQ(MapError("f.json", "", "bad", 4, 7).what(), "f.json:4:7: bad");
+  EXPECT_STREQ(MapError("", "planner.m1", "bad").what(), "planner.m1: bad");
+}
+
+// ---- --set ------------------------------------------------------------------
+
+TEST(SetParameter, SetsEveryKindOfKey) {
+  PlannerParameters k;
+  homotopath::io::set_parameter(k, "m1=2.5");
+  homotopath::io::set_parameter(k, "r0=5e-3");
+  homotopath::io::set_parameter(k, "max_newton=12");
+  homotopath::io::set_parameter(k, "max_steps=1e4");
+  homotopath::io::set_parameter(k, "eta=3");
+  homotopath::io::set_parameter(k, "rectangle_model=paper");
+  homotopath::io::set_parameter(k, "mode=paper");
+  homotopath::io::set_parameter(k, "workspace_margin=0");
+  EXPECT_EQ(k.m1, 2.5);
+  EXPECT_EQ(k.r0, 5e-3);
+  EXPECT_EQ(k.max_newton, 12);
+  EXPECT_EQ(k.max_steps, 10000);
+  EXPECT_EQ(k.eta, 3);
+  EXPECT_EQ(k.rectangle_model, homotopath::RectangleModel::paper);
+  EXPECT_EQ(k.workspace_margin, 0);
+}
+
+TEST(SetParameter, BooleansAcceptTrueFalseOneZero) {
+  PlannerParameters k;
+  homotopath::io::set_parameter(k, "variable_radius=false");
+  EXPECT_FALSE(k.variable_radius);
+  homotopath::io::set_parameter(k, "variable_radius=1");
+  EXPECT_TRUE(k.variable_radius);
+  homotopath::io::set_parameter(k, "variable_radius=0");
+  EXPECT_FALSE(k.variable_radius);
+  homotopath::io::set_parameter(k, "variable_radius=true");
+  EXPECT_TRUE(k.variable_radius);
+  EXPECT_EQ(set_error_of("variable_radius=yes").field(), "planner.variable_radius");
+}
+
+TEST(SetParameter, UnknownKeyIsNamed) {
+  const MapError e = set_error_of("m3=1");
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_EQ(e.field(), "planner.m3");
+  EXPECT_NE(std::string(e.what()).find("unknown planner key 'm3'"), std::string::npos);
+}
+
+TEST(SetParameter, BadValuesAreRejected) {
+  EXPECT_EQ(set_error_of("m1=abc").field(), "planner.m1");
+  EXPECT_EQ(set_error_of("m1=").field(), "planner.m1");
+  EXPECT_EQ(set_error_of("m1=1x").field(), "planner.m1");
+  EXPECT_EQ(set_error_of("m1= 1").field(), "planner.m1");
+  EXPECT_EQ(set_error_of("r0=nan").field(), "planner.r0");
+  EXPECT_EQ(set_error_of("r0=inf").field(), "planner.r0");
+  EXPECT_EQ(set_error_of("r0=1e999").field(), "planner.r0");
+  EXPECT_EQ(set_error_of("max_newton=2.5").field(), "planner.max_newton");
+  EXPECT_EQ(set_error_of("max_newton=99999999999").field(), "planner.max_newton");
+  EXPECT_EQ(set_error_of("rectangle_model=tight").field(), "planner.rectangle_model");
+  EXPECT_EQ(set_error_of("mode=fast").field(), "planner.mode");
+}
+
+TEST(SetParameter, MissingEqualsSignIsRejected) {
+  const MapError e = set_error_of("m1");
+  EXPECT_NE(std::string(e.what()).find("key=value"), std::string::npos) << e.what();
+}
+
+// ---- result files -------------------------------------------------------------
+
+homotopath::PlanResult sample_result() {
+  homotopath::PlanResult r;
+  r.success = true;
+  r.reason = homotopath::PlanReason::goal_reached;
+  r.detail = "reached";
+  r.path = {{0, 0}, {0.5, 0.25}, {1, 1}};
+  r.lambda = {0, 0.5, 1};
+  r.length = homotopath::path_length(r.path);
+  r.min_clearance = 0.125;
+  r.stats.steps = 7;
+  r.stats.newton_iterations = 21;
+  r.stats.reversals = 1;
+  r.stats.rotations = 2;
+  r.stats.time_ms = 0.5;
+  r.parameters = unusual_parameters();
+  r.normalisation.offset = {1, 2};
+  r.normalisation.scale = 0.5;
+  homotopath::ModelObstacle model;
+  model.repulsion = -3e-4;
+  r.model = {model, model};
+  r.model[1].repulsion = 1;
+  return r;
+}
+
+TEST(ResultIo, ResultJsonHasEveryDocumentedField) {
+  const auto document = nlohmann::json::parse(homotopath::io::result_to_json(sample_result()));
+  EXPECT_EQ(document["status"], "success");
+  EXPECT_EQ(document["reason"], "goal_reached");
+  EXPECT_EQ(document["detail"], "reached");
+  EXPECT_EQ(document["path"].size(), 3u);
+  EXPECT_EQ(document["path"][1][0], 0.5);
+  EXPECT_EQ(document["lambda"][2], 1.0);
+  EXPECT_EQ(document["min_clearance"], 0.125);
+  EXPECT_EQ(document["stats"]["steps"], 7);
+  EXPECT_EQ(document["stats"]["newton_iterations"], 21);
+  EXPECT_EQ(document["stats"]["reversals"], 1);
+  EXPECT_EQ(document["stats"]["rotations"], 2);
+  EXPECT_EQ(document["stats"]["time_ms"], 0.5);
+  const auto& parameters = document["parameters"];
+  for (const char* key : {"mode", "m1", "m2", "r0", "delta", "tolerance", "max_newton",
+                          "rotation_deg", "variable_radius", "eta", "max_steps", "rectangle_model",
+                          "reversal_angle_deg", "workspace_margin"})
+    EXPECT_TRUE(parameters.contains(key)) << key;
+  EXPECT_EQ(parameters["rectangle_model"], "paper");
+  EXPECT_EQ(parameters["max_steps"], 1234567);
+  EXPECT_EQ(parameters["repulsions"], nlohmann::json::array({-3e-4, 1.0}));
+  EXPECT_EQ(parameters["normalisation"]["offset"], nlohmann::json::array({1.0, 2.0}));
+  EXPECT_EQ(parameters["normalisation"]["scale"], 0.5);
+}
+
+TEST(ResultIo, FailedResultSaysFailed) {
+  homotopath::PlanResult r;
+  r.reason = homotopath::PlanReason::max_steps;
+  const auto document = nlohmann::json::parse(homotopath::io::result_to_json(r));
+  EXPECT_EQ(document["status"], "failed");
+  EXPECT_EQ(document["reason"], "max_steps");
+  EXPECT_TRUE(document["path"].empty());
+}
+
+TEST(ResultIo, InfiniteClearanceIsWrittenAsNull) {
+  homotopath::PlanResult r = sample_result();
+  r.min_clearance = std::numeric_limits<double>::infinity();
+  const auto document = nlohmann::json::parse(homotopath::io::result_to_json(r));
+  EXPECT_TRUE(document["min_clearance"].is_null());
+}
+
+TEST(ResultIo, ResultFileReadsBack) {
+  const TempFile file(homotopath::io::result_to_json(sample_result()));
+  const std::vector<homotopath::Vec2d> path = homotopath::io::read_result_path(file.path());
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path[1].x, 0.5);
+  EXPECT_EQ(path[1].y, 0.25);
+  const homotopath::PlanResult r = homotopath::io::read_result_file(file.path());
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.reason, homotopath::PlanReason::goal_reached);
+  EXPECT_EQ(r.stats.steps, 7);
+  EXPECT_EQ(r.lambda.size(), 3u);
+  expect_same_parameters(r.parameters, unusual_parameters());
+}
+
+TEST(ResultIo, ForeignResultFileNeedsOnlyAPath) {
+  const TempFile file(R"({"planner": "rrt", "path": [[0, 0], [1, 1]], "cost": 1.4})");
+  const homotopath::PlanResult r = homotopath::io::read_result_file(file.path());
+  EXPECT_EQ(r.path.size(), 2u);
+  EXPECT_FALSE(r.success);
+  EXPECT_DOUBLE_EQ(r.length, std::sqrt(2.0));
+}
+
+TEST(ResultIo, ResultWithoutPathIsRejected) {
+  const TempFile file(R"({"status": "success"})");
+  try {
+    homotopath::io::read_result_path(file.path());
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.file(), file.path());
+    EXPECT_EQ(e.field(), "path");
+  }
+}
+
+TEST(ResultIo, BadPathPointIsNamed) {
+  const TempFile file(R"({"path": [[0, 0], [1, "x"], [1, 1]]})");
+  try {
+    homotopath::io::read_result_path(file.path());
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.field(), "path[1][1]");
+  }
+}
+
+TEST(ResultIo, ResultSyntaxErrorHasLineAndColumn) {
+  const TempFile file("{\"path\": [[0, 0],\n [1, 1]]]\n");
+  try {
+    homotopath::io::read_result_path(file.path());
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.column(), 9);
+  }
+}
+
+// ---- CSV ----------------------------------------------------------------------
+
+TEST(CsvIo, PathCsvHasHeaderAndFullPrecision) {
+  homotopath::PlanResult r = sample_result();
+  r.path[1].x = 1.0 / 3.0;
+  std::ostringstream out;
+  homotopath::io::write_path_csv(out, r);
+  std::istringstream in(out.str());
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "x,y,lambda");
+  std::getline(in, line);
+  EXPECT_EQ(line, "0,0,0");
+  std::getline(in, line);
+  EXPECT_EQ(std::stod(line.substr(0, line.find(','))), 1.0 / 3.0);
+  int rows = 2;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 3);
+}
+
+TEST(CsvIo, TraceHeaderAndRow) {
+  std::ostringstream out;
+  homotopath::io::write_trace_header(out);
+  EXPECT_EQ(out.str(),
+            "step,cx,cy,clambda,r,px,py,plambda,x,y,lambda,newton_iterations,reversal,rotations,"
+            "mu\n");
+  homotopath::StepRecord<double> record;
+  record.step = 2;
+  record.centre = {0.00693, 0.00915, 0.00737};
+  record.radius = 0.013644;
+  record.predictor = {0.013803, 0.018373, 0.014717};
+  record.point = {1.0 / 3.0, 2, 3};
+  record.newton_iterations = 4;
+  record.reversal = true;
+  record.rotations = 1;
+  record.mu = -0.5;
+  std::ostringstream row;
+  homotopath::io::write_trace_row(row, record);
+  std::vector<std::string> fields;
+  std::istringstream in(row.str());
+  std::string field;
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  ASSERT_EQ(fields.size(), 15u);
+  EXPECT_EQ(fields[0], "2");
+  EXPECT_EQ(std::stod(fields[1]), 0.00693);
+  EXPECT_EQ(std::stod(fields[4]), 0.013644);
+  EXPECT_EQ(std::stod(fields[8]), 1.0 / 3.0);
+  EXPECT_EQ(fields[11], "4");
+  EXPECT_EQ(fields[12], "1");
+  EXPECT_EQ(fields[13], "1");
+  EXPECT_EQ(fields[14], "-0.5\n");
+}
+
+}  // namespace
