@@ -13,6 +13,7 @@ option(HOMOTOPATH_BUILD_TESTS "Build the test suite" ON)
 option(HOMOTOPATH_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(HOMOTOPATH_BUILD_EXAMPLES "Build the examples" ON)
 option(HOMOTOPATH_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HOMOTOPATH_BUILD_EMBEDDED_TESTS "Cross-build the firmware and test it under QEMU" ON)
 option(HOMOTOPATH_WERROR "Treat warnings as errors" OFF)
 set(HOMOTOPATH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
@@ -44,7 +45,9 @@ add_library(homotopath
   src/problem.cpp
   src/path_check.cpp
   src/planner.cpp
-  src/generators.cpp)
+  src/generators.cpp
+  src/shortest_path.cpp
+  src/auto_planner.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -67,6 +70,9 @@ endif()
 if(HOMOTOPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HOMOTOPATH_BUILD_EMBEDDED_TESTS)
+  add_subdirectory(embedded)
 endif()
 if(HOMOTOPATH_BUILD_BENCH)
   add_subdirectory(bench)

@@ -27,6 +27,7 @@ inline Problem worked_example_problem() {
 
 inline PlannerParameters worked_example_parameters() {
   PlannerParameters k;
+  k.mode = PlannerMode::paper;
   k.m1 = 4;
   k.m2 = 1;
   k.r0 = 0.01;
@@ -47,6 +48,14 @@ inline Problem random_problem(int count) {
   p.bounds.reset();
   for (Obstacle& c : p.obstacles) c.repulsion = kRandomRepulsion;
   return p;
+}
+
+/// The paper's method with the paper's defaults: m1 = 1, m2 = 4, r0 = 0.01, Delta = 2.
+inline PlannerParameters paper_parameters(bool variable_radius) {
+  PlannerParameters k;
+  k.mode = PlannerMode::paper;
+  k.variable_radius = variable_radius;
+  return k;
 }
 
 }  // namespace homotopath::bench

@@ -51,9 +51,7 @@ BENCHMARK(BM_WorkedExample)->Unit(benchmark::kMicrosecond);
 // radius modes. Arguments: circle count, variable radius (0 = fixed r0, 1 = eq. 37).
 void BM_RandomCircles(benchmark::State& state) {
   const hp::Problem p = hp::bench::random_problem(static_cast<int>(state.range(0)));
-  hp::PlannerParameters k;  // the paper's defaults: m1 = 1, m2 = 4, r0 = 0.01, Delta = 2
-  k.variable_radius = state.range(1) != 0;
-  run_plans(state, p, k);
+  run_plans(state, p, hp::bench::paper_parameters(state.range(1) != 0));
 }
 BENCHMARK(BM_RandomCircles)
     ->ArgNames({"n", "variable"})

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "homotopath/obstacle_store.hpp"
+#include "auto_planner.hpp"
 #include "homotopath/path_check.hpp"
 
 namespace homotopath {
@@ -61,6 +62,22 @@ const char* to_string(PlanReason reason) {
     case PlanReason::no_path_exists: return "no_path_exists";
   }
   return "unknown";
+}
+
+PlanReason reason_for(TrackStatus status) {
+  switch (status) {
+    case TrackStatus::success: return PlanReason::goal_reached;
+    case TrackStatus::corrector_failed: return PlanReason::corrector_failed;
+    case TrackStatus::max_steps: return PlanReason::max_steps;
+    case TrackStatus::left_workspace: return PlanReason::left_workspace;
+    case TrackStatus::closed_curve: return PlanReason::closed_curve;
+    case TrackStatus::collision: return PlanReason::collision;
+    case TrackStatus::singular_point: return PlanReason::singular_point;
+    case TrackStatus::step_size_too_small: return PlanReason::step_size_too_small;
+    case TrackStatus::time_limit:
+    case TrackStatus::tracking: break;
+  }
+  return PlanReason::time_limit;
 }
 
 Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
@@ -131,6 +148,32 @@ std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParame
   return out;
 }
 
+namespace {
+
+// The exact check of the traced path, its length and clearance: success only
+// when the curve reached the goal and the path passes.
+void verify(const Problem& problem, bool reached_goal, PlanResult& result) {
+  if (result.path.empty()) return;
+  const PathCheck check = check_path(problem, result.path);
+  result.min_clearance = check.min_clearance;
+  result.length = path_length(result.path);
+  if (!reached_goal) return;
+  if (check.ok) {
+    result.success = true;
+    result.detail = "reached the goal; the path passed the exact check";
+  } else {
+    result.reason = PlanReason::collision;
+    result.detail = "the traced curve failed the exact check: " + check.message;
+  }
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+}  // namespace
+
 PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
   validate(problem, k);
   const auto t_begin = std::chrono::steady_clock::now();
@@ -192,6 +235,11 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   } else if (field.first_containing(b.x, b.y).inside) {
     result.reason = PlanReason::goal_inside_model;
     result.detail = "the goal lies inside the planning model of an obstacle";
+  } else if (k.mode == PlannerMode::automatic) {
+    plan_auto(problem, k, options, result);
+    verify(problem, result.reason == PlanReason::goal_reached, result);
+    result.stats.time_ms = elapsed_ms(t_begin);
+    return result;
   } else {
     SphereTracker<double> tracker(system, to, ws);
     curve.reserve(256);  // typical maps need 100-400 steps: few reallocations
@@ -221,20 +269,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
     result.stats.newton_iterations = s.newton_iterations;
     result.stats.reversals = s.reversals;
     result.stats.rotations = s.rotations;
-    switch (status) {
-      case TrackStatus::success: result.reason = PlanReason::goal_reached; break;
-      case TrackStatus::corrector_failed: result.reason = PlanReason::corrector_failed; break;
-      case TrackStatus::max_steps: result.reason = PlanReason::max_steps; break;
-      case TrackStatus::left_workspace: result.reason = PlanReason::left_workspace; break;
-      case TrackStatus::closed_curve: result.reason = PlanReason::closed_curve; break;
-      case TrackStatus::collision: result.reason = PlanReason::collision; break;
-      case TrackStatus::singular_point: result.reason = PlanReason::singular_point; break;
-      case TrackStatus::step_size_too_small:
-        result.reason = PlanReason::step_size_too_small;
-        break;
-      case TrackStatus::time_limit:
-      case TrackStatus::tracking: result.reason = PlanReason::time_limit; break;
-    }
+    result.reason = reason_for(status);
     if (status != TrackStatus::success)
       result.detail = std::string("tracking stopped at step ") + std::to_string(s.steps) + ": " +
                       to_string(status);
@@ -249,22 +284,8 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   if (!result.path.empty()) result.path.front() = problem.start;
   if (status == TrackStatus::success) result.path.back() = problem.goal;
 
-  if (!result.path.empty()) {
-    const PathCheck check = check_path(problem, result.path);
-    result.min_clearance = check.min_clearance;
-    result.length = path_length(result.path);
-    if (status == TrackStatus::success) {
-      if (check.ok) {
-        result.success = true;
-        result.detail = "reached the goal; the path passed the exact check";
-      } else {
-        result.reason = PlanReason::collision;
-        result.detail = "the traced curve failed the exact check: " + check.message;
-      }
-    }
-  }
-  result.stats.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count();
+  verify(problem, status == TrackStatus::success, result);
+  result.stats.time_ms = elapsed_ms(t_begin);
   return result;
 }
 

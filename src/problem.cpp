@@ -12,7 +12,9 @@ const char* to_string(ObstacleShape shape) {
 const char* to_string(RectangleModel model) {
   return model == RectangleModel::contain ? "contain" : "paper";
 }
-const char* to_string(PlannerMode) { return "paper"; }
+const char* to_string(PlannerMode mode) {
+  return mode == PlannerMode::automatic ? "auto" : "paper";
+}
 
 namespace {
 
@@ -98,6 +100,8 @@ void validate(const Problem& p, const PlannerParameters& k) {
   require_finite(k.reversal_angle_deg, pl + "reversal_angle_deg");
   if (!(k.reversal_angle_deg > 0 && k.reversal_angle_deg < 180))
     throw InvalidInput(pl + "reversal_angle_deg", "must be in (0, 180)");
+  require_finite(k.clearance, pl + "clearance");
+  if (!(k.clearance > 0)) throw InvalidInput(pl + "clearance", "must be > 0");
   require_finite(k.workspace_margin, pl + "workspace_margin");
   if (k.workspace_margin < 0) throw InvalidInput(pl + "workspace_margin", "must be >= 0");
 }

@@ -269,8 +269,10 @@ TEST_F(Cli, UnwritableTraceFileIsNamed) {
 }
 
 TEST_F(Cli, WritesPathAndTraceCsv) {
-  const CliRun r = run("plan " + quote(kSmallMap) + " -o " + quote(file("r.json")) + " --csv " +
-                       quote(file("p.csv")) + " --trace " + quote(file("t.csv")));
+  // Paper mode traces one curve, so every step reaches the trace.
+  const CliRun r =
+      run("plan " + quote(kSmallMap) + " --set mode=paper -o " + quote(file("r.json")) + " --csv " +
+          quote(file("p.csv")) + " --trace " + quote(file("t.csv")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto result = nlohmann::json::parse(read_file(file("r.json")));
 

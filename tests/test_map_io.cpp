@@ -123,6 +123,7 @@ Problem mixed_problem() {
 
 PlannerParameters unusual_parameters() {
   PlannerParameters k;
+  k.mode = homotopath::PlannerMode::paper;
   k.m1 = 4.25;
   k.m2 = 1.0 / 7.0;
   k.r0 = 0.007;
@@ -136,6 +137,7 @@ PlannerParameters unusual_parameters() {
   k.rectangle_model = homotopath::RectangleModel::paper;
   k.reversal_angle_deg = 45.5;
   k.workspace_margin = 0.25;
+  k.clearance = 0.0375;
   return k;
 }
 
@@ -154,6 +156,7 @@ void expect_same_parameters(const PlannerParameters& a, const PlannerParameters&
   EXPECT_EQ(a.rectangle_model, b.rectangle_model);
   EXPECT_EQ(a.reversal_angle_deg, b.reversal_angle_deg);
   EXPECT_EQ(a.workspace_margin, b.workspace_margin);
+  EXPECT_EQ(a.clearance, b.clearance);
 }
 
 // ---- good maps ------------------------------------------------------------
@@ -230,6 +233,7 @@ TEST(MapIo, ReadsTheIssueExampleMap) {
   EXPECT_EQ(map.problem.obstacles[0].repulsion, 0.001);
   EXPECT_EQ(map.problem.obstacles[1].shape, homotopath::ObstacleShape::rectangle);
   EXPECT_EQ(map.problem.obstacles[1].angle_deg, 30);
+  EXPECT_EQ(map.parameters.mode, homotopath::PlannerMode::paper);
   EXPECT_EQ(map.parameters.m1, 4);
   EXPECT_EQ(map.parameters.m2, 1);
   EXPECT_EQ(map.parameters.max_steps, 100000);
@@ -338,6 +342,13 @@ TEST(MapIo, InvalidUtf8IsASyntaxError) {
   EXPECT_GT(e.column(), 0);
 }
 
+TEST(MapIo, DeepNestingIsRejectedQuickly) {
+  const std::size_t depth = 1000000;
+  const MapError e = parse_error_of("{\"start\": " + std::string(depth, '[') +
+                                    std::string(depth, ']') + ", \"goal\": [1, 1]}");
+  EXPECT_NE(std::string(e.what()).find("nested deeper"), std::string::npos) << e.what();
+}
+
 TEST(MapIo, UnknownKeySuggestsTheNearestKnownOne) {
   const MapError e =
       parse_error_of(R"({"start": [0, 0], "goal": [1, 1], "planner": {"rotaton_deg": 30}})");
@@ -392,6 +403,11 @@ TEST(SetParameter, SetsEveryKindOfKey) {
   homotopath::io::set_parameter(k, "eta=3");
   homotopath::io::set_parameter(k, "rectangle_model=paper");
   homotopath::io::set_parameter(k, "mode=paper");
+  EXPECT_EQ(k.mode, homotopath::PlannerMode::paper);
+  homotopath::io::set_parameter(k, "mode=auto");
+  EXPECT_EQ(k.mode, homotopath::PlannerMode::automatic);
+  homotopath::io::set_parameter(k, "clearance=0.02");
+  EXPECT_EQ(k.clearance, 0.02);
   homotopath::io::set_parameter(k, "workspace_margin=0");
   EXPECT_EQ(k.m1, 2.5);
   EXPECT_EQ(k.r0, 5e-3);
@@ -464,6 +480,9 @@ homotopath::PlanResult sample_result() {
   model.repulsion = -3e-4;
   r.model = {model, model};
   r.model[1].repulsion = 1;
+  r.legs = 2;
+  r.attempts = {{"leg 1", homotopath::PlanReason::goal_reached, 5, 0.25},
+                {"leg 2", homotopath::PlanReason::goal_reached, 2, 0.5}};
   return r;
 }
 
@@ -481,6 +500,11 @@ TEST(ResultIo, ResultJsonHasEveryDocumentedField) {
   EXPECT_EQ(document["stats"]["reversals"], 1);
   EXPECT_EQ(document["stats"]["rotations"], 2);
   EXPECT_EQ(document["stats"]["time_ms"], 0.5);
+  EXPECT_EQ(document["stats"]["legs"], 2);
+  ASSERT_EQ(document["attempts"].size(), 2u);
+  EXPECT_EQ(document["attempts"][1]["what"], "leg 2");
+  EXPECT_EQ(document["attempts"][1]["reason"], "goal_reached");
+  EXPECT_EQ(document["attempts"][1]["steps"], 2);
   const auto& parameters = document["parameters"];
   for (const char* key : {"mode", "m1", "m2", "r0", "delta", "tolerance", "max_newton",
                           "rotation_deg", "variable_radius", "eta", "max_steps", "rectangle_model",
@@ -521,6 +545,18 @@ TEST(ResultIo, ResultFileReadsBack) {
   EXPECT_EQ(r.stats.steps, 7);
   EXPECT_EQ(r.lambda.size(), 3u);
   expect_same_parameters(r.parameters, unusual_parameters());
+}
+
+TEST(ResultIo, EveryReasonReadsBack) {
+  for (int i = 0;
+       std::string(homotopath::to_string(static_cast<homotopath::PlanReason>(i))) != "unknown";
+       ++i) {
+    homotopath::PlanResult r = sample_result();
+    r.success = false;
+    r.reason = static_cast<homotopath::PlanReason>(i);
+    const TempFile file(homotopath::io::result_to_json(r));
+    EXPECT_EQ(homotopath::io::read_result_file(file.path()).reason, r.reason) << i;
+  }
 }
 
 TEST(ResultIo, ForeignResultFileNeedsOnlyAPath) {

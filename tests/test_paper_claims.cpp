@@ -17,7 +17,7 @@ int side_passed(double repulsion, double m1, double m2) {
   p.goal = {1, 1};
   p.bounds = Bounds{{0, 0}, {1, 1}};
   p.obstacles = {Obstacle::circle({0.5, 0.5}, 0.1, repulsion)};
-  PlannerParameters k;
+  PlannerParameters k = PlannerParameters::paper_mode();
   k.m1 = m1;
   k.m2 = m2;
   const PlanResult r = plan(p, k);
@@ -53,7 +53,7 @@ TEST(PaperClaims, WithoutObstaclesThePathIsTheStraightSegment) {
   Problem p;
   p.start = {0.1, 0.2};
   p.goal = {0.9, 0.7};
-  const PlanResult r = plan(p);
+  const PlanResult r = plan(p, PlannerParameters::paper_mode());
   ASSERT_TRUE(r.success) << r.detail;
   for (const Vec2d& q : r.path) {
     // Distance to the line through start and goal.

@@ -65,7 +65,7 @@ Problem one_circle() {
 }
 
 TEST(TrackerEndings, MaxSteps) {
-  PlannerParameters k;
+  PlannerParameters k = PlannerParameters::paper_mode();
   k.max_steps = 5;
   const PlanResult r = plan(one_circle(), k);
   EXPECT_FALSE(r.success);
@@ -77,7 +77,7 @@ TEST(TrackerEndings, MaxSteps) {
 TEST(TrackerEndings, TimeLimitStopsTheTrace) {
   PlanOptions o;
   o.time_limit_s = 1e-9;
-  const PlanResult r = plan(one_circle(), PlannerParameters{}, o);
+  const PlanResult r = plan(one_circle(), PlannerParameters::paper_mode(), o);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, PlanReason::time_limit);
 }
@@ -86,7 +86,7 @@ TEST(TrackerEndings, LeftWorkspace) {
   // A strong repulsion pushes the curve out of the tight bounds.
   Problem p = one_circle();
   p.obstacles[0].repulsion = 0.5;
-  const PlanResult r = plan(p);
+  const PlanResult r = plan(p, PlannerParameters::paper_mode());
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, PlanReason::left_workspace) << to_string(r.reason);
 }
@@ -97,9 +97,11 @@ TEST(TrackerEndings, StartInsideTheModelOnly) {
   p.start = {0.21, 0.5};
   p.goal = {1, 1};
   p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
-  const PlanResult r = plan(p);
-  EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.reason, PlanReason::start_inside_model);
+  for (PlannerParameters k : {PlannerParameters{}, PlannerParameters::paper_mode()}) {
+    const PlanResult r = plan(p, k);
+    EXPECT_FALSE(r.success);
+    EXPECT_EQ(r.reason, PlanReason::start_inside_model) << to_string(k.mode);
+  }
 }
 
 TEST(TrackerEndings, StopEndsWithTimeLimit) {

@@ -130,7 +130,7 @@ Problem worked_example_problem() {
 }
 
 PlannerParameters worked_example_parameters() {
-  PlannerParameters k;
+  PlannerParameters k = PlannerParameters::paper_mode();
   k.m1 = 4;
   k.m2 = 1;
   return k;

@@ -222,13 +222,15 @@ int run_render(const RenderCommand& command) {
   homotopath::PlanResult result = homotopath::io::read_result_file(command.result, map.parameters);
   // The picture shows what the path really is in this map, whatever the file claims.
   const homotopath::PathCheck check = homotopath::check_path(map.problem, result.path);
-  if (result.success && !check.ok) {
+  if (result.success && !check.ok)
     std::cerr << "homotopath: warning: " << command.result
               << " says success but the path is invalid: " << check.message << "\n";
+  if (check.ok) {
+    result.reason = homotopath::PlanReason::goal_reached;
+  } else if (result.success || (check.starts_at_start && check.ends_at_goal)) {
+    // A complete path that fails the check collides or leaves the bounds.
     result.reason = homotopath::PlanReason::collision;
     result.detail = check.message;
-  } else if (!result.success && check.ok) {
-    result.reason = homotopath::PlanReason::goal_reached;
   }
   result.success = check.ok;
   result.min_clearance = check.min_clearance;

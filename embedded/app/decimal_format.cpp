@@ -107,7 +107,8 @@ std::size_t format_g(double value, int precision, char* out) {
   BigDecimal n(mantissa);
   int e10 = 0;
   if (e2 > 0) {
-    for (int left = e2; left > 0; left -= 31) n.multiply(std::uint32_t(1) << (left < 31 ? left : 31));
+    for (int left = e2; left > 0; left -= 31)
+      n.multiply(std::uint32_t(1) << (left < 31 ? left : 31));
   } else if (e2 < 0) {
     // 2^-k = 5^k / 10^k; 5^13 is the largest power of 5 below 2^32.
     for (int left = -e2; left > 0; left -= 13) {

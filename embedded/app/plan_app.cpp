@@ -35,14 +35,41 @@ constexpr std::size_t kMaxCircles = 200;
 constexpr std::size_t kMaxPathPoints = 4096;
 static_assert(kRandomCircles200.circle_count <= kMaxCircles, "the map exceeds the capacity");
 
-// The worked example of Section VII-A with TrackerOptions' defaults (r0 = 0.01,
-// Delta = 2, variable radius) and the map file's unit-square bounds as workspace.
+// The worked example of Section VII-A: A = (0, 0), B = (1, 1), m1 = 4, m2 = 1, the
+// tracker's defaults (r0 = 0.01, Delta = 2, variable radius) and the map file's
+// unit-square bounds as the workspace.
 constexpr CircleSpec kWorkedCircles[] = {
     {0.2, 0.2, 0.1, +1e-3}, {0.5, 0.5, 0.1, -1e-3}, {0.8, 0.8, 0.1, +1e-3}};
-constexpr MapSpec kWorkedExample = {
-    "worked_example", 0, 0, 1, 1, 0, 0, 1, 1, 4, 1, 0.01, 2, true, 1e-6, 40, 45, 60, 100000,
-    kWorkedCircles,   3};
 
+constexpr MapSpec worked_example() {
+  constexpr TrackerOptions<double> defaults{};
+  MapSpec m{};
+  m.name = "worked_example";
+  m.start_x = 0;
+  m.start_y = 0;
+  m.goal_x = 1;
+  m.goal_y = 1;
+  m.x_min = 0;
+  m.y_min = 0;
+  m.x_max = 1;
+  m.y_max = 1;
+  m.m1 = 4;
+  m.m2 = 1;
+  m.r0 = defaults.r0;
+  m.delta = defaults.delta;
+  m.variable_radius = defaults.variable_radius;
+  m.tolerance = defaults.tolerance;
+  m.max_newton = defaults.max_newton;
+  m.rotation_deg = defaults.rotation_deg;
+  m.reversal_angle_deg = defaults.reversal_angle_deg;
+  m.max_steps = defaults.max_steps;
+  m.circles = kWorkedCircles;
+  m.circle_count = sizeof kWorkedCircles / sizeof kWorkedCircles[0];
+  return m;
+}
+constexpr MapSpec kWorkedExample = worked_example();
+
+// The buffers, in .bss: 200 circles and 4096 path points.
 StaticObstacleStore<Scalar, kMaxCircles, 0> g_store;
 Vec2<Scalar> g_path[kMaxPathPoints];
 
@@ -79,14 +106,21 @@ class Line {
   std::size_t used_ = 0;
 };
 
+template <class T>
 struct PlanSummary {
   const char* status = "";
   bool success = false;
   std::size_t points = 0;
-  Scalar length = 0;
+  T length = 0;
   long steps = 0;
   long newton_iterations = 0;
 };
+
+// In binary32, ||HS|| cannot always get below 1e-6: where the field is steep, one
+// rounding of x (6e-8 * 0.7) moves H2 by |grad H2| times that, and |grad H2| reaches 61
+// on the 200-circle map (a floor of 2.5e-6; Newton then fails there). The float
+// build asks for 1e-5, as the README's float example does.
+constexpr double kFloatMinTolerance = 1e-5;
 
 template <class T>
 TrackerOptions<T> tracker_options(const MapSpec& map) {
@@ -94,7 +128,9 @@ TrackerOptions<T> tracker_options(const MapSpec& map) {
   o.r0 = T(map.r0);
   o.delta = T(map.delta);
   o.variable_radius = map.variable_radius;
-  o.tolerance = T(map.tolerance);
+  const bool single = sizeof(T) == sizeof(float);
+  o.tolerance =
+      T(single && map.tolerance < kFloatMinTolerance ? kFloatMinTolerance : map.tolerance);
   o.max_newton = map.max_newton;
   o.rotation_deg = T(map.rotation_deg);
   o.reversal_angle_deg = T(map.reversal_angle_deg);
@@ -102,10 +138,16 @@ TrackerOptions<T> tracker_options(const MapSpec& map) {
   return o;
 }
 
-template <class T>
-PlanSummary plan(const MapSpec& map, Vec2<T>* path, std::size_t capacity) {
-  PlanSummary out;
-  ObstacleField<T> field = g_store.field();
+// Plans `map` with the obstacles in `store` and the accepted points in `path`.
+template <class T, std::size_t Circles>
+PlanSummary<T> plan(const MapSpec& map, StaticObstacleStore<T, Circles, 0>& store, Vec2<T>* path,
+                    std::size_t capacity) {
+  PlanSummary<T> out;
+  if (map.circle_count > Circles) {
+    out.status = "too_many_obstacles";
+    return out;
+  }
+  ObstacleField<T> field = store.field();
   for (std::size_t i = 0; i < map.circle_count; ++i) {
     const CircleSpec& c = map.circles[i];
     field.add_circle(T(c.cx), T(c.cy), T(c.radius), T(c.repulsion));
@@ -153,9 +195,11 @@ PlanSummary plan(const MapSpec& map, Vec2<T>* path, std::size_t capacity) {
 
 // Plans one map, prints its block and returns whether it succeeded.
 bool run(const MapSpec& map) {
+  const std::size_t depth_before = stack_paint();
   const std::uint32_t t0 = clock_ticks();
-  const PlanSummary s = plan<Scalar>(map, g_path, kMaxPathPoints);
+  const PlanSummary<Scalar> s = plan(map, g_store, g_path, kMaxPathPoints);
   const std::uint32_t t1 = clock_ticks();
+  const std::size_t depth = stack_used();
 
   Line().text("plan ").text(map.name).emit();
   Line().text("scalar ").text(sizeof(Scalar) == sizeof(float) ? "float" : "double").emit();
@@ -177,6 +221,8 @@ bool run(const MapSpec& map) {
     Line().text("# instructions ").integer(ns).emit();
     Line().text("# ms_at_168MHz ").number(double(ns) / 168e3).emit();
   }
+  // The stack that planning itself takes, below the application's frames.
+  if (depth > depth_before) Line().text("# plan_stack_bytes ").integer(depth - depth_before).emit();
   return s.success;
 }
 

@@ -27,6 +27,8 @@ enum class PlanReason {
   no_path_exists,       ///< auto mode: the free space does not connect start and goal
 };
 const char* to_string(PlanReason reason);
+/// The reason a trace that ended with `status` gives (tracking counts as time_limit).
+PlanReason reason_for(TrackStatus status);
 
 /// The uniform scale and shift between world and normalised coordinates:
 /// normalised = (world - offset) * scale.
@@ -56,6 +58,14 @@ struct PlanStats {
   double time_ms = 0;
 };
 
+/// One attempt of auto mode (a leg traced, or a retry) and how it ended.
+struct PlanAttempt {
+  std::string what;
+  PlanReason reason = PlanReason::goal_reached;
+  long steps = 0;
+  double time_ms = 0;  ///< since the plan began
+};
+
 struct PlanResult {
   bool success = false;
   PlanReason reason = PlanReason::corrector_failed;
@@ -68,6 +78,8 @@ struct PlanResult {
   PlannerParameters parameters;    ///< the values actually used
   Normalisation normalisation;
   std::vector<ModelObstacle> model;
+  std::vector<PlanAttempt> attempts;  ///< auto mode: every leg traced and why each ended
+  long legs = 1;                      ///< homotopy curves joined into the path
 };
 
 struct PlanOptions {

@@ -58,7 +58,10 @@ struct Problem {
   std::vector<Obstacle> obstacles;
 };
 
-enum class PlannerMode { paper };
+enum class PlannerMode {
+  automatic,  ///< "auto": no hand-set parameters (route, automatic repulsions, adaptive steps)
+  paper,      ///< the paper's method with the map's repulsions and slopes
+};
 
 /// How a rectangle becomes a super-ellipse (eq. 6).
 enum class RectangleModel {
@@ -69,7 +72,7 @@ enum class RectangleModel {
 /// Planner parameters with the paper's values as defaults. Lengths (r0,
 /// workspace_margin) are in normalised units, where the workspace is the unit square.
 struct PlannerParameters {
-  PlannerMode mode = PlannerMode::paper;
+  PlannerMode mode = PlannerMode::automatic;
   double m1 = 1;                 ///< slope of L1 (eq. 9); Section VII-B prefers m1 = 1, m2 = 4
   double m2 = 4;                 ///< slope of L2 (eq. 10)
   double r0 = 0.01;              ///< initial sphere radius
@@ -83,6 +86,16 @@ struct PlannerParameters {
   RectangleModel rectangle_model = RectangleModel::contain;
   double reversal_angle_deg = 60;  ///< eq. 28 tolerance, see TrackerOptions
   double workspace_margin = 0.5;   ///< without bounds: how far the curve may leave the map's box
+  /// Auto mode: the clearance the global route keeps from the inflated obstacles
+  /// (normalised units; smaller values are tried when the map is too tight).
+  double clearance = 0.01;
+
+  /// The paper's method with the paper's defaults.
+  static PlannerParameters paper_mode() {
+    PlannerParameters k;
+    k.mode = PlannerMode::paper;
+    return k;
+  }
 };
 
 /// Invalid input: names the field ("obstacles[3].radius") and what is wrong.

@@ -233,6 +233,11 @@ class DocumentBuilder {
   }
   bool open(Json container) {
     std::string field = next_field();
+    if (frames_.size() >= kMaxDepth) {  // maps need a few levels; this bounds time and memory
+      error_field_ = field;
+      error_message_ = "nested deeper than " + std::to_string(kMaxDepth) + " levels";
+      return false;
+    }
     // The parent is not modified while this child is open, so the pointer stays valid.
     Json* slot = insert(std::move(container));
     frames_.push_back({slot, std::move(field), {}, 0, false});
@@ -242,6 +247,8 @@ class DocumentBuilder {
     frames_.pop_back();
     return true;
   }
+
+  static constexpr std::size_t kMaxDepth = 64;
 
   Json document_;
   std::vector<Frame> frames_;
@@ -259,7 +266,7 @@ Json parse_json(const std::string& text, const std::string& source) {
     throw MapError(source, "", bare_json_message(e.what()));
   }
   if (ok) return std::move(builder.document());
-  if (!builder.error_offset_known())  // a duplicate key: no position, but the field
+  if (!builder.error_offset_known())  // duplicate key or nesting: no position, but the field
     throw MapError(source, builder.error_field(), builder.error_message());
   const auto [line, column] = line_and_column(text, builder.error_offset());
   throw MapError(source, builder.error_field(), builder.error_message(), line, column);
@@ -398,6 +405,7 @@ constexpr PlannerKey kPlannerKeys[] = {
     {"rectangle_model", KeyKind::choice},
     {"reversal_angle_deg", KeyKind::number},
     {"workspace_margin", KeyKind::number},
+    {"clearance", KeyKind::number},
 };
 
 const std::vector<std::string>& planner_key_names() {
@@ -420,8 +428,13 @@ void apply_planner_key(PlannerParameters& parameters, const std::string& name, c
                        const Reader& reader, const std::string& field) {
   if (name == "mode") {
     const std::string mode = reader.text(value, field);
-    if (mode != "paper") reader.fail(field, "unknown mode '" + mode + "' (only \"paper\" exists)");
-    parameters.mode = PlannerMode::paper;
+    if (mode == "auto") {
+      parameters.mode = PlannerMode::automatic;
+    } else if (mode == "paper") {
+      parameters.mode = PlannerMode::paper;
+    } else {
+      reader.fail(field, "unknown mode '" + mode + "' (expected \"auto\" or \"paper\")");
+    }
   } else if (name == "m1") {
     parameters.m1 = reader.number(value, field);
   } else if (name == "m2") {
@@ -457,6 +470,8 @@ void apply_planner_key(PlannerParameters& parameters, const std::string& name, c
     parameters.reversal_angle_deg = reader.number(value, field);
   } else if (name == "workspace_margin") {
     parameters.workspace_margin = reader.number(value, field);
+  } else if (name == "clearance") {
+    parameters.clearance = reader.number(value, field);
   } else {
     reader.fail(field, unknown_key_message(name, planner_key_names(), "planner key"));
   }
@@ -478,6 +493,7 @@ Json planner_to_json(const PlannerParameters& parameters) {
   planner["rectangle_model"] = to_string(parameters.rectangle_model);
   planner["reversal_angle_deg"] = parameters.reversal_angle_deg;
   planner["workspace_margin"] = parameters.workspace_margin;
+  planner["clearance"] = parameters.clearance;
   return planner;
 }
 
@@ -745,11 +761,17 @@ std::string result_to_json(const PlanResult& result) {
   document["length"] = result.length;
   // Non-finite numbers (min_clearance is +infinity without obstacles) become null.
   document["min_clearance"] = result.min_clearance;
-  document["stats"] = {{"steps", result.stats.steps},
-                       {"newton_iterations", result.stats.newton_iterations},
-                       {"reversals", result.stats.reversals},
-                       {"rotations", result.stats.rotations},
-                       {"time_ms", result.stats.time_ms}};
+  document["stats"] = {
+      {"steps", result.stats.steps},         {"newton_iterations", result.stats.newton_iterations},
+      {"reversals", result.stats.reversals}, {"rotations", result.stats.rotations},
+      {"time_ms", result.stats.time_ms},     {"legs", result.legs}};
+  Json attempts = Json::array();
+  for (const PlanAttempt& attempt : result.attempts)
+    attempts.push_back({{"what", attempt.what},
+                        {"reason", to_string(attempt.reason)},
+                        {"steps", attempt.steps},
+                        {"time_ms", attempt.time_ms}});
+  document["attempts"] = std::move(attempts);
   Json parameters = planner_to_json(result.parameters);
   Json repulsions = Json::array();
   for (const ModelObstacle& model : result.model) repulsions.push_back(model.repulsion);
@@ -781,9 +803,13 @@ PlanResult read_result_file(const std::string& path, const PlannerParameters& pa
     result.success = status->get<std::string>() == "success";
   result.reason = result.success ? PlanReason::goal_reached : PlanReason::corrector_failed;
   if (const Json* reason = reader.optional(document, "reason"); reason && reason->is_string()) {
-    for (int i = 0; i <= static_cast<int>(PlanReason::goal_inside_model); ++i) {
+    // PlanReason has no "count": walk the enumerators until to_string stops knowing them.
+    constexpr int kMaxReasons = 256;
+    for (int i = 0; i < kMaxReasons; ++i) {
       const auto candidate = static_cast<PlanReason>(i);
-      if (reason->get<std::string>() == to_string(candidate)) result.reason = candidate;
+      const std::string name = to_string(candidate);
+      if (name == "unknown") break;
+      if (reason->get<std::string>() == name) result.reason = candidate;
     }
   }
   if (const Json* detail = reader.optional(document, "detail"); detail && detail->is_string())
@@ -804,6 +830,7 @@ PlanResult read_result_file(const std::string& path, const PlannerParameters& pa
     result.stats.reversals = static_cast<long>(number_or(*stats, "reversals", 0));
     result.stats.rotations = static_cast<long>(number_or(*stats, "rotations", 0));
     result.stats.time_ms = number_or(*stats, "time_ms", 0);
+    result.legs = static_cast<long>(number_or(*stats, "legs", 1));
   }
   if (const Json* used = reader.optional(document, "parameters"); used && used->is_object()) {
     for (const auto& item : used->items()) {

@@ -51,8 +51,9 @@ void set_parameter(PlannerParameters& parameters, const std::string& assignment)
 /// A map file's JSON text for this problem (and parameters, when given).
 std::string map_to_json(const Problem& problem, const PlannerParameters* parameters = nullptr);
 
-/// The result file's JSON text (see README, "Result file"). Non-finite numbers
-/// are written as null: "min_clearance" is null when there are no obstacles.
+/// The result file's JSON text (see README, "Result file"), plus "stats.legs" and
+/// "attempts" (auto mode). Non-finite numbers are written as null:
+/// "min_clearance" is null when there are no obstacles.
 std::string result_to_json(const PlanResult& result);
 
 /// The "path" array of a result file (ours or another planner's). Throws MapError.

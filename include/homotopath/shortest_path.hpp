@@ -1,0 +1,52 @@
+// The exact Euclidean shortest path of a disc robot among circles and rotated
+// rectangles: a tangent visibility graph searched with A*. It is the reference that
+// decides whether a map is solvable and the optimum path lengths are measured against.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "homotopath/problem.hpp"
+
+namespace homotopath {
+
+struct ShortestPathOptions {
+  /// Inflate every obstacle by this much more than the robot radius (world units, >= 0).
+  double extra_clearance = 0;
+  /// Discretisation of the arcs in ShortestPath::polyline (at least one piece per
+  /// quarter turn whatever the value).
+  std::size_t arc_points_per_radian = 16;
+};
+
+struct ShortestPath {
+  bool exists = false;
+  /// Exact length of the path of `vertices` with its arcs; +infinity without a path.
+  double length = std::numeric_limits<double>::infinity();
+  /// start..goal, for pictures and for seeding planners. Each arc is replaced by the
+  /// polygon circumscribed about it, and every point except start and goal is moved
+  /// outwards by a safety margin of 4e-9 of the map size: every piece of the polyline
+  /// stays outside the inflated obstacles, so check_path() accepts it. Its vertices lie
+  /// up to R (1 / cos(d/2) - 1) + margin outside the exact arcs (d: the angle of one piece).
+  std::vector<Vec2d> polyline;
+  /// start, the exact turning points (tangent points and arc ends, on the inflated
+  /// boundaries), goal.
+  std::vector<Vec2d> vertices;
+  std::size_t graph_nodes = 0;  ///< tangent points that are free and inside the bounds
+  /// Free arcs plus the tangent segments whose two ends are free nodes. Segments are
+  /// collision-checked lazily, only when the search would improve a node through them.
+  std::size_t graph_edges = 0;
+  std::size_t segments_checked = 0;  ///< segment collision checks the search made
+};
+
+/// The shortest path for the disc robot of problem.robot_radius: obstacles are inflated
+/// by robot_radius + extra_clearance (a rectangle becomes a rounded rectangle) and the
+/// robot's centre stays inside the bounds. Touching an inflated obstacle is allowed
+/// within a tolerance of 1e-9 of the map size (the larger side of the box holding
+/// start, goal, bounds and inflated obstacles). `exists` is false when the free space
+/// does not connect start and goal, and when start or goal lies inside an inflated
+/// obstacle or outside the bounds. Throws InvalidInput for a negative or non-finite
+/// extra_clearance.
+ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options = {});
+
+}  // namespace homotopath

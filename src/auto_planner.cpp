@@ -1,0 +1,486 @@
+// Auto mode: EHPPM without hand-set parameters.
+//
+// 1. A global route: the exact shortest path among the obstacles inflated by the
+//    robot radius plus a clearance (shortest_path.hpp). No route at clearance 0
+//    means no path exists.
+// 2. Each leg of the route is traced as one EHPPM homotopy curve in a frame where
+//    the leg runs from (0, 0) to (1, 1). The repulsions are chosen so that the
+//    curve passes through the route's points next to the obstacles: on the plane
+//    H1 = 0 the curve is the zero set of
+//      g(x, y) = kappa (x - y) + omega(x, y),   kappa = (m1 - m2) / (1 + m1),
+//      omega = W - Q - (1 - lambda(x, y)) (W(A) - Q),
+//    (eqs. 12, 13 and 30 with A = (0, 0), B = (1, 1)), and omega is linear in the
+//    repulsions p_i, so "the curve passes through P_i" is one linear equation per
+//    obstacle. Signs follow the side on which the route passes each obstacle
+//    (the paper's future work 1).
+// 3. The tracker uses adaptive step control (it never jumps over an obstacle).
+// 4. A leg that fails is split at the middle of its route (an intermediate
+//    target) and both halves are traced again, within the time budget.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "auto_planner.hpp"
+#include "homotopath/obstacle_store.hpp"
+#include "homotopath/path_check.hpp"
+#include "homotopath/shortest_path.hpp"
+
+namespace homotopath {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Clock = std::chrono::steady_clock;
+
+Vec2d sub(Vec2d a, Vec2d b) { return {a.x - b.x, a.y - b.y}; }
+double length(Vec2d a) { return std::hypot(a.x, a.y); }
+
+// The leg frame: a -> (0, 0), b -> (1, 1), a rotation and a uniform scale.
+struct LegFrame {
+  Vec2d origin{};
+  double cos_phi = 1, sin_phi = 0, scale = 1, phi = 0;
+
+  LegFrame(Vec2d a, Vec2d b) : origin(a) {
+    const Vec2d d = sub(b, a);
+    phi = kPi / 4 - std::atan2(d.y, d.x);
+    cos_phi = std::cos(phi);
+    sin_phi = std::sin(phi);
+    scale = std::sqrt(2.0) / length(d);
+  }
+  Vec2d to_leg(Vec2d p) const {
+    const Vec2d d = sub(p, origin);
+    return {(cos_phi * d.x - sin_phi * d.y) * scale, (sin_phi * d.x + cos_phi * d.y) * scale};
+  }
+  Vec2d to_world(Vec2d q) const {
+    const double x = q.x / scale, y = q.y / scale;
+    return {origin.x + cos_phi * x + sin_phi * y, origin.y - sin_phi * x + cos_phi * y};
+  }
+};
+
+// Closest point of a polyline to p.
+Vec2d closest_on_polyline(const std::vector<Vec2d>& line, Vec2d p, double* seg_dir_x = nullptr,
+                          double* seg_dir_y = nullptr) {
+  Vec2d best = line.front();
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec2d a = line[i], ab = sub(line[i + 1], a);
+    const double l2 = ab.x * ab.x + ab.y * ab.y;
+    double t = l2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / l2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    const Vec2d q{a.x + t * ab.x, a.y + t * ab.y};
+    const double d = length(sub(p, q));
+    if (d < best_d) {
+      best_d = d;
+      best = q;
+      if (seg_dir_x) *seg_dir_x = ab.x;
+      if (seg_dir_y) *seg_dir_y = ab.y;
+    }
+  }
+  return best;
+}
+
+// The point at a fraction of the polyline's arc length, and the index of the
+// vertex before it.
+Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::size_t& before) {
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += length(sub(line[i + 1], line[i]));
+  double want = total * fraction;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double l = length(sub(line[i + 1], line[i]));
+    if (want <= l || i + 2 == line.size()) {
+      const double t = l > 0 ? std::clamp(want / l, 0.0, 1.0) : 0;
+      before = i;
+      return {line[i].x + t * (line[i + 1].x - line[i].x), line[i].y + t * (line[i + 1].y - line[i].y)};
+    }
+    want -= l;
+  }
+  before = 0;
+  return line.front();
+}
+
+// Obstacle models in a leg frame (value of Ob_i and the data to build the field).
+struct LegObstacle {
+  bool circle = true;
+  Vec2d c{};
+  double radius = 0, alpha = 0, beta = 0, psi = 0;
+  double ob(Vec2d p, int eta) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    if (circle) return dx * dx + dy * dy - radius * radius;
+    const double u = (dx * std::cos(psi) + dy * std::sin(psi)) / alpha;
+    const double v = (-dx * std::sin(psi) + dy * std::cos(psi)) / beta;
+    return std::pow(u * u, eta) + std::pow(v * v, eta) - 1;
+  }
+  // Distance-like clearance (lower bound for circles, box distance for super-ellipses).
+  double gap(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    if (circle) return std::hypot(dx, dy) - radius;
+    const double u = std::fabs(dx * std::cos(psi) + dy * std::sin(psi)) - alpha;
+    const double v = std::fabs(-dx * std::sin(psi) + dy * std::cos(psi)) - beta;
+    if (u > 0 || v > 0) return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+    return std::max(u, v);
+  }
+};
+
+// Gaussian elimination with partial pivoting; false when singular.
+bool solve_dense(std::vector<double>& m, std::vector<double>& rhs, std::size_t n) {
+  for (std::size_t col = 0; col < n; ++col) {
+    std::size_t piv = col;
+    for (std::size_t r = col + 1; r < n; ++r)
+      if (std::fabs(m[r * n + col]) > std::fabs(m[piv * n + col])) piv = r;
+    if (!(std::fabs(m[piv * n + col]) > 1e-300)) return false;
+    if (piv != col) {
+      for (std::size_t k = 0; k < n; ++k) std::swap(m[col * n + k], m[piv * n + k]);
+      std::swap(rhs[col], rhs[piv]);
+    }
+    for (std::size_t r = col + 1; r < n; ++r) {
+      const double f = m[r * n + col] / m[col * n + col];
+      if (f == 0) continue;
+      for (std::size_t k = col; k < n; ++k) m[r * n + k] -= f * m[col * n + k];
+      rhs[r] -= f * rhs[col];
+    }
+  }
+  for (std::size_t i = n; i-- > 0;) {
+    double s = rhs[i];
+    for (std::size_t k = i + 1; k < n; ++k) s -= m[i * n + k] * rhs[k];
+    rhs[i] = s / m[i * n + i];
+    if (!std::isfinite(rhs[i])) return false;
+  }
+  return true;
+}
+
+struct LegOutcome {
+  TrackStatus status = TrackStatus::tracking;
+  std::vector<Vec2d> path;       // world units, a .. b
+  std::vector<double> lambda;
+  PlanStats stats;
+};
+
+class AutoPlanner {
+ public:
+  AutoPlanner(const Problem& p, const PlannerParameters& k, const PlanOptions& o, PlanResult& r)
+      : problem_(p), params_(k), options_(o), result_(r), begin_(Clock::now()) {
+    if (o.time_limit_s > 0)
+      deadline_ = begin_ + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(o.time_limit_s));
+    else
+      deadline_ = Clock::time_point::max();
+  }
+
+  void run();
+
+ private:
+  bool out_of_time() const { return Clock::now() > deadline_; }
+  LegOutcome trace_leg(const std::vector<Vec2d>& route, bool weak) const;
+  void note(const std::string& what, PlanReason reason, const PlanStats& s);
+
+  const Problem& problem_;
+  const PlannerParameters& params_;
+  const PlanOptions& options_;
+  PlanResult& result_;
+  Clock::time_point begin_, deadline_;
+};
+
+void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanStats& s) {
+  PlanAttempt a;
+  a.what = what;
+  a.reason = reason;
+  a.steps = s.steps;
+  a.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin_).count();
+  result_.attempts.push_back(a);
+}
+
+LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak) const {
+  const Vec2d a = route.front(), b = route.back();
+  const LegFrame frame(a, b);
+  const double m1 = params_.m1, m2 = params_.m2;
+  const double kappa = (m1 - m2) / (1 + m1);
+  const int eta = params_.eta;
+
+  // Models and route in the leg frame.
+  std::vector<LegObstacle> obs;
+  obs.reserve(result_.model.size());
+  std::size_t circles = 0;
+  for (const ModelObstacle& m : result_.model) {
+    LegObstacle o;
+    o.circle = m.shape == ObstacleShape::circle;
+    o.c = frame.to_leg(m.center);
+    o.radius = m.radius * frame.scale;
+    o.alpha = m.alpha * frame.scale;
+    o.beta = m.beta * frame.scale;
+    o.psi = m.angle_deg * kPi / 180 + frame.phi;
+    circles += o.circle;
+    obs.push_back(o);
+  }
+  std::vector<Vec2d> leg_route;
+  leg_route.reserve(route.size());
+  for (const Vec2d& q : route) leg_route.push_back(frame.to_leg(q));
+
+  // Signs from the side of the route each obstacle lies on, and the route point
+  // next to it.
+  const std::size_t n = obs.size();
+  std::vector<double> sign(n), p(n, 0), gap(n);
+  std::vector<Vec2d> near(n);
+  std::vector<char> active(n, 0);
+  const Vec2d A{0, 0}, B{1, 1};
+  const auto phi = [&](std::size_t j, Vec2d q) {
+    const double lam = (q.y + m1 * q.x) / (1 + m1);
+    const double ob_b = 1 / obs[j].ob(B, eta);
+    return 1 / obs[j].ob(q, eta) - ob_b - (1 - lam) * (1 / obs[j].ob(A, eta) - ob_b);
+  };
+  for (std::size_t j = 0; j < n; ++j) {
+    double dx = 1, dy = 1;
+    near[j] = closest_on_polyline(leg_route, obs[j].c, &dx, &dy);
+    const double cr = dx * (obs[j].c.y - near[j].y) - dy * (obs[j].c.x - near[j].x);
+    // Centre on the left of the route: the curve must pass on its right (d < 0).
+    const double d_required = cr > 0 ? -1 : 1;
+    sign[j] = (kappa > 0 ? 1 : -1) * d_required;
+    gap[j] = std::max(obs[j].gap(near[j]), 1e-9);
+    // A weak repulsion: it moves the curve at the route by a twentieth of the gap
+    // (at most 0.01 of the leg), enough to keep it out of the obstacle.
+    const double ob_near = std::max(obs[j].ob(near[j], eta), 1e-300);
+    const double offset = std::min(0.05 * gap[j], 0.01) * (weak ? 0.1 : 1.0);
+    p[j] = sign[j] * std::fabs(kappa) * std::sqrt(2.0) * offset * ob_near;
+    active[j] = !weak && gap[j] < 0.3;
+  }
+  // Repulsions that put the curve through the route point next to each active
+  // obstacle: g(P_i) = 0 is linear in p (least squares, each equation scaled to
+  // unit size); the inactive obstacles keep their weak repulsion.
+  std::vector<Vec2d> samples;
+  for (std::size_t j = 0; j < n; ++j)
+    if (active[j]) samples.push_back(near[j]);
+  for (int round = 0; round < 6 && !weak && !samples.empty(); ++round) {
+    std::vector<std::size_t> idx;
+    for (std::size_t j = 0; j < n; ++j)
+      if (active[j]) idx.push_back(j);
+    const std::size_t na = idx.size();
+    if (na == 0) break;
+    std::vector<double> ata(na * na, 0), atb(na, 0), row(na);
+    for (const Vec2d& q : samples) {
+      double rhs = kappa * (q.y - q.x);
+      for (std::size_t j = 0; j < n; ++j)
+        if (!active[j]) rhs -= p[j] * phi(j, q);
+      double size = 0;
+      for (std::size_t c = 0; c < na; ++c) {
+        row[c] = phi(idx[c], q);
+        size += row[c] * row[c];
+      }
+      const double w = 1 / std::sqrt(size + 1e-300);
+      for (std::size_t r = 0; r < na; ++r) {
+        atb[r] += w * w * row[r] * rhs;
+        for (std::size_t c = 0; c < na; ++c) ata[r * na + c] += w * w * row[r] * row[c];
+      }
+    }
+    double trace = 0;
+    for (std::size_t r = 0; r < na; ++r) trace += ata[r * na + r];
+    for (std::size_t r = 0; r < na; ++r) ata[r * na + r] += 1e-9 * trace / na + 1e-300;
+    if (!solve_dense(ata, atb, na)) {
+      for (std::size_t j : idx) active[j] = 0;
+      break;
+    }
+    bool all_good = true;
+    for (std::size_t c = 0; c < na; ++c) {
+      const std::size_t j = idx[c];
+      if (atb[c] * sign[j] > 0) {
+        p[j] = atb[c];
+      } else {
+        active[j] = 0;  // the wrong side: keep the weak repulsion of that sign
+        all_good = false;
+      }
+    }
+    if (all_good) break;
+  }
+
+  // Build the leg's field and trace.
+  ObstacleStore<double> store(circles, n - circles);
+  ObstacleField<double> field = store.field(eta);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (obs[j].circle)
+      field.add_circle(obs[j].c.x, obs[j].c.y, obs[j].radius, p[j]);
+    else
+      field.add_super_ellipse(obs[j].c.x, obs[j].c.y, obs[j].alpha, obs[j].beta, obs[j].psi, p[j]);
+  }
+  const HomotopySystem<double> system(field, A, B, m1, m2);
+  TrackerOptions<double> to;
+  to.step_control = StepControl::adaptive;
+  to.r0 = params_.r0;
+  to.r_max = 0.05;
+  // A curve that needs steps below 1e-4 of the leg hugs an obstacle: splitting
+  // the leg is cheaper than following it.
+  to.r_min = 1e-4;
+  to.tolerance = 1e-9;
+  to.max_newton = 8;
+  to.rotation_deg = params_.rotation_deg;
+  to.reversal_angle_deg = params_.reversal_angle_deg;
+  to.max_steps = params_.max_steps;
+  Workspace<double> ws;
+  if (problem_.bounds) {
+    const Bounds& bd = *problem_.bounds;
+    const Vec2d corners[4] = {bd.min, {bd.max.x, bd.min.y}, bd.max, {bd.min.x, bd.max.y}};
+    ws = {1e300, 1e300, -1e300, -1e300};
+    for (const Vec2d& c : corners) {
+      const Vec2d q = frame.to_leg(c);
+      ws = {std::min(ws.x_min, q.x), std::min(ws.y_min, q.y), std::max(ws.x_max, q.x),
+            std::max(ws.y_max, q.y)};
+    }
+  }
+  LegOutcome out;
+  SphereTracker<double> tracker(system, to, ws);
+  out.path.push_back(a);
+  out.lambda.push_back(0);
+  TrackStatus status = tracker.state().status;
+  StepRecord<double> rec;
+  // A curve that wanders off the route will not come back soon: stop it once it
+  // is three times as long as the route (or after kMaxLegSteps).
+  double route_length = 0, traced = 0;
+  for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
+    route_length += length(sub(leg_route[i + 1], leg_route[i]));
+  const double length_budget = 3 * route_length + 0.2;
+  constexpr long kMaxLegSteps = 20000;
+  Vec2d last{0, 0};
+  while (status == TrackStatus::tracking) {
+    if (traced > length_budget || tracker.state().steps >= kMaxLegSteps) {
+      status = TrackStatus::max_steps;
+      break;
+    }
+    if ((tracker.state().steps & 31) == 0 && out_of_time()) {
+      tracker.stop();
+      status = tracker.state().status;
+      break;
+    }
+    status = tracker.step(&rec);
+    if (rec.step == 0) break;
+    if (rec.accepted) {
+      const Point3<double>& q = tracker.state().point;
+      traced += length(sub({q.x, q.y}, last));
+      last = {q.x, q.y};
+      out.path.push_back(frame.to_world({q.x, q.y}));
+      out.lambda.push_back(q.lambda);
+    }
+  }
+  if (status == TrackStatus::success) out.path.back() = b;
+  const TrackerState<double>& s = tracker.state();
+  out.status = status;
+  out.stats.steps = s.steps;
+  out.stats.newton_iterations = s.newton_iterations;
+  out.stats.reversals = s.reversals;
+  out.stats.rotations = s.rotations;
+  return out;
+}
+
+void AutoPlanner::run() {
+  // The route, with as much clearance as the map allows.
+  const double scale = result_.normalisation.scale;
+  ShortestPath route;
+  for (double clearance : {params_.clearance, params_.clearance * 0.25, params_.clearance * 0.05}) {
+    ShortestPathOptions so;
+    so.extra_clearance = clearance / scale;
+    route = shortest_path(problem_, so);
+    if (route.exists) break;
+    if (out_of_time()) break;
+  }
+  if (!route.exists) {
+    ShortestPathOptions so;
+    const ShortestPath exact = shortest_path(problem_, so);
+    if (!exact.exists) {
+      result_.reason = PlanReason::no_path_exists;
+      result_.detail = "the free space does not connect start and goal";
+      return;
+    }
+    route = exact;
+  }
+
+  // Legs to trace, front first. A failed leg is split at the middle of its route.
+  struct Leg {
+    std::vector<Vec2d> route;
+    int depth = 0;
+  };
+  std::vector<Leg> todo{{route.polyline, 0}};
+  std::vector<LegOutcome> done;
+  constexpr int kMaxDepth = 8;
+  while (!todo.empty()) {
+    if (out_of_time()) {
+      result_.reason = PlanReason::time_limit;
+      result_.detail = "the time budget ran out after " + std::to_string(done.size()) + " legs";
+      return;
+    }
+    Leg leg = std::move(todo.back());
+    todo.pop_back();
+    const bool straight = leg.route.size() <= 2;
+    LegOutcome o = trace_leg(leg.route, false);
+    bool ok = o.status == TrackStatus::success;
+    if (ok) {
+      Problem one = problem_;
+      one.start = o.path.front();
+      one.goal = o.path.back();
+      ok = check_path(one, o.path).ok;
+      if (!ok) o.status = TrackStatus::collision;
+    }
+    if (!ok && straight) {
+      // A straight stretch of the route: a weak field keeps the curve on it.
+      o = trace_leg(leg.route, true);
+      ok = o.status == TrackStatus::success;
+      if (ok) {
+        Problem one = problem_;
+        one.start = o.path.front();
+        one.goal = o.path.back();
+        ok = check_path(one, o.path).ok;
+        if (!ok) o.status = TrackStatus::collision;
+      }
+    }
+    note("leg " + std::to_string(done.size()) + " depth " + std::to_string(leg.depth),
+         ok ? PlanReason::goal_reached : reason_for(o.status), o.stats);
+    result_.stats.steps += o.stats.steps;
+    result_.stats.newton_iterations += o.stats.newton_iterations;
+    result_.stats.reversals += o.stats.reversals;
+    result_.stats.rotations += o.stats.rotations;
+    if (ok) {
+      done.push_back(std::move(o));
+      continue;
+    }
+    if (leg.depth >= kMaxDepth || straight) {
+      result_.reason = reason_for(o.status);
+      result_.detail = "a leg of the route failed after " + std::to_string(leg.depth) + " splits";
+      result_.path = o.path;
+      result_.lambda = o.lambda;
+      return;
+    }
+    // Split at the middle: an intermediate target on the route.
+    std::size_t before = 0;
+    const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
+    Leg first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1}, leg.depth + 1};
+    first.route.push_back(mid);
+    Leg second{{mid}, leg.depth + 1};
+    second.route.insert(second.route.end(), leg.route.begin() + static_cast<long>(before) + 1,
+                        leg.route.end());
+    todo.push_back(std::move(second));
+    todo.push_back(std::move(first));
+  }
+
+  // Join the legs.
+  result_.path.clear();
+  result_.lambda.clear();
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    const std::size_t skip = i == 0 ? 0 : 1;  // the shared target
+    result_.path.insert(result_.path.end(), done[i].path.begin() + static_cast<long>(skip),
+                        done[i].path.end());
+    result_.lambda.insert(result_.lambda.end(), done[i].lambda.begin() + static_cast<long>(skip),
+                          done[i].lambda.end());
+  }
+  result_.path.front() = problem_.start;
+  result_.path.back() = problem_.goal;
+  result_.legs = static_cast<long>(done.size());
+  result_.reason = PlanReason::goal_reached;
+}
+
+}  // namespace
+
+void plan_auto(const Problem& problem, const PlannerParameters& parameters,
+               const PlanOptions& options, PlanResult& result) {
+  AutoPlanner planner(problem, parameters, options, result);
+  planner.run();
+}
+
+}  // namespace homotopath

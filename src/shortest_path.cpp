@@ -1,0 +1,822 @@
+#include "homotopath/shortest_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "homotopath/path_check.hpp"
+
+namespace homotopath {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2 * kPi;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A segment or arc may reach this far (times the map size) into an inflated obstacle
+// and still count as touching it; tangent points are computed to about 1e-16.
+constexpr double kRelativeTolerance = 1e-9;
+// The polyline keeps this many tolerances outside the inflated obstacles, so that
+// check_path(), which has no tolerance, sees a non-negative clearance.
+constexpr double kPolylineMarginInTolerances = 4;
+// A tangent point this close (radians) past the end of a corner's quarter arc is
+// still on it: the sides of a rounded rectangle touch its corners exactly there.
+constexpr double kQuadrantSlack = 1e-9;
+// An arc piece never turns more than this in the polyline (its vertices bulge out).
+constexpr double kMaxPieceAngle = kPi / 4;
+// Doublings of an arc's pieces when its polygon clips a neighbour or leaves the bounds.
+constexpr int kMaxArcRefinements = 8;
+constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
+
+Vec2d add(Vec2d a, Vec2d b) {
+  return {a.x + b.x, a.y + b.y};
+}
+Vec2d sub(Vec2d a, Vec2d b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Vec2d scaled(Vec2d a, double s) {
+  return {a.x * s, a.y * s};
+}
+double dot_product(Vec2d a, Vec2d b) {
+  return a.x * b.x + a.y * b.y;
+}
+double length_of(Vec2d a) {
+  return std::sqrt(dot_product(a, a));
+}
+double distance_between(Vec2d a, Vec2d b) {
+  return length_of(sub(a, b));
+}
+Vec2d unit_at(double angle) {
+  return {std::cos(angle), std::sin(angle)};
+}
+double angle_of(Vec2d a) {
+  return std::atan2(a.y, a.x);
+}
+
+// The angle in [0, 2 pi).
+double wrapped(double angle) {
+  double a = std::fmod(angle, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  return a >= kTwoPi ? 0 : a;
+}
+
+struct Box {
+  Vec2d lo{kInfinity, kInfinity};
+  Vec2d hi{-kInfinity, -kInfinity};
+
+  void include(Vec2d p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  void include(const Box& b) {
+    include(b.lo);
+    include(b.hi);
+  }
+  Box padded(double margin) const {
+    return {{lo.x - margin, lo.y - margin}, {hi.x + margin, hi.y + margin}};
+  }
+};
+
+// A rectangle's frame: its centre, unit axes along width and height, half sizes.
+struct RectangleFrame {
+  Vec2d center, axis_u, axis_v;
+  double half_width, half_height;
+
+  explicit RectangleFrame(const Obstacle& o)
+      : center(o.center),
+        axis_u(unit_at(o.angle_deg * kPi / 180)),
+        axis_v{-axis_u.y, axis_u.x},
+        half_width(o.size.x / 2),
+        half_height(o.size.y / 2) {}
+  // The corner on the sides sign_u, sign_v (each +1 or -1).
+  Vec2d corner(int sign_u, int sign_v) const {
+    return add(center,
+               add(scaled(axis_u, sign_u * half_width), scaled(axis_v, sign_v * half_height)));
+  }
+};
+
+struct InflatedObstacle {
+  const Obstacle* shape = nullptr;
+  double inflation = 0;  // robot radius + extra clearance
+  Box box;               // of the inflated shape
+};
+
+// A uniform grid of obstacle indices, each listed in every cell its (padded) box touches.
+class ObstacleGrid {
+ public:
+  ObstacleGrid(const std::vector<InflatedObstacle>& obstacles, const Box& extent, double pad)
+      : origin_(extent.lo), last_visit_(obstacles.size(), 0) {
+    const double width = extent.hi.x - extent.lo.x, height = extent.hi.y - extent.lo.y;
+    // About two cells per obstacle: few obstacles per cell, short walks along segments.
+    const double cells = std::max(1.0, 2.0 * static_cast<double>(obstacles.size()));
+    cell_size_ =
+        std::max({std::sqrt(width * height / cells), width / kMaxCells, height / kMaxCells});
+    if (!(cell_size_ > 0)) cell_size_ = std::max({width, height, 1.0});
+    columns_ = std::clamp(static_cast<int>(std::ceil(width / cell_size_)), 1, kMaxCells);
+    rows_ = std::clamp(static_cast<int>(std::ceil(height / cell_size_)), 1, kMaxCells);
+    std::vector<int> x0(obstacles.size()), x1(obstacles.size()), y0(obstacles.size()),
+        y1(obstacles.size());
+    cell_begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const Box b = obstacles[k].box.padded(pad);
+      x0[k] = column(b.lo.x);
+      x1[k] = column(b.hi.x);
+      y0[k] = row(b.lo.y);
+      y1[k] = row(b.hi.y);
+      for (int y = y0[k]; y <= y1[k]; ++y)
+        for (int x = x0[k]; x <= x1[k]; ++x) ++cell_begin_[cell_index(x, y) + 1];
+    }
+    for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
+    items_.resize(cell_begin_.back());
+    std::vector<std::uint32_t> fill(cell_begin_.begin(), cell_begin_.end() - 1);
+    for (std::size_t k = 0; k < obstacles.size(); ++k)
+      for (int y = y0[k]; y <= y1[k]; ++y)
+        for (int x = x0[k]; x <= x1[k]; ++x)
+          items_[fill[cell_index(x, y)]++] = static_cast<std::uint32_t>(k);
+  }
+
+  // Calls hit(k) for the obstacles listed in p's cell; true as soon as one returns true.
+  template <class Hit>
+  bool any_at_point(Vec2d p, Hit&& hit) const {
+    const std::size_t c = cell_index(column(p.x), row(p.y));
+    for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i)
+      if (hit(items_[i])) return true;
+    return false;
+  }
+
+  // Calls hit(k) once for each obstacle listed in a cell the segment crosses, walking
+  // from a to b (a grid walk after Amanatides and Woo); true as soon as one returns true.
+  template <class Hit>
+  bool any_along_segment(Vec2d a, Vec2d b, Hit&& hit) {
+    ++visit_;
+    int x = column(a.x), y = row(a.y);
+    const int end_x = column(b.x), end_y = row(b.y);
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+    const double delta_x = dx != 0 ? cell_size_ / std::fabs(dx) : kInfinity;
+    const double delta_y = dy != 0 ? cell_size_ / std::fabs(dy) : kInfinity;
+    double next_x =
+        dx != 0 ? (origin_.x + (x + (dx > 0 ? 1 : 0)) * cell_size_ - a.x) / dx : kInfinity;
+    double next_y =
+        dy != 0 ? (origin_.y + (y + (dy > 0 ? 1 : 0)) * cell_size_ - a.y) / dy : kInfinity;
+    // Rounding may step past the last cell: never walk more cells than the two spans.
+    for (int steps = std::abs(end_x - x) + std::abs(end_y - y); steps >= 0; --steps) {
+      const std::size_t c = cell_index(x, y);
+      for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
+        const std::uint32_t k = items_[i];
+        if (last_visit_[k] == visit_) continue;
+        last_visit_[k] = visit_;
+        if (hit(k)) return true;
+      }
+      if (next_x < next_y) {
+        x = std::clamp(x + step_x, 0, columns_ - 1);
+        next_x += delta_x;
+      } else {
+        y = std::clamp(y + step_y, 0, rows_ - 1);
+        next_y += delta_y;
+      }
+    }
+    return false;
+  }
+
+  // Calls visit(k) once for each obstacle listed in a cell the box touches.
+  template <class Visit>
+  void for_each_in_box(const Box& box, Visit&& visit) {
+    ++visit_;
+    for (int y = row(box.lo.y); y <= row(box.hi.y); ++y)
+      for (int x = column(box.lo.x); x <= column(box.hi.x); ++x) {
+        const std::size_t c = cell_index(x, y);
+        for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
+          const std::uint32_t k = items_[i];
+          if (last_visit_[k] == visit_) continue;
+          last_visit_[k] = visit_;
+          visit(k);
+        }
+      }
+  }
+
+ private:
+  static constexpr int kMaxCells = 1024;  // per side
+
+  int column(double x) const { return to_cell((x - origin_.x) / cell_size_, columns_); }
+  int row(double y) const { return to_cell((y - origin_.y) / cell_size_, rows_); }
+  static int to_cell(double t, int count) {
+    return static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(count - 1)));
+  }
+  std::size_t cell_index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(columns_) +
+           static_cast<std::size_t>(x);
+  }
+
+  Vec2d origin_;
+  double cell_size_ = 1;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::uint32_t> cell_begin_, items_;
+  std::vector<std::uint32_t> last_visit_;
+  std::uint32_t visit_ = 0;
+};
+
+// A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
+// an inflated rectangle (radius 0 when nothing inflates it: a plain corner point).
+struct Disc {
+  Vec2d center{};
+  double radius = 0;
+  std::size_t obstacle = 0;
+  // The part of the circle on its own obstacle's boundary, ccw from arc_begin: the
+  // whole circle, or a corner's outer quarter.
+  double arc_begin = 0;
+  double arc_span = kTwoPi;
+  Vec2d quarter_first{}, quarter_second{};  // corners: the quarter is where both dots are >= 0
+  Vec2d outward{};  // corner points: the diagonal direction away from the rectangle
+  bool fully_blocked = false;
+  // [begin, begin + span) angle ranges of the circle inside other obstacles.
+  std::vector<std::pair<double, double>> blocked;
+  std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
+};
+
+constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
+
+// A tangent point, a corner point or an endpoint. A tangent point has one segment, its
+// tangent, and up to two arcs; the others ("hubs") have lists of segments.
+struct Node {
+  Vec2d position{};
+  std::int32_t disc = -1;  // -1 for start and goal
+  double angle = 0;        // of position on its disc
+  std::int32_t hub = -1;   // index into the hubs' segment lists
+  std::uint32_t segment = kNoEdge;
+  std::uint32_t arcs[2] = {kNoEdge, kNoEdge};
+};
+
+enum class EdgeState : std::uint8_t { unchecked, free, blocked };
+
+// A straight segment, or an arc that runs ccw from `from` to `to` (small: there are
+// hundreds of thousands).
+struct Edge {
+  std::uint32_t from = 0, to = 0;
+  double length = 0;
+  std::int32_t disc = -1;  // -1 for a straight segment, else the circle of the arc
+  EdgeState state = EdgeState::unchecked;
+};
+
+void add_line_crossings(Vec2d center, double radius, Vec2d point, Vec2d direction,
+                        std::vector<double>& angles) {
+  const Vec2d w = sub(point, center);
+  const double half_b = dot_product(w, direction);
+  const double discriminant = half_b * half_b - (dot_product(w, w) - radius * radius);
+  if (discriminant < 0) return;
+  const double root = std::sqrt(discriminant);
+  for (const double t : {-half_b - root, -half_b + root})
+    angles.push_back(wrapped(angle_of(add(w, scaled(direction, t)))));
+}
+
+void add_circle_crossings(Vec2d center, double radius, Vec2d other_center, double other_radius,
+                          std::vector<double>& angles) {
+  const Vec2d offset = sub(other_center, center);
+  const double d = length_of(offset);
+  if (!(d > 0) || d > radius + other_radius || d < std::fabs(radius - other_radius)) return;
+  const double cosine = (radius * radius + d * d - other_radius * other_radius) / (2 * radius * d);
+  const double half_angle = std::acos(std::clamp(cosine, -1.0, 1.0));
+  const double direction = angle_of(offset);
+  angles.push_back(wrapped(direction - half_angle));
+  angles.push_back(wrapped(direction + half_angle));
+}
+
+class ShortestPathSolver {
+ public:
+  ShortestPathSolver(const Problem& problem, const ShortestPathOptions& options)
+      : problem_(problem),
+        options_(options),
+        inflation_(problem.robot_radius + options.extra_clearance),
+        obstacles_(inflate(problem, inflation_)),
+        tolerance_(kRelativeTolerance * map_size(problem, obstacles_)),
+        margin_(kPolylineMarginInTolerances * tolerance_),
+        grid_(obstacles_, map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_),
+              2 * margin_) {}
+
+  ShortestPath solve() {
+    ShortestPath result;
+    const Vec2d start = problem_.start, goal = problem_.goal;
+    if (!point_is_free(start) || !point_is_free(goal)) return result;
+    if (!segment_is_blocked(start, goal, tolerance_)) {
+      result.exists = true;
+      result.length = distance_between(start, goal);
+      result.polyline = result.vertices = {start, goal};
+      return result;
+    }
+    add_hub(start, -1);
+    add_hub(goal, -1);
+    build_discs();
+    // Up to 4 common tangents per pair: reserve, so that big maps are not copied around.
+    const std::size_t pairs = discs_.size() * (discs_.size() + 3) / 2;
+    nodes_.reserve(std::min<std::size_t>(2 * pairs + 2, std::size_t{1} << 22));
+    edges_.reserve(std::min<std::size_t>(3 * pairs, std::size_t{1} << 22));
+    for (const std::uint32_t endpoint : {kStart, kGoal})
+      for (std::size_t j = 0; j < discs_.size(); ++j) add_tangents(endpoint, j);
+    search();
+    result.graph_nodes = nodes_.size() - 2;
+    result.graph_edges = edges_.size();
+    result.segments_checked = segments_checked_;
+    if (!(distance_[kGoal] < kInfinity)) return result;
+    result.exists = true;
+    result.length = distance_[kGoal];
+    trace_back(result);
+    return result;
+  }
+
+ private:
+  static constexpr std::uint32_t kStart = 0, kGoal = 1;
+
+  static std::vector<InflatedObstacle> inflate(const Problem& problem, double inflation) {
+    std::vector<InflatedObstacle> inflated;
+    inflated.reserve(problem.obstacles.size());
+    for (const Obstacle& o : problem.obstacles) {
+      InflatedObstacle io;
+      io.shape = &o;
+      io.inflation = inflation;
+      if (o.shape == ObstacleShape::circle) {
+        const double r = o.radius + inflation;
+        io.box = {{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}};
+      } else {
+        const RectangleFrame f(o);
+        for (int su = -1; su <= 1; su += 2)
+          for (int sv = -1; sv <= 1; sv += 2) io.box.include(f.corner(su, sv));
+        io.box = io.box.padded(inflation);
+      }
+      inflated.push_back(io);
+    }
+    return inflated;
+  }
+
+  static Box map_extent(const Problem& problem, const std::vector<InflatedObstacle>& obstacles) {
+    Box extent;
+    extent.include(problem.start);
+    extent.include(problem.goal);
+    if (problem.bounds) {
+      extent.include(problem.bounds->min);
+      extent.include(problem.bounds->max);
+    }
+    for (const InflatedObstacle& o : obstacles) extent.include(o.box);
+    return extent;
+  }
+
+  static double map_size(const Problem& problem, const std::vector<InflatedObstacle>& obstacles) {
+    const Box e = map_extent(problem, obstacles);
+    return std::max(e.hi.x - e.lo.x, e.hi.y - e.lo.y);
+  }
+
+  bool inside_bounds(Vec2d p) const {
+    if (!problem_.bounds) return true;
+    const Bounds& b = *problem_.bounds;
+    return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y;
+  }
+
+  // Strictly inside the inflated obstacle k, deeper than `slack`.
+  bool point_in_obstacle(Vec2d p, std::size_t k, double slack) const {
+    return point_distance(p, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
+  }
+
+  bool point_is_free(Vec2d p) const {
+    return inside_bounds(p) && !grid_.any_at_point(p, [&](std::uint32_t k) {
+      return point_in_obstacle(p, k, tolerance_);
+    });
+  }
+
+  // The segment enters some inflated obstacle deeper than `slack`.
+  bool segment_is_blocked(Vec2d a, Vec2d b, double slack) {
+    return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
+      return segment_distance(a, b, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
+    });
+  }
+
+  void build_discs() {
+    for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+      const Obstacle& o = *obstacles_[k].shape;
+      if (o.shape == ObstacleShape::circle) {
+        Disc d;
+        d.center = o.center;
+        d.radius = o.radius + inflation_;
+        d.obstacle = k;
+        discs_.push_back(d);
+        continue;
+      }
+      const RectangleFrame f(o);
+      const double frame_angle = o.angle_deg * kPi / 180;
+      // Corners ccw from (+u, +v); each one's outer quarter starts a quarter turn later.
+      const int signs[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+      for (int c = 0; c < 4; ++c) {
+        Disc d;
+        d.center = f.corner(signs[c][0], signs[c][1]);
+        d.radius = inflation_;
+        d.obstacle = k;
+        d.arc_begin = wrapped(frame_angle + c * kPi / 2);
+        d.arc_span = kPi / 2;
+        d.quarter_first = unit_at(d.arc_begin);
+        d.quarter_second = unit_at(d.arc_begin + kPi / 2);
+        d.outward = unit_at(frame_angle + c * kPi / 2 + kPi / 4);
+        discs_.push_back(d);
+      }
+    }
+    on_disc_.resize(discs_.size());
+    for (Disc& d : discs_) {
+      if (d.radius > 0) {
+        find_blocked_arcs(d);
+      } else if (point_is_free(d.center)) {
+        d.point_node = add_hub(d.center, static_cast<std::int32_t>(&d - discs_.data()));
+      } else {
+        d.fully_blocked = true;
+      }
+    }
+  }
+
+  // The parts of the disc's circle inside other inflated obstacles: cut the circle where
+  // it crosses their boundaries and test the middle of every piece.
+  void find_blocked_arcs(Disc& disc) {
+    Box reach;
+    reach.include(disc.center);
+    reach = reach.padded(disc.radius);
+    std::vector<double> cuts;
+    grid_.for_each_in_box(reach, [&](std::uint32_t k) {
+      if (k == disc.obstacle || disc.fully_blocked) return;
+      const Obstacle& o = *obstacles_[k].shape;
+      const double inflation = obstacles_[k].inflation;
+      if (point_distance(disc.center, o) >= disc.radius + inflation - tolerance_) return;
+      cuts.clear();
+      if (o.shape == ObstacleShape::circle) {
+        add_circle_crossings(disc.center, disc.radius, o.center, o.radius + inflation, cuts);
+      } else {
+        const RectangleFrame f(o);
+        const double side_u = f.half_width + inflation, side_v = f.half_height + inflation;
+        for (int s = -1; s <= 1; s += 2) {
+          add_line_crossings(disc.center, disc.radius, add(f.center, scaled(f.axis_u, s * side_u)),
+                             f.axis_v, cuts);
+          add_line_crossings(disc.center, disc.radius, add(f.center, scaled(f.axis_v, s * side_v)),
+                             f.axis_u, cuts);
+          for (int t = -1; t <= 1; t += 2)
+            if (inflation > 0)
+              add_circle_crossings(disc.center, disc.radius, f.corner(s, t), inflation, cuts);
+        }
+      }
+      const auto inside_at = [&](double angle) {
+        return point_in_obstacle(add(disc.center, scaled(unit_at(angle), disc.radius)), k,
+                                 tolerance_);
+      };
+      if (cuts.empty()) {
+        if (inside_at(0)) disc.fully_blocked = true;
+        return;
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (std::size_t i = 0; i < cuts.size(); ++i) {
+        const double begin = cuts[i];
+        const double end = i + 1 < cuts.size() ? cuts[i + 1] : cuts[0] + kTwoPi;
+        if (end > begin && inside_at((begin + end) / 2))
+          disc.blocked.push_back({begin, end - begin});
+      }
+    });
+  }
+
+  std::uint32_t add_node(const Node& node) {
+    const auto index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(node);
+    distance_.push_back(kInfinity);
+    via_edge_.push_back(kNoEdge);
+    settled_.push_back(0);
+    if (node.disc >= 0 && node.hub < 0)
+      on_disc_[static_cast<std::size_t>(node.disc)].push_back(index);
+    return index;
+  }
+
+  // Start, goal and corner points: nodes with any number of segments.
+  std::uint32_t add_hub(Vec2d position, std::int32_t disc) {
+    Node node;
+    node.position = position;
+    node.disc = disc;
+    node.hub = static_cast<std::int32_t>(hub_segments_.size());
+    hub_segments_.emplace_back();
+    return add_node(node);
+  }
+
+  // Whether a tangent touching disc j in the unit direction `normal` from its centre
+  // touches it on the free boundary (not inside an obstacle, on a corner's quarter,
+  // inside the bounds).
+  bool tangent_point_is_free(std::size_t j, Vec2d normal) const {
+    const Disc& disc = discs_[j];
+    if (disc.radius == 0) return disc.point_node != kNoNode;
+    if (disc.arc_span < kTwoPi && (dot_product(normal, disc.quarter_first) < -kQuadrantSlack ||
+                                   dot_product(normal, disc.quarter_second) < -kQuadrantSlack))
+      return false;
+    return point_is_free(add(disc.center, scaled(normal, disc.radius)));
+  }
+
+  std::uint32_t tangent_node(std::size_t j, Vec2d normal) {
+    const Disc& disc = discs_[j];
+    if (disc.radius == 0) return disc.point_node;
+    Node node;
+    node.position = add(disc.center, scaled(normal, disc.radius));
+    node.disc = static_cast<std::int32_t>(j);
+    node.angle = wrapped(angle_of(normal));
+    return add_node(node);
+  }
+
+  void attach(std::uint32_t n, std::uint32_t edge) {
+    Node& node = nodes_[n];
+    if (node.hub >= 0)
+      hub_segments_[static_cast<std::size_t>(node.hub)].push_back(edge);
+    else
+      node.segment = edge;
+  }
+
+  void add_segment(std::uint32_t a, std::uint32_t b) {
+    Edge e;
+    e.from = a;
+    e.to = b;
+    e.length = distance_between(nodes_[a].position, nodes_[b].position);
+    edges_.push_back(e);
+    attach(a, static_cast<std::uint32_t>(edges_.size() - 1));
+    attach(b, static_cast<std::uint32_t>(edges_.size() - 1));
+  }
+
+  // The two tangents from a free point (start or goal) to disc j.
+  void add_tangents(std::uint32_t endpoint, std::size_t j) {
+    const Disc& disc = discs_[j];
+    if (disc.fully_blocked) return;
+    if (disc.radius == 0) {
+      if (disc.point_node != kNoNode) add_segment(endpoint, disc.point_node);
+      return;
+    }
+    const Vec2d offset = sub(nodes_[endpoint].position, disc.center);
+    const double d = length_of(offset);
+    if (!(d > 0)) return;
+    // The tangent point's direction n from the centre satisfies n . offset = radius.
+    const double along = std::min(1.0, disc.radius / d), across = std::sqrt(1 - along * along);
+    const Vec2d u = scaled(offset, 1 / d), v{-u.y, u.x};
+    for (const double side : {-1.0, 1.0}) {
+      const Vec2d normal = add(scaled(u, along), scaled(v, side * across));
+      if (tangent_point_is_free(j, normal)) add_segment(endpoint, tangent_node(j, normal));
+      if (across == 0) break;
+    }
+  }
+
+  // The outer and inner common tangents of discs i and j.
+  void add_bitangents(std::size_t i, std::size_t j) {
+    const Disc& a = discs_[i];
+    const Disc& b = discs_[j];
+    if (a.fully_blocked || b.fully_blocked) return;
+    if (a.radius == 0 && b.radius == 0) {
+      add_segment(a.point_node, b.point_node);
+      return;
+    }
+    const Vec2d offset = sub(b.center, a.center);
+    const double d = length_of(offset);
+    if (!(d > 0)) return;
+    const Vec2d u = scaled(offset, 1 / d), v{-u.y, u.x};
+    // A point disc has one tangent pair only: outer and inner coincide.
+    const int kinds = a.radius == 0 || b.radius == 0 ? 1 : 2;
+    for (int kind = 0; kind < kinds; ++kind) {
+      // Outer: both touch on the normal's side; inner: b on the opposite side.
+      const double b_side = kind == 0 ? 1 : -1;
+      double along = (a.radius - b_side * b.radius) / d;
+      if (std::fabs(along) > 1) {
+        if (std::fabs(along) > 1 + 1e-12) continue;  // one disc holds the other, or overlap
+        along = along > 0 ? 1 : -1;
+      }
+      const double across = std::sqrt(1 - along * along);
+      for (const double side : {-1.0, 1.0}) {
+        const Vec2d normal = add(scaled(u, along), scaled(v, side * across));
+        const Vec2d normal_b = scaled(normal, b_side);
+        if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b))
+          add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+        if (across == 0) break;
+      }
+    }
+  }
+
+  bool arc_is_blocked(const Disc& disc, double begin, double span) const {
+    const double slack = tolerance_ / disc.radius;
+    for (const auto& [blocked_begin, blocked_span] : disc.blocked)
+      for (const double shift : {-kTwoPi, 0.0, kTwoPi}) {
+        const double overlap = std::min(begin + span, blocked_begin + shift + blocked_span) -
+                               std::max(begin, blocked_begin + shift);
+        if (overlap > slack) return true;
+      }
+    if (!problem_.bounds) return false;
+    // The arc's ends are free nodes; its other extreme points are where it crosses an axis.
+    for (int quarter = 0; quarter < 8; ++quarter) {
+      const double axis_angle = quarter * kPi / 2;
+      if (axis_angle > begin && axis_angle < begin + span &&
+          !inside_bounds(add(disc.center, scaled(unit_at(axis_angle), disc.radius))))
+        return true;
+    }
+    return false;
+  }
+
+  // The first time the search reaches disc j: its common tangents with every disc not
+  // reached yet (those with reached discs exist already), then its arcs. A node's edges
+  // are thus complete before the search leaves it.
+  void expand(std::size_t j) {
+    expanded_[j] = 1;
+    for (std::size_t k = 0; k < discs_.size(); ++k)
+      if (!expanded_[k]) add_bitangents(std::min(j, k), std::max(j, k));
+    add_arcs(j);
+  }
+
+  // Arcs between consecutive nodes on the circle, where the arc is on the free boundary.
+  void add_arcs(std::size_t j) {
+    const Disc& disc = discs_[j];
+    const std::vector<std::uint32_t>& on_disc = on_disc_[j];
+    if (disc.radius == 0 || on_disc.size() < 2) return;
+    std::vector<std::pair<double, std::uint32_t>>& order = arc_order_;
+    order.clear();
+    for (const std::uint32_t n : on_disc) {
+      double along = wrapped(nodes_[n].angle - disc.arc_begin);
+      if (along > disc.arc_span) along = along > kPi ? 0 : disc.arc_span;  // quadrant slack
+      nodes_[n].angle = wrapped(disc.arc_begin + along);
+      order.push_back({along, n});
+    }
+    std::sort(order.begin(), order.end());
+    const bool closed = disc.arc_span == kTwoPi;
+    const std::size_t arcs = closed ? order.size() : order.size() - 1;
+    for (std::size_t i = 0; i < arcs; ++i) {
+      const auto& [along_from, from] = order[i];
+      const auto& [along_to, to] = order[(i + 1) % order.size()];
+      const double span =
+          i + 1 < order.size() ? along_to - along_from : kTwoPi - along_from + along_to;
+      if (arc_is_blocked(disc, wrapped(disc.arc_begin + along_from), span)) continue;
+      Edge e;
+      e.from = from;
+      e.to = to;
+      e.length = disc.radius * span;
+      e.disc = static_cast<std::int32_t>(j);
+      e.state = EdgeState::free;
+      edges_.push_back(e);
+      const auto index = static_cast<std::uint32_t>(edges_.size() - 1);
+      nodes_[from].arcs[1] = index;  // ccw from `from`
+      nodes_[to].arcs[0] = index;    // cw from `to`
+    }
+  }
+
+  // A* from start to goal; segments are collision-checked when they would improve a node.
+  void search() {
+    expanded_.assign(discs_.size(), 0);
+    const Vec2d goal = problem_.goal;
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    distance_[kStart] = 0;
+    open.push({distance_between(problem_.start, goal), kStart});
+    std::vector<std::uint32_t> incident;
+    while (!open.empty()) {
+      const std::uint32_t n = open.top().second;
+      open.pop();
+      if (settled_[n]) continue;
+      settled_[n] = 1;
+      if (n == kGoal) break;
+      const std::int32_t disc = nodes_[n].disc;
+      if (disc >= 0 && !expanded_[static_cast<std::size_t>(disc)])
+        expand(static_cast<std::size_t>(disc));
+      const Node& node = nodes_[n];
+      if (node.hub >= 0) {
+        incident = hub_segments_[static_cast<std::size_t>(node.hub)];
+      } else {
+        incident.clear();
+        for (const std::uint32_t e : {node.segment, node.arcs[0], node.arcs[1]})
+          if (e != kNoEdge) incident.push_back(e);
+      }
+      for (const std::uint32_t index : incident) {
+        Edge& e = edges_[index];
+        const std::uint32_t next = e.from == n ? e.to : e.from;
+        if (settled_[next]) continue;
+        const double through = distance_[n] + e.length;
+        if (!(through < distance_[next])) continue;
+        if (e.state == EdgeState::unchecked) {
+          ++segments_checked_;
+          e.state = segment_is_blocked(nodes_[e.from].position, nodes_[e.to].position, tolerance_)
+                        ? EdgeState::blocked
+                        : EdgeState::free;
+        }
+        if (e.state == EdgeState::blocked) continue;
+        distance_[next] = through;
+        via_edge_[next] = index;
+        open.push({through + distance_between(nodes_[next].position, goal), next});
+      }
+    }
+  }
+
+  // A node's point for the polyline: moved out of its obstacle by the safety margin.
+  Vec2d polyline_point(std::uint32_t n) const {
+    const Node& node = nodes_[n];
+    if (n == kStart || n == kGoal) return node.position;
+    Vec2d p = node.position;
+    if (node.disc >= 0) {
+      const Disc& disc = discs_[static_cast<std::size_t>(node.disc)];
+      if (disc.radius > 0)
+        p = add(disc.center, scaled(unit_at(node.angle), disc.radius + margin_));
+      else
+        p = add(p, scaled(disc.outward, margin_));
+    }
+    return clamped_to_bounds(p);
+  }
+
+  Vec2d clamped_to_bounds(Vec2d p) const {
+    if (!problem_.bounds) return p;
+    const Bounds& b = *problem_.bounds;
+    return {std::clamp(p.x, b.min.x, b.max.x), std::clamp(p.y, b.min.y, b.max.y)};
+  }
+
+  // The polygon circumscribed about the arc, on a circle `margin_` outside it: each of its
+  // pieces is tangent to that circle, so none enters the inflated obstacle. More pieces
+  // when the polygon's bulge clips a neighbouring obstacle or leaves the bounds.
+  void append_arc(const Disc& disc, double begin, double turn, Vec2d end,
+                  std::vector<Vec2d>& polyline) {
+    const Vec2d arc_start = polyline.back();
+    const double per_radian =
+        static_cast<double>(std::max<std::size_t>(1, options_.arc_points_per_radian));
+    std::size_t pieces = static_cast<std::size_t>(
+        std::ceil(std::fabs(turn) * std::max(per_radian, 1 / kMaxPieceAngle)));
+    pieces = std::max<std::size_t>(pieces, 1);
+    std::vector<Vec2d> polygon;
+    for (int attempt = 0; attempt <= kMaxArcRefinements; ++attempt, pieces *= 2) {
+      const double piece = turn / static_cast<double>(pieces);
+      const double corner_radius = (disc.radius + margin_) / std::cos(piece / 2);
+      polygon.clear();
+      for (std::size_t i = 0; i < pieces; ++i)
+        polygon.push_back(clamped_to_bounds(
+            add(disc.center,
+                scaled(unit_at(begin + (static_cast<double>(i) + 0.5) * piece), corner_radius))));
+      bool clear = true;
+      Vec2d previous = arc_start;
+      for (std::size_t i = 0; i <= polygon.size() && clear; ++i) {
+        const Vec2d next = i < polygon.size() ? polygon[i] : end;
+        clear = !segment_is_blocked(previous, next, 0);
+        previous = next;
+      }
+      if (clear) break;
+    }
+    polyline.insert(polyline.end(), polygon.begin(), polygon.end());
+  }
+
+  void trace_back(ShortestPath& result) {
+    std::vector<std::uint32_t> route;  // edges, goal to start
+    for (std::uint32_t n = kGoal; n != kStart;) {
+      const Edge& e = edges_[via_edge_[n]];
+      route.push_back(via_edge_[n]);
+      n = e.from == n ? e.to : e.from;
+    }
+    std::reverse(route.begin(), route.end());
+    result.vertices = {problem_.start};
+    result.polyline = {problem_.start};
+    std::uint32_t at = kStart;
+    for (const std::uint32_t index : route) {
+      const Edge& e = edges_[index];
+      const bool forward = e.from == at;
+      const std::uint32_t next = forward ? e.to : e.from;
+      const Vec2d end = polyline_point(next);
+      if (e.disc >= 0) {
+        const Disc& disc = discs_[static_cast<std::size_t>(e.disc)];
+        const double span = e.length / disc.radius;
+        if (forward)
+          append_arc(disc, nodes_[e.from].angle, span, end, result.polyline);
+        else
+          append_arc(disc, nodes_[e.to].angle, -span, end, result.polyline);
+      }
+      const Vec2d exact = nodes_[next].position;
+      const Vec2d last = result.vertices.back();
+      if (exact.x != last.x || exact.y != last.y) result.vertices.push_back(exact);
+      const Vec2d drawn = result.polyline.back();
+      if (end.x != drawn.x || end.y != drawn.y) result.polyline.push_back(end);
+      at = next;
+    }
+  }
+
+  const Problem& problem_;
+  const ShortestPathOptions& options_;
+  const double inflation_;
+  const std::vector<InflatedObstacle> obstacles_;
+  const double tolerance_;
+  const double margin_;
+  ObstacleGrid grid_;
+  std::vector<Disc> discs_;
+  std::vector<Node> nodes_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<std::uint32_t>> on_disc_;       // tangent nodes of each disc
+  std::vector<std::vector<std::uint32_t>> hub_segments_;  // segments of each hub
+  std::vector<char> expanded_;
+  std::vector<std::pair<double, std::uint32_t>> arc_order_;
+  std::vector<double> distance_;
+  std::vector<std::uint32_t> via_edge_;
+  std::vector<char> settled_;
+  std::size_t segments_checked_ = 0;
+};
+
+}  // namespace
+
+ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options) {
+  if (!std::isfinite(options.extra_clearance) || options.extra_clearance < 0)
+    throw InvalidInput("extra_clearance", "must be finite and >= 0");
+  return ShortestPathSolver(problem, options).solve();
+}
+
+}  // namespace homotopath

@@ -1,0 +1,98 @@
+// Auto mode: no hand-set parameters. Every success passes the exact check; an
+// unsolvable map is reported as no_path_exists; the budget is honoured.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "homotopath/generators.hpp"
+#include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
+#include "homotopath/shortest_path.hpp"
+
+namespace homotopath {
+namespace {
+
+PlanOptions generous() {
+  PlanOptions o;
+  o.time_limit_s = 60;  // sanitizer builds are slow; the budget itself is tested below
+  return o;
+}
+
+class AutoModeRandomCircles : public ::testing::TestWithParam<int> {};
+
+TEST_P(AutoModeRandomCircles, SolvesThePapersProtocol) {
+  RandomCirclesOptions g;
+  g.count = GetParam();
+  g.seed = 1000 + static_cast<std::uint64_t>(GetParam());
+  const Problem p = random_circles(g);
+  const ShortestPath optimum = shortest_path(p);
+  ASSERT_TRUE(optimum.exists);
+  const PlanResult r = plan(p, PlannerParameters{}, generous());
+  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  const PathCheck c = check_path(p, r.path);
+  EXPECT_TRUE(c.ok) << c.message;
+  EXPECT_GE(r.length, optimum.length * (1 - 1e-9));
+  EXPECT_LT(r.length, optimum.length * 1.5);
+  EXPECT_GE(r.legs, 1);
+  EXPECT_FALSE(r.attempts.empty());
+  EXPECT_EQ(r.path.size(), r.lambda.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Counts, AutoModeRandomCircles, ::testing::Values(10, 50, 100, 150, 200));
+
+TEST(AutoMode, EnclosedGoalHasNoPath) {
+  Problem p;
+  p.start = {0.1, 0.1};
+  p.goal = {0.5, 0.5};
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  // A ring of overlapping circles around the goal.
+  for (int i = 0; i < 24; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / 24;
+    p.obstacles.push_back(
+        Obstacle::circle({0.5 + 0.2 * std::cos(a), 0.5 + 0.2 * std::sin(a)}, 0.04));
+  }
+  const PlanResult r = plan(p);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
+}
+
+TEST(AutoMode, StraightLineWhenNothingIsInTheWay) {
+  Problem p;
+  p.start = {1, 2};
+  p.goal = {7, 3};
+  p.obstacles = {Obstacle::circle({4, 6}, 1)};
+  const PlanResult r = plan(p);
+  ASSERT_TRUE(r.success) << r.detail;
+  EXPECT_NEAR(r.length, std::hypot(6.0, 1.0), 1e-3 * std::hypot(6.0, 1.0));
+}
+
+TEST(AutoMode, RoomWithWallsAndRobotRadius) {
+  Problem p;
+  p.start = {6, 2};
+  p.goal = {19, 13};
+  p.robot_radius = 0.25;
+  p.bounds = Bounds{{0, 0}, {20, 20}};
+  p.obstacles = {
+      Obstacle::rectangle({10, 0.1}, {20, 0.2}),  Obstacle::rectangle({10, 19.9}, {20, 0.2}),
+      Obstacle::rectangle({0.1, 10}, {0.2, 20}),  Obstacle::rectangle({19.9, 10}, {0.2, 20}),
+      Obstacle::rectangle({10, 7}, {4, 1.6}, 35), Obstacle::circle({15, 10}, 0.9),
+      Obstacle::rectangle({8, 10}, {12, 0.2})};
+  const PlanResult r = plan(p, PlannerParameters{}, generous());
+  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_TRUE(check_path(p, r.path).ok);
+}
+
+TEST(AutoMode, TimeLimitIsHonoured) {
+  RandomCirclesOptions g;
+  g.count = 200;
+  g.seed = 1019;
+  const Problem p = random_circles(g);
+  PlanOptions o;
+  o.time_limit_s = 1e-6;
+  const PlanResult r = plan(p, PlannerParameters{}, o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::time_limit) << r.detail;
+}
+
+}  // namespace
+}  // namespace homotopath
