@@ -47,6 +47,7 @@ add_library(homotopath
   src/planner.cpp
   src/generators.cpp
   src/shortest_path.cpp
+  src/suites.cpp
   src/auto_planner.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC

@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 option(HOMOTOPATH_BENCH_MAPS "Benchmark every maps/*.json (needs homotopath::io)" ON)
 
 file(GLOB HOMOTOPATH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_suites\\.cpp$")  # own main, below
 add_executable(homotopath_bench ${HOMOTOPATH_BENCH_SOURCES})
 target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath benchmark::benchmark
                       homotopath_warnings)
@@ -15,3 +16,7 @@ endif()
 # Default map directory; the HOMOTOPATH_MAPS_DIR environment variable overrides it.
 target_compile_definitions(homotopath_bench PRIVATE
   HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+
+# The per-suite table of issue 3: solvability by the reference, plan(), exact check.
+add_executable(homotopath_suite_bench bench_suites.cpp)
+target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath_warnings)

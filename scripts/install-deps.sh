@@ -7,7 +7,8 @@ packages=(build-essential cmake pkg-config nlohmann-json3-dev libcli11-dev libca
           libgtest-dev libbenchmark-dev)
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(clang libclang-rt-dev clang-format
-             gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+             gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
+             libompl-dev)
 fi
 
 missing=()

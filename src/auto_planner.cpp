@@ -197,7 +197,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak) co
   const LegFrame frame(a, b);
   const double m1 = params_.m1, m2 = params_.m2;
   const double kappa = (m1 - m2) / (1 + m1);
-  const int eta = params_.eta;
+  const int eta = params_.resolved_eta();
 
   // Models and route in the leg frame.
   std::vector<LegObstacle> obs;

@@ -129,13 +129,14 @@ std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParame
     m.shape = o.shape;
     m.center = o.center;
     m.repulsion = o.repulsion.value_or(default_repulsion(o));
-    m.eta = k.eta;
+    m.eta = k.resolved_eta();
     if (o.shape == ObstacleShape::circle) {
       m.radius = o.radius + p.robot_radius;
     } else {
       m.angle_deg = o.angle_deg;
       if (k.rectangle_model == RectangleModel::contain) {
-        const Vec2d ab = containing_super_ellipse(o.size.x / 2, o.size.y / 2, p.robot_radius, k.eta);
+        const Vec2d ab = containing_super_ellipse(o.size.x / 2, o.size.y / 2, p.robot_radius,
+                                                  k.resolved_eta());
         m.alpha = ab.x;
         m.beta = ab.y;
       } else {
@@ -180,6 +181,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
 
   PlanResult result;
   result.parameters = k;
+  result.parameters.eta = k.resolved_eta();
   result.normalisation = normalisation_for(problem);
   result.model = obstacle_models(problem, k);
   const Normalisation& nz = result.normalisation;
@@ -187,7 +189,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   std::size_t circles = 0;
   for (const Obstacle& o : problem.obstacles) circles += o.shape == ObstacleShape::circle;
   ObstacleStore<double> store(circles, problem.obstacles.size() - circles);
-  ObstacleField<double> field = store.field(k.eta);
+  ObstacleField<double> field = store.field(k.resolved_eta());
   for (const ModelObstacle& m : result.model) {
     const Vec2d c = nz.to_normalised(m.center);
     if (m.shape == ObstacleShape::circle)

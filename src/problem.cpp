@@ -95,7 +95,8 @@ void validate(const Problem& p, const PlannerParameters& k) {
   require_finite(k.rotation_deg, pl + "rotation_deg");
   if (!(k.rotation_deg > 0 && k.rotation_deg < 180))
     throw InvalidInput(pl + "rotation_deg", "must be in (0, 180)");
-  if (k.eta < 1 || k.eta > 32) throw InvalidInput(pl + "eta", "must be an integer in [1, 32]");
+  if (k.eta < 0 || k.eta > 32)
+    throw InvalidInput(pl + "eta", "must be an integer in [1, 32], or 0 for the mode's default");
   if (k.max_steps < 1) throw InvalidInput(pl + "max_steps", "must be >= 1");
   require_finite(k.reversal_angle_deg, pl + "reversal_angle_deg");
   if (!(k.reversal_angle_deg > 0 && k.reversal_angle_deg < 180))

@@ -99,7 +99,16 @@ void SphereTracker<T>::reset() {
   state_.centre = a;
   state_.radius = options_.r0;
   const HomotopyValue<T> v = system_->evaluate(a);
-  const Point3<T> t = EulerPredictor<T>::tangent(v, system_->sg());
+  // The paper orients the tangent by sg (eq. 20). An obstacle near the start can
+  // flip the determinant's sign and send the curve to lambda < 0; adaptive step
+  // control instead orients it so that lambda grows at the start, and keeps that
+  // orientation by continuity (the cross product is continuous along the curve).
+  orientation_ = system_->sg();
+  Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
+  if (options_.step_control == StepControl::adaptive && t.lambda < T(0)) {
+    orientation_ = -orientation_;
+    t = t * T(-1);
+  }
   const T len = norm(t);
   state_.mu = t.lambda;
   if (!(len > T(0)) || !std::isfinite(len)) {
@@ -139,7 +148,7 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
 template <class T>
 void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
   TrackerState<T>& s = state_;
-  const Point3<T> t = EulerPredictor<T>::tangent(v, system_->sg());
+  const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
   const T len = norm(t);
   Point3<T> centre = x;
   T r_new;

@@ -191,12 +191,13 @@ TEST_F(Cli, PlanWritesTheResultToStdoutWithoutOutputFile) {
 }
 
 TEST_F(Cli, PlanThatRunsOutOfStepsExitsWithOne) {
-  const CliRun r = run("plan " + quote(kSmallMap) + " --set max_steps=3");
+  const CliRun r = run("plan " + quote(kSmallMap) + " --set mode=paper --set max_steps=3");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto result = nlohmann::json::parse(r.out);
   EXPECT_EQ(result["status"], "failed");
   EXPECT_EQ(result["reason"], "max_steps");
   EXPECT_EQ(result["parameters"]["max_steps"], 3);
+  EXPECT_EQ(result["parameters"]["mode"], "paper");
   EXPECT_TRUE(has(r.err, "failed (max_steps)")) << r.err;
 }
 

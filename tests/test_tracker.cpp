@@ -94,7 +94,7 @@ TEST(TrackerEndings, LeftWorkspace) {
 TEST(TrackerEndings, StartInsideTheModelOnly) {
   // The start is free of the true rectangle but inside its containing super-ellipse.
   Problem p;
-  p.start = {0.21, 0.5};
+  p.start = {0.202, 0.5};  // 0.002 from the rectangle; its models reach 0.2044 (eta 8), 0.219 (eta 2)
   p.goal = {1, 1};
   p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
   for (PlannerParameters k : {PlannerParameters{}, PlannerParameters::paper_mode()}) {

@@ -177,8 +177,9 @@ int run_plan(const PlanCommand& command) {
 
   std::cerr << "homotopath: " << (result.success ? "success" : "failed") << " ("
             << homotopath::to_string(result.reason) << "), length " << format_short(result.length)
-            << ", " << result.stats.steps << " steps, " << format_short(result.stats.time_ms)
-            << " ms";
+            << ", " << result.stats.steps << " steps";
+  if (result.legs > 1) std::cerr << " in " << result.legs << " legs";
+  std::cerr << ", " << format_short(result.stats.time_ms) << " ms";
   if (!result.success && !result.detail.empty()) std::cerr << ": " << result.detail;
   std::cerr << "\n";
   return verified ? kExitSuccess : kExitNoPath;

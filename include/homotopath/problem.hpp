@@ -81,7 +81,9 @@ struct PlannerParameters {
   int max_newton = 40;           ///< jmax
   double rotation_deg = 45;      ///< theta of the reversal correction
   bool variable_radius = true;   ///< eq. 37 (true) or fixed radius r0
-  int eta = 2;                   ///< super-ellipse sharpness of eq. 6
+  /// Super-ellipse sharpness of eq. 6; 0 picks the mode's default: 2 in paper
+  /// mode (the paper's value), 8 in auto mode (a tighter model, see README).
+  int eta = 0;
   long max_steps = 100000;
   RectangleModel rectangle_model = RectangleModel::contain;
   double reversal_angle_deg = 60;  ///< eq. 28 tolerance, see TrackerOptions
@@ -89,6 +91,9 @@ struct PlannerParameters {
   /// Auto mode: the clearance the global route keeps from the inflated obstacles
   /// (normalised units; smaller values are tried when the map is too tight).
   double clearance = 0.01;
+
+  /// eta with 0 resolved to the mode's default.
+  int resolved_eta() const { return eta > 0 ? eta : mode == PlannerMode::automatic ? 8 : 2; }
 
   /// The paper's method with the paper's defaults.
   static PlannerParameters paper_mode() {

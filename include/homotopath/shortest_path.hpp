@@ -32,9 +32,12 @@ struct ShortestPath {
   /// start, the exact turning points (tangent points and arc ends, on the inflated
   /// boundaries), goal.
   std::vector<Vec2d> vertices;
-  std::size_t graph_nodes = 0;  ///< tangent points that are free and inside the bounds
-  /// Free arcs plus the tangent segments whose two ends are free nodes. Segments are
-  /// collision-checked lazily, only when the search would improve a node through them.
+  /// The graph is built as the A* search reaches it: a circle's common tangents and arcs
+  /// are made when the search first arrives on that circle, and a segment is
+  /// collision-checked only when the search would improve a node through it. The counts
+  /// are of the part built: free tangent points inside the bounds...
+  std::size_t graph_nodes = 0;
+  /// ...and free arcs plus tangent segments between such points (checked or not).
   std::size_t graph_edges = 0;
   std::size_t segments_checked = 0;  ///< segment collision checks the search made
 };

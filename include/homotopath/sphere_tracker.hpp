@@ -199,6 +199,7 @@ class SphereTracker {
   ReversalGuard<T> reversal_guard_;
   TrackerState<T> state_;
   mutable int last_newton_iterations_ = 0;  // of the last corrector run, for the adaptive radius
+  T orientation_ = T(1);                    // the sg the tangent is computed with
 };
 
 extern template struct NewtonCorrector<float>;

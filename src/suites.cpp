@@ -1,0 +1,492 @@
+#include "homotopath/suites.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "homotopath/generators.hpp"
+#include "homotopath/path_check.hpp"
+
+namespace homotopath {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct SuiteSpec {
+  const char* name;
+  std::size_t size;
+  std::uint64_t seed_base;  ///< map i has seed seed_base + i
+};
+
+// Sizes: 100 + 60 + 60 + 40 + 60 = 320 maps.
+constexpr std::array<SuiteSpec, 5> kSuites{{
+    {"paper-random", 100, 0x10000},
+    {"dense-overlap", 60, 0x20000},
+    {"rooms", 60, 0x30000},
+    {"corridors", 40, 0x40000},
+    {"mixed", 60, 0x50000},
+}};
+
+const SuiteSpec& spec_of(const std::string& suite) {
+  for (const SuiteSpec& s : kSuites)
+    if (suite == s.name) return s;
+  throw InvalidInput("suite", "unknown suite '" + suite + "'");
+}
+
+std::string indexed_name(const char* suite, std::size_t index) {
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "%03zu", index);
+  return std::string(suite) + "-" + digits;
+}
+
+/// printf-style formatting of up to two numbers into a string (no I/O).
+std::string format(const char* pattern, double a, double b = 0) {
+  char text[128];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+
+/// Integer uniform in [lo, hi].
+int uniform_int(SplitMix64& rng, int lo, int hi) {
+  const int v = lo + static_cast<int>(std::floor(rng.uniform(0, hi - lo + 1)));
+  return std::min(v, hi);  // guards against rounding up to hi + 1
+}
+
+double distance(Vec2d a, Vec2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double larger_side(const Bounds& b) { return std::max(b.max.x - b.min.x, b.max.y - b.min.y); }
+
+/// Free: inside the bounds and at least robot radius + margin from every true shape.
+bool is_free(const Problem& p, Vec2d q, double margin) {
+  if (p.bounds) {
+    const Bounds& b = *p.bounds;
+    if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y) return false;
+  }
+  for (const Obstacle& o : p.obstacles)
+    if (point_distance(q, o) - p.robot_radius < margin) return false;
+  return true;
+}
+
+/// A uniformly drawn free point of the region, or false after `tries` misses.
+bool draw_free_point(const Problem& p, const Bounds& region, double margin, SplitMix64& rng,
+                     Vec2d& out, int tries = 4000) {
+  for (int i = 0; i < tries; ++i) {
+    const Vec2d q{rng.uniform(region.min.x, region.max.x), rng.uniform(region.min.y, region.max.y)};
+    if (is_free(p, q, margin)) {
+      out = q;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Sets start and goal to free points of the bounds at least `min_distance` apart; false
+/// when the map has too little free space (the caller then redraws the obstacles).
+bool place_start_and_goal(Problem& p, double min_distance, SplitMix64& rng) {
+  const Bounds& b = *p.bounds;
+  const double margin = kSuiteEndpointMargin * larger_side(b);
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    Vec2d start{}, goal{};
+    if (!draw_free_point(p, b, margin, rng, start)) return false;
+    for (int i = 0; i < 200; ++i) {
+      if (!draw_free_point(p, b, margin, rng, goal)) return false;
+      if (distance(start, goal) >= min_distance) {
+        p.start = start;
+        p.goal = goal;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Generation is retried with the same stream when a draw leaves no room for the
+// endpoints; a map that still fails is a generator defect, not a property of the map.
+[[noreturn]] void generator_failed(const std::string& name) {
+  throw std::logic_error("suite generator could not place start and goal on " + name);
+}
+constexpr int kMaxRedraws = 100;
+
+/// An axis-aligned wall from `from` to `to` along x (horizontal) or y, centred on `across`.
+Obstacle wall(bool horizontal, double across, double from, double to, double thickness) {
+  const double mid = 0.5 * (from + to), length = to - from;
+  return horizontal ? Obstacle::rectangle({mid, across}, {length, thickness})
+                    : Obstacle::rectangle({across, mid}, {thickness, length});
+}
+
+/// Rotates a rectangle or circle about `pivot` by `angle_deg`.
+Obstacle rotated(Obstacle o, Vec2d pivot, double angle_deg) {
+  const double a = angle_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+  const Vec2d d{o.center.x - pivot.x, o.center.y - pivot.y};
+  o.center = {pivot.x + c * d.x - s * d.y, pivot.y + s * d.x + c * d.y};
+  o.angle_deg = std::fmod(o.angle_deg + angle_deg, 180.0);
+  return o;
+}
+
+Vec2d rotated(Vec2d q, Vec2d pivot, double angle_deg) {
+  return rotated(Obstacle::circle(q, 1), pivot, angle_deg).center;
+}
+
+// --- paper-random ---------------------------------------------------------------------
+
+/// The paper's protocol (Section VII-D): circle counts spread evenly over 10..200.
+SuiteMap paper_random(std::size_t index, std::uint64_t seed, std::size_t size) {
+  RandomCirclesOptions o;
+  o.count = 10 + static_cast<int>(std::lround(190.0 * static_cast<double>(index) /
+                                              static_cast<double>(size - 1)));
+  o.seed = seed;
+  SuiteMap m;
+  m.problem = random_circles(o);
+  m.description = std::to_string(o.count) + " circles, r 0.002-0.05, (0,0) to (1,1)";
+  return m;
+}
+
+// --- dense-overlap --------------------------------------------------------------------
+
+/// Even maps go corner to corner (random_circles keeps the corners clear); odd maps
+/// join two random free points at least half the square apart.
+SuiteMap dense_overlap(std::size_t index, std::uint64_t seed) {
+  SplitMix64 rng(seed);
+  const int count = uniform_int(rng, 20, 120);
+  RandomCirclesOptions o;
+  o.count = count;
+  o.seed = rng.next();
+  o.r_min = 0.01;
+  o.r_max = 0.08;
+  SuiteMap m;
+  if (index % 2 == 0) {
+    // Alternate the diagonals so both corner pairs are exercised.
+    if (index % 4 == 2) {
+      o.start = {0, 1};
+      o.goal = {1, 0};
+    }
+    m.problem = random_circles(o);
+    m.description = std::to_string(count) + " circles, r 0.01-0.08, corner to corner";
+    return m;
+  }
+  for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
+    o.endpoint_clearance = 0;
+    o.start = o.goal = {-10, -10};  // far outside: no circle is redrawn for them
+    m.problem = random_circles(o);
+    if (place_start_and_goal(m.problem, 0.5, rng)) {
+      m.description = std::to_string(count) + " circles, r 0.01-0.08, random free endpoints";
+      return m;
+    }
+    o.seed = rng.next();
+  }
+  generator_failed(indexed_name("dense-overlap", index));
+}
+
+// --- rooms ----------------------------------------------------------------------------
+
+struct Doorway {
+  Vec2d center;
+  double width;
+};
+
+/// A wall with one doorway: two rectangles either side of a gap of `door_width`,
+/// whose position along the wall is drawn away from the wall's ends and from `avoid`.
+Doorway add_wall_with_doorway(Problem& p, bool horizontal, double across, double from, double to,
+                              double thickness, double door_width, SplitMix64& rng,
+                              double avoid = -1e9) {
+  double door_from = 0;
+  for (int i = 0; i < 100; ++i) {
+    door_from = rng.uniform(from + 0.8, to - 0.8 - door_width);
+    const double door_mid = door_from + 0.5 * door_width;
+    if (std::fabs(door_mid - avoid) > 0.5 * door_width + 1.0) break;
+  }
+  p.obstacles.push_back(wall(horizontal, across, from, door_from, thickness));
+  p.obstacles.push_back(wall(horizontal, across, door_from + door_width, to, thickness));
+  const double door_mid = door_from + 0.5 * door_width;
+  return {horizontal ? Vec2d{door_mid, across} : Vec2d{across, door_mid}, door_width};
+}
+
+/// A 20 m square with outer walls; one inner wall, two parallel inner walls, or a full
+/// wall with a second one from it to an outer wall (a T); one doorway per inner wall;
+/// 5 to 14 pieces of furniture kept out of the doorways; robot radius 0.25.
+SuiteMap rooms(std::uint64_t seed) {
+  constexpr double kSide = 20, kRobot = 0.25;
+  SplitMix64 rng(seed);
+  SuiteMap m;
+  for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
+    Problem& p = m.problem;
+    p = Problem{};
+    p.robot_radius = kRobot;
+    p.bounds = Bounds{{0, 0}, {kSide, kSide}};
+    const double t = rng.uniform(0.1, 0.25);  // wall thickness
+    p.obstacles.push_back(wall(true, t / 2, 0, kSide, t));
+    p.obstacles.push_back(wall(true, kSide - t / 2, 0, kSide, t));
+    p.obstacles.push_back(wall(false, t / 2, 0, kSide, t));
+    p.obstacles.push_back(wall(false, kSide - t / 2, 0, kSide, t));
+
+    std::vector<Doorway> doors;
+    const bool horizontal = rng.uniform(0, 1) < 0.5;
+    const int layout = uniform_int(rng, 0, 2);
+    const auto door_width = [&] { return rng.uniform(0.9, 1.5); };
+    const char* layout_name = "";
+    if (layout == 0) {
+      layout_name = "one inner wall";
+      doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(7, 13), 0, kSide, t,
+                                            door_width(), rng));
+    } else if (layout == 1) {
+      layout_name = "two parallel walls";
+      doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(5, 8), 0, kSide, t,
+                                            door_width(), rng));
+      doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(12, 15), 0, kSide, t,
+                                            door_width(), rng));
+    } else {
+      layout_name = "T walls";
+      const double first = rng.uniform(7, 13), second = rng.uniform(6, 14);
+      // The first wall's doorway stays clear of the junction with the second.
+      doors.push_back(add_wall_with_doorway(p, horizontal, first, 0, kSide, t, door_width(),
+                                            rng, second));
+      const bool low_side = rng.uniform(0, 1) < 0.5;
+      const double from = low_side ? 0 : first, to = low_side ? first : kSide;
+      doors.push_back(
+          add_wall_with_doorway(p, !horizontal, second, from, to, t, door_width(), rng));
+    }
+
+    const int furniture = uniform_int(rng, 5, 14);
+    for (int placed = 0, tries = 0; placed < furniture && tries < 1000; ++tries) {
+      const Vec2d c{rng.uniform(t + 0.3, kSide - t - 0.3), rng.uniform(t + 0.3, kSide - t - 0.3)};
+      Obstacle o = rng.uniform(0, 1) < 0.4
+                       ? Obstacle::circle(c, rng.uniform(0.2, 0.5))
+                       : Obstacle::rectangle(c, {rng.uniform(0.5, 2.0), rng.uniform(0.4, 1.0)},
+                                             rng.uniform(0, 180));
+      // Furniture never plugs a doorway: the doorway's centre keeps a wide margin.
+      bool clear = true;
+      for (const Doorway& d : doors)
+        if (point_distance(d.center, o) < 0.5 * d.width + 2 * kRobot + 0.5) clear = false;
+      if (!clear) continue;
+      p.obstacles.push_back(o);
+      ++placed;
+    }
+    if (place_start_and_goal(p, kRoomsMinStartGoalDistance, rng)) {
+      m.description = std::string(layout_name) + (horizontal ? " (horizontal), " : " (vertical), ") +
+                      std::to_string(furniture) + " pieces of furniture";
+      return m;
+    }
+  }
+  generator_failed("rooms");
+}
+
+// --- corridors ------------------------------------------------------------------------
+
+/// A grid maze (randomised depth-first search, then a few walls opened to make loops)
+/// with corridors 1 to 2 m wide, walls merged into runs; start in the left column,
+/// goal in the right column.
+SuiteMap maze(std::uint64_t seed) {
+  constexpr double kRobot = 0.25;
+  SplitMix64 rng(seed);
+  const int cols = uniform_int(rng, 4, 9), rows = uniform_int(rng, 4, 9);
+  const double corridor = rng.uniform(1.0, 2.0), t = rng.uniform(0.1, 0.2);
+  const double pitch = corridor + t;
+  // open_east[i][j]: no wall between cell (i, j) and (i + 1, j); open_north likewise.
+  std::vector<std::vector<bool>> open_east(cols, std::vector<bool>(rows, false));
+  std::vector<std::vector<bool>> open_north(cols, std::vector<bool>(rows, false));
+  std::vector<std::vector<bool>> visited(cols, std::vector<bool>(rows, false));
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  visited[0][0] = true;
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    std::array<std::pair<int, int>, 4> next{};
+    int n = 0;
+    const std::array<std::pair<int, int>, 4> steps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
+    for (const auto& [di, dj] : steps) {
+      const int a = i + di, b = j + dj;
+      if (a >= 0 && a < cols && b >= 0 && b < rows && !visited[a][b]) next[n++] = {a, b};
+    }
+    if (n == 0) {
+      stack.pop_back();
+      continue;
+    }
+    const auto [a, b] = next[uniform_int(rng, 0, n - 1)];
+    if (a != i) open_east[std::min(a, i)][j] = true;
+    else open_north[i][std::min(b, j)] = true;
+    visited[a][b] = true;
+    stack.push_back({a, b});
+  }
+  const double loop_share = rng.uniform(0, 0.15);
+  for (int i = 0; i < cols; ++i)
+    for (int j = 0; j < rows; ++j) {
+      if (i + 1 < cols && rng.uniform(0, 1) < loop_share) open_east[i][j] = true;
+      if (j + 1 < rows && rng.uniform(0, 1) < loop_share) open_north[i][j] = true;
+    }
+
+  SuiteMap m;
+  Problem& p = m.problem;
+  p.robot_radius = kRobot;
+  const double width = cols * pitch + t, height = rows * pitch + t;
+  p.bounds = Bounds{{0, 0}, {width, height}};
+  // Vertical wall lines x = i * pitch + t / 2; a closed edge spans its cell plus a joint.
+  for (int i = 0; i <= cols; ++i) {
+    for (int j = 0; j < rows;) {
+      const auto closed = [&](int jj) { return i == 0 || i == cols || !open_east[i - 1][jj]; };
+      if (!closed(j)) {
+        ++j;
+        continue;
+      }
+      int k = j;
+      while (k + 1 < rows && closed(k + 1)) ++k;
+      p.obstacles.push_back(wall(false, i * pitch + t / 2, j * pitch, (k + 1) * pitch + t, t));
+      j = k + 1;
+    }
+  }
+  for (int j = 0; j <= rows; ++j) {
+    for (int i = 0; i < cols;) {
+      const auto closed = [&](int ii) { return j == 0 || j == rows || !open_north[ii][j - 1]; };
+      if (!closed(i)) {
+        ++i;
+        continue;
+      }
+      int k = i;
+      while (k + 1 < cols && closed(k + 1)) ++k;
+      p.obstacles.push_back(wall(true, j * pitch + t / 2, i * pitch, (k + 1) * pitch + t, t));
+      i = k + 1;
+    }
+  }
+  const auto cell_centre = [&](int i, int j) {
+    return Vec2d{i * pitch + t + corridor / 2, j * pitch + t + corridor / 2};
+  };
+  p.start = cell_centre(0, uniform_int(rng, 0, rows - 1));
+  p.goal = cell_centre(cols - 1, uniform_int(rng, 0, rows - 1));
+  m.description = "maze " + std::to_string(cols) + "x" + std::to_string(rows) +
+                  format(", corridor %.2f m, %.0f%% extra openings", corridor, 100 * loop_share);
+  return m;
+}
+
+/// A serpentine corridor: parallel walls joined alternately to the two long sides,
+/// corridors 1 to 2 m wide, closed by outer walls and turned by a random angle on half
+/// the maps (the bounds are then the rotated box's bounding box).
+SuiteMap serpentine(std::uint64_t seed) {
+  constexpr double kRobot = 0.25;
+  SplitMix64 rng(seed);
+  const int inner_walls = uniform_int(rng, 3, 9);
+  const double corridor = rng.uniform(1.0, 2.0), t = rng.uniform(0.1, 0.2);
+  const double pitch = corridor + t, height = rng.uniform(6, 14);
+  const double gap = rng.uniform(std::max(1.0, corridor), 2.0 * corridor);
+  const double width = (inner_walls + 1) * pitch + t;
+  const bool turned = rng.uniform(0, 1) < 0.5;
+  const double angle = turned ? rng.uniform(5, 85) : 0;
+
+  std::vector<Obstacle> walls;
+  walls.push_back(wall(true, t / 2, 0, width, t));
+  walls.push_back(wall(true, height - t / 2, 0, width, t));
+  walls.push_back(wall(false, t / 2, 0, height, t));
+  walls.push_back(wall(false, width - t / 2, 0, height, t));
+  for (int k = 1; k <= inner_walls; ++k) {
+    const double x = k * pitch + t / 2;
+    if (k % 2 == 1) walls.push_back(wall(false, x, 0, height - gap, t));
+    else walls.push_back(wall(false, x, gap, height, t));
+  }
+  // Start and goal deep in the first and last bays, on the side away from their exits.
+  const Vec2d start{t + corridor / 2, rng.uniform(t + 0.6, height - gap - 0.6)};
+  const double last_x = inner_walls * pitch + t + corridor / 2;
+  const bool last_exit_high = inner_walls % 2 == 1;
+  const Vec2d goal{last_x, last_exit_high ? rng.uniform(t + 0.6, height - gap - 0.6)
+                                          : rng.uniform(gap + 0.6, height - t - 0.6)};
+
+  SuiteMap m;
+  Problem& p = m.problem;
+  p.robot_radius = kRobot;
+  const Vec2d pivot{width / 2, height / 2};
+  Bounds box{{1e300, 1e300}, {-1e300, -1e300}};
+  for (const Vec2d corner : {Vec2d{0, 0}, Vec2d{width, 0}, Vec2d{0, height}, Vec2d{width, height}}) {
+    const Vec2d q = rotated(corner, pivot, angle);
+    box.min = {std::min(box.min.x, q.x), std::min(box.min.y, q.y)};
+    box.max = {std::max(box.max.x, q.x), std::max(box.max.y, q.y)};
+  }
+  p.bounds = box;
+  for (const Obstacle& w : walls) p.obstacles.push_back(rotated(w, pivot, angle));
+  p.start = rotated(start, pivot, angle);
+  p.goal = rotated(goal, pivot, angle);
+  m.description = "serpentine, " + std::to_string(inner_walls + 1) + " bays" +
+                  format(", corridor %.2f m, turned %.0f deg", corridor, angle);
+  return m;
+}
+
+// --- mixed ----------------------------------------------------------------------------
+
+/// A 10 m square (the bounds), robot radius 0.2, 10 to 50 obstacles, each a rotated
+/// rectangle or a circle with equal odds; start and goal free and at least 6 m apart.
+SuiteMap mixed(std::uint64_t seed) {
+  constexpr double kSide = 10, kRobot = 0.2;
+  SplitMix64 rng(seed);
+  const int count = uniform_int(rng, 10, 50);
+  SuiteMap m;
+  for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
+    Problem& p = m.problem;
+    p = Problem{};
+    p.robot_radius = kRobot;
+    p.bounds = Bounds{{0, 0}, {kSide, kSide}};
+    int rectangles = 0;
+    for (int i = 0; i < count; ++i) {
+      const Vec2d c{rng.uniform(0, kSide), rng.uniform(0, kSide)};
+      if (rng.uniform(0, 1) < 0.5) {
+        p.obstacles.push_back(Obstacle::rectangle(
+            c, {rng.uniform(0.3, 2.5), rng.uniform(0.2, 1.0)}, rng.uniform(0, 180)));
+        ++rectangles;
+      } else {
+        p.obstacles.push_back(Obstacle::circle(c, rng.uniform(0.2, 0.8)));
+      }
+    }
+    if (place_start_and_goal(p, 6.0, rng)) {
+      m.description = std::to_string(rectangles) + " rectangles, " +
+                      std::to_string(count - rectangles) + " circles";
+      return m;
+    }
+  }
+  generator_failed("mixed");
+}
+
+}  // namespace
+
+std::vector<std::string> suite_names() {
+  std::vector<std::string> names;
+  for (const SuiteSpec& s : kSuites) names.emplace_back(s.name);
+  return names;
+}
+
+std::size_t suite_size(const std::string& suite) { return spec_of(suite).size; }
+
+SuiteMap suite_map(const std::string& suite, std::size_t index) {
+  const SuiteSpec& spec = spec_of(suite);
+  if (index >= spec.size)
+    throw InvalidInput("index", "suite '" + suite + "' has " + std::to_string(spec.size) +
+                                    " maps (got " + std::to_string(index) + ")");
+  const std::uint64_t seed = spec.seed_base + index;
+  SuiteMap m;
+  const std::string which = spec.name;
+  if (which == "paper-random") m = paper_random(index, seed, spec.size);
+  else if (which == "dense-overlap") m = dense_overlap(index, seed);
+  else if (which == "rooms") m = rooms(seed);
+  else if (which == "corridors") m = index % 2 == 0 ? maze(seed) : serpentine(seed);
+  else m = mixed(seed);
+  m.suite = spec.name;
+  m.name = indexed_name(spec.name, index);
+  m.seed = seed;
+  m.problem.name = m.name;
+  return m;
+}
+
+std::vector<SuiteMap> suite_maps(const std::string& suite) {
+  const std::size_t n = suite_size(suite);
+  std::vector<SuiteMap> maps;
+  maps.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) maps.push_back(suite_map(suite, i));
+  return maps;
+}
+
+std::vector<SuiteMap> all_suite_maps() {
+  std::vector<SuiteMap> maps;
+  for (const std::string& s : suite_names()) {
+    std::vector<SuiteMap> part = suite_maps(s);
+    for (SuiteMap& m : part) maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+}  // namespace homotopath

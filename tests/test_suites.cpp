@@ -1,0 +1,178 @@
+// The seeded suites of issue 3: deterministic, the promised sizes, valid maps with unique
+// names, rooms whose endpoints are far apart, and the reference deciding solvability
+// on a small sample of every suite (the whole suites run in homotopath_suite_bench).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "homotopath/path_check.hpp"
+#include "homotopath/shortest_path.hpp"
+#include "homotopath/suites.hpp"
+
+namespace homotopath {
+namespace {
+
+bool same_obstacle(const Obstacle& a, const Obstacle& b) {
+  return a.shape == b.shape && a.center.x == b.center.x && a.center.y == b.center.y &&
+         a.radius == b.radius && a.size.x == b.size.x && a.size.y == b.size.y &&
+         a.angle_deg == b.angle_deg && a.repulsion == b.repulsion;
+}
+
+bool same_map(const SuiteMap& a, const SuiteMap& b) {
+  const Problem &p = a.problem, &q = b.problem;
+  if (a.name != b.name || a.seed != b.seed || a.description != b.description) return false;
+  if (p.start.x != q.start.x || p.start.y != q.start.y || p.goal.x != q.goal.x ||
+      p.goal.y != q.goal.y || p.robot_radius != q.robot_radius ||
+      p.bounds.has_value() != q.bounds.has_value() || p.obstacles.size() != q.obstacles.size())
+    return false;
+  if (p.bounds && (p.bounds->min.x != q.bounds->min.x || p.bounds->min.y != q.bounds->min.y ||
+                   p.bounds->max.x != q.bounds->max.x || p.bounds->max.y != q.bounds->max.y))
+    return false;
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i)
+    if (!same_obstacle(p.obstacles[i], q.obstacles[i])) return false;
+  return true;
+}
+
+TEST(Suites, NamesAndSizes) {
+  const std::vector<std::string> names = suite_names();
+  ASSERT_EQ(names, (std::vector<std::string>{"paper-random", "dense-overlap", "rooms",
+                                             "corridors", "mixed"}));
+  EXPECT_EQ(suite_size("paper-random"), 100u);
+  EXPECT_EQ(suite_size("dense-overlap"), 60u);
+  EXPECT_EQ(suite_size("rooms"), 60u);
+  EXPECT_EQ(suite_size("corridors"), 40u);
+  EXPECT_EQ(suite_size("mixed"), 60u);
+  EXPECT_THROW(suite_size("no-such-suite"), InvalidInput);
+  EXPECT_THROW(suite_map("rooms", 60), InvalidInput);
+}
+
+TEST(Suites, EveryMapIsValidAndNamedOnce) {
+  const std::vector<SuiteMap> maps = all_suite_maps();
+  EXPECT_GE(maps.size(), 300u);
+  std::set<std::string> names;
+  std::set<std::uint64_t> seeds;
+  for (const SuiteMap& m : maps) {
+    SCOPED_TRACE(m.name);
+    EXPECT_TRUE(names.insert(m.name).second) << "duplicate name";
+    EXPECT_TRUE(seeds.insert(m.seed).second) << "duplicate seed";
+    EXPECT_EQ(m.problem.name, m.name);
+    EXPECT_EQ(m.name.rfind(m.suite + "-", 0), 0u);
+    EXPECT_FALSE(m.description.empty());
+    EXPECT_FALSE(m.problem.obstacles.empty());
+    ASSERT_TRUE(m.problem.bounds.has_value());
+    EXPECT_NO_THROW(validate(m.problem, PlannerParameters{}));
+    EXPECT_NO_THROW(validate(m.problem, PlannerParameters::paper_mode()));
+  }
+}
+
+TEST(Suites, SameSeedGivesTheSameMap) {
+  for (const std::string& suite : suite_names()) {
+    const std::vector<SuiteMap> first = suite_maps(suite);
+    for (std::size_t i = 0; i < first.size(); i += 7) {
+      SCOPED_TRACE(first[i].name);
+      EXPECT_TRUE(same_map(first[i], suite_map(suite, i)));
+    }
+    // Different seeds give different maps.
+    EXPECT_FALSE(same_map(first[0], first[1]));
+  }
+}
+
+TEST(Suites, PaperRandomFollowsThePapersProtocol) {
+  const std::vector<SuiteMap> maps = suite_maps("paper-random");
+  EXPECT_EQ(maps.front().problem.obstacles.size(), 10u);
+  EXPECT_EQ(maps.back().problem.obstacles.size(), 200u);
+  for (const SuiteMap& m : maps) {
+    EXPECT_EQ(m.problem.start.x, 0);
+    EXPECT_EQ(m.problem.start.y, 0);
+    EXPECT_EQ(m.problem.goal.x, 1);
+    EXPECT_EQ(m.problem.goal.y, 1);
+    EXPECT_EQ(m.problem.robot_radius, 0);
+    for (const Obstacle& o : m.problem.obstacles) {
+      EXPECT_EQ(o.shape, ObstacleShape::circle);
+      EXPECT_GE(o.radius, 0.002);
+      EXPECT_LE(o.radius, 0.05);
+    }
+  }
+}
+
+TEST(Suites, DenseOverlapRadiiAndCounts) {
+  for (const SuiteMap& m : suite_maps("dense-overlap")) {
+    EXPECT_GE(m.problem.obstacles.size(), 20u);
+    EXPECT_LE(m.problem.obstacles.size(), 120u);
+    for (const Obstacle& o : m.problem.obstacles) {
+      EXPECT_GE(o.radius, 0.01);
+      EXPECT_LE(o.radius, 0.08);
+    }
+  }
+}
+
+TEST(Suites, RoomsHaveFarApartEndpointsAndMixedShapes) {
+  for (const SuiteMap& m : suite_maps("rooms")) {
+    SCOPED_TRACE(m.name);
+    const Problem& p = m.problem;
+    EXPECT_EQ(p.robot_radius, 0.25);
+    EXPECT_GE(std::hypot(p.goal.x - p.start.x, p.goal.y - p.start.y), kRoomsMinStartGoalDistance);
+    EXPECT_EQ(p.bounds->max.x - p.bounds->min.x, 20);
+    // Four outer walls, two to four inner wall pieces, then furniture.
+    EXPECT_GE(p.obstacles.size(), 4u + 2u + 5u);
+    for (const Vec2d q : {p.start, p.goal})
+      for (const Obstacle& o : p.obstacles) EXPECT_GE(point_distance(q, o), p.robot_radius);
+  }
+}
+
+TEST(Suites, CorridorsHaveMazesAndSerpentines) {
+  int mazes = 0, serpentines = 0;
+  for (const SuiteMap& m : suite_maps("corridors")) {
+    EXPECT_EQ(m.problem.robot_radius, 0.25);
+    mazes += m.description.rfind("maze", 0) == 0;
+    serpentines += m.description.rfind("serpentine", 0) == 0;
+  }
+  EXPECT_EQ(mazes, 20);
+  EXPECT_EQ(serpentines, 20);
+}
+
+TEST(Suites, MixedHasRectanglesAndCircles) {
+  std::size_t rectangles = 0, circles = 0;
+  for (const SuiteMap& m : suite_maps("mixed"))
+    for (const Obstacle& o : m.problem.obstacles)
+      (o.shape == ObstacleShape::rectangle ? rectangles : circles) += 1;
+  EXPECT_GT(rectangles, 300u);
+  EXPECT_GT(circles, 300u);
+}
+
+// The reference decides every sampled map, and a path it finds passes the exact check.
+TEST(Suites, ReferenceDecidesASample) {
+  for (const std::string& suite : suite_names()) {
+    for (std::size_t i = 0; i < suite_size(suite); i += suite_size(suite) / 4) {
+      const SuiteMap m = suite_map(suite, i);
+      SCOPED_TRACE(m.name);
+      const ShortestPath r = shortest_path(m.problem);
+      if (!r.exists) {
+        EXPECT_TRUE(std::isinf(r.length));
+        continue;
+      }
+      const double straight =
+          std::hypot(m.problem.goal.x - m.problem.start.x, m.problem.goal.y - m.problem.start.y);
+      EXPECT_GE(r.length, straight * (1 - 1e-12));
+      const PathCheck c = check_path(m.problem, r.polyline);
+      EXPECT_TRUE(c.ok) << c.message;
+    }
+  }
+}
+
+// The corridor and room generators build connected free space (doorways kept clear,
+// perfect mazes): the reference must find a path on the sampled ones.
+TEST(Suites, StructuredMapsAreSolvableOnASample) {
+  for (const std::string& suite : {"rooms", "corridors"}) {
+    for (std::size_t i = 0; i < 8; ++i) {
+      const SuiteMap m = suite_map(suite, i);
+      SCOPED_TRACE(m.name + " " + m.description);
+      EXPECT_TRUE(shortest_path(m.problem).exists);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace homotopath
