@@ -48,7 +48,8 @@ add_library(homotopath
   src/generators.cpp
   src/shortest_path.cpp
   src/suites.cpp
-  src/auto_planner.cpp)
+  src/auto_planner.cpp
+  src/bug2.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -81,6 +82,8 @@ endif()
 if(HOMOTOPATH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The OMPL adapter and homotopath-bench, when Debian's libompl-dev is present.
+add_subdirectory(ompl)
 
 # Installation and find_package(homotopath).
 include(CMakePackageConfigHelpers)

@@ -19,4 +19,5 @@ target_compile_definitions(homotopath_bench PRIVATE
 
 # The per-suite table of issue 3: solvability by the reference, plan(), exact check.
 add_executable(homotopath_suite_bench bench_suites.cpp)
-target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath_warnings)
+target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath::io
+                      homotopath_warnings)

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "homotopath/io/map_file.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
@@ -44,7 +46,7 @@ struct Outcome {
   bool solvable = false;
   double optimum = std::numeric_limits<double>::infinity();
   double reference_ms = 0;
-  bool success = false;  ///< plan() reported success
+  bool success = false;   ///< plan() reported success
   bool verified = false;  ///< ...and the path passed check_path()
   std::string reason;     ///< PlanReason, or "exception"
   std::string detail;
@@ -151,7 +153,8 @@ double percentile(std::vector<double> v, double p) {
 }
 
 double maximum(const std::vector<double>& v) {
-  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(v.begin(), v.end());
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN()
+                   : *std::max_element(v.begin(), v.end());
 }
 
 std::string fixed(double v, int decimals) {
@@ -202,17 +205,19 @@ void print_table_header(std::ostream& out, const char* first_column) {
 
 void print_table_row(std::ostream& out, const Summary& s) {
   const std::string success =
-      s.solvable ? fixed(100.0 * static_cast<double>(s.solved) / static_cast<double>(s.solvable), 1) + "%"
-                 : "-";
+      s.solvable
+          ? fixed(100.0 * static_cast<double>(s.solved) / static_cast<double>(s.solvable), 1) + "%"
+          : "-";
   const std::string no_path =
       std::to_string(s.unsolvable_reported) + " of " + std::to_string(s.unsolvable);
   char line[400];
-  std::snprintf(line, sizeof line,
-                "| %-32s | %5zu | %8zu | %6zu | %8s | %14s | %9s | %9s | %9s | %9s | %9s | %7zu |\n",
-                s.label.c_str(), s.maps, s.solvable, s.solved, success.c_str(), no_path.c_str(),
-                fixed(median(s.ratios), 3).c_str(), fixed(percentile(s.ratios, 95), 3).c_str(),
-                fixed(median(s.times), 3).c_str(), fixed(percentile(s.times, 95), 3).c_str(),
-                fixed(maximum(s.times), 3).c_str(), s.defects);
+  std::snprintf(
+      line, sizeof line,
+      "| %-32s | %5zu | %8zu | %6zu | %8s | %14s | %9s | %9s | %9s | %9s | %9s | %7zu |\n",
+      s.label.c_str(), s.maps, s.solvable, s.solved, success.c_str(), no_path.c_str(),
+      fixed(median(s.ratios), 3).c_str(), fixed(percentile(s.ratios, 95), 3).c_str(),
+      fixed(median(s.times), 3).c_str(), fixed(percentile(s.times, 95), 3).c_str(),
+      fixed(maximum(s.times), 3).c_str(), s.defects);
   out << line;
 }
 
@@ -269,15 +274,48 @@ void print_worst(std::ostream& out, const std::vector<Outcome>& outcomes, std::s
   for (std::size_t i = 0; i < order.size() && i < count; ++i) {
     const Outcome& o = *order[i];
     out << "  " << o.name << "  [" << o.description << ", " << o.obstacles << " obstacles]  ";
-    if (!o.defects.empty()) out << "DEFECT: " << o.defects.front();
+    if (!o.defects.empty())
+      out << "DEFECT: " << o.defects.front();
     else if (o.failed())
       out << (o.solvable ? "not solved: " : "unsolvable, reported ") << o.reason
           << (o.detail.empty() ? "" : " (" + o.detail + ")");
-    else if (!o.solvable) out << "unsolvable, reported no_path_exists";
-    else out << "ratio " << fixed(o.ratio, 4) << " (" << fixed(o.length, 4) << " / "
-             << fixed(o.optimum, 4) << ")";
+    else if (!o.solvable)
+      out << "unsolvable, reported no_path_exists";
+    else
+      out << "ratio " << fixed(o.ratio, 4) << " (" << fixed(o.length, 4) << " / "
+          << fixed(o.optimum, 4) << ")";
     out << ", " << fixed(o.time_ms, 3) << " ms\n";
   }
+}
+
+/// Every failure by name (the worst-10 list shows only the first ones), then the largest
+/// length ratios among the solved maps (which the failures push out of the worst 10).
+void print_failures_and_ratios(std::ostream& out, const std::vector<Outcome>& outcomes,
+                               std::size_t ratio_count) {
+  std::map<std::string, std::vector<std::string>> failures_by_reason;
+  std::size_t failures = 0;
+  for (const Outcome& o : outcomes) {
+    if (!o.failed() && o.defects.empty()) continue;
+    const std::string reason = o.solvable ? o.reason : "unsolvable, reported " + o.reason;
+    failures_by_reason[reason].push_back(o.name);
+    ++failures;
+  }
+  out << "\nAll " << failures << " failures, by reason:\n";
+  for (const auto& [reason, names] : failures_by_reason) {
+    out << "  " << reason << " (" << names.size() << "):";
+    for (std::size_t i = 0; i < names.size(); ++i) out << (i % 8 ? " " : "\n    ") << names[i];
+    out << "\n";
+  }
+  std::vector<const Outcome*> solved;
+  for (const Outcome& o : outcomes)
+    if (o.solved()) solved.push_back(&o);
+  std::stable_sort(solved.begin(), solved.end(),
+                   [](const Outcome* a, const Outcome* b) { return a->ratio > b->ratio; });
+  out << "\nLargest length / optimum among the solved maps:\n";
+  for (std::size_t i = 0; i < solved.size() && i < ratio_count; ++i)
+    out << "  " << solved[i]->name << "  [" << solved[i]->description << "]  ratio "
+        << fixed(solved[i]->ratio, 4) << ", " << solved[i]->legs << " legs, "
+        << fixed(solved[i]->time_ms, 3) << " ms\n";
 }
 
 std::string csv_field(const std::string& s) {
@@ -318,6 +356,7 @@ struct Arguments {
   std::string csv;
   bool compare_paper = false;
   bool verbose = false;
+  std::string export_directory;  ///< write the maps as map files here instead of planning
 };
 
 void usage(std::ostream& out) {
@@ -333,6 +372,8 @@ void usage(std::ostream& out) {
          "                   eq. 37 variable radius and fixed r0, on the maps as generated and\n"
          "                   with the paper's protocol (no bounds, p = 1e-3 on every circle)\n"
          "  --verbose        one line per map\n"
+         "  --export-json D  write the selected maps as map files D/NAME.json (for\n"
+         "                   `homotopath plan D/NAME.json`) and plan nothing\n"
          "  --list           print the suites and their sizes\n";
 }
 
@@ -343,17 +384,28 @@ bool parse(int argc, char** argv, Arguments& a) {
       if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
       return argv[++i];
     };
-    if (arg == "--suite") a.suites.push_back(value());
-    else if (arg == "--limit") a.limit = std::stoul(value());
-    else if (arg == "--time-limit") a.time_limit_s = std::stod(value());
-    else if (arg == "--csv") a.csv = value();
-    else if (arg == "--compare-paper") a.compare_paper = true;
-    else if (arg == "--verbose") a.verbose = true;
+    if (arg == "--suite")
+      a.suites.push_back(value());
+    else if (arg == "--limit")
+      a.limit = std::stoul(value());
+    else if (arg == "--time-limit")
+      a.time_limit_s = std::stod(value());
+    else if (arg == "--csv")
+      a.csv = value();
+    else if (arg == "--compare-paper")
+      a.compare_paper = true;
+    else if (arg == "--export-json")
+      a.export_directory = value();
+    else if (arg == "--verbose")
+      a.verbose = true;
     else if (arg == "--mode") {
       const std::string m = value();
-      if (m == "auto") a.mode = hp::PlannerMode::automatic;
-      else if (m == "paper") a.mode = hp::PlannerMode::paper;
-      else throw std::invalid_argument("--mode must be auto or paper");
+      if (m == "auto")
+        a.mode = hp::PlannerMode::automatic;
+      else if (m == "paper")
+        a.mode = hp::PlannerMode::paper;
+      else
+        throw std::invalid_argument("--mode must be auto or paper");
     } else if (arg == "--list") {
       for (const std::string& s : hp::suite_names())
         std::cout << s << " " << hp::suite_size(s) << "\n";
@@ -365,10 +417,46 @@ bool parse(int argc, char** argv, Arguments& a) {
       throw std::invalid_argument("unknown argument " + arg);
     }
   }
-  if (a.suites.empty()) a.suites = a.compare_paper ? std::vector<std::string>{"paper-random"}
-                                                   : hp::suite_names();
+  if (a.suites.empty())
+    a.suites = a.compare_paper ? std::vector<std::string>{"paper-random"} : hp::suite_names();
   for (const std::string& s : a.suites) hp::suite_size(s);  // throws for an unknown suite
   return true;
+}
+
+/// Bitwise equality of the geometry (name and repulsions aside).
+bool same_problem(const hp::Problem& a, const hp::Problem& b) {
+  const auto same = [](hp::Vec2d p, hp::Vec2d q) { return p.x == q.x && p.y == q.y; };
+  if (!same(a.start, b.start) || !same(a.goal, b.goal) || a.robot_radius != b.robot_radius ||
+      a.bounds.has_value() != b.bounds.has_value() || a.obstacles.size() != b.obstacles.size())
+    return false;
+  if (a.bounds && (!same(a.bounds->min, b.bounds->min) || !same(a.bounds->max, b.bounds->max)))
+    return false;
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    const hp::Obstacle &o = a.obstacles[i], &q = b.obstacles[i];
+    if (o.shape != q.shape || !same(o.center, q.center) ||
+        (o.shape == hp::ObstacleShape::circle
+             ? o.radius != q.radius
+             : !same(o.size, q.size) || o.angle_deg != q.angle_deg))
+      return false;
+  }
+  return true;
+}
+
+/// Writes each map as a map file (no planner settings: auto mode) and reads it back, so
+/// that an exported map is known to be the generated one.
+int export_maps(const std::vector<hp::SuiteMap>& maps, const std::string& directory) {
+  std::filesystem::create_directories(directory);
+  for (const hp::SuiteMap& m : maps) {
+    const std::string path = (std::filesystem::path(directory) / (m.name + ".json")).string();
+    const std::string json = hp::io::map_to_json(m.problem);
+    std::ofstream(path) << json;
+    if (!same_problem(hp::io::read_map_file(path).problem, m.problem)) {
+      std::cerr << "homotopath_suite_bench: " << path << " does not read back as generated\n";
+      return 1;
+    }
+  }
+  std::cout << "wrote " << maps.size() << " map files to " << directory << "\n";
+  return 0;
 }
 
 std::string utc_now() {
@@ -401,10 +489,19 @@ int main(int argc, char** argv) {
                       {"paper, eq. 37, paper protocol", variable, true},
                       {"paper, fixed r0, paper protocol", fixed_radius, true}};
   } else {
-    hp::PlannerParameters k =
-        args.mode == hp::PlannerMode::paper ? hp::PlannerParameters::paper_mode() : hp::PlannerParameters{};
+    hp::PlannerParameters k = args.mode == hp::PlannerMode::paper
+                                  ? hp::PlannerParameters::paper_mode()
+                                  : hp::PlannerParameters{};
     configurations = {{hp::to_string(k.mode), k, false}};
   }
+
+  std::vector<hp::SuiteMap> maps;
+  for (const std::string& s : args.suites) {
+    const std::size_t n = args.limit ? std::min(args.limit, hp::suite_size(s)) : hp::suite_size(s);
+    for (std::size_t i = 0; i < n; ++i) maps.push_back(hp::suite_map(s, i));
+  }
+
+  if (!args.export_directory.empty()) return export_maps(maps, args.export_directory);
 
   std::ostream& out = std::cout;
   out << "# homotopath_suite_bench\n\ncommand:";
@@ -415,12 +512,6 @@ int main(int argc, char** argv) {
   for (const Configuration& c : configurations) out << " [" << c.label << "]";
   out << "\n\n";
   out.flush();
-
-  std::vector<hp::SuiteMap> maps;
-  for (const std::string& s : args.suites) {
-    const std::size_t n = args.limit ? std::min(args.limit, hp::suite_size(s)) : hp::suite_size(s);
-    for (std::size_t i = 0; i < n; ++i) maps.push_back(hp::suite_map(s, i));
-  }
 
   std::vector<Outcome> outcomes;
   std::vector<std::string> configuration_of;
@@ -469,9 +560,11 @@ int main(int argc, char** argv) {
         if (configuration_of[i] == c.label) these.push_back(outcomes[i]);
       out << "\n[" << c.label << "]";
       print_worst(out, these, 10);
+      print_failures_and_ratios(out, these, 5);
     }
   } else {
     print_worst(out, outcomes, 10);
+    print_failures_and_ratios(out, outcomes, 10);
   }
 
   std::vector<double> reference_ms;

@@ -111,7 +111,8 @@ struct LegObstacle {
     if (circle) return dx * dx + dy * dy - radius * radius;
     const double u = (dx * std::cos(psi) + dy * std::sin(psi)) / alpha;
     const double v = (-dx * std::sin(psi) + dy * std::cos(psi)) / beta;
-    return std::pow(u * u, eta) + std::pow(v * v, eta) - 1;
+    // The normalised super-ellipse, as the leg's field uses it.
+    return std::pow(std::pow(u * u, eta) + std::pow(v * v, eta), 1.0 / eta) - 1;
   }
   // Distance-like clearance (lower bound for circles, box distance for super-ellipses).
   double gap(Vec2d p) const {
@@ -173,7 +174,7 @@ class AutoPlanner {
 
  private:
   bool out_of_time() const { return Clock::now() > deadline_; }
-  LegOutcome trace_leg(const std::vector<Vec2d>& route, bool weak) const;
+  LegOutcome trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
 
   const Problem& problem_;
@@ -192,7 +193,9 @@ void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanSta
   result_.attempts.push_back(a);
 }
 
-LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak) const {
+// `detour`: the longest curve accepted, as a multiple of the route's length.
+LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
+                                  double detour) const {
   const Vec2d a = route.front(), b = route.back();
   const LegFrame frame(a, b);
   const double m1 = params_.m1, m2 = params_.m2;
@@ -296,6 +299,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak) co
   // Build the leg's field and trace.
   ObstacleStore<double> store(circles, n - circles);
   ObstacleField<double> field = store.field(eta);
+  field.set_normalised_super_ellipses(true);
   for (std::size_t j = 0; j < n; ++j) {
     if (obs[j].circle)
       field.add_circle(obs[j].c.x, obs[j].c.y, obs[j].radius, p[j]);
@@ -332,12 +336,12 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak) co
   out.lambda.push_back(0);
   TrackStatus status = tracker.state().status;
   StepRecord<double> rec;
-  // A curve that wanders off the route will not come back soon: stop it once it
-  // is three times as long as the route (or after kMaxLegSteps).
+  // A curve that wanders off the route is not wanted: stop it once it is longer
+  // than `detour` times the route (or after kMaxLegSteps).
   double route_length = 0, traced = 0;
   for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
     route_length += length(sub(leg_route[i + 1], leg_route[i]));
-  const double length_budget = 3 * route_length + 0.2;
+  const double length_budget = detour * route_length + 0.01;
   constexpr long kMaxLegSteps = 20000;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
@@ -352,6 +356,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak) co
     }
     status = tracker.step(&rec);
     if (rec.step == 0) break;
+    if (options_.on_step) options_.on_step(rec);
     if (rec.accepted) {
       const Point3<double>& q = tracker.state().point;
       traced += length(sub({q.x, q.y}, last));
@@ -409,7 +414,10 @@ void AutoPlanner::run() {
     Leg leg = std::move(todo.back());
     todo.pop_back();
     const bool straight = leg.route.size() <= 2;
-    LegOutcome o = trace_leg(leg.route, false);
+    // Legs that may still be split must stay close to the route's length; the
+    // last ones may wander more.
+    const double detour = leg.depth < kMaxDepth ? 1.08 : 3.0;
+    LegOutcome o = trace_leg(leg.route, false, detour);
     bool ok = o.status == TrackStatus::success;
     if (ok) {
       Problem one = problem_;
@@ -420,7 +428,7 @@ void AutoPlanner::run() {
     }
     if (!ok && straight) {
       // A straight stretch of the route: a weak field keeps the curve on it.
-      o = trace_leg(leg.route, true);
+      o = trace_leg(leg.route, true, 3.0);
       ok = o.status == TrackStatus::success;
       if (ok) {
         Problem one = problem_;

@@ -32,7 +32,12 @@ Problem random_circles(const RandomCirclesOptions& o) {
   const auto far_enough = [&](Vec2d c, double r, Vec2d q) {
     return std::hypot(c.x - q.x, c.y - q.y) >= r + o.robot_radius + o.endpoint_clearance;
   };
-  while (static_cast<int>(p.obstacles.size()) < o.count) {
+  // Redraws are rare on sensible options; a bound keeps impossible ones (circles
+  // that cannot avoid start and goal) from looping for ever.
+  const long max_draws = 1000L * o.count + 1000;
+  for (long draws = 0; static_cast<int>(p.obstacles.size()) < o.count; ++draws) {
+    if (draws >= max_draws)
+      throw InvalidInput("rmin", "circles this large cannot be placed away from start and goal");
     const Vec2d c{rng.uniform(o.bounds.min.x, o.bounds.max.x),
                   rng.uniform(o.bounds.min.y, o.bounds.max.y)};
     const double r = rng.uniform(o.r_min, o.r_max);

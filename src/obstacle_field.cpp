@@ -56,6 +56,37 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
   }
 }
 
+// The normalised form R = S^(1/eta) - 1 with S = (u/alpha)^(2 eta) + (v/beta)^(2 eta):
+// the same super-ellipse R = 0, but R grows like a squared distance far away, as
+// a circle's C does, instead of like distance^(2 eta).
+template <class T>
+inline void normalised_super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin,
+                                           std::size_t n, int eta, T x, T y, T* term, T* gx,
+                                           T* gy) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = begin + k;
+    const T dx = x - e.cx[i];
+    const T dy = y - e.cy[i];
+    const T su = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
+    const T sv = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
+    T u_odd, u_even, v_odd, v_even;
+    odd_even_powers(su, eta, u_odd, u_even);
+    odd_even_powers(sv, eta, v_odd, v_even);
+    const T sum = u_even + v_even;
+    const T root = std::pow(sum, T(1) / T(eta));
+    const T inv = T(1) / (root - T(1));
+    const T t = e.repulsion[i] * inv;
+    // dR/du = (1/eta) S^(1/eta - 1) dS/du with dS/du = 2 eta u^(2 eta - 1) / alpha.
+    const T factor = sum > T(0) ? T(2) * root / sum : T(0);
+    const T dr_du = factor * u_odd * e.inv_alpha[i];
+    const T dr_dv = factor * v_odd * e.inv_beta[i];
+    const T g = -t * inv;
+    term[k] = t;
+    gx[k] = g * (dr_du * e.cos_psi[i] - dr_dv * e.sin_psi[i]);
+    gy[k] = g * (dr_du * e.sin_psi[i] + dr_dv * e.cos_psi[i]);
+  }
+}
+
 }  // namespace
 
 template <class T>
@@ -117,11 +148,15 @@ FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
     T term[kChunk], gx[kChunk], gy[kChunk];
     for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
       const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
-      switch (eta_) {
-        case 1: super_ellipse_terms<T, 1>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
-        case 2: super_ellipse_terms<T, 2>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
-        case 3: super_ellipse_terms<T, 3>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
-        default: super_ellipse_terms<T, 0>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+      if (normalised_) {
+        normalised_super_ellipse_terms(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+      } else {
+        switch (eta_) {
+          case 1: super_ellipse_terms<T, 1>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+          case 2: super_ellipse_terms<T, 2>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+          case 3: super_ellipse_terms<T, 3>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+          default: super_ellipse_terms<T, 0>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+        }
       }
       for (std::size_t i = 0; i < n; ++i) {
         w += term[i];
@@ -150,6 +185,7 @@ T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
   T u_odd, u_even, v_odd, v_even;
   odd_even_powers(su, eta_, u_odd, u_even);
   odd_even_powers(sv, eta_, v_odd, v_even);
+  if (normalised_) return std::pow(u_even + v_even, T(1) / T(eta_)) - T(1);
   return u_even + v_even - T(1);
 }
 
@@ -206,8 +242,7 @@ T ObstacleField<T>::clearance(T x, T y) const {
     const T u = std::fabs(dx * e.cos_psi[i] + dy * e.sin_psi[i]) - T(1) / e.inv_alpha[i];
     const T v = std::fabs(-dx * e.sin_psi[i] + dy * e.cos_psi[i]) - T(1) / e.inv_beta[i];
     const T out_u = u > T(0) ? u : T(0), out_v = v > T(0) ? v : T(0);
-    const T d = (u > T(0) || v > T(0)) ? std::sqrt(out_u * out_u + out_v * out_v)
-                                         : (u > v ? u : v);
+    const T d = (u > T(0) || v > T(0)) ? std::sqrt(out_u * out_u + out_v * out_v) : (u > v ? u : v);
     best = d < best ? d : best;
   }
   return best;

@@ -252,8 +252,9 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
                       std::chrono::duration<double>(timed ? options.time_limit_s : 0));
     StepRecord<double> rec;
     status = tracker.state().status;
-    // The clock is read every kClockStride steps: reading it costs about as much
-    // as a step on a small map, and a step is bounded (3 (max_newton + 1) evaluations).
+    // The clock is read every kClockStride steps: a read (~25 ns) is ~10 % of a step
+    // on a small map, and every step is bounded (3 (max_newton + 1) evaluations per
+    // radius tried).
     constexpr long kClockStride = 8;
     for (long n = 0; status == TrackStatus::tracking; ++n) {
       if (timed && n % kClockStride == 0 && std::chrono::steady_clock::now() > deadline) {

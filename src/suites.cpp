@@ -55,9 +55,13 @@ int uniform_int(SplitMix64& rng, int lo, int hi) {
   return std::min(v, hi);  // guards against rounding up to hi + 1
 }
 
-double distance(Vec2d a, Vec2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(Vec2d a, Vec2d b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
-double larger_side(const Bounds& b) { return std::max(b.max.x - b.min.x, b.max.y - b.min.y); }
+double larger_side(const Bounds& b) {
+  return std::max(b.max.x - b.min.x, b.max.y - b.min.y);
+}
 
 /// Free: inside the bounds and at least robot radius + margin from every true shape.
 bool is_free(const Problem& p, Vec2d q, double margin) {
@@ -158,11 +162,9 @@ SuiteMap dense_overlap(std::size_t index, std::uint64_t seed) {
   o.r_max = 0.08;
   SuiteMap m;
   if (index % 2 == 0) {
-    // Alternate the diagonals so both corner pairs are exercised.
-    if (index % 4 == 2) {
-      o.start = {0, 1};
-      o.goal = {1, 0};
-    }
+    // Every other one runs the diagonal backwards. Not the other diagonal: with the
+    // paper's m1 = 1 its start lies on L1 (eq. 30 undefined), so paper mode could not run.
+    if (index % 4 == 2) std::swap(o.start, o.goal);
     m.problem = random_circles(o);
     m.description = std::to_string(count) + " circles, r 0.01-0.08, corner to corner";
     return m;
@@ -229,20 +231,20 @@ SuiteMap rooms(std::uint64_t seed) {
     const char* layout_name = "";
     if (layout == 0) {
       layout_name = "one inner wall";
-      doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(7, 13), 0, kSide, t,
-                                            door_width(), rng));
+      doors.push_back(
+          add_wall_with_doorway(p, horizontal, rng.uniform(7, 13), 0, kSide, t, door_width(), rng));
     } else if (layout == 1) {
       layout_name = "two parallel walls";
-      doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(5, 8), 0, kSide, t,
-                                            door_width(), rng));
+      doors.push_back(
+          add_wall_with_doorway(p, horizontal, rng.uniform(5, 8), 0, kSide, t, door_width(), rng));
       doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(12, 15), 0, kSide, t,
                                             door_width(), rng));
     } else {
       layout_name = "T walls";
       const double first = rng.uniform(7, 13), second = rng.uniform(6, 14);
       // The first wall's doorway stays clear of the junction with the second.
-      doors.push_back(add_wall_with_doorway(p, horizontal, first, 0, kSide, t, door_width(),
-                                            rng, second));
+      doors.push_back(
+          add_wall_with_doorway(p, horizontal, first, 0, kSide, t, door_width(), rng, second));
       const bool low_side = rng.uniform(0, 1) < 0.5;
       const double from = low_side ? 0 : first, to = low_side ? first : kSide;
       doors.push_back(
@@ -265,7 +267,8 @@ SuiteMap rooms(std::uint64_t seed) {
       ++placed;
     }
     if (place_start_and_goal(p, kRoomsMinStartGoalDistance, rng)) {
-      m.description = std::string(layout_name) + (horizontal ? " (horizontal), " : " (vertical), ") +
+      m.description = std::string(layout_name) +
+                      (horizontal ? " (horizontal), " : " (vertical), ") +
                       std::to_string(furniture) + " pieces of furniture";
       return m;
     }
@@ -304,8 +307,10 @@ SuiteMap maze(std::uint64_t seed) {
       continue;
     }
     const auto [a, b] = next[uniform_int(rng, 0, n - 1)];
-    if (a != i) open_east[std::min(a, i)][j] = true;
-    else open_north[i][std::min(b, j)] = true;
+    if (a != i)
+      open_east[std::min(a, i)][j] = true;
+    else
+      open_north[i][std::min(b, j)] = true;
     visited[a][b] = true;
     stack.push_back({a, b});
   }
@@ -379,8 +384,10 @@ SuiteMap serpentine(std::uint64_t seed) {
   walls.push_back(wall(false, width - t / 2, 0, height, t));
   for (int k = 1; k <= inner_walls; ++k) {
     const double x = k * pitch + t / 2;
-    if (k % 2 == 1) walls.push_back(wall(false, x, 0, height - gap, t));
-    else walls.push_back(wall(false, x, gap, height, t));
+    if (k % 2 == 1)
+      walls.push_back(wall(false, x, 0, height - gap, t));
+    else
+      walls.push_back(wall(false, x, gap, height, t));
   }
   // Start and goal deep in the first and last bays, on the side away from their exits.
   const Vec2d start{t + corridor / 2, rng.uniform(t + 0.6, height - gap - 0.6)};
@@ -394,7 +401,8 @@ SuiteMap serpentine(std::uint64_t seed) {
   p.robot_radius = kRobot;
   const Vec2d pivot{width / 2, height / 2};
   Bounds box{{1e300, 1e300}, {-1e300, -1e300}};
-  for (const Vec2d corner : {Vec2d{0, 0}, Vec2d{width, 0}, Vec2d{0, height}, Vec2d{width, height}}) {
+  for (const Vec2d corner :
+       {Vec2d{0, 0}, Vec2d{width, 0}, Vec2d{0, height}, Vec2d{width, height}}) {
     const Vec2d q = rotated(corner, pivot, angle);
     box.min = {std::min(box.min.x, q.x), std::min(box.min.y, q.y)};
     box.max = {std::max(box.max.x, q.x), std::max(box.max.y, q.y)};
@@ -426,8 +434,8 @@ SuiteMap mixed(std::uint64_t seed) {
     for (int i = 0; i < count; ++i) {
       const Vec2d c{rng.uniform(0, kSide), rng.uniform(0, kSide)};
       if (rng.uniform(0, 1) < 0.5) {
-        p.obstacles.push_back(Obstacle::rectangle(
-            c, {rng.uniform(0.3, 2.5), rng.uniform(0.2, 1.0)}, rng.uniform(0, 180)));
+        p.obstacles.push_back(Obstacle::rectangle(c, {rng.uniform(0.3, 2.5), rng.uniform(0.2, 1.0)},
+                                                  rng.uniform(0, 180)));
         ++rectangles;
       } else {
         p.obstacles.push_back(Obstacle::circle(c, rng.uniform(0.2, 0.8)));
@@ -450,7 +458,9 @@ std::vector<std::string> suite_names() {
   return names;
 }
 
-std::size_t suite_size(const std::string& suite) { return spec_of(suite).size; }
+std::size_t suite_size(const std::string& suite) {
+  return spec_of(suite).size;
+}
 
 SuiteMap suite_map(const std::string& suite, std::size_t index) {
   const SuiteSpec& spec = spec_of(suite);
@@ -460,11 +470,16 @@ SuiteMap suite_map(const std::string& suite, std::size_t index) {
   const std::uint64_t seed = spec.seed_base + index;
   SuiteMap m;
   const std::string which = spec.name;
-  if (which == "paper-random") m = paper_random(index, seed, spec.size);
-  else if (which == "dense-overlap") m = dense_overlap(index, seed);
-  else if (which == "rooms") m = rooms(seed);
-  else if (which == "corridors") m = index % 2 == 0 ? maze(seed) : serpentine(seed);
-  else m = mixed(seed);
+  if (which == "paper-random")
+    m = paper_random(index, seed, spec.size);
+  else if (which == "dense-overlap")
+    m = dense_overlap(index, seed);
+  else if (which == "rooms")
+    m = rooms(seed);
+  else if (which == "corridors")
+    m = index % 2 == 0 ? maze(seed) : serpentine(seed);
+  else
+    m = mixed(seed);
   m.suite = spec.name;
   m.name = indexed_name(spec.name, index);
   m.seed = seed;

@@ -27,3 +27,9 @@ set_tests_properties(cmake_export PROPERTIES LABELS export TIMEOUT 600)
 if(TARGET homotopath_cli)
   add_dependencies(homotopath_tests homotopath_cli)  # the CLI tests run the real binary
 endif()
+# The OMPL adapter's tests (tests/test_ompl.cpp) when ompl/ built it. ompl/ is added
+# after tests/, so the target is looked up at generate time.
+target_link_libraries(homotopath_tests PRIVATE
+  $<$<TARGET_EXISTS:homotopath_ompl>:homotopath_ompl>)
+target_compile_definitions(homotopath_tests PRIVATE
+  $<$<TARGET_EXISTS:homotopath_ompl>:HOMOTOPATH_HAVE_OMPL=1>)

@@ -65,6 +65,27 @@ TEST_P(RotatedRectangleJacobian, SuperEllipseFieldGradient) {
 
 INSTANTIATE_TEST_SUITE_P(Eta, RotatedRectangleJacobian, ::testing::Values(1, 2, 3, 4));
 
+class NormalisedSuperEllipseJacobian : public ::testing::TestWithParam<int> {};
+
+TEST_P(NormalisedSuperEllipseJacobian, GradientAndShape) {
+  // Auto mode's R = S^(1/eta) - 1: same zero set as eq. 6, circle-like growth.
+  ObstacleStore<double> store(0, 2);
+  ObstacleField<double> f = store.field(GetParam());
+  f.set_normalised_super_ellipses(true);
+  f.add_super_ellipse(0.3, 0.3, 0.15, 0.05, 30 * kPi / 180, 1.0);
+  f.add_super_ellipse(0.7, 0.6, 0.1, 0.2, -65 * kPi / 180, -0.5);
+  at_free_points(f, 200, [&](double x, double y) { expect_gradient_matches(f, x, y); });
+  // On the boundary of eq. 6 the normalised function vanishes too.
+  const double psi = 30 * kPi / 180, t = 0.7, eta = GetParam();
+  const double u = 0.15 * std::copysign(std::pow(std::abs(std::cos(t)), 1 / eta), std::cos(t));
+  const double v = 0.05 * std::copysign(std::pow(std::abs(std::sin(t)), 1 / eta), std::sin(t));
+  const double x = 0.3 + u * std::cos(psi) - v * std::sin(psi);
+  const double y = 0.3 + u * std::sin(psi) + v * std::cos(psi);
+  EXPECT_NEAR(f.super_ellipse_function(0, x, y), 0, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Eta, NormalisedSuperEllipseJacobian, ::testing::Values(1, 2, 4, 8));
+
 TEST(Jacobian, SuperEllipseMatchesEquation6) {
   // R = (u/alpha)^(2 eta) + (v/beta)^(2 eta) - 1, u and v in the rotated frame.
   ObstacleStore<double> store(0, 1);

@@ -517,6 +517,26 @@ TEST(ResultIo, ResultJsonHasEveryDocumentedField) {
   EXPECT_EQ(parameters["normalisation"]["scale"], 0.5);
 }
 
+TEST(ResultIo, ResultSaysWhichEtaWasUsed) {
+  homotopath::PlanResult r = sample_result();
+  r.parameters.eta = 0;  // the mode's default
+  r.parameters.mode = homotopath::PlannerMode::paper;
+  EXPECT_EQ(nlohmann::json::parse(homotopath::io::result_to_json(r))["parameters"]["eta"],
+            r.parameters.resolved_eta());
+  r.parameters.mode = homotopath::PlannerMode::automatic;
+  EXPECT_EQ(nlohmann::json::parse(homotopath::io::result_to_json(r))["parameters"]["eta"],
+            r.parameters.resolved_eta());
+}
+
+TEST(MapIo, MapKeepsEtaZeroForTheModeDefault) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  PlannerParameters k;
+  k.eta = 0;
+  EXPECT_EQ(parse_map(homotopath::io::map_to_json(p, &k)).parameters.eta, 0);
+}
+
 TEST(ResultIo, FailedResultSaysFailed) {
   homotopath::PlanResult r;
   r.reason = homotopath::PlanReason::max_steps;

@@ -1,6 +1,7 @@
 // The seeded suites of issue 3: deterministic, the promised sizes, valid maps with unique
-// names, rooms whose endpoints are far apart, and the reference deciding solvability
-// on a small sample of every suite (the whole suites run in homotopath_suite_bench).
+// names, rooms whose endpoints are far apart, the reference deciding solvability on a
+// small sample of every suite (the whole suites run in homotopath_suite_bench), and the
+// hardest maps found there as regressions of auto mode.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
 
@@ -37,8 +39,8 @@ bool same_map(const SuiteMap& a, const SuiteMap& b) {
 
 TEST(Suites, NamesAndSizes) {
   const std::vector<std::string> names = suite_names();
-  ASSERT_EQ(names, (std::vector<std::string>{"paper-random", "dense-overlap", "rooms",
-                                             "corridors", "mixed"}));
+  ASSERT_EQ(names, (std::vector<std::string>{"paper-random", "dense-overlap", "rooms", "corridors",
+                                             "mixed"}));
   EXPECT_EQ(suite_size("paper-random"), 100u);
   EXPECT_EQ(suite_size("dense-overlap"), 60u);
   EXPECT_EQ(suite_size("rooms"), 60u);
@@ -77,6 +79,60 @@ TEST(Suites, SameSeedGivesTheSameMap) {
     // Different seeds give different maps.
     EXPECT_FALSE(same_map(first[0], first[1]));
   }
+}
+
+// Pinned bits of a few maps: the generators use only SplitMix64 draws and arithmetic for
+// these values, so they must be the same everywhere. A change here changes every figure
+// recorded with the suites (docs/auto-mode.md), so it must be deliberate.
+TEST(Suites, PinnedMapsAreUnchanged) {
+  struct Pin {
+    const char* suite;
+    std::size_t index;
+    std::size_t obstacles;
+    Vec2d start, goal, last_center;
+  };
+  const Pin pins[] = {
+      {"paper-random", 0, 10, {0, 0}, {1, 1}, {0x1.09f6c1f3f94a8p-1, 0x1.c2ecad8df4c18p-1}},
+      {"dense-overlap",
+       1,
+       36,
+       {0x1.e55a06c415006p-2, 0x1.f7bc0e36f2fd4p-3},
+       {0x1.fe8f99cf8580dp-1, 0x1.ad44fa4519605p-1},
+       {0x1.a3103ecab5a6dp-1, 0x1.995183756426p-6}},
+      {"rooms",
+       0,
+       17,
+       {0x1.7d2505b185e8ap+3, 0x1.49ae5691b9597p+2},
+       {0x1.6080a459570ap+2, 0x1.2bb91759336d6p+4},
+       {0x1.00bd1e4b3a2f7p+3, 0x1.8d219d230e2cp+1}},
+      {"corridors",
+       0,
+       38,
+       {0x1.e5369f093accap-1, 0x1.648941a009173p+3},
+       {0x1.9ae7903d47539p+3, 0x1.52c6e23747a4bp+1},
+       {0x1.b93afa2ddb005p+2, 0x1.ec75062924ae1p+3}},
+      {"mixed",
+       0,
+       31,
+       {0x1.1fdb1255666f8p+0, 0x1.61228a62e7b4ep+1},
+       {0x1.28aba8d08756ep+2, 0x1.349a1d843a64p+3},
+       {0x1.786978fe5c616p+1, 0x1.c20199cc55604p+2}},
+  };
+  for (const Pin& pin : pins) {
+    const SuiteMap m = suite_map(pin.suite, pin.index);
+    SCOPED_TRACE(m.name);
+    const Problem& p = m.problem;
+    ASSERT_EQ(p.obstacles.size(), pin.obstacles);
+    EXPECT_EQ(p.start.x, pin.start.x);
+    EXPECT_EQ(p.start.y, pin.start.y);
+    EXPECT_EQ(p.goal.x, pin.goal.x);
+    EXPECT_EQ(p.goal.y, pin.goal.y);
+    EXPECT_EQ(p.obstacles.back().center.x, pin.last_center.x);
+    EXPECT_EQ(p.obstacles.back().center.y, pin.last_center.y);
+  }
+  std::size_t total = 0;
+  for (const SuiteMap& m : all_suite_maps()) total += m.problem.obstacles.size();
+  EXPECT_EQ(total, 18046u);
 }
 
 TEST(Suites, PaperRandomFollowsThePapersProtocol) {
@@ -165,13 +221,54 @@ TEST(Suites, ReferenceDecidesASample) {
 // The corridor and room generators build connected free space (doorways kept clear,
 // perfect mazes): the reference must find a path on the sampled ones.
 TEST(Suites, StructuredMapsAreSolvableOnASample) {
-  for (const std::string& suite : {"rooms", "corridors"}) {
+  for (const char* suite : {"rooms", "corridors"}) {
     for (std::size_t i = 0; i < 8; ++i) {
       const SuiteMap m = suite_map(suite, i);
       SCOPED_TRACE(m.name + " " + m.description);
       EXPECT_TRUE(shortest_path(m.problem).exists);
     }
   }
+}
+
+// Regressions from homotopath_suite_bench: auto mode must give the right answer, a
+// verified path on a solvable map and no_path_exists on an unsolvable one.
+void expect_right_answer(const std::string& suite, std::size_t index) {
+  const SuiteMap m = suite_map(suite, index);
+  SCOPED_TRACE(m.name + " (" + m.description + ")");
+  const ShortestPath reference = shortest_path(m.problem);
+  PlanOptions options;
+  options.time_limit_s = 60;  // sanitizer builds are slow; the bench measures the 1 s budget
+  const PlanResult r = plan(m.problem, PlannerParameters{}, options);
+  if (!reference.exists) {
+    EXPECT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
+    return;
+  }
+  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  const PathCheck c = check_path(m.problem, r.path);
+  EXPECT_TRUE(c.ok) << c.message;
+  EXPECT_GE(path_length(r.path), reference.length * (1 - 1e-9));
+}
+
+// The slowest and the unsolvable maps of the circle suites, which auto mode answers.
+TEST(SuiteRegressions, HardCircleMaps) {
+  expect_right_answer("paper-random", 51);   // unsolvable: the goal corner is closed off
+  expect_right_answer("paper-random", 99);   // 200 circles, the slowest success
+  expect_right_answer("paper-random", 89);   // 181 circles
+  expect_right_answer("dense-overlap", 4);   // unsolvable
+  expect_right_answer("dense-overlap", 27);  // unsolvable, random endpoints
+}
+
+// Solvable maps auto mode failed on at the time of writing (docs/auto-mode.md):
+// run with --gtest_also_run_disabled_tests; enable once they pass.
+TEST(SuiteRegressions, DISABLED_HardestFailures) {
+  expect_right_answer("dense-overlap", 0);  // step_size_too_small
+  expect_right_answer("rooms", 1);          // doorway far from the straight line
+  expect_right_answer("rooms", 7);          // max_steps
+  expect_right_answer("corridors", 1);      // turned serpentine
+  expect_right_answer("corridors", 10);     // maze 4x5, corridor 1.04 m
+  expect_right_answer("corridors", 36);     // maze 7x7
+  expect_right_answer("mixed", 9);          // collision
+  expect_right_answer("mixed", 17);         // collision
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ struct RandomCirclesOptions {
 
 /// `count` circles with centres uniform in the bounds and radii uniform in
 /// [r_min, r_max]; overlaps are allowed, as in the paper. Throws InvalidInput
-/// for count < 0, r_min <= 0 or r_max < r_min.
+/// for count < 0, r_min <= 0 or r_max < r_min, and when the circles cannot be
+/// placed away from start and goal (after 1000 draws per circle).
 Problem random_circles(const RandomCirclesOptions& options);
 
 }  // namespace homotopath

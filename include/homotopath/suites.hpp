@@ -1,7 +1,8 @@
 // Seeded benchmark and test suites (issue 3): the paper's random circles, dense
 // overlapping circles, rooms with doorways, corridors and mazes, and rotated rectangles
 // mixed with circles. Every map comes from a fixed seed through SplitMix64, so a map is
-// the same on every platform and compiler. No I/O.
+// the same on every platform and compiler (the only libm calls are std::cos / std::sin
+// for turned corridors and rotated-rectangle distances; tests pin sample values). No I/O.
 #pragma once
 
 #include <cstddef>

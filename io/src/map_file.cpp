@@ -27,7 +27,7 @@ namespace {
 // unknown key reported is the first one in the file.
 using Json = nlohmann::ordered_json;
 
-// Lines are kept at most this wide when a JSON value is written.
+// Written JSON puts a value on one line when it fits in this width.
 constexpr std::size_t kLineWidth = 100;
 
 std::string compose_what(const std::string& file, const std::string& field,
@@ -477,7 +477,10 @@ void apply_planner_key(PlannerParameters& parameters, const std::string& name, c
   }
 }
 
-Json planner_to_json(const PlannerParameters& parameters) {
+// Map files keep eta = 0 ("the mode's default"); result files say which eta was used.
+enum class EtaOutput { as_set, resolved };
+
+Json planner_to_json(const PlannerParameters& parameters, EtaOutput eta_output) {
   Json planner = Json::object();
   planner["mode"] = to_string(parameters.mode);
   planner["m1"] = parameters.m1;
@@ -488,7 +491,7 @@ Json planner_to_json(const PlannerParameters& parameters) {
   planner["max_newton"] = parameters.max_newton;
   planner["rotation_deg"] = parameters.rotation_deg;
   planner["variable_radius"] = parameters.variable_radius;
-  planner["eta"] = parameters.eta;
+  planner["eta"] = eta_output == EtaOutput::resolved ? parameters.resolved_eta() : parameters.eta;
   planner["max_steps"] = parameters.max_steps;
   planner["rectangle_model"] = to_string(parameters.rectangle_model);
   planner["reversal_angle_deg"] = parameters.reversal_angle_deg;
@@ -745,7 +748,7 @@ std::string map_to_json(const Problem& problem, const PlannerParameters* paramet
     obstacles.push_back(std::move(item));
   }
   map["obstacles"] = std::move(obstacles);
-  if (parameters != nullptr) map["planner"] = planner_to_json(*parameters);
+  if (parameters != nullptr) map["planner"] = planner_to_json(*parameters, EtaOutput::as_set);
   return to_text(map);
 }
 
@@ -772,7 +775,7 @@ std::string result_to_json(const PlanResult& result) {
                         {"steps", attempt.steps},
                         {"time_ms", attempt.time_ms}});
   document["attempts"] = std::move(attempts);
-  Json parameters = planner_to_json(result.parameters);
+  Json parameters = planner_to_json(result.parameters, EtaOutput::resolved);
   Json repulsions = Json::array();
   for (const ModelObstacle& model : result.model) repulsions.push_back(model.repulsion);
   parameters["repulsions"] = std::move(repulsions);

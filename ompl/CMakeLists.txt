@@ -1,0 +1,53 @@
+# homotopath_ompl: EHPPM and Bug2 as OMPL planners, the exact world as OMPL's validity
+# checker and motion validator, and the homotopath-bench comparison tool. Built only
+# when OMPL is found (Debian: libompl-dev).
+find_package(ompl QUIET)
+if(NOT OMPL_FOUND)
+  message(STATUS "homotopath: OMPL not found, the OMPL adapter and homotopath-bench are skipped")
+  return()
+endif()
+message(STATUS "homotopath: OMPL ${OMPL_VERSION} found, building homotopath_ompl")
+
+# OMPL_LIBRARIES also names Boost's development symlinks and ODE, which a minimal install
+# may lack; libompl.so carries its own dependencies, so link the libraries that exist.
+set(HOMOTOPATH_OMPL_LIBRARIES "")
+foreach(lib IN LISTS OMPL_LIBRARIES)
+  if(EXISTS "${lib}")
+    list(APPEND HOMOTOPATH_OMPL_LIBRARIES "${lib}")
+  endif()
+endforeach()
+
+add_library(homotopath_ompl src/adapter.cpp)
+add_library(homotopath::ompl ALIAS homotopath_ompl)
+target_include_directories(homotopath_ompl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# SYSTEM: OMPL, Boost and Eigen headers are not ours to keep warning-free.
+target_include_directories(homotopath_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(homotopath_ompl PUBLIC homotopath ${HOMOTOPATH_OMPL_LIBRARIES}
+                      PRIVATE homotopath_warnings)
+
+# The comparison tool needs the map files (homotopath::io) and cairo for the box plots.
+find_package(PkgConfig)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(HOMOTOPATH_OMPL_CAIRO IMPORTED_TARGET cairo)
+endif()
+if(NOT TARGET homotopath::io OR NOT HOMOTOPATH_OMPL_CAIRO_FOUND)
+  message(STATUS "homotopath: homotopath-bench needs homotopath::io and cairo; skipped")
+  return()
+endif()
+add_executable(homotopath_ompl_bench bench/homotopath_bench.cpp bench/box_plot.cpp)
+set_target_properties(homotopath_ompl_bench PROPERTIES OUTPUT_NAME homotopath-bench)
+target_link_libraries(homotopath_ompl_bench PRIVATE homotopath_ompl homotopath::io
+                      PkgConfig::HOMOTOPATH_OMPL_CAIRO homotopath_warnings)
+target_compile_definitions(homotopath_ompl_bench PRIVATE
+  HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+
+if(HOMOTOPATH_BUILD_TESTS)
+  # The short comparison: every planner on two maps, 3 runs, 1 s; fails when any path
+  # of any planner fails the exact check (check_path).
+  add_test(NAME ompl_comparison_short
+    COMMAND homotopath_ompl_bench --runs 3 --time-limit 1
+            --maps ${PROJECT_SOURCE_DIR}/maps/paper-indoor-1.json,${PROJECT_SOURCE_DIR}/maps/random-circles-200.json
+            --output ${CMAKE_CURRENT_BINARY_DIR}/comparison-short --check)
+  set_tests_properties(ompl_comparison_short PROPERTIES LABELS ompl TIMEOUT 600)
+endif()

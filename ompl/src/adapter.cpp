@@ -1,0 +1,372 @@
+#include "homotopath/ompl/adapter.hpp"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "homotopath/path_check.hpp"
+
+// OMPL's log macros name ompl::msg unqualified, which inside homotopath::ompl would mean
+// this namespace: log from the global namespace.
+namespace {
+void log_inform(const std::string& text) { OMPL_INFORM("%s", text.c_str()); }
+void log_error(const std::string& text) { OMPL_ERROR("%s", text.c_str()); }
+}  // namespace
+
+namespace homotopath::ompl {
+
+namespace {
+
+// Thrown from the tracking callback to stop plan() when OMPL asks the planner to stop.
+struct TerminationRequested {};
+
+// OMPL 1.6 added INFEASIBLE; before it, ABORT is the closest truthful status.
+constexpr ob::PlannerStatus::StatusType kInfeasibleStatus =
+#if OMPL_VERSION_VALUE >= 1006000
+    ob::PlannerStatus::INFEASIBLE;
+#else
+    ob::PlannerStatus::ABORT;
+#endif
+
+void set_point(ob::State* state, Vec2d p) {
+  auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+  s->values[0] = p.x;
+  s->values[1] = p.y;
+}
+
+// Start and goal of the query: the first valid start and the goal state (or one valid
+// sample of a sampleable goal region). Read from the problem definition directly, so
+// that repeated solve() calls see the same query.
+ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
+                                         const ob::ProblemDefinitionPtr& pdef, Vec2d& start,
+                                         Vec2d& goal) {
+  bool have_start = false;
+  for (unsigned i = 0; i < pdef->getStartStateCount() && !have_start; ++i) {
+    if (si->isValid(pdef->getStartState(i))) {
+      start = to_point(pdef->getStartState(i));
+      have_start = true;
+    }
+  }
+  if (!have_start) return ob::PlannerStatus::INVALID_START;
+  const ob::GoalPtr& g = pdef->getGoal();
+  if (!g || !g->hasType(ob::GOAL_SAMPLEABLE_REGION)) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  if (const auto* single = dynamic_cast<const ob::GoalState*>(g.get())) {
+    if (!si->isValid(single->getState())) return ob::PlannerStatus::INVALID_GOAL;
+    goal = to_point(single->getState());
+    return ob::PlannerStatus::UNKNOWN;
+  }
+  const auto* region = g->as<ob::GoalSampleableRegion>();
+  ob::State* sample = si->allocState();
+  bool found = false;
+  for (int attempt = 0; attempt < 100 && !found && region->canSample(); ++attempt) {
+    region->sampleGoal(sample);
+    found = si->isValid(sample);
+  }
+  if (found) goal = to_point(sample);
+  si->freeState(sample);
+  return found ? ob::PlannerStatus::UNKNOWN : ob::PlannerStatus::INVALID_GOAL;
+}
+
+void store_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                    const std::string& name, const std::vector<Vec2d>& polyline,
+                    std::vector<ob::State*>& states) {
+  auto path = std::make_shared<og::PathGeometric>(si);
+  for (const Vec2d& p : polyline) {
+    ob::State* s = si->allocState();
+    set_point(s, p);
+    states.push_back(s);
+    path->append(s);
+  }
+  pdef->addSolutionPath(path, false, 0.0, name);
+}
+
+void fill_planner_data(ob::PlannerData& data, const std::vector<ob::State*>& states) {
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const ob::PlannerDataVertex v(states[i]);
+    if (i == 0)
+      data.addStartVertex(v);
+    else if (i + 1 == states.size())
+      data.addGoalVertex(v);
+    else
+      data.addVertex(v);
+    if (i > 0) data.addEdge(ob::PlannerDataVertex(states[i - 1]), v);
+  }
+}
+
+void free_states(const ob::SpaceInformationPtr& si, std::vector<ob::State*>& states) {
+  for (ob::State* s : states) si->freeState(s);
+  states.clear();
+}
+
+void require_plane(const ob::SpaceInformationPtr& si, const char* who) {
+  const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
+  if (!space || space->getDimension() != 2)
+    throw ::ompl::Exception(who, "needs a 2-D RealVectorStateSpace");
+}
+
+}  // namespace
+
+Vec2d to_point(const ob::State* state) {
+  const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+  return {s->values[0], s->values[1]};
+}
+
+std::vector<Vec2d> to_polyline(const og::PathGeometric& path) {
+  std::vector<Vec2d> out;
+  out.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(to_point(path.getState(i)));
+  return out;
+}
+
+Bounds planning_bounds(const Problem& problem) {
+  if (problem.bounds) return *problem.bounds;
+  Bounds b{problem.start, problem.start};
+  auto grow = [&b](Vec2d p, double r) {
+    b.min = {std::min(b.min.x, p.x - r), std::min(b.min.y, p.y - r)};
+    b.max = {std::max(b.max.x, p.x + r), std::max(b.max.y, p.y + r)};
+  };
+  grow(problem.goal, 0);
+  for (const Obstacle& o : problem.obstacles) {
+    const double r = o.shape == ObstacleShape::circle
+                         ? o.radius
+                         : 0.5 * std::hypot(o.size.x, o.size.y);
+    grow(o.center, r + problem.robot_radius);
+  }
+  return b;
+}
+
+// ---- the exact world -------------------------------------------------------------
+
+ExactValidityChecker::ExactValidityChecker(const ob::SpaceInformationPtr& si, Problem problem)
+    : ob::StateValidityChecker(si), problem_(std::move(problem)) {
+  specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+}
+
+bool ExactValidityChecker::isValid(const ob::State* state) const {
+  return si_->satisfiesBounds(state) && clearance(state) >= 0;
+}
+
+double ExactValidityChecker::clearance(const ob::State* state) const {
+  const Vec2d p = to_point(state);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : problem_.obstacles)
+    best = std::min(best, point_distance(p, o) - problem_.robot_radius);
+  return best;
+}
+
+ExactMotionValidator::ExactMotionValidator(const ob::SpaceInformationPtr& si, Problem problem)
+    : ob::MotionValidator(si), problem_(std::move(problem)) {}
+
+bool ExactMotionValidator::free_segment(Vec2d a, Vec2d b) const {
+  for (const Obstacle& o : problem_.obstacles)
+    if (segment_distance(a, b, o) - problem_.robot_radius < 0) return false;
+  return true;
+}
+
+bool ExactMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  // The bounds are convex: a segment between two inside points stays inside.
+  const bool ok = si_->satisfiesBounds(s1) && si_->satisfiesBounds(s2) &&
+                  free_segment(to_point(s1), to_point(s2));
+  (ok ? valid_ : invalid_)++;
+  return ok;
+}
+
+bool ExactMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                       std::pair<ob::State*, double>& last_valid) const {
+  if (checkMotion(s1, s2)) return true;
+  const Vec2d a = to_point(s1), b = to_point(s2);
+  auto at = [&](double t) { return Vec2d{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; };
+  auto inside = [&](Vec2d p) {
+    const auto* space = si_->getStateSpace()->as<ob::RealVectorStateSpace>();
+    const ob::RealVectorBounds& bb = space->getBounds();
+    return p.x >= bb.low[0] && p.x <= bb.high[0] && p.y >= bb.low[1] && p.y <= bb.high[1];
+  };
+  // Invariant: [a, at(lo)] is valid and [a, at(hi)] is not.
+  double lo = 0, hi = 1;
+  while (hi - lo > 1e-9) {
+    const double mid = 0.5 * (lo + hi);
+    const Vec2d m = at(mid);
+    if (inside(m) && free_segment(a, m))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  if (last_valid.first) {
+    si_->copyState(last_valid.first, s1);
+    set_point(last_valid.first, at(lo));
+  }
+  last_valid.second = lo;
+  return false;
+}
+
+std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  const Bounds b = planning_bounds(problem);
+  ob::RealVectorBounds rb(2);
+  rb.setLow(0, b.min.x);
+  rb.setHigh(0, b.max.x);
+  rb.setLow(1, b.min.y);
+  rb.setHigh(1, b.max.y);
+  space->setBounds(rb);
+  auto ss = std::make_shared<og::SimpleSetup>(space);
+  const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
+  ss->setStateValidityChecker(std::make_shared<ExactValidityChecker>(si, problem));
+  si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, problem));
+  ob::ScopedState<> start(space), goal(space);
+  start[0] = problem.start.x;
+  start[1] = problem.start.y;
+  goal[0] = problem.goal.x;
+  goal[1] = problem.goal.y;
+  ss->setStartAndGoalStates(start, goal);
+  return ss;
+}
+
+// ---- EHPPM -----------------------------------------------------------------------
+
+EHPPM::EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters parameters)
+    : ob::Planner(si, "EHPPM"), world_(std::move(world)), parameters_(parameters) {
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = false;
+  specs_.multithreaded = false;
+  declareParam<bool>("paper_mode", this, &EHPPM::setPaperMode, &EHPPM::getPaperMode, "0,1");
+  declareParam<double>("time_limit", this, &EHPPM::setTimeLimit, &EHPPM::getTimeLimit,
+                       "0.001:0.001:600.");
+  declareParam<double>("m1", this, &EHPPM::setM1, &EHPPM::getM1, "-20.:0.5:20.");
+  declareParam<double>("m2", this, &EHPPM::setM2, &EHPPM::getM2, "-20.:0.5:20.");
+  declareParam<double>("r0", this, &EHPPM::setR0, &EHPPM::getR0, "0.0001:0.0001:0.5");
+  declareParam<double>("delta", this, &EHPPM::setDelta, &EHPPM::getDelta, "1.:0.5:10.");
+  declareParam<double>("tolerance", this, &EHPPM::setTolerance, &EHPPM::getTolerance,
+                       "1e-12:1e-7:1e-2");
+  declareParam<int>("max_newton", this, &EHPPM::setMaxNewton, &EHPPM::getMaxNewton, "1:1:200");
+  declareParam<int>("eta", this, &EHPPM::setEta, &EHPPM::getEta, "1:1:32");
+  declareParam<double>("clearance", this, &EHPPM::setClearance, &EHPPM::getClearance,
+                       "0.:0.001:0.1");
+  declareParam<long>("max_steps", this, &EHPPM::setMaxSteps, &EHPPM::getMaxSteps,
+                     "1:1000:10000000");
+}
+
+EHPPM::~EHPPM() { free_path_states(); }
+
+void EHPPM::free_path_states() { free_states(si_, path_states_); }
+
+void EHPPM::setup() {
+  require_plane(si_, "EHPPM");
+  ob::Planner::setup();
+}
+
+void EHPPM::clear() {
+  ob::Planner::clear();
+  free_path_states();
+  result_ = PlanResult{};
+}
+
+ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  free_path_states();
+  result_ = PlanResult{};
+  Problem query = world_;
+  const ob::PlannerStatus::StatusType query_status = read_query(si_, pdef_, query.start, query.goal);
+  if (query_status != ob::PlannerStatus::UNKNOWN) return query_status;
+  if (ptc()) return ob::PlannerStatus::TIMEOUT;
+
+  PlanOptions options;
+  options.time_limit_s = time_limit_s_;
+  if (parameters_.mode == PlannerMode::paper)
+    options.on_step = [&ptc](const StepRecord<double>&) {
+      if (ptc()) throw TerminationRequested{};
+    };
+  try {
+    result_ = plan(query, parameters_, options);
+  } catch (const TerminationRequested&) {
+    result_.reason = PlanReason::time_limit;
+    result_.detail = "the termination condition stopped the plan";
+    return ob::PlannerStatus::TIMEOUT;
+  } catch (const InvalidInput& e) {
+    log_error(getName() + ": " + e.what());
+    const std::string& field = e.field();
+    if (field.rfind("start", 0) == 0) return ob::PlannerStatus::INVALID_START;
+    if (field.rfind("goal", 0) == 0) return ob::PlannerStatus::INVALID_GOAL;
+    return ob::PlannerStatus::ABORT;
+  }
+  if (result_.success) {
+    store_solution(si_, pdef_, getName(), result_.path, path_states_);
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  log_inform(getName() + ": no path: " + to_string(result_.reason) + " (" + result_.detail + ")");
+  if (result_.reason == PlanReason::no_path_exists) return kInfeasibleStatus;
+  if (result_.reason == PlanReason::time_limit || ptc()) return ob::PlannerStatus::TIMEOUT;
+  return ob::PlannerStatus::ABORT;
+}
+
+void EHPPM::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  fill_planner_data(data, path_states_);
+}
+
+// ---- Bug2 ------------------------------------------------------------------------
+
+Bug2Planner::Bug2Planner(const ob::SpaceInformationPtr& si, Problem world, Bug2Options options)
+    : ob::Planner(si, "Bug2"), world_(std::move(world)), options_(options) {
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = false;
+  declareParam<bool>("obstacle_on_left", this, &Bug2Planner::setObstacleOnLeft,
+                     &Bug2Planner::getObstacleOnLeft, "0,1");
+  declareParam<double>("relative_offset", this, &Bug2Planner::setRelativeOffset,
+                       &Bug2Planner::getRelativeOffset, "1e-7:1e-5:1e-2");
+  declareParam<double>("relative_max_step", this, &Bug2Planner::setRelativeMaxStep,
+                       &Bug2Planner::getRelativeMaxStep, "1e-4:1e-3:0.1");
+  declareParam<double>("time_limit", this, &Bug2Planner::setTimeLimit, &Bug2Planner::getTimeLimit,
+                       "0.001:0.001:600.");
+}
+
+Bug2Planner::~Bug2Planner() { free_path_states(); }
+
+void Bug2Planner::free_path_states() { free_states(si_, path_states_); }
+
+void Bug2Planner::clear() {
+  ob::Planner::clear();
+  free_path_states();
+  result_ = Bug2Result{};
+}
+
+ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  require_plane(si_, "Bug2");
+  free_path_states();
+  result_ = Bug2Result{};
+  Problem query = world_;
+  const ob::PlannerStatus::StatusType query_status = read_query(si_, pdef_, query.start, query.goal);
+  if (query_status != ob::PlannerStatus::UNKNOWN) return query_status;
+  if (ptc()) return ob::PlannerStatus::TIMEOUT;
+  Bug2Options options = options_;
+  options.should_stop = [&ptc] { return ptc(); };
+  try {
+    result_ = bug2(query, options);
+  } catch (const InvalidInput& e) {
+    log_error(getName() + ": " + e.what());
+    return ob::PlannerStatus::ABORT;
+  }
+  if (result_.success) {
+    store_solution(si_, pdef_, getName(), result_.path, path_states_);
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  log_inform(getName() + ": no path: " + to_string(result_.status) + " (" + result_.detail + ")");
+  switch (result_.status) {
+    case Bug2Status::trapped: return kInfeasibleStatus;
+    case Bug2Status::time_limit:
+    case Bug2Status::step_limit: return ob::PlannerStatus::TIMEOUT;
+    default: return ob::PlannerStatus::ABORT;
+  }
+}
+
+void Bug2Planner::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  fill_planner_data(data, path_states_);
+}
+
+}  // namespace homotopath::ompl
