@@ -16,6 +16,8 @@
 // 3. The tracker uses adaptive step control (it never jumps over an obstacle).
 // 4. A leg that fails is split at the middle of its route (an intermediate
 //    target) and both halves are traced again, within the time budget.
+#include "auto_planner.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,7 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "auto_planner.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
@@ -35,8 +36,12 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
 
-Vec2d sub(Vec2d a, Vec2d b) { return {a.x - b.x, a.y - b.y}; }
-double length(Vec2d a) { return std::hypot(a.x, a.y); }
+Vec2d sub(Vec2d a, Vec2d b) {
+  return {a.x - b.x, a.y - b.y};
+}
+double length(Vec2d a) {
+  return std::hypot(a.x, a.y);
+}
 
 // The leg frame: a -> (0, 0), b -> (1, 1), a rotation and a uniform scale.
 struct LegFrame {
@@ -93,7 +98,8 @@ Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::si
     if (want <= l || i + 2 == line.size()) {
       const double t = l > 0 ? std::clamp(want / l, 0.0, 1.0) : 0;
       before = i;
-      return {line[i].x + t * (line[i + 1].x - line[i].x), line[i].y + t * (line[i + 1].y - line[i].y)};
+      return {line[i].x + t * (line[i + 1].x - line[i].x),
+              line[i].y + t * (line[i + 1].y - line[i].y)};
     }
     want -= l;
   }
@@ -106,7 +112,8 @@ struct LegObstacle {
   bool circle = true;
   Vec2d c{};
   double radius = 0, alpha = 0, beta = 0, psi = 0;
-  double ob(Vec2d p, int eta) const {
+  int eta = 2;
+  double ob(Vec2d p) const {
     const double dx = p.x - c.x, dy = p.y - c.y;
     if (circle) return dx * dx + dy * dy - radius * radius;
     const double u = (dx * std::cos(psi) + dy * std::sin(psi)) / alpha;
@@ -114,14 +121,31 @@ struct LegObstacle {
     // The normalised super-ellipse, as the leg's field uses it.
     return std::pow(std::pow(u * u, eta) + std::pow(v * v, eta), 1.0 / eta) - 1;
   }
+  // The point of the bounding box (super-ellipse) or circle nearest to p.
+  Vec2d nearest_point(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    if (circle) {
+      const double d = std::max(std::hypot(dx, dy), 1e-300);
+      return {c.x + dx * radius / d, c.y + dy * radius / d};
+    }
+    const double cs = std::cos(psi), sn = std::sin(psi);
+    const double u = std::clamp(dx * cs + dy * sn, -alpha, alpha);
+    const double v = std::clamp(-dx * sn + dy * cs, -beta, beta);
+    return {c.x + u * cs - v * sn, c.y + u * sn + v * cs};
+  }
   // Distance-like clearance (lower bound for circles, box distance for super-ellipses).
   double gap(Vec2d p) const {
     const double dx = p.x - c.x, dy = p.y - c.y;
     if (circle) return std::hypot(dx, dy) - radius;
     const double u = std::fabs(dx * std::cos(psi) + dy * std::sin(psi)) - alpha;
     const double v = std::fabs(-dx * std::sin(psi) + dy * std::cos(psi)) - beta;
-    if (u > 0 || v > 0) return std::hypot(std::max(u, 0.0), std::max(v, 0.0));
-    return std::max(u, v);
+    // The box distance, or where it is too small (inside the box, near a rounded
+    // corner) the distance R = S^(1/eta) - 1 implies for a circle of the smaller
+    // semi-axis.
+    const double r = ob(p);
+    if (r <= 0) return std::max(u, v);
+    const double box = std::hypot(std::max(u, 0.0), std::max(v, 0.0));
+    return std::max(box, std::min(alpha, beta) * (std::sqrt(1 + r) - 1));
   }
 };
 
@@ -154,7 +178,7 @@ bool solve_dense(std::vector<double>& m, std::vector<double>& rhs, std::size_t n
 
 struct LegOutcome {
   TrackStatus status = TrackStatus::tracking;
-  std::vector<Vec2d> path;       // world units, a .. b
+  std::vector<Vec2d> path;  // world units, a .. b
   std::vector<double> lambda;
   PlanStats stats;
 };
@@ -194,8 +218,7 @@ void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanSta
 }
 
 // `detour`: the longest curve accepted, as a multiple of the route's length.
-LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
-                                  double detour) const {
+LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const {
   const Vec2d a = route.front(), b = route.back();
   const LegFrame frame(a, b);
   const double m1 = params_.m1, m2 = params_.m2;
@@ -214,6 +237,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
     o.alpha = m.alpha * frame.scale;
     o.beta = m.beta * frame.scale;
     o.psi = m.angle_deg * kPi / 180 + frame.phi;
+    o.eta = eta;
     circles += o.circle;
     obs.push_back(o);
   }
@@ -230,20 +254,59 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
   const Vec2d A{0, 0}, B{1, 1};
   const auto phi = [&](std::size_t j, Vec2d q) {
     const double lam = (q.y + m1 * q.x) / (1 + m1);
-    const double ob_b = 1 / obs[j].ob(B, eta);
-    return 1 / obs[j].ob(q, eta) - ob_b - (1 - lam) * (1 / obs[j].ob(A, eta) - ob_b);
+    const double ob_b = 1 / obs[j].ob(B);
+    return 1 / obs[j].ob(q) - ob_b - (1 - lam) * (1 / obs[j].ob(A) - ob_b);
   };
+  double route_length = 0;
+  for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
+    route_length += length(sub(leg_route[i + 1], leg_route[i]));
+  std::size_t before_unused = 0;
+  // Route samples at most 0.02 apart, for the obstacles that are not circles:
+  // for a wall, the route point nearest to its centre is not the one nearest to it.
+  std::vector<Vec2d> dense;
+  std::vector<Vec2d> dense_dir;
+  if (circles < n) {
+    for (std::size_t i = 0; i + 1 < leg_route.size(); ++i) {
+      const Vec2d u = leg_route[i], d = sub(leg_route[i + 1], u);
+      const int pieces = std::max(1, static_cast<int>(std::ceil(length(d) / 0.02)));
+      for (int k = 0; k <= pieces; ++k) {
+        dense.push_back({u.x + d.x * k / pieces, u.y + d.y * k / pieces});
+        dense_dir.push_back(d);
+      }
+    }
+  }
   for (std::size_t j = 0; j < n; ++j) {
     double dx = 1, dy = 1;
-    near[j] = closest_on_polyline(leg_route, obs[j].c, &dx, &dy);
-    const double cr = dx * (obs[j].c.y - near[j].y) - dy * (obs[j].c.x - near[j].x);
+    Vec2d target = obs[j].c;  // the point of the obstacle the route passes
+    if (obs[j].circle) {
+      near[j] = closest_on_polyline(leg_route, obs[j].c, &dx, &dy);
+    } else {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < dense.size(); ++k) {
+        const double g = obs[j].gap(dense[k]);
+        if (g < best) {
+          best = g;
+          near[j] = dense[k];
+          dx = dense_dir[k].x;
+          dy = dense_dir[k].y;
+        }
+      }
+      target = obs[j].nearest_point(near[j]);
+    }
+    // g vanishes at A and B whatever p is: a route point there says nothing.
+    const double end_gap = 0.03;
+    if (length(near[j]) < end_gap)
+      near[j] = point_at_fraction(leg_route, end_gap / route_length, before_unused);
+    else if (length(sub(near[j], B)) < end_gap)
+      near[j] = point_at_fraction(leg_route, 1 - end_gap / route_length, before_unused);
+    const double cr = dx * (target.y - near[j].y) - dy * (target.x - near[j].x);
     // Centre on the left of the route: the curve must pass on its right (d < 0).
     const double d_required = cr > 0 ? -1 : 1;
     sign[j] = (kappa > 0 ? 1 : -1) * d_required;
     gap[j] = std::max(obs[j].gap(near[j]), 1e-9);
     // A weak repulsion: it moves the curve at the route by a twentieth of the gap
     // (at most 0.01 of the leg), enough to keep it out of the obstacle.
-    const double ob_near = std::max(obs[j].ob(near[j], eta), 1e-300);
+    const double ob_near = std::max(obs[j].ob(near[j]), 1e-300);
     const double offset = std::min(0.05 * gap[j], 0.01) * (weak ? 0.1 : 1.0);
     p[j] = sign[j] * std::fabs(kappa) * std::sqrt(2.0) * offset * ob_near;
     active[j] = !weak && gap[j] < 0.3;
@@ -289,8 +352,13 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
       if (atb[c] * sign[j] > 0) {
         p[j] = atb[c];
       } else {
-        active[j] = 0;  // the wrong side: keep the weak repulsion of that sign
+        // The wrong side: fix this one at the value it would need alone to put the
+        // curve through its route point (never below the weak repulsion).
+        active[j] = 0;
         all_good = false;
+        const Vec2d q = near[j];
+        const double alone = std::fabs(kappa * (q.y - q.x) / phi(j, q));
+        if (std::isfinite(alone) && alone > std::fabs(p[j])) p[j] = sign[j] * alone;
       }
     }
     if (all_good) break;
@@ -338,9 +406,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
   StepRecord<double> rec;
   // A curve that wanders off the route is not wanted: stop it once it is longer
   // than `detour` times the route (or after kMaxLegSteps).
-  double route_length = 0, traced = 0;
-  for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
-    route_length += length(sub(leg_route[i + 1], leg_route[i]));
+  double traced = 0;
   const double length_budget = detour * route_length + 0.01;
   constexpr long kMaxLegSteps = 20000;
   Vec2d last{0, 0};
@@ -378,10 +444,30 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak,
 void AutoPlanner::run() {
   // The route, with as much clearance as the map allows.
   const double scale = result_.normalisation.scale;
+  // The route must keep out of the rectangles' models too, which stick out of
+  // the inflated rectangles, most at the corners of thin walls: its smallest
+  // clearance is 1.5 times the largest protrusion (from 64 boundary points).
+  double model_margin = 0;
+  for (std::size_t i = 0; i < result_.model.size(); ++i) {
+    const ModelObstacle& m = result_.model[i];
+    if (m.shape != ObstacleShape::rectangle) continue;
+    const double psi = m.angle_deg * kPi / 180;
+    for (int k = 0; k < 64; ++k) {
+      const double t = 2 * kPi * k / 64, c = std::cos(t), sn = std::sin(t);
+      const double u = m.alpha * std::copysign(std::pow(std::fabs(c), 1.0 / m.eta), c);
+      const double v = m.beta * std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
+      const Vec2d q{m.center.x + u * std::cos(psi) - v * std::sin(psi),
+                    m.center.y + u * std::sin(psi) + v * std::cos(psi)};
+      model_margin =
+          std::max(model_margin, point_distance(q, problem_.obstacles[i]) - problem_.robot_radius);
+    }
+  }
+  const double c0 = params_.clearance / scale;  // world units
+  const double floor = 1.5 * model_margin;
   ShortestPath route;
-  for (double clearance : {params_.clearance, params_.clearance * 0.25, params_.clearance * 0.05}) {
+  for (double clearance : {c0, std::max(c0 * 0.25, floor), std::max(c0 * 0.05, floor)}) {
     ShortestPathOptions so;
-    so.extra_clearance = clearance / scale;
+    so.extra_clearance = clearance;
     route = shortest_path(problem_, so);
     if (route.exists) break;
     if (out_of_time()) break;
@@ -458,7 +544,8 @@ void AutoPlanner::run() {
     // Split at the middle: an intermediate target on the route.
     std::size_t before = 0;
     const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
-    Leg first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1}, leg.depth + 1};
+    Leg first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
+              leg.depth + 1};
     first.route.push_back(mid);
     Leg second{{mid}, leg.depth + 1};
     second.route.insert(second.route.end(), leg.route.begin() + static_cast<long>(before) + 1,

@@ -307,7 +307,9 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
           const double chord = norm(sub(next, p));
           bool on_boundary =
               world.smallest_term(scaled(add(p, next), 0.5)) - offset <= 0.05 * chord + 2e-3 * offset;
-          const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h;
+          // Forward along t (a projection may land behind p), and no sharp turn.
+          const bool forward = dot(sub(next, p), t) > 0.5 * chord;
+          const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h && forward;
           // Stay on the same piece of boundary, or turn at a corner with a term that is
           // already at the level here: no hopping across a narrow gap.
           const World::Terms at_next = world.terms(next);
@@ -317,7 +319,8 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
               (at_next.k2 == at_p.k1 && at_next.v2 <= near_level);
           on_boundary = on_boundary && same_piece;
           accepted = clearance >= kChordKeep * offset && smooth && on_boundary;
-          if (!accepted && h < min_step && clearance >= 0 && on_boundary && chord > 0.1 * h &&
+          if (!accepted && h < min_step && clearance >= 0 && on_boundary && forward &&
+              chord > 0.1 * h &&
               world.inside_bounds(next))
             accepted = true;
         }

@@ -41,7 +41,8 @@ Problem random_circles(const RandomCirclesOptions& o) {
     const Vec2d c{rng.uniform(o.bounds.min.x, o.bounds.max.x),
                   rng.uniform(o.bounds.min.y, o.bounds.max.y)};
     const double r = rng.uniform(o.r_min, o.r_max);
-    if (far_enough(c, r, o.start) && far_enough(c, r, o.goal)) p.obstacles.push_back(Obstacle::circle(c, r));
+    if (far_enough(c, r, o.start) && far_enough(c, r, o.goal))
+      p.obstacles.push_back(Obstacle::circle(c, r));
   }
   return p;
 }

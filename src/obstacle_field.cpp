@@ -56,6 +56,19 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
   }
 }
 
+// Powers of the scaled rotated coordinates of super-ellipse i at (x, y):
+// (u/alpha)^(2 eta - 1), (u/alpha)^(2 eta) and the same for v (eq. 6).
+template <class T>
+struct ScaledPowers {
+  T u_odd, u_even, v_odd, v_even;
+  ScaledPowers(const SuperEllipseBuffer<T>& e, std::size_t i, int eta, T x, T y) {
+    const T dx = x - e.cx[i];
+    const T dy = y - e.cy[i];
+    odd_even_powers((dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i], eta, u_odd, u_even);
+    odd_even_powers((-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i], eta, v_odd, v_even);
+  }
+};
+
 // The normalised form R = S^(1/eta) - 1 with S = (u/alpha)^(2 eta) + (v/beta)^(2 eta):
 // the same super-ellipse R = 0, but R grows like a squared distance far away, as
 // a circle's C does, instead of like distance^(2 eta).
@@ -65,21 +78,15 @@ inline void normalised_super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::
                                            T* gy) {
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = begin + k;
-    const T dx = x - e.cx[i];
-    const T dy = y - e.cy[i];
-    const T su = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
-    const T sv = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
-    T u_odd, u_even, v_odd, v_even;
-    odd_even_powers(su, eta, u_odd, u_even);
-    odd_even_powers(sv, eta, v_odd, v_even);
-    const T sum = u_even + v_even;
+    const ScaledPowers<T> q(e, i, eta, x, y);
+    const T sum = q.u_even + q.v_even;
     const T root = std::pow(sum, T(1) / T(eta));
     const T inv = T(1) / (root - T(1));
     const T t = e.repulsion[i] * inv;
     // dR/du = (1/eta) S^(1/eta - 1) dS/du with dS/du = 2 eta u^(2 eta - 1) / alpha.
     const T factor = sum > T(0) ? T(2) * root / sum : T(0);
-    const T dr_du = factor * u_odd * e.inv_alpha[i];
-    const T dr_dv = factor * v_odd * e.inv_beta[i];
+    const T dr_du = factor * q.u_odd * e.inv_alpha[i];
+    const T dr_dv = factor * q.v_odd * e.inv_beta[i];
     const T g = -t * inv;
     term[k] = t;
     gx[k] = g * (dr_du * e.cos_psi[i] - dr_dv * e.sin_psi[i]);
@@ -177,16 +184,9 @@ T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
 
 template <class T>
 T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
-  const SuperEllipseBuffer<T>& e = ellipses_;
-  const T dx = x - e.cx[i];
-  const T dy = y - e.cy[i];
-  const T su = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
-  const T sv = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
-  T u_odd, u_even, v_odd, v_even;
-  odd_even_powers(su, eta_, u_odd, u_even);
-  odd_even_powers(sv, eta_, v_odd, v_even);
-  if (normalised_) return std::pow(u_even + v_even, T(1) / T(eta_)) - T(1);
-  return u_even + v_even - T(1);
+  const ScaledPowers<T> q(ellipses_, i, eta_, x, y);
+  if (normalised_) return std::pow(q.u_even + q.v_even, T(1) / T(eta_)) - T(1);
+  return q.u_even + q.v_even - T(1);
 }
 
 template <class T>

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "homotopath/obstacle_store.hpp"
 #include "auto_planner.hpp"
+#include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 
 namespace homotopath {
@@ -108,9 +108,9 @@ Normalisation normalisation_for(const Problem& p) {
     lo = {std::min(p.start.x, p.goal.x), std::min(p.start.y, p.goal.y)};
     hi = {std::max(p.start.x, p.goal.x), std::max(p.start.y, p.goal.y)};
     for (const Obstacle& o : p.obstacles) {
-      const double reach = (o.shape == ObstacleShape::circle ? o.radius
-                                                             : std::hypot(o.size.x, o.size.y) / 2) +
-                           p.robot_radius;
+      const double reach =
+          (o.shape == ObstacleShape::circle ? o.radius : std::hypot(o.size.x, o.size.y) / 2) +
+          p.robot_radius;
       lo = {std::min(lo.x, o.center.x - reach), std::min(lo.y, o.center.y - reach)};
       hi = {std::max(hi.x, o.center.x + reach), std::max(hi.y, o.center.y + reach)};
     }
@@ -135,8 +135,8 @@ std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParame
     } else {
       m.angle_deg = o.angle_deg;
       if (k.rectangle_model == RectangleModel::contain) {
-        const Vec2d ab = containing_super_ellipse(o.size.x / 2, o.size.y / 2, p.robot_radius,
-                                                  k.resolved_eta());
+        const Vec2d ab =
+            containing_super_ellipse(o.size.x / 2, o.size.y / 2, p.robot_radius, k.resolved_eta());
         m.alpha = ab.x;
         m.beta = ab.y;
       } else {
@@ -204,7 +204,8 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
 
   Workspace<double> ws;
   if (problem.bounds) {
-    const Vec2d lo = nz.to_normalised(problem.bounds->min), hi = nz.to_normalised(problem.bounds->max);
+    const Vec2d lo = nz.to_normalised(problem.bounds->min),
+                hi = nz.to_normalised(problem.bounds->max);
     ws = {lo.x, lo.y, hi.x, hi.y};
   } else {
     // The box of start, goal and obstacles is [0, 1] x [0, h] or [0, w] x [0, 1].

@@ -30,7 +30,9 @@ void require_positive(double v, const std::string& field) {
   if (!(v > 0)) throw InvalidInput(field, "must be > 0 (got " + std::to_string(v) + ")");
 }
 
-std::string obstacle_field(std::size_t i) { return "obstacles[" + std::to_string(i) + "]"; }
+std::string obstacle_field(std::size_t i) {
+  return "obstacles[" + std::to_string(i) + "]";
+}
 
 void check_point_free(const Problem& p, Vec2d q, const std::string& field) {
   if (p.bounds) {
@@ -81,15 +83,18 @@ void validate(const Problem& p, const PlannerParameters& k) {
   const std::string pl = "planner.";
   require_finite(k.m1, pl + "m1");
   require_finite(k.m2, pl + "m2");
-  if (k.m1 == k.m2) throw InvalidInput(pl + "m2", "must differ from m1 (the lines must cross only at the goal)");
+  if (k.m1 == k.m2)
+    throw InvalidInput(pl + "m2", "must differ from m1 (the lines must cross only at the goal)");
   // eq. 30 divides by b + m1 (a - x0) - y0: the start must not lie on L1.
   const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
   if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
                              (std::fabs(p.goal.x - p.start.x) + std::fabs(p.goal.y - p.start.y))))
-    throw InvalidInput(pl + "m1", "puts the start on the line L1 through the goal (eq. 30 undefined)");
+    throw InvalidInput(pl + "m1",
+                       "puts the start on the line L1 through the goal (eq. 30 undefined)");
   require_positive(k.r0, pl + "r0");
   require_finite(k.delta, pl + "delta");
-  if (k.delta < 1) throw InvalidInput(pl + "delta", "must be >= 1 (eq. 37 keeps r in [r0, delta r0])");
+  if (k.delta < 1)
+    throw InvalidInput(pl + "delta", "must be >= 1 (eq. 37 keeps r in [r0, delta r0])");
   require_positive(k.tolerance, pl + "tolerance");
   if (k.max_newton < 1) throw InvalidInput(pl + "max_newton", "must be >= 1");
   require_finite(k.rotation_deg, pl + "rotation_deg");

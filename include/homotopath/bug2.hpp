@@ -43,7 +43,7 @@ struct Bug2Result {
   std::string detail;
   std::vector<Vec2d> path;  ///< start .. goal on success; the part walked otherwise
   double length = 0;
-  long hits = 0;            ///< obstacles hit (boundary-following episodes)
+  long hits = 0;  ///< obstacles hit (boundary-following episodes)
   long boundary_steps = 0;
   double time_ms = 0;
 };

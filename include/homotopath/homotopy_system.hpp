@@ -41,9 +41,9 @@ class HomotopySystem {
   Vec2<T> goal() const { return goal_; }
   T m1() const { return m1_; }
   T m2() const { return m2_; }
-  T q() const { return q_; }            ///< Q = W(a, b)
-  T f1_start() const { return f1a_; }   ///< f1(x0, y0)
-  T f2_start() const { return f2a_; }   ///< f2(x0, y0)
+  T q() const { return q_; }           ///< Q = W(a, b)
+  T f1_start() const { return f1a_; }  ///< f1(x0, y0)
+  T f2_start() const { return f2a_; }  ///< f2(x0, y0)
   const ObstacleField<T>& field() const { return *field_; }
 
  private:

@@ -44,8 +44,8 @@ class StaticObstacleStore {
 
   ObstacleField<T> field(int eta = 2) {
     return ObstacleField<T>({cx_.data(), cy_.data(), r2_.data(), p_.data(), Circles},
-                            {ex_.data(), ey_.data(), ec_.data(), es_.data(), ea_.data(),
-                             eb_.data(), ep_.data(), SuperEllipses},
+                            {ex_.data(), ey_.data(), ec_.data(), es_.data(), ea_.data(), eb_.data(),
+                             ep_.data(), SuperEllipses},
                             eta);
   }
 

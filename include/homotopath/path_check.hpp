@@ -19,7 +19,7 @@ double segment_distance(Vec2d a, Vec2d b, const Obstacle& obstacle);
 double point_distance(Vec2d p, const Obstacle& obstacle);
 
 struct PathCheck {
-  bool ok = false;              ///< all of the conditions below hold
+  bool ok = false;  ///< all of the conditions below hold
   bool starts_at_start = false;
   bool ends_at_goal = false;
   bool collision_free = false;  ///< min_clearance >= 0

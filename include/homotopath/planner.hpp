@@ -18,10 +18,10 @@ enum class PlanReason {
   max_steps,
   left_workspace,
   closed_curve,
-  collision,          ///< a step entered an obstacle model, or the path failed the exact check
+  collision,  ///< a step entered an obstacle model, or the path failed the exact check
   singular_point,
   time_limit,
-  start_inside_model, ///< the start is free but inside an obstacle's planning model
+  start_inside_model,  ///< the start is free but inside an obstacle's planning model
   goal_inside_model,
   step_size_too_small,  ///< adaptive step control: the radius fell below its minimum
   no_path_exists,       ///< auto mode: the free space does not connect start and goal
@@ -35,7 +35,9 @@ PlanReason reason_for(TrackStatus status);
 struct Normalisation {
   Vec2d offset{};
   double scale = 1;
-  Vec2d to_normalised(Vec2d p) const { return {(p.x - offset.x) * scale, (p.y - offset.y) * scale}; }
+  Vec2d to_normalised(Vec2d p) const {
+    return {(p.x - offset.x) * scale, (p.y - offset.y) * scale};
+  }
   Vec2d to_world(Vec2d p) const { return {p.x / scale + offset.x, p.y / scale + offset.y}; }
 };
 
@@ -43,11 +45,11 @@ struct Normalisation {
 struct ModelObstacle {
   ObstacleShape shape = ObstacleShape::circle;
   Vec2d center{};
-  double radius = 0;             ///< circle: true radius + robot radius
-  double alpha = 0, beta = 0;    ///< super-ellipse semi-axes
+  double radius = 0;           ///< circle: true radius + robot radius
+  double alpha = 0, beta = 0;  ///< super-ellipse semi-axes
   double angle_deg = 0;
   int eta = 2;
-  double repulsion = 0;          ///< p_i actually used (normalised units)
+  double repulsion = 0;  ///< p_i actually used (normalised units)
 };
 
 struct PlanStats {
@@ -69,13 +71,13 @@ struct PlanAttempt {
 struct PlanResult {
   bool success = false;
   PlanReason reason = PlanReason::corrector_failed;
-  std::string detail;              ///< human-readable explanation
-  std::vector<Vec2d> path;         ///< world units; on success from start exactly to goal exactly
-  std::vector<double> lambda;      ///< homotopy parameter of each path point
+  std::string detail;          ///< human-readable explanation
+  std::vector<Vec2d> path;     ///< world units; on success from start exactly to goal exactly
+  std::vector<double> lambda;  ///< homotopy parameter of each path point
   double length = 0;
-  double min_clearance = 0;        ///< see PathCheck::min_clearance
+  double min_clearance = 0;  ///< see PathCheck::min_clearance
   PlanStats stats;
-  PlannerParameters parameters;    ///< the values actually used
+  PlannerParameters parameters;  ///< the values actually used
   Normalisation normalisation;
   std::vector<ModelObstacle> model;
   std::vector<PlanAttempt> attempts;  ///< auto mode: every leg traced and why each ended

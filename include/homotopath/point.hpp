@@ -20,8 +20,12 @@ struct Point3 {
   T y{};
   T lambda{};
 
-  constexpr Point3 operator+(const Point3& o) const { return {x + o.x, y + o.y, lambda + o.lambda}; }
-  constexpr Point3 operator-(const Point3& o) const { return {x - o.x, y - o.y, lambda - o.lambda}; }
+  constexpr Point3 operator+(const Point3& o) const {
+    return {x + o.x, y + o.y, lambda + o.lambda};
+  }
+  constexpr Point3 operator-(const Point3& o) const {
+    return {x - o.x, y - o.y, lambda - o.lambda};
+  }
   constexpr Point3 operator*(T s) const { return {x * s, y * s, lambda * s}; }
 };
 

@@ -18,9 +18,9 @@ enum class ObstacleShape { circle, rectangle };
 struct Obstacle {
   ObstacleShape shape = ObstacleShape::circle;
   Vec2d center{};
-  double radius = 0;         ///< circle radius
-  Vec2d size{};              ///< rectangle full width and height
-  double angle_deg = 0;      ///< rectangle rotation about its centre, counter-clockwise
+  double radius = 0;     ///< circle radius
+  Vec2d size{};          ///< rectangle full width and height
+  double angle_deg = 0;  ///< rectangle rotation about its centre, counter-clockwise
   /// p_i of eq. 4 in normalised units; empty means the default for the shape
   /// (1e-4 for circles, 1 for rectangles, Section VII-C).
   std::optional<double> repulsion;
@@ -73,14 +73,14 @@ enum class RectangleModel {
 /// workspace_margin) are in normalised units, where the workspace is the unit square.
 struct PlannerParameters {
   PlannerMode mode = PlannerMode::automatic;
-  double m1 = 1;                 ///< slope of L1 (eq. 9); Section VII-B prefers m1 = 1, m2 = 4
-  double m2 = 4;                 ///< slope of L2 (eq. 10)
-  double r0 = 0.01;              ///< initial sphere radius
-  double delta = 2;              ///< maximum growth factor of eq. 37
-  double tolerance = 1e-6;       ///< err of eq. 26
-  int max_newton = 40;           ///< jmax
-  double rotation_deg = 45;      ///< theta of the reversal correction
-  bool variable_radius = true;   ///< eq. 37 (true) or fixed radius r0
+  double m1 = 1;                ///< slope of L1 (eq. 9); Section VII-B prefers m1 = 1, m2 = 4
+  double m2 = 4;                ///< slope of L2 (eq. 10)
+  double r0 = 0.01;             ///< initial sphere radius
+  double delta = 2;             ///< maximum growth factor of eq. 37
+  double tolerance = 1e-6;      ///< err of eq. 26
+  int max_newton = 40;          ///< jmax
+  double rotation_deg = 45;     ///< theta of the reversal correction
+  bool variable_radius = true;  ///< eq. 37 (true) or fixed radius r0
   /// Super-ellipse sharpness of eq. 6; 0 picks the mode's default: 2 in paper
   /// mode (the paper's value), 8 in auto mode (a tighter model, see README).
   int eta = 0;

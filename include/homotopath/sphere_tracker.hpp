@@ -20,15 +20,15 @@ namespace homotopath {
 
 /// How a trace ended, or `tracking` while it runs.
 enum class TrackStatus : std::uint8_t {
-  tracking,          ///< still running
-  success,           ///< the sphere reached the goal B
-  corrector_failed,  ///< Newton failed, and so did both rotated predictors
-  max_steps,         ///< the step budget ran out
-  left_workspace,    ///< an accepted point left the workspace box
-  closed_curve,      ///< the curve came back to the start (an isolated closed curve)
-  collision,         ///< an accepted point lies inside an obstacle model (the step jumped)
-  singular_point,    ///< the tangent vanished (J has rank < 2 at the accepted point)
-  time_limit,        ///< stopped by the caller's stop condition
+  tracking,             ///< still running
+  success,              ///< the sphere reached the goal B
+  corrector_failed,     ///< Newton failed, and so did both rotated predictors
+  max_steps,            ///< the step budget ran out
+  left_workspace,       ///< an accepted point left the workspace box
+  closed_curve,         ///< the curve came back to the start (an isolated closed curve)
+  collision,            ///< an accepted point lies inside an obstacle model (the step jumped)
+  singular_point,       ///< the tangent vanished (J has rank < 2 at the accepted point)
+  time_limit,           ///< stopped by the caller's stop condition
   step_size_too_small,  ///< adaptive step control: the radius fell below r_min
 };
 
@@ -49,12 +49,12 @@ const char* to_string(TrackStatus status);
 /// Parameters of the tracker, with the paper's values as defaults (Section VII-A).
 template <class T>
 struct TrackerOptions {
-  T r0 = T(0.01);              ///< initial (and minimum) sphere radius
-  T delta = T(2);              ///< maximum growth factor Delta of eq. 37
-  bool variable_radius = true; ///< eq. 37 and eq. 38; false keeps r = r0
-  T tolerance = T(1e-6);       ///< err of eq. 26 on ||HS||
-  int max_newton = 40;         ///< jmax of the corrector
-  T rotation_deg = T(45);      ///< theta of the reversal correction (eq. 34)
+  T r0 = T(0.01);               ///< initial (and minimum) sphere radius
+  T delta = T(2);               ///< maximum growth factor Delta of eq. 37
+  bool variable_radius = true;  ///< eq. 37 and eq. 38; false keeps r = r0
+  T tolerance = T(1e-6);        ///< err of eq. 26 on ||HS||
+  int max_newton = 40;          ///< jmax of the corrector
+  T rotation_deg = T(45);       ///< theta of the reversal correction (eq. 34)
   /// Newton's point counts as a reversal when its sphere normal is within this
   /// angle of the normal at the previous point (eq. 28: "equal angles").
   T reversal_angle_deg = T(60);
@@ -128,8 +128,8 @@ struct ReversalGuard {
 /// Where the tracker is: the last accepted point and the next sphere.
 template <class T>
 struct TrackerState {
-  Point3<T> point{};         ///< last accepted point on the curve
-  Point3<T> previous{};      ///< the accepted point before it
+  Point3<T> point{};     ///< last accepted point on the curve
+  Point3<T> previous{};  ///< the accepted point before it
   bool has_previous = false;
   Point3<T> centre{};        ///< centre of the next sphere (eq. 38)
   T radius{};                ///< radius of the next sphere (eq. 37)
@@ -149,8 +149,8 @@ struct StepRecord {
   long step = 0;
   Point3<T> centre{};
   T radius{};
-  Point3<T> predictor{};  ///< the Euler predictor (before any rotation)
-  Point3<T> point{};      ///< the accepted point (meaningful when `accepted`)
+  Point3<T> predictor{};      ///< the Euler predictor (before any rotation)
+  Point3<T> point{};          ///< the accepted point (meaningful when `accepted`)
   int newton_iterations = 0;  ///< summed over the predictor and any rotations
   bool reversal = false;      ///< a reversal was detected in this step
   int rotations = 0;          ///< rotated predictors tried in this step

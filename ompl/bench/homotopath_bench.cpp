@@ -145,6 +145,9 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       });
 
   ot::Benchmark benchmark(*ss, summary.name);
+  // Our names, by planner: OMPL may rename a planner (BIT* with k-nearest is "kBITstar").
+  auto labels = std::make_shared<std::map<const ob::Planner*, std::string>>();
+  auto label_of = [labels](const ob::PlannerPtr& planner) { return labels->at(planner.get()); };
   homotopath::PlannerParameters ehppm_parameters;  // auto mode
   if (opt.ehppm_map_settings) ehppm_parameters = map.parameters;
   for (const std::string& name : opt.planners) {
@@ -166,18 +169,22 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
     } else if (name == "PRM") {
       p = std::make_shared<og::PRM>(si);
     } else if (name == "KPIECE1") {
-      p = std::make_shared<og::KPIECE1>(si);
+      auto k = std::make_shared<og::KPIECE1>(si);
+      k->setProjectionEvaluator(homotopath::ompl::plane_projection(si->getStateSpace()));
+      p = k;
     } else if (name == "EST") {
-      p = std::make_shared<og::EST>(si);
+      auto e = std::make_shared<og::EST>(si);
+      p = e;
     } else if (name == "BITstar") {
       p = std::make_shared<og::BITstar>(si);
     } else {
       throw std::invalid_argument("unknown planner " + name);
     }
+    (*labels)[p.get()] = name;
     benchmark.addPlanner(p);
   }
-  benchmark.setPlannerSwitchEvent([objective](const ob::PlannerPtr& planner) {
-    objective->setCostThreshold(is_optimising(planner->getName())
+  benchmark.setPlannerSwitchEvent([objective, label_of](const ob::PlannerPtr& planner) {
+    objective->setCostThreshold(is_optimising(label_of(planner))
                                     ? ob::Cost(0)
                                     : ob::Cost(std::numeric_limits<double>::infinity()));
   });
@@ -189,6 +196,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
   // Our post-run step: check the raw path exactly, simplify it as OMPL's harness would
   // (SimpleSetup::simplifySolution) and check that too; record under OMPL's names.
   benchmark.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& props) {
+    const std::string name = label_of(planner);
     Run run;
     run.run_time_s = std::stod(props["time REAL"]);
     const ob::ProblemDefinitionPtr& pdef = ss->getProblemDefinition();
@@ -198,7 +206,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
         std::lock_guard<std::mutex> lock(first_clock->mutex);
         // Non-optimising planners stop at their first solution; the optimising ones
         // report it through the intermediate-solution callback.
-        run.first_s = is_optimising(planner->getName()) && first_clock->first_s >= 0
+        run.first_s = is_optimising(name) && first_clock->first_s >= 0
                           ? first_clock->first_s
                           : run.run_time_s;
       }
@@ -216,7 +224,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       if (!run.checked_ok) {
         run.check_message = raw.ok ? "simplified: " + simple.message : "raw: " + raw.message;
         ++check_failures;
-        std::cerr << "EXACT CHECK FAILED: " << summary.name << " " << planner->getName() << ": "
+        std::cerr << "EXACT CHECK FAILED: " << summary.name << " " << name << ": "
                   << run.check_message << "\n";
       }
       props["solution length REAL"] = std::to_string(run.length);
@@ -230,9 +238,9 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       props["simplified exact check BOOLEAN"] = simple.ok ? "1" : "0";
       props["time to first solution REAL"] = std::to_string(run.first_s);
       props["time to usable path REAL"] =
-          std::to_string(run.first_s + (is_ours(planner->getName()) ? 0 : run.simplify_s));
+          std::to_string(run.first_s + (is_ours(name) ? 0 : run.simplify_s));
     }
-    summary.runs[planner->getName()].push_back(run);
+    summary.runs[name].push_back(run);
   });
 
   ot::Benchmark::Request request(opt.time_limit_s, 4096.0, opt.runs);

@@ -1,6 +1,7 @@
 #include "homotopath/ompl/adapter.hpp"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -103,6 +104,24 @@ void free_states(const ob::SpaceInformationPtr& si, std::vector<ob::State*>& sta
   states.clear();
 }
 
+// The plane projected onto itself, for KPIECE1 and other projection-based planners.
+// (OMPL 1.5.2's RealVectorIdentityProjectionEvaluator trips an Eigen assertion.)
+class PlaneProjection : public ob::ProjectionEvaluator {
+ public:
+  explicit PlaneProjection(const ob::StateSpace* space) : ob::ProjectionEvaluator(space) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override {
+    // 20 cells along each side of the bounds, as OMPL's own default does.
+    const ob::RealVectorBounds& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    cellSizes_ = {(b.high[0] - b.low[0]) / 20.0, (b.high[1] - b.low[1]) / 20.0};
+  }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const Vec2d p = to_point(state);
+    projection(0) = p.x;
+    projection(1) = p.y;
+  }
+};
+
 void require_plane(const ob::SpaceInformationPtr& si, const char* who) {
   const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
   if (!space || space->getDimension() != 2)
@@ -202,6 +221,10 @@ bool ExactMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   }
   last_valid.second = lo;
   return false;
+}
+
+ob::ProjectionEvaluatorPtr plane_projection(const ob::StateSpacePtr& space) {
+  return std::make_shared<PlaneProjection>(space.get());
 }
 
 std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem) {

@@ -5,6 +5,7 @@
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -60,6 +61,12 @@ class ExactMotionValidator : public ob::MotionValidator {
   bool free_segment(Vec2d a, Vec2d b) const;
   Problem problem_;
 };
+
+/// The plane projected onto itself (20 cells per side), for KPIECE1 and other
+/// projection-based planners: pass it to their setProjectionEvaluator(). OMPL 1.5.2's
+/// default for RealVectorStateSpace (RealVectorIdentityProjectionEvaluator) trips an
+/// Eigen assertion with Debian's Eigen 3.4.
+ob::ProjectionEvaluatorPtr plane_projection(const ob::StateSpacePtr& space);
 
 /// A SimpleSetup for `problem`: a 2-D RealVectorStateSpace over planning_bounds(), the
 /// exact validity checker and motion validator, start and goal (a GoalState).

@@ -1,0 +1,201 @@
+// Bug2 (core) and, when the OMPL adapter is built, EHPPM and Bug2 as OMPL planners and
+// the exact validity checker and motion validator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "homotopath/bug2.hpp"
+#include "homotopath/io/map_file.hpp"
+#include "homotopath/path_check.hpp"
+
+#ifdef HOMOTOPATH_HAVE_OMPL
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "homotopath/ompl/adapter.hpp"
+#endif
+
+namespace homotopath {
+namespace {
+
+std::string map_path(const char* name) {
+  return std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/" + name + ".json";
+}
+
+// The goal inside a closed ring of overlapping circles: no path exists.
+Problem enclosed_goal() {
+  Problem p;
+  p.start = {0.1, 0.1};
+  p.goal = {0.6, 0.6};
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * 3.14159265358979 * i / 16;
+    p.obstacles.push_back(Obstacle::circle({0.6 + 0.2 * std::cos(a), 0.6 + 0.2 * std::sin(a)}, 0.06));
+  }
+  return p;
+}
+
+class Bug2OnMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Bug2OnMap, ReachesTheGoalWithAnExactlyCheckedPathInBothDirections) {
+  const io::MapFile map = io::read_map_file(map_path(GetParam()));
+  for (bool left : {false, true}) {
+    Bug2Options o;
+    o.obstacle_on_left = left;
+    const Bug2Result r = bug2(map.problem, o);
+    ASSERT_TRUE(r.success) << GetParam() << " left=" << left << ": " << to_string(r.status)
+                           << ": " << r.detail;
+    const PathCheck c = check_path(map.problem, r.path);
+    EXPECT_TRUE(c.ok) << c.message;
+    EXPECT_GT(r.hits, 0);
+    EXPECT_NEAR(r.length, path_length(r.path), 1e-9);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, Bug2OnMap,
+                         ::testing::Values("paper-indoor-1", "paper-indoor-2", "indoor-room",
+                                           "corridor", "paper-three-circles",
+                                           "random-circles-200"));
+
+TEST(Bug2, FreeLineGoesStraight) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.obstacles = {Obstacle::circle({0.8, 0.2}, 0.1)};
+  const Bug2Result r = bug2(p);
+  ASSERT_TRUE(r.success);
+  EXPECT_EQ(r.path.size(), 2u);
+  EXPECT_EQ(r.hits, 0);
+}
+
+TEST(Bug2, ReportsTrappedWhenTheGoalIsEnclosed) {
+  const Bug2Result r = bug2(enclosed_goal());
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.status, Bug2Status::trapped) << r.detail;
+}
+
+TEST(Bug2, RejectsInvalidInput) {
+  Problem p;
+  p.start = {0.5, 0.5};
+  p.goal = {1, 1};
+  p.obstacles = {Obstacle::circle({0.5, 0.5}, 0.1)};  // start inside
+  EXPECT_THROW(bug2(p), InvalidInput);
+}
+
+#ifdef HOMOTOPATH_HAVE_OMPL
+
+namespace ob = ::ompl::base;
+namespace og = ::ompl::geometric;
+
+TEST(OmplAdapter, ValidatorsAreTheExactChecks) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  ss->setup();
+  const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
+  ob::ScopedState<> a(si), b(si);
+  a[0] = 3;
+  a[1] = 3;
+  b[0] = 15.5;  // through the wall at x = 10
+  b[1] = 3;
+  EXPECT_TRUE(si->isValid(a.get()));
+  EXPECT_TRUE(si->isValid(b.get()));
+  EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+  std::pair<ob::State*, double> last(si->allocState(), 0);
+  EXPECT_FALSE(si->getMotionValidator()->checkMotion(a.get(), b.get(), last));
+  const Vec2d stop = homotopath::ompl::to_point(last.first);
+  // The wall's left face is at x = 9.9, inflated by the robot radius 0.25.
+  EXPECT_NEAR(stop.x, 9.65, 1e-6);
+  EXPECT_NEAR(last.second, (9.65 - 3) / 12.5, 1e-6);
+  si->freeState(last.first);
+  ob::ScopedState<> wall(si);
+  wall[0] = 10;
+  wall[1] = 3;
+  EXPECT_FALSE(si->isValid(wall.get()));
+}
+
+TEST(OmplAdapter, EhppmSolvesAndFillsPlannerData) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
+  ss->setPlanner(planner);
+  EXPECT_TRUE(planner->params().hasParam("m1"));
+  EXPECT_TRUE(planner->params().hasParam("time_limit"));
+  EXPECT_FALSE(planner->params()["r0"].getRangeSuggestion().empty());
+  EXPECT_TRUE(planner->params().setParam("time_limit", "5"));
+  EXPECT_DOUBLE_EQ(planner->getTimeLimit(), 5);
+  const ob::PlannerStatus status = ss->solve(5.0);
+  ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << planner->last_result().detail;
+  const std::vector<Vec2d> path = homotopath::ompl::to_polyline(ss->getSolutionPath());
+  EXPECT_TRUE(check_path(map.problem, path).ok);
+  ob::PlannerData data(ss->getSpaceInformation());
+  planner->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), path.size());
+  EXPECT_EQ(data.numEdges(), path.size() - 1);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.numGoalVertices(), 1u);
+}
+
+TEST(OmplAdapter, EhppmReportsInfeasibleWhenNoPathExists) {
+  const Problem p = enclosed_goal();
+  auto ss = homotopath::ompl::make_simple_setup(p);
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), p);
+  ss->setPlanner(planner);
+  const ob::PlannerStatus status = ss->solve(5.0);
+  EXPECT_FALSE(ss->haveExactSolutionPath());
+  EXPECT_TRUE(planner->infeasible()) << to_string(planner->last_result().reason);
+#if OMPL_VERSION_VALUE >= 1006000
+  EXPECT_EQ(status, ob::PlannerStatus::INFEASIBLE);
+#else
+  EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+#endif
+}
+
+TEST(OmplAdapter, EhppmHonoursAnExpiredTerminationCondition) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
+  ss->setPlanner(planner);
+  ss->setup();
+  const ob::PlannerStatus status = planner->solve(ob::plannerAlwaysTerminatingCondition());
+  EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+}
+
+TEST(OmplAdapter, Bug2PlannerSolvesAndReportsTrapped) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  auto planner =
+      std::make_shared<homotopath::ompl::Bug2Planner>(ss->getSpaceInformation(), map.problem);
+  ss->setPlanner(planner);
+  EXPECT_TRUE(planner->params().hasParam("obstacle_on_left"));
+  ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+
+  const Problem trapped = enclosed_goal();
+  auto ss2 = homotopath::ompl::make_simple_setup(trapped);
+  auto bug = std::make_shared<homotopath::ompl::Bug2Planner>(ss2->getSpaceInformation(), trapped);
+  ss2->setPlanner(bug);
+  const ob::PlannerStatus status = ss2->solve(5.0);
+  EXPECT_EQ(bug->last_result().status, Bug2Status::trapped);
+#if OMPL_VERSION_VALUE >= 1006000
+  EXPECT_EQ(status, ob::PlannerStatus::INFEASIBLE);
+#else
+  EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+#endif
+}
+
+TEST(OmplAdapter, SamplingPlannersSeeTheSameExactWorld) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+  ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+  ss->simplifySolution();
+  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+}
+
+#endif  // HOMOTOPATH_HAVE_OMPL
+
+}  // namespace
+}  // namespace homotopath
