@@ -22,7 +22,8 @@ jobs="$(nproc)"
 scripts/install-deps.sh --test
 
 echo "== release build"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON -DHOMOTOPATH_BUILD_TESTS=ON \
+  -DHOMOTOPATH_BUILD_BENCH=ON -DHOMOTOPATH_BUILD_CLI=ON
 cmake --build build -j"$jobs"
 mkdir -p out
 build/bin/homotopath plan maps/indoor-room.json -o out/indoor-room.result.json --png out/indoor-room.png

@@ -120,7 +120,7 @@ struct PlanCommand {
   std::string output;
   std::string csv, png, svg, trace;
   std::vector<std::string> overrides;
-  double time_limit_s = 10;
+  double time_limit_s = 1;
 };
 
 int run_plan(const PlanCommand& command) {

@@ -85,7 +85,7 @@ struct PlanResult {
 };
 
 struct PlanOptions {
-  double time_limit_s = 10;  ///< wall-clock budget; <= 0 means none (max_steps still applies)
+  double time_limit_s = 1;  ///< wall-clock budget; <= 0 means none (max_steps still applies)
   /// Called after every tracking step (the trace): in paper mode in normalised
   /// coordinates; in auto mode in the frame of the leg being traced, where the leg
   /// runs from (0, 0) to (1, 1), with the step count restarting at each leg.
