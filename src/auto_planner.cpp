@@ -464,8 +464,18 @@ void AutoPlanner::run() {
   }
   const double c0 = params_.clearance / scale;  // world units
   const double floor = 1.5 * model_margin;
+  // Rooms and corridors have room to spare and thin walls whose ends the curve
+  // must round: try a wider route first there. (On circle maps a route that
+  // does not exist is the reference's most expensive answer, so not there.)
+  std::vector<double> ladder;
+  if (model_margin > 0) ladder.push_back(2 * c0);
+  for (double c : {c0, c0 * 0.25, c0 * 0.05}) ladder.push_back(c);
   ShortestPath route;
-  for (double clearance : {c0, std::max(c0 * 0.25, floor), std::max(c0 * 0.05, floor)}) {
+  double last = -1;
+  for (double clearance : ladder) {
+    clearance = std::max(clearance, floor);
+    if (clearance == last) continue;
+    last = clearance;
     ShortestPathOptions so;
     so.extra_clearance = clearance;
     route = shortest_path(problem_, so);
