@@ -382,6 +382,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   // A curve that needs steps below 1e-4 of the leg hugs an obstacle: splitting
   // the leg is cheaper than following it.
   to.r_min = 1e-4;
+  to.clearance_fraction = 0.9;
   to.tolerance = 1e-9;
   to.max_newton = 8;
   to.rotation_deg = params_.rotation_deg;
