@@ -22,12 +22,24 @@ constexpr double kChordKeep = 0.25;
 // Successive boundary tangents may turn at most this much (cosine of 20 degrees).
 constexpr double kMinTangentCosine = 0.9397;
 
-Vec2d add(Vec2d a, Vec2d b) { return {a.x + b.x, a.y + b.y}; }
-Vec2d sub(Vec2d a, Vec2d b) { return {a.x - b.x, a.y - b.y}; }
-Vec2d scaled(Vec2d a, double s) { return {a.x * s, a.y * s}; }
-double dot(Vec2d a, Vec2d b) { return a.x * b.x + a.y * b.y; }
-double cross(Vec2d a, Vec2d b) { return a.x * b.y - a.y * b.x; }
-double norm(Vec2d a) { return std::hypot(a.x, a.y); }
+Vec2d add(Vec2d a, Vec2d b) {
+  return {a.x + b.x, a.y + b.y};
+}
+Vec2d sub(Vec2d a, Vec2d b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Vec2d scaled(Vec2d a, double s) {
+  return {a.x * s, a.y * s};
+}
+double dot(Vec2d a, Vec2d b) {
+  return a.x * b.x + a.y * b.y;
+}
+double cross(Vec2d a, Vec2d b) {
+  return a.x * b.y - a.y * b.x;
+}
+double norm(Vec2d a) {
+  return std::hypot(a.x, a.y);
+}
 
 double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
   const Vec2d ab = sub(b, a);
@@ -37,7 +49,8 @@ double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
 }
 
 double map_size(const Problem& p) {
-  if (p.bounds) return std::max(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y);
+  if (p.bounds)
+    return std::max(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y);
   double lo_x = std::min(p.start.x, p.goal.x), hi_x = std::max(p.start.x, p.goal.x);
   double lo_y = std::min(p.start.y, p.goal.y), hi_y = std::max(p.start.y, p.goal.y);
   for (const Obstacle& o : p.obstacles) {
@@ -305,8 +318,8 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
           // The chord's midpoint must not lie out in free space: that would be a jump
           // across a gap to another part of the boundary.
           const double chord = norm(sub(next, p));
-          bool on_boundary =
-              world.smallest_term(scaled(add(p, next), 0.5)) - offset <= 0.05 * chord + 2e-3 * offset;
+          bool on_boundary = world.smallest_term(scaled(add(p, next), 0.5)) - offset <=
+                             0.05 * chord + 2e-3 * offset;
           // Forward along t (a projection may land behind p), and no sharp turn.
           const bool forward = dot(sub(next, p), t) > 0.5 * chord;
           const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h && forward;
@@ -314,18 +327,18 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
           // already at the level here: no hopping across a narrow gap.
           const World::Terms at_next = world.terms(next);
           const double near_level = 1.05 * offset;
-          const bool same_piece =
-              at_next.k1 == at_p.k1 || (at_next.k1 == at_p.k2 && at_p.v2 <= near_level) ||
-              (at_next.k2 == at_p.k1 && at_next.v2 <= near_level);
+          const bool same_piece = at_next.k1 == at_p.k1 ||
+                                  (at_next.k1 == at_p.k2 && at_p.v2 <= near_level) ||
+                                  (at_next.k2 == at_p.k1 && at_next.v2 <= near_level);
           on_boundary = on_boundary && same_piece;
           accepted = clearance >= kChordKeep * offset && smooth && on_boundary;
           if (!accepted && h < min_step && clearance >= 0 && on_boundary && forward &&
-              chord > 0.1 * h &&
-              world.inside_bounds(next))
+              chord > 0.1 * h && world.inside_bounds(next))
             accepted = true;
         }
         if (accepted) break;
-        if (h < min_step) return finish(Bug2Status::check_failed, "no collision-free boundary step");
+        if (h < min_step)
+          return finish(Bug2Status::check_failed, "no collision-free boundary step");
         h *= 0.5;
       }
       // Leave where the chord crosses the m-line closer to the goal, heading into free space.
@@ -348,9 +361,9 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
       if (away && (point_segment_distance(first, p, next) < 2 * offset ||
                    point_segment_distance(hit_point, p, next) < 2 * offset)) {
         push(next);
-        return finish(Bug2Status::trapped,
-                      "the boundary walk came back to hit point " + std::to_string(result.hits) +
-                          ": the goal is not reachable");
+        return finish(Bug2Status::trapped, "the boundary walk came back to hit point " +
+                                               std::to_string(result.hits) +
+                                               ": the goal is not reachable");
       }
       push(next);
       p = next;

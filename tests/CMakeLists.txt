@@ -3,6 +3,9 @@ include(GoogleTest)
 
 # One test binary for every tests/test_*.cpp; each file owns its own fixtures.
 file(GLOB HOMOTOPATH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+if(NOT HOMOTOPATH_BUILD_CLI)
+  list(FILTER HOMOTOPATH_TEST_SOURCES EXCLUDE REGEX "test_cli\\.cpp$")  # it runs the CLI
+endif()
 add_executable(homotopath_tests ${HOMOTOPATH_TEST_SOURCES})
 target_link_libraries(homotopath_tests PRIVATE homotopath::homotopath homotopath::io
                       GTest::gtest GTest::gtest_main homotopath_warnings)

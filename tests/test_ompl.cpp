@@ -32,7 +32,8 @@ Problem enclosed_goal() {
   p.bounds = Bounds{{0, 0}, {1, 1}};
   for (int i = 0; i < 16; ++i) {
     const double a = 2 * 3.14159265358979 * i / 16;
-    p.obstacles.push_back(Obstacle::circle({0.6 + 0.2 * std::cos(a), 0.6 + 0.2 * std::sin(a)}, 0.06));
+    p.obstacles.push_back(
+        Obstacle::circle({0.6 + 0.2 * std::cos(a), 0.6 + 0.2 * std::sin(a)}, 0.06));
   }
   return p;
 }
@@ -45,8 +46,8 @@ TEST_P(Bug2OnMap, ReachesTheGoalWithAnExactlyCheckedPathInBothDirections) {
     Bug2Options o;
     o.obstacle_on_left = left;
     const Bug2Result r = bug2(map.problem, o);
-    ASSERT_TRUE(r.success) << GetParam() << " left=" << left << ": " << to_string(r.status)
-                           << ": " << r.detail;
+    ASSERT_TRUE(r.success) << GetParam() << " left=" << left << ": " << to_string(r.status) << ": "
+                           << r.detail;
     const PathCheck c = check_path(map.problem, r.path);
     EXPECT_TRUE(c.ok) << c.message;
     EXPECT_GT(r.hits, 0);

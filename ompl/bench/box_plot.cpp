@@ -66,9 +66,9 @@ bool write_box_plot(const BoxPlot& plot, const std::string& png_path) {
   }
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
   auto y_of = [&](double v) {
-    const double t = plot.log_scale ? (std::log10(v) - std::log10(lo)) /
-                                          (std::log10(hi) - std::log10(lo))
-                                    : (v - lo) / (hi - lo);
+    const double t = plot.log_scale
+                         ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                         : (v - lo) / (hi - lo);
     return kTop + plot_h * (1 - t);
   };
 

@@ -41,15 +41,27 @@ namespace ot = ::ompl::tools;
 namespace hb = homotopath::bench;
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kAllPlanners = {"EHPPM",   "Bug2", "RRT", "RRTConnect", "RRTstar",
-                                               "PRM",     "KPIECE1", "EST", "BITstar"};
+const std::vector<std::string> kAllPlanners = {"EHPPM", "Bug2",    "RRT", "RRTConnect", "RRTstar",
+                                               "PRM",   "KPIECE1", "EST", "BITstar"};
 
 bool is_optimising(const std::string& planner) {
   return planner == "RRTstar" || planner == "BITstar";
 }
 // EHPPM and Bug2 return their path as it is; a sampling planner's path is usable after
 // simplification.
-bool is_ours(const std::string& planner) { return planner == "EHPPM" || planner == "Bug2"; }
+bool is_ours(const std::string& planner) {
+  return planner == "EHPPM" || planner == "Bug2";
+}
+
+// BIT* without its progress properties: in OMPL 1.5.2 the harness's progress thread reads
+// BIT*'s vertex queue while the planner thread changes it (a segfault in
+// NearestNeighborsGNAT::list, seen here once in a few runs). Planning is unchanged.
+class BITstarWithoutProgress : public og::BITstar {
+ public:
+  explicit BITstarWithoutProgress(const ob::SpaceInformationPtr& si) : og::BITstar(si) {
+    plannerProgressProperties_.clear();
+  }
+};
 
 struct Options {
   unsigned runs = 100;
@@ -57,7 +69,7 @@ struct Options {
   std::vector<std::string> planners = kAllPlanners;
   std::vector<std::string> maps;
   std::string output = "comparison";
-  bool check = false;         // exit 1 when any path fails the exact check
+  bool check = false;               // exit 1 when any path fails the exact check
   bool ehppm_map_settings = false;  // plan with the map's planner keys instead of auto mode
 };
 
@@ -90,8 +102,8 @@ struct Run {
   bool exact = false;       // an exact solution was reported
   bool checked_ok = false;  // ... and it passed check_path (raw and simplified)
   std::string check_message;
-  double run_time_s = 0;    // OMPL's "time REAL": the whole solve
-  double first_s = 0;       // time to the first exact solution
+  double run_time_s = 0;  // OMPL's "time REAL": the whole solve
+  double first_s = 0;     // time to the first exact solution
   double simplify_s = 0;
   double length = 0, simplified_length = 0;
 };
@@ -102,7 +114,9 @@ struct FirstSolutionClock {
   double first_s = -1;
 };
 
-double median(const std::vector<double>& v) { return hb::quantile(v, 0.5); }
+double median(const std::vector<double>& v) {
+  return hb::quantile(v, 0.5);
+}
 double worst(const std::vector<double>& v) {
   return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end());
 }
@@ -176,7 +190,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       auto e = std::make_shared<og::EST>(si);
       p = e;
     } else if (name == "BITstar") {
-      p = std::make_shared<og::BITstar>(si);
+      p = std::make_shared<BITstarWithoutProgress>(si);
     } else {
       throw std::invalid_argument("unknown planner " + name);
     }
@@ -194,8 +208,10 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
     first_clock->begin = Clock::now();
   });
   // Our post-run step: check the raw path exactly, simplify it as OMPL's harness would
-  // (SimpleSetup::simplifySolution) and check that too; record under OMPL's names.
-  benchmark.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& props) {
+  // (SimpleSetup::simplifySolution, here with the time limit as its budget) and check
+  // that too; record under OMPL's names.
+  benchmark.setPostRunEvent([&](const ob::PlannerPtr& planner,
+                                ot::Benchmark::RunProperties& props) {
     const std::string name = label_of(planner);
     Run run;
     run.run_time_s = std::stod(props["time REAL"]);
@@ -206,15 +222,17 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
         std::lock_guard<std::mutex> lock(first_clock->mutex);
         // Non-optimising planners stop at their first solution; the optimising ones
         // report it through the intermediate-solution callback.
-        run.first_s = is_optimising(name) && first_clock->first_s >= 0
-                          ? first_clock->first_s
-                          : run.run_time_s;
+        run.first_s = is_optimising(name) && first_clock->first_s >= 0 ? first_clock->first_s
+                                                                       : run.run_time_s;
       }
       auto& path = static_cast<og::PathGeometric&>(*pdef->getSolutionPath());
-      const homotopath::PathCheck raw = homotopath::check_path(problem, homotopath::ompl::to_polyline(path));
+      const homotopath::PathCheck raw =
+          homotopath::check_path(problem, homotopath::ompl::to_polyline(path));
       run.length = homotopath::path_length(homotopath::ompl::to_polyline(path));
       const Clock::time_point t0 = Clock::now();
-      ss->simplifySolution();
+      // Bounded by the run's time limit: OMPL's unbounded simplifyMax can take minutes on
+      // a path of thousands of vertices (collapseCloseVertices).
+      ss->simplifySolution(opt.time_limit_s);
       run.simplify_s = std::chrono::duration<double>(Clock::now() - t0).count();
       const og::PathGeometric& simplified = ss->getSolutionPath();
       const homotopath::PathCheck simple =
@@ -288,8 +306,8 @@ std::string write_summary(const MapSummary& m, const Options& opt) {
         "median | simplified / optimum |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
-    md << "| " << r.planner << (is_optimising(r.planner) ? " †" : "") << " | " << r.successes
-       << "/" << r.runs << " | " << fmt(median(r.first)) << " / " << fmt(worst(r.first)) << " | "
+    md << "| " << r.planner << (is_optimising(r.planner) ? " †" : "") << " | " << r.successes << "/"
+       << r.runs << " | " << fmt(median(r.first)) << " / " << fmt(worst(r.first)) << " | "
        << fmt(median(r.simplify)) << " | " << fmt(median(r.usable)) << " | "
        << fmt(median(r.length), 5) << " | " << fmt(median(r.length) / m.optimum, 4) << " | "
        << fmt(median(r.simplified), 5) << " | " << fmt(median(r.simplified) / m.optimum, 4)
@@ -319,19 +337,19 @@ std::string write_summary(const MapSummary& m, const Options& opt) {
        << fmt(median(fastest_any->usable)) << " ms). ";
   if (shortest)
     md << "Shortest by median usable length: **" << shortest->planner << "** ("
-       << fmt(median(shortest->usable_length), 5) << ", " << fmt(median(shortest->usable_length) / m.optimum, 4)
-       << " × optimum).\n\n";
+       << fmt(median(shortest->usable_length), 5) << ", "
+       << fmt(median(shortest->usable_length) / m.optimum, 4) << " × optimum).\n\n";
   if (ehppm && fastest) {
     const double speedup = median(fastest->usable) / median(ehppm->usable);
     const double ratio = median(ehppm->usable_length) / m.optimum;
     const bool all = ehppm->successes == ehppm->runs && ehppm->runs > 0;
     md << "Targets: EHPPM vs fastest OMPL planner (" << fastest->planner << ", "
        << fmt(median(fastest->usable)) << " ms): " << fmt(speedup) << "× "
-       << (speedup > 1 ? "faster" : "slower or equal") << " (target > 1, aim 3): "
-       << (speedup > 1 ? "met" : "NOT met") << "; success " << ehppm->successes << "/"
-       << ehppm->runs << " (target 100 %): " << (all ? "met" : "NOT met")
-       << "; median length " << fmt(ratio, 4) << " × optimum (target ≤ 1.10): "
-       << (ratio <= 1.10 ? "met" : "NOT met") << ".\n\n";
+       << (speedup > 1 ? "faster" : "slower or equal")
+       << " (target > 1, aim 3): " << (speedup > 1 ? "met" : "NOT met") << "; success "
+       << ehppm->successes << "/" << ehppm->runs << " (target 100 %): " << (all ? "met" : "NOT met")
+       << "; median length " << fmt(ratio, 4)
+       << " × optimum (target ≤ 1.10): " << (ratio <= 1.10 ? "met" : "NOT met") << ".\n\n";
   }
   md << "![time](" << m.name << "-time.png) ![length](" << m.name << "-length.png)\n\n";
 
@@ -396,8 +414,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   if (opt.maps.empty())
-    for (const char* m : {"paper-indoor-1", "paper-indoor-2", "random-circles-200", "indoor-room",
-                          "corridor"})
+    for (const char* m :
+         {"paper-indoor-1", "paper-indoor-2", "random-circles-200", "indoor-room", "corridor"})
       opt.maps.push_back(std::string(HOMOTOPATH_MAPS_DIR) + "/" + m + ".json");
   std::filesystem::create_directories(opt.output);
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);

@@ -1,7 +1,7 @@
 #include "homotopath/ompl/adapter.hpp"
 
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -15,8 +15,12 @@
 // OMPL's log macros name ompl::msg unqualified, which inside homotopath::ompl would mean
 // this namespace: log from the global namespace.
 namespace {
-void log_inform(const std::string& text) { OMPL_INFORM("%s", text.c_str()); }
-void log_error(const std::string& text) { OMPL_ERROR("%s", text.c_str()); }
+void log_inform(const std::string& text) {
+  OMPL_INFORM("%s", text.c_str());
+}
+void log_error(const std::string& text) {
+  OMPL_ERROR("%s", text.c_str());
+}
 }  // namespace
 
 namespace homotopath::ompl {
@@ -55,7 +59,8 @@ ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
   }
   if (!have_start) return ob::PlannerStatus::INVALID_START;
   const ob::GoalPtr& g = pdef->getGoal();
-  if (!g || !g->hasType(ob::GOAL_SAMPLEABLE_REGION)) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  if (!g || !g->hasType(ob::GOAL_SAMPLEABLE_REGION))
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   if (const auto* single = dynamic_cast<const ob::GoalState*>(g.get())) {
     if (!si->isValid(single->getState())) return ob::PlannerStatus::INVALID_GOAL;
     goal = to_point(single->getState());
@@ -151,9 +156,8 @@ Bounds planning_bounds(const Problem& problem) {
   };
   grow(problem.goal, 0);
   for (const Obstacle& o : problem.obstacles) {
-    const double r = o.shape == ObstacleShape::circle
-                         ? o.radius
-                         : 0.5 * std::hypot(o.size.x, o.size.y);
+    const double r =
+        o.shape == ObstacleShape::circle ? o.radius : 0.5 * std::hypot(o.size.x, o.size.y);
     grow(o.center, r + problem.robot_radius);
   }
   return b;
@@ -273,9 +277,13 @@ EHPPM::EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters
                      "1:1000:10000000");
 }
 
-EHPPM::~EHPPM() { free_path_states(); }
+EHPPM::~EHPPM() {
+  free_path_states();
+}
 
-void EHPPM::free_path_states() { free_states(si_, path_states_); }
+void EHPPM::free_path_states() {
+  free_states(si_, path_states_);
+}
 
 void EHPPM::setup() {
   require_plane(si_, "EHPPM");
@@ -293,7 +301,8 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
   free_path_states();
   result_ = PlanResult{};
   Problem query = world_;
-  const ob::PlannerStatus::StatusType query_status = read_query(si_, pdef_, query.start, query.goal);
+  const ob::PlannerStatus::StatusType query_status =
+      read_query(si_, pdef_, query.start, query.goal);
   if (query_status != ob::PlannerStatus::UNKNOWN) return query_status;
   if (ptc()) return ob::PlannerStatus::TIMEOUT;
 
@@ -347,9 +356,13 @@ Bug2Planner::Bug2Planner(const ob::SpaceInformationPtr& si, Problem world, Bug2O
                        "0.001:0.001:600.");
 }
 
-Bug2Planner::~Bug2Planner() { free_path_states(); }
+Bug2Planner::~Bug2Planner() {
+  free_path_states();
+}
 
-void Bug2Planner::free_path_states() { free_states(si_, path_states_); }
+void Bug2Planner::free_path_states() {
+  free_states(si_, path_states_);
+}
 
 void Bug2Planner::clear() {
   ob::Planner::clear();
@@ -363,7 +376,8 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
   free_path_states();
   result_ = Bug2Result{};
   Problem query = world_;
-  const ob::PlannerStatus::StatusType query_status = read_query(si_, pdef_, query.start, query.goal);
+  const ob::PlannerStatus::StatusType query_status =
+      read_query(si_, pdef_, query.start, query.goal);
   if (query_status != ob::PlannerStatus::UNKNOWN) return query_status;
   if (ptc()) return ob::PlannerStatus::TIMEOUT;
   Bug2Options options = options_;
