@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const homotopath::io::MapFile map = homotopath::io::parse_map(text, "<fuzz>");
     // A parsed map must survive a round trip through the writer.
-    const homotopath::io::MapFile again =
-        homotopath::io::parse_map(homotopath::io::map_to_json(map.problem, &map.parameters), "<again>");
+    const homotopath::io::MapFile again = homotopath::io::parse_map(
+        homotopath::io::map_to_json(map.problem, &map.parameters), "<again>");
     if (again.problem.obstacles.size() != map.problem.obstacles.size()) __builtin_trap();
   } catch (const homotopath::io::MapError&) {
   }

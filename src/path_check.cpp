@@ -10,9 +10,15 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec2d sub(Vec2d a, Vec2d b) { return {a.x - b.x, a.y - b.y}; }
-double dot2(Vec2d a, Vec2d b) { return a.x * b.x + a.y * b.y; }
-double len2(Vec2d a) { return std::sqrt(dot2(a, a)); }
+Vec2d sub(Vec2d a, Vec2d b) {
+  return {a.x - b.x, a.y - b.y};
+}
+double dot2(Vec2d a, Vec2d b) {
+  return a.x * b.x + a.y * b.y;
+}
+double len2(Vec2d a) {
+  return std::sqrt(dot2(a, a));
+}
 
 double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
   const Vec2d ab = sub(b, a), ap = sub(p, a);

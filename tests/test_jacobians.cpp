@@ -95,9 +95,10 @@ TEST(Jacobian, SuperEllipseMatchesEquation6) {
   const double x = 0.83, y = 0.41;
   const double u = (x - 0.5) * std::cos(psi) + (y - 0.5) * std::sin(psi);
   const double v = -(x - 0.5) * std::sin(psi) + (y - 0.5) * std::cos(psi);
-  EXPECT_NEAR(f.super_ellipse_function(0, x, y),
-              std::pow(u / alpha, 4) + std::pow(v / beta, 4) - 1, 1e-12);
-  EXPECT_NEAR(f.evaluate(x, y).w, 1.0 / (std::pow(u / alpha, 4) + std::pow(v / beta, 4) - 1), 1e-12);
+  EXPECT_NEAR(f.super_ellipse_function(0, x, y), std::pow(u / alpha, 4) + std::pow(v / beta, 4) - 1,
+              1e-12);
+  EXPECT_NEAR(f.evaluate(x, y).w, 1.0 / (std::pow(u / alpha, 4) + std::pow(v / beta, 4) - 1),
+              1e-12);
 }
 
 TEST(Jacobian, HomotopyJacobianMatchesFiniteDifferences) {

@@ -29,8 +29,8 @@ TEST_P(ContainingSuperEllipse, ContainsTheRoundedRectangleAndTouchesIt) {
   double worst = 0;
   for (int i = 0; i <= 20000; ++i) {
     const double t = kPi / 2 * i / 20000;
-    worst = std::max(worst, super_ellipse(c.a + c.r * std::cos(t), c.b + c.r * std::sin(t),
-                                          ab.x, ab.y, c.eta));
+    worst = std::max(
+        worst, super_ellipse(c.a + c.r * std::cos(t), c.b + c.r * std::sin(t), ab.x, ab.y, c.eta));
   }
   for (int i = 0; i <= 1000; ++i) {
     worst = std::max(worst, super_ellipse(c.a + c.r, c.b * i / 1000, ab.x, ab.y, c.eta));

@@ -43,9 +43,11 @@ TEST(PaperClaims, RepulsionSignFlipsTheSide) {
 // (m1, m2) = (1.1, 1) is left out: with m2 = 1, L2 is the line A-B itself and this
 // symmetric map makes f2(A) = 0, a degenerate start for the lower line.
 TEST(PaperClaims, SlopeOrderPicksUpperOrLowerPath) {
-  for (auto [m1, m2] : {std::pair{4.0, 1.0}, std::pair{2.0, 1.0}, std::pair{4.0, 2.0}, std::pair{2.0, 0.5}})
+  for (auto [m1, m2] :
+       {std::pair{4.0, 1.0}, std::pair{2.0, 1.0}, std::pair{4.0, 2.0}, std::pair{2.0, 0.5}})
     EXPECT_EQ(side_passed(1e-3, m1, m2), +1) << "m1 " << m1 << " m2 " << m2;
-  for (auto [m1, m2] : {std::pair{1.0, 4.0}, std::pair{1.0, 2.0}, std::pair{2.0, 4.0}, std::pair{0.5, 2.0}, std::pair{1.0, 1.1}})
+  for (auto [m1, m2] : {std::pair{1.0, 4.0}, std::pair{1.0, 2.0}, std::pair{2.0, 4.0},
+                        std::pair{0.5, 2.0}, std::pair{1.0, 1.1}})
     EXPECT_EQ(side_passed(1e-3, m1, m2), -1) << "m1 " << m1 << " m2 " << m2;
 }
 

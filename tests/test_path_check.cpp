@@ -49,8 +49,8 @@ TEST(PathCheck, RectangleCornerClipIsSeen) {
   EXPECT_GT(point_distance({-0.5, 1.35}, r), 0);
   EXPECT_GT(point_distance({0.5, 1.35}, r), 0);
   EXPECT_LT(segment_distance({-0.5, 1.35}, {0.5, 1.35}, r), 0);
-  EXPECT_NEAR(segment_distance({-0.5, 1.35}, {0.5, 1.35}, r), -(std::sqrt(2.0) - 1.35) / std::sqrt(2.0),
-              1e-12);
+  EXPECT_NEAR(segment_distance({-0.5, 1.35}, {0.5, 1.35}, r),
+              -(std::sqrt(2.0) - 1.35) / std::sqrt(2.0), 1e-12);
 }
 
 TEST(PathCheck, TouchingIsCollisionFreeAndCrossingIsNot) {
@@ -95,7 +95,8 @@ TEST(PathCheck, GroupedPruningGivesTheSameMinimumAsBruteForce) {
   for (int i = 0; i <= 100; ++i) path.push_back({i / 100.0, (i % 2) * 0.05 + i / 110.0});
   double brute = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    for (const Obstacle& c : p.obstacles) brute = std::min(brute, segment_distance(path[i], path[i + 1], c));
+    for (const Obstacle& c : p.obstacles)
+      brute = std::min(brute, segment_distance(path[i], path[i + 1], c));
   EXPECT_DOUBLE_EQ(check_path(p, path).min_clearance, brute);
 }
 

@@ -17,7 +17,8 @@ namespace {
 
 std::vector<std::string> shipped_maps() {
   std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(HOMOTOPATH_SOURCE_DIR) + "/maps"))
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(HOMOTOPATH_SOURCE_DIR) + "/maps"))
     if (e.path().extension() == ".json") out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;

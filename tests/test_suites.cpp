@@ -262,10 +262,10 @@ TEST(SuiteRegressions, HardCircleMaps) {
 // run with --gtest_also_run_disabled_tests; enable once they pass.
 // Maps that failed with the first version of auto mode and pass now.
 TEST(SuiteRegressions, FormerFailures) {
-  expect_right_answer("rooms", 7);    // was max_steps: a curve wandering off its leg
-  expect_right_answer("rooms", 10);   // was step_size_too_small: route point next to a wall's centre
-  expect_right_answer("mixed", 9);    // was collision
-  expect_right_answer("mixed", 17);   // was collision
+  expect_right_answer("rooms", 7);   // was max_steps: a curve wandering off its leg
+  expect_right_answer("rooms", 10);  // was step_size_too_small: route point next to a wall's centre
+  expect_right_answer("mixed", 9);   // was collision
+  expect_right_answer("mixed", 17);  // was collision
 }
 
 // The hardest maps that still fail (see docs/auto-mode.md); run with

@@ -21,7 +21,7 @@ TEST(RadiusPolicy, StaysWithinR0AndDeltaR0) {
       EXPECT_GE(r, 0.01);
       EXPECT_LE(r, 0.02);
     }
-  EXPECT_DOUBLE_EQ(p.next(1.0, 0.0), 0.01);  // mu = 0: exp(-inf) = 0
+  EXPECT_DOUBLE_EQ(p.next(1.0, 0.0), 0.01);                // mu = 0: exp(-inf) = 0
   EXPECT_NEAR(p.next(2.76462, 2.739132), 0.013644, 1e-6);  // eq. 54
   p.variable = false;
   EXPECT_DOUBLE_EQ(p.next(2.76462, 2.739132), 0.01);
@@ -94,7 +94,8 @@ TEST(TrackerEndings, LeftWorkspace) {
 TEST(TrackerEndings, StartInsideTheModelOnly) {
   // The start is free of the true rectangle but inside its containing super-ellipse.
   Problem p;
-  p.start = {0.202, 0.5};  // 0.002 from the rectangle; its models reach 0.2044 (eta 8), 0.219 (eta 2)
+  p.start = {0.202,
+             0.5};  // 0.002 from the rectangle; its models reach 0.2044 (eta 8), 0.219 (eta 2)
   p.goal = {1, 1};
   p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
   for (PlannerParameters k : {PlannerParameters{}, PlannerParameters::paper_mode()}) {
@@ -132,11 +133,11 @@ TEST(TrackerEndings, FloatTrackerReachesTheGoal) {
 }
 
 TEST(TrackerEndings, ReasonNamesAreDistinct) {
-  const PlanReason all[] = {PlanReason::goal_reached,      PlanReason::corrector_failed,
-                            PlanReason::max_steps,         PlanReason::left_workspace,
-                            PlanReason::closed_curve,      PlanReason::collision,
-                            PlanReason::singular_point,    PlanReason::time_limit,
-                            PlanReason::start_inside_model, PlanReason::goal_inside_model,
+  const PlanReason all[] = {PlanReason::goal_reached,        PlanReason::corrector_failed,
+                            PlanReason::max_steps,           PlanReason::left_workspace,
+                            PlanReason::closed_curve,        PlanReason::collision,
+                            PlanReason::singular_point,      PlanReason::time_limit,
+                            PlanReason::start_inside_model,  PlanReason::goal_inside_model,
                             PlanReason::step_size_too_small, PlanReason::no_path_exists};
   for (PlanReason a : all)
     for (PlanReason b : all)

@@ -22,7 +22,7 @@ double last_digit_unit(const std::string& printed) {
   return std::pow(10.0, -static_cast<double>(decimals));
 }
 
-#define EXPECT_PRINTED(value, printed)                                       \
+#define EXPECT_PRINTED(value, printed)                                        \
   EXPECT_NEAR((value), std::stod(printed), last_digit_unit(printed) * 1.0001) \
       << "printed value " << (printed)
 
@@ -62,7 +62,8 @@ TEST_F(WorkedExample, JacobianAtStart) {
 }
 
 TEST_F(WorkedExample, TangentAtStart) {
-  const Point3<double> t = EulerPredictor<double>::tangent(system_.evaluate({0, 0, 0}), system_.sg());
+  const Point3<double> t =
+      EulerPredictor<double>::tangent(system_.evaluate({0, 0, 0}), system_.sg());
   EXPECT_PRINTED(t.lambda, "2.76462");  // mu1, eq. 46
   EXPECT_PRINTED(t.x, "2.60770");       // eq. 47
   EXPECT_PRINTED(t.y, "3.39229");
@@ -124,7 +125,8 @@ Problem worked_example_problem() {
   p.start = {0, 0};
   p.goal = {1, 1};
   p.bounds = Bounds{{0, 0}, {1, 1}};
-  p.obstacles = {Obstacle::circle({0.2, 0.2}, 0.1, 0.001), Obstacle::circle({0.5, 0.5}, 0.1, -0.001),
+  p.obstacles = {Obstacle::circle({0.2, 0.2}, 0.1, 0.001),
+                 Obstacle::circle({0.5, 0.5}, 0.1, -0.001),
                  Obstacle::circle({0.8, 0.8}, 0.1, 0.001)};
   return p;
 }

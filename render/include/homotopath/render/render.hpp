@@ -9,10 +9,10 @@
 namespace homotopath::render {
 
 struct RenderOptions {
-  int width_px = 900;          ///< PNG width; the height follows the map's aspect ratio
-  bool show_model = true;      ///< outline the planner's obstacle models
-  bool show_caption = true;    ///< status, length, steps and time below the plot
-  std::string title;           ///< defaults to the problem's name
+  int width_px = 900;        ///< PNG width; the height follows the map's aspect ratio
+  bool show_model = true;    ///< outline the planner's obstacle models
+  bool show_caption = true;  ///< status, length, steps and time below the plot
+  std::string title;         ///< defaults to the problem's name
   /// Used to draw the obstacle models when there is no result (a result carries its own).
   PlannerParameters parameters;
 };
