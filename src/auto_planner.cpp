@@ -9,7 +9,7 @@
 //    H1 = 0 the curve is the zero set of
 //      g(x, y) = kappa (x - y) + omega(x, y),   kappa = (m1 - m2) / (1 + m1),
 //      omega = W - Q - (1 - lambda(x, y)) (W(A) - Q),
-//    (eqs. 12, 13 and 30 with A = (0, 0), B = (1, 1)), and omega is linear in the
+//    (eqs. 12, 13 and 30 with A = 0, 0, B = (1, 1)), and omega is linear in the
 //    repulsions p_i, so "the curve passes through P_i" is one linear equation per
 //    obstacle. Signs follow the side on which the route passes each obstacle
 //    (the paper's future work 1).
@@ -36,27 +36,20 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
 
-Vec2d sub(Vec2d a, Vec2d b) {
-  return {a.x - b.x, a.y - b.y};
-}
-double length(Vec2d a) {
-  return std::hypot(a.x, a.y);
-}
-
 // The leg frame: a -> (0, 0), b -> (1, 1), a rotation and a uniform scale.
 struct LegFrame {
   Vec2d origin{};
   double cos_phi = 1, sin_phi = 0, scale = 1, phi = 0;
 
   LegFrame(Vec2d a, Vec2d b) : origin(a) {
-    const Vec2d d = sub(b, a);
+    const Vec2d d = b - a;
     phi = kPi / 4 - std::atan2(d.y, d.x);
     cos_phi = std::cos(phi);
     sin_phi = std::sin(phi);
-    scale = std::sqrt(2.0) / length(d);
+    scale = std::sqrt(2.0) / norm(d);
   }
   Vec2d to_leg(Vec2d p) const {
-    const Vec2d d = sub(p, origin);
+    const Vec2d d = p - origin;
     return {(cos_phi * d.x - sin_phi * d.y) * scale, (sin_phi * d.x + cos_phi * d.y) * scale};
   }
   Vec2d to_world(Vec2d q) const {
@@ -71,12 +64,12 @@ Vec2d closest_on_polyline(const std::vector<Vec2d>& line, Vec2d p, double* seg_d
   Vec2d best = line.front();
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec2d a = line[i], ab = sub(line[i + 1], a);
+    const Vec2d a = line[i], ab = line[i + 1] - a;
     const double l2 = ab.x * ab.x + ab.y * ab.y;
     double t = l2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / l2 : 0;
     t = std::clamp(t, 0.0, 1.0);
     const Vec2d q{a.x + t * ab.x, a.y + t * ab.y};
-    const double d = length(sub(p, q));
+    const double d = norm(p - q);
     if (d < best_d) {
       best_d = d;
       best = q;
@@ -91,10 +84,10 @@ Vec2d closest_on_polyline(const std::vector<Vec2d>& line, Vec2d p, double* seg_d
 // vertex before it.
 Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::size_t& before) {
   double total = 0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += length(sub(line[i + 1], line[i]));
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
   double want = total * fraction;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const double l = length(sub(line[i + 1], line[i]));
+    const double l = norm(line[i + 1] - line[i]);
     if (want <= l || i + 2 == line.size()) {
       const double t = l > 0 ? std::clamp(want / l, 0.0, 1.0) : 0;
       before = i;
@@ -259,7 +252,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   };
   double route_length = 0;
   for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
-    route_length += length(sub(leg_route[i + 1], leg_route[i]));
+    route_length += norm(leg_route[i + 1] - leg_route[i]);
   std::size_t before_unused = 0;
   // Route samples at most 0.02 apart, for the obstacles that are not circles:
   // for a wall, the route point nearest to its centre is not the one nearest to it.
@@ -267,8 +260,8 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   std::vector<Vec2d> dense_dir;
   if (circles < n) {
     for (std::size_t i = 0; i + 1 < leg_route.size(); ++i) {
-      const Vec2d u = leg_route[i], d = sub(leg_route[i + 1], u);
-      const int pieces = std::max(1, static_cast<int>(std::ceil(length(d) / 0.02)));
+      const Vec2d u = leg_route[i], d = leg_route[i + 1] - u;
+      const int pieces = std::max(1, static_cast<int>(std::ceil(norm(d) / 0.02)));
       for (int k = 0; k <= pieces; ++k) {
         dense.push_back({u.x + d.x * k / pieces, u.y + d.y * k / pieces});
         dense_dir.push_back(d);
@@ -295,9 +288,9 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     }
     // g vanishes at A and B whatever p is: a route point there says nothing.
     const double end_gap = 0.03;
-    if (length(near[j]) < end_gap)
+    if (norm(near[j]) < end_gap)
       near[j] = point_at_fraction(leg_route, end_gap / route_length, before_unused);
-    else if (length(sub(near[j], B)) < end_gap)
+    else if (norm(near[j] - B) < end_gap)
       near[j] = point_at_fraction(leg_route, 1 - end_gap / route_length, before_unused);
     const double cr = dx * (target.y - near[j].y) - dy * (target.x - near[j].x);
     // Centre on the left of the route: the curve must pass on its right (d < 0).
@@ -426,7 +419,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     if (options_.on_step) options_.on_step(rec);
     if (rec.accepted) {
       const Point3<double>& q = tracker.state().point;
-      traced += length(sub({q.x, q.y}, last));
+      traced += norm(Vec2d{q.x, q.y} - last);
       last = {q.x, q.y};
       out.path.push_back(frame.to_world({q.x, q.y}));
       out.lambda.push_back(q.lambda);

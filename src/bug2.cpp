@@ -22,30 +22,11 @@ constexpr double kChordKeep = 0.25;
 // Successive boundary tangents may turn at most this much (cosine of 20 degrees).
 constexpr double kMinTangentCosine = 0.9397;
 
-Vec2d add(Vec2d a, Vec2d b) {
-  return {a.x + b.x, a.y + b.y};
-}
-Vec2d sub(Vec2d a, Vec2d b) {
-  return {a.x - b.x, a.y - b.y};
-}
-Vec2d scaled(Vec2d a, double s) {
-  return {a.x * s, a.y * s};
-}
-double dot(Vec2d a, Vec2d b) {
-  return a.x * b.x + a.y * b.y;
-}
-double cross(Vec2d a, Vec2d b) {
-  return a.x * b.y - a.y * b.x;
-}
-double norm(Vec2d a) {
-  return std::hypot(a.x, a.y);
-}
-
 double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
-  const Vec2d ab = sub(b, a);
+  const Vec2d ab = b - a;
   const double len2 = dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot(sub(p, a), ab) / len2, 0.0, 1.0) : 0.0;
-  return norm(sub(p, add(a, scaled(ab, t))));
+  const double t = len2 > 0 ? std::clamp(dot((p - a), ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + (ab * t)));
 }
 
 double map_size(const Problem& p) {
@@ -98,16 +79,16 @@ class World {
     if (which < 0) return {0, 0};
     const Obstacle& o = problem_.obstacles[static_cast<std::size_t>(which)];
     if (o.shape == ObstacleShape::circle) {
-      const Vec2d r = sub(q, o.center);
+      const Vec2d r = q - o.center;
       const double len = norm(r);
-      return len > 0 ? scaled(r, 1 / len) : Vec2d{1, 0};
+      return len > 0 ? (r * (1 / len)) : Vec2d{1, 0};
     }
     // Outside a convex shape the distance is C1 with a unit gradient: central differences.
     const double h = 1e-4 * offset_;
     const Vec2d g{point_distance({q.x + h, q.y}, o) - point_distance({q.x - h, q.y}, o),
                   point_distance({q.x, q.y + h}, o) - point_distance({q.x, q.y - h}, o)};
     const double len = norm(g);
-    return len > 0 ? scaled(g, 1 / len) : Vec2d{1, 0};
+    return len > 0 ? (g * (1 / len)) : Vec2d{1, 0};
   }
 
   // The exact clearance of segment [a, b] from the inflated obstacles.
@@ -174,11 +155,11 @@ class World {
         const double det = cross(g1, g2);
         if (std::abs(det) > 1e-6) {
           const double r1 = offset_ - t.v1, r2 = offset_ - t.v2;
-          q = add(q, {(r1 * g2.y - r2 * g1.y) / det, (g1.x * r2 - g2.x * r1) / det});
+          q = q + Vec2d{(r1 * g2.y - r2 * g1.y) / det, (g1.x * r2 - g2.x * r1) / det};
           continue;
         }
       }
-      q = sub(q, scaled(g1, t.v1 - offset_));
+      q = q - (g1 * (t.v1 - offset_));
     }
     return clamp_to_bounds(q);
   }
@@ -236,7 +217,7 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
   const double min_step = 1e-2 * offset;
   const World world(problem, offset);
   const Vec2d start = problem.start, goal = problem.goal;
-  const Vec2d mline = sub(goal, start);
+  const Vec2d mline = goal - start;
   const double mline_len2 = dot(mline, mline);
 
   Bug2Result result;
@@ -265,13 +246,13 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
   Vec2d q = start;
   for (;;) {
     // Along the m-line by sphere tracing: f is the exact distance to the union.
-    const Vec2d to_goal = sub(goal, q);
+    const Vec2d to_goal = goal - q;
     const double remaining = norm(to_goal);
-    const Vec2d u = scaled(to_goal, 1 / remaining);
+    const Vec2d u = to_goal * (1 / remaining);
     double s = 0;
     bool hit = false;
     for (long it = 0; it < 1000000; ++it) {
-      const double f = world.obstacle_field(add(q, scaled(u, s)));
+      const double f = world.obstacle_field(q + (u * s));
       if (f - kHitLevel * offset <= 1e-3 * offset) {
         hit = true;
         break;
@@ -280,12 +261,12 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
       if (s >= remaining) break;
     }
     if (!hit) return finish(Bug2Status::goal_reached, "");
-    const Vec2d hit_point = add(q, scaled(u, s));
+    const Vec2d hit_point = q + (u * s);
     push(hit_point);
     // An obstacle just short of the goal: the rest of the way may still be free.
     if (world.chord_clearance(hit_point, goal) >= 0) return finish(Bug2Status::goal_reached, "");
     ++result.hits;
-    const double hit_distance = norm(sub(goal, hit_point));
+    const double hit_distance = norm(goal - hit_point);
 
     // Follow the boundary of the union until the m-line is met closer to the goal.
     Vec2d p = world.project(hit_point);
@@ -311,17 +292,17 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
       while (!accepted) {
         for (int d = 0; d < n_directions && !accepted; ++d) {
           const Vec2d t = directions[d];
-          next = world.project(add(p, scaled(t, h)));
+          next = world.project(p + (t * h));
           const double clearance = world.chord_clearance(p, next);
           Vec2d tn[2];
           world.tangents(next, options.obstacle_on_left, 0, tn);
           // The chord's midpoint must not lie out in free space: that would be a jump
           // across a gap to another part of the boundary.
-          const double chord = norm(sub(next, p));
-          bool on_boundary = world.smallest_term(scaled(add(p, next), 0.5)) - offset <=
-                             0.05 * chord + 2e-3 * offset;
+          const double chord = norm(next - p);
+          bool on_boundary =
+              world.smallest_term((p + next) * 0.5) - offset <= 0.05 * chord + 2e-3 * offset;
           // Forward along t (a projection may land behind p), and no sharp turn.
-          const bool forward = dot(sub(next, p), t) > 0.5 * chord;
+          const bool forward = dot((next - p), t) > 0.5 * chord;
           const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h && forward;
           // Stay on the same piece of boundary, or turn at a corner with a term that is
           // already at the level here: no hopping across a narrow gap.
@@ -342,12 +323,12 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
         h *= 0.5;
       }
       // Leave where the chord crosses the m-line closer to the goal, heading into free space.
-      const double side_p = cross(mline, sub(p, start)), side_n = cross(mline, sub(next, start));
+      const double side_p = cross(mline, (p - start)), side_n = cross(mline, (next - start));
       if ((side_p < 0) != (side_n < 0) || side_n == 0) {
         const double w = side_p == side_n ? 1.0 : side_p / (side_p - side_n);
-        const Vec2d x = add(p, scaled(sub(next, p), w));
-        const double tau = dot(sub(x, start), mline) / mline_len2;
-        const Vec2d towards = sub(goal, x);
+        const Vec2d x = p + ((next - p) * w);
+        const double tau = dot((x - start), mline) / mline_len2;
+        const Vec2d towards = goal - x;
         if (tau >= 0 && tau <= 1 && norm(towards) < hit_distance - offset &&
             dot(world.field_gradient(x), towards) > 0) {
           push(x);
@@ -357,7 +338,7 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
         }
       }
       // Trapped: back at the hit point after having left its neighbourhood.
-      away = away || norm(sub(p, first)) > 10 * offset;
+      away = away || norm(p - first) > 10 * offset;
       if (away && (point_segment_distance(first, p, next) < 2 * offset ||
                    point_segment_distance(hit_point, p, next) < 2 * offset)) {
         push(next);

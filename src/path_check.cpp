@@ -10,22 +10,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec2d sub(Vec2d a, Vec2d b) {
-  return {a.x - b.x, a.y - b.y};
-}
-double dot2(Vec2d a, Vec2d b) {
-  return a.x * b.x + a.y * b.y;
-}
-double len2(Vec2d a) {
-  return std::sqrt(dot2(a, a));
-}
-
 double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
-  const Vec2d ab = sub(b, a), ap = sub(p, a);
-  const double l2 = dot2(ab, ab);
-  double t = l2 > 0 ? dot2(ap, ab) / l2 : 0;
+  const Vec2d ab = b - a, ap = p - a;
+  const double l2 = dot(ab, ab);
+  double t = l2 > 0 ? dot(ap, ab) / l2 : 0;
   t = std::clamp(t, 0.0, 1.0);
-  return len2({ap.x - t * ab.x, ap.y - t * ab.y});
+  return norm(Vec2d{ap.x - t * ab.x, ap.y - t * ab.y});
 }
 
 // The rectangle frame: u along the rotated width, v along the height.
@@ -33,7 +23,7 @@ struct Frame {
   Vec2d c;
   double cs, sn, hw, hh;
   Vec2d to_local(Vec2d p) const {
-    const Vec2d d = sub(p, c);
+    const Vec2d d = p - c;
     return {d.x * cs + d.y * sn, -d.x * sn + d.y * cs};
   }
 };
@@ -46,7 +36,7 @@ Frame frame_of(const Obstacle& o) {
 // Signed distance to the axis-aligned box [-hw, hw] x [-hh, hh].
 double box_signed_distance(Vec2d p, double hw, double hh) {
   const double qx = std::fabs(p.x) - hw, qy = std::fabs(p.y) - hh;
-  const double outside = len2({std::max(qx, 0.0), std::max(qy, 0.0)});
+  const double outside = norm(Vec2d{std::max(qx, 0.0), std::max(qy, 0.0)});
   return outside + std::min(std::max(qx, qy), 0.0);
 }
 
@@ -76,7 +66,7 @@ double segment_box_distance(Vec2d a, Vec2d b, double hw, double hh) {
   if (clip_to_box(a, b, hw, hh, t0, t1)) {
     // Inside, the signed distance max(|u| - hw, |v| - hh) is piecewise linear in t:
     // its minimum is at the clip ends or where a piece changes.
-    const Vec2d d = sub(b, a);
+    const Vec2d d = b - a;
     double candidates[8] = {t0, t1};
     int n = 2;
     if (d.x != 0) candidates[n++] = -a.x / d.x;
@@ -105,14 +95,14 @@ double segment_box_distance(Vec2d a, Vec2d b, double hw, double hh) {
 double box_lower_bound(Vec2d lo, Vec2d hi, const Obstacle& o) {
   const double dx = std::max({lo.x - o.center.x, 0.0, o.center.x - hi.x});
   const double dy = std::max({lo.y - o.center.y, 0.0, o.center.y - hi.y});
-  const double reach = o.shape == ObstacleShape::circle ? o.radius : len2(o.size) / 2;
+  const double reach = o.shape == ObstacleShape::circle ? o.radius : norm(o.size) / 2;
   return std::sqrt(dx * dx + dy * dy) - reach;
 }
 
 }  // namespace
 
 double point_distance(Vec2d p, const Obstacle& o) {
-  if (o.shape == ObstacleShape::circle) return len2(sub(p, o.center)) - o.radius;
+  if (o.shape == ObstacleShape::circle) return norm(p - o.center) - o.radius;
   const Frame f = frame_of(o);
   return box_signed_distance(f.to_local(p), f.hw, f.hh);
 }
@@ -125,7 +115,7 @@ double segment_distance(Vec2d a, Vec2d b, const Obstacle& o) {
 
 double path_length(const std::vector<Vec2d>& path) {
   double s = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) s += len2(sub(path[i], path[i - 1]));
+  for (std::size_t i = 1; i < path.size(); ++i) s += norm(path[i] - path[i - 1]);
   return s;
 }
 
@@ -137,7 +127,7 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
     c.message = "the path is empty";
     return c;
   }
-  const auto near = [&](Vec2d p, Vec2d q) { return len2(sub(p, q)) <= endpoint_tolerance; };
+  const auto near = [&](Vec2d p, Vec2d q) { return norm(p - q) <= endpoint_tolerance; };
   c.starts_at_start = near(path.front(), problem.start);
   c.ends_at_goal = near(path.back(), problem.goal);
 

@@ -33,23 +33,8 @@ constexpr double kMaxPieceAngle = kPi / 4;
 constexpr int kMaxArcRefinements = 8;
 constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
 
-Vec2d add(Vec2d a, Vec2d b) {
-  return {a.x + b.x, a.y + b.y};
-}
-Vec2d sub(Vec2d a, Vec2d b) {
-  return {a.x - b.x, a.y - b.y};
-}
-Vec2d scaled(Vec2d a, double s) {
-  return {a.x * s, a.y * s};
-}
-double dot_product(Vec2d a, Vec2d b) {
-  return a.x * b.x + a.y * b.y;
-}
-double length_of(Vec2d a) {
-  return std::sqrt(dot_product(a, a));
-}
 double distance_between(Vec2d a, Vec2d b) {
-  return length_of(sub(a, b));
+  return norm(a - b);
 }
 Vec2d unit_at(double angle) {
   return {std::cos(angle), std::sin(angle)};
@@ -95,8 +80,7 @@ struct RectangleFrame {
         half_height(o.size.y / 2) {}
   // The corner on the sides sign_u, sign_v (each +1 or -1).
   Vec2d corner(int sign_u, int sign_v) const {
-    return add(center,
-               add(scaled(axis_u, sign_u * half_width), scaled(axis_v, sign_v * half_height)));
+    return center + ((axis_u * (sign_u * half_width)) + (axis_v * (sign_v * half_height)));
   }
 };
 
@@ -265,19 +249,19 @@ struct Edge {
 
 void add_line_crossings(Vec2d center, double radius, Vec2d point, Vec2d direction,
                         std::vector<double>& angles) {
-  const Vec2d w = sub(point, center);
-  const double half_b = dot_product(w, direction);
-  const double discriminant = half_b * half_b - (dot_product(w, w) - radius * radius);
+  const Vec2d w = point - center;
+  const double half_b = dot(w, direction);
+  const double discriminant = half_b * half_b - (dot(w, w) - radius * radius);
   if (discriminant < 0) return;
   const double root = std::sqrt(discriminant);
   for (const double t : {-half_b - root, -half_b + root})
-    angles.push_back(wrapped(angle_of(add(w, scaled(direction, t)))));
+    angles.push_back(wrapped(angle_of(w + (direction * t))));
 }
 
 void add_circle_crossings(Vec2d center, double radius, Vec2d other_center, double other_radius,
                           std::vector<double>& angles) {
-  const Vec2d offset = sub(other_center, center);
-  const double d = length_of(offset);
+  const Vec2d offset = other_center - center;
+  const double d = norm(offset);
   if (!(d > 0) || d > radius + other_radius || d < std::fabs(radius - other_radius)) return;
   const double cosine = (radius * radius + d * d - other_radius * other_radius) / (2 * radius * d);
   const double half_angle = std::acos(std::clamp(cosine, -1.0, 1.0));
@@ -452,9 +436,9 @@ class ShortestPathSolver {
         const RectangleFrame f(o);
         const double side_u = f.half_width + inflation, side_v = f.half_height + inflation;
         for (int s = -1; s <= 1; s += 2) {
-          add_line_crossings(disc.center, disc.radius, add(f.center, scaled(f.axis_u, s * side_u)),
+          add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_u * (s * side_u))),
                              f.axis_v, cuts);
-          add_line_crossings(disc.center, disc.radius, add(f.center, scaled(f.axis_v, s * side_v)),
+          add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_v * (s * side_v))),
                              f.axis_u, cuts);
           for (int t = -1; t <= 1; t += 2)
             if (inflation > 0)
@@ -462,8 +446,7 @@ class ShortestPathSolver {
         }
       }
       const auto inside_at = [&](double angle) {
-        return point_in_obstacle(add(disc.center, scaled(unit_at(angle), disc.radius)), k,
-                                 tolerance_);
+        return point_in_obstacle((disc.center + (unit_at(angle) * disc.radius)), k, tolerance_);
       };
       if (cuts.empty()) {
         if (inside_at(0)) disc.fully_blocked = true;
@@ -506,17 +489,17 @@ class ShortestPathSolver {
   bool tangent_point_is_free(std::size_t j, Vec2d normal) const {
     const Disc& disc = discs_[j];
     if (disc.radius == 0) return disc.point_node != kNoNode;
-    if (disc.arc_span < kTwoPi && (dot_product(normal, disc.quarter_first) < -kQuadrantSlack ||
-                                   dot_product(normal, disc.quarter_second) < -kQuadrantSlack))
+    if (disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
+                                   dot(normal, disc.quarter_second) < -kQuadrantSlack))
       return false;
-    return point_is_free(add(disc.center, scaled(normal, disc.radius)));
+    return point_is_free(disc.center + (normal * disc.radius));
   }
 
   std::uint32_t tangent_node(std::size_t j, Vec2d normal) {
     const Disc& disc = discs_[j];
     if (disc.radius == 0) return disc.point_node;
     Node node;
-    node.position = add(disc.center, scaled(normal, disc.radius));
+    node.position = disc.center + (normal * disc.radius);
     node.disc = static_cast<std::int32_t>(j);
     node.angle = wrapped(angle_of(normal));
     return add_node(node);
@@ -548,14 +531,14 @@ class ShortestPathSolver {
       if (disc.point_node != kNoNode) add_segment(endpoint, disc.point_node);
       return;
     }
-    const Vec2d offset = sub(nodes_[endpoint].position, disc.center);
-    const double d = length_of(offset);
+    const Vec2d offset = nodes_[endpoint].position - disc.center;
+    const double d = norm(offset);
     if (!(d > 0)) return;
     // The tangent point's direction n from the centre satisfies n . offset = radius.
     const double along = std::min(1.0, disc.radius / d), across = std::sqrt(1 - along * along);
-    const Vec2d u = scaled(offset, 1 / d), v{-u.y, u.x};
+    const Vec2d u = offset * (1 / d), v{-u.y, u.x};
     for (const double side : {-1.0, 1.0}) {
-      const Vec2d normal = add(scaled(u, along), scaled(v, side * across));
+      const Vec2d normal = (u * along) + (v * (side * across));
       if (tangent_point_is_free(j, normal)) add_segment(endpoint, tangent_node(j, normal));
       if (across == 0) break;
     }
@@ -570,10 +553,10 @@ class ShortestPathSolver {
       add_segment(a.point_node, b.point_node);
       return;
     }
-    const Vec2d offset = sub(b.center, a.center);
-    const double d = length_of(offset);
+    const Vec2d offset = b.center - a.center;
+    const double d = norm(offset);
     if (!(d > 0)) return;
-    const Vec2d u = scaled(offset, 1 / d), v{-u.y, u.x};
+    const Vec2d u = offset * (1 / d), v{-u.y, u.x};
     // A point disc has one tangent pair only: outer and inner coincide.
     const int kinds = a.radius == 0 || b.radius == 0 ? 1 : 2;
     for (int kind = 0; kind < kinds; ++kind) {
@@ -586,8 +569,8 @@ class ShortestPathSolver {
       }
       const double across = std::sqrt(1 - along * along);
       for (const double side : {-1.0, 1.0}) {
-        const Vec2d normal = add(scaled(u, along), scaled(v, side * across));
-        const Vec2d normal_b = scaled(normal, b_side);
+        const Vec2d normal = (u * along) + (v * (side * across));
+        const Vec2d normal_b = normal * b_side;
         if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b))
           add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
         if (across == 0) break;
@@ -608,7 +591,7 @@ class ShortestPathSolver {
     for (int quarter = 0; quarter < 8; ++quarter) {
       const double axis_angle = quarter * kPi / 2;
       if (axis_angle > begin && axis_angle < begin + span &&
-          !inside_bounds(add(disc.center, scaled(unit_at(axis_angle), disc.radius))))
+          !inside_bounds(disc.center + (unit_at(axis_angle) * disc.radius)))
         return true;
     }
     return false;
@@ -713,9 +696,9 @@ class ShortestPathSolver {
     if (node.disc >= 0) {
       const Disc& disc = discs_[static_cast<std::size_t>(node.disc)];
       if (disc.radius > 0)
-        p = add(disc.center, scaled(unit_at(node.angle), disc.radius + margin_));
+        p = disc.center + (unit_at(node.angle) * (disc.radius + margin_));
       else
-        p = add(p, scaled(disc.outward, margin_));
+        p = p + (disc.outward * margin_);
     }
     return clamped_to_bounds(p);
   }
@@ -744,8 +727,8 @@ class ShortestPathSolver {
       polygon.clear();
       for (std::size_t i = 0; i < pieces; ++i)
         polygon.push_back(clamped_to_bounds(
-            add(disc.center,
-                scaled(unit_at(begin + (static_cast<double>(i) + 0.5) * piece), corner_radius))));
+            (disc.center +
+             ((unit_at(begin + (static_cast<double>(i) + 0.5) * piece)) * corner_radius))));
       bool clear = true;
       Vec2d previous = arc_start;
       for (std::size_t i = 0; i <= polygon.size() && clear; ++i) {

@@ -11,7 +11,27 @@ template <class T>
 struct Vec2 {
   T x{};
   T y{};
+
+  constexpr Vec2 operator+(const Vec2& o) const { return {x + o.x, y + o.y}; }
+  constexpr Vec2 operator-(const Vec2& o) const { return {x - o.x, y - o.y}; }
+  constexpr Vec2 operator*(T s) const { return {x * s, y * s}; }
 };
+
+template <class T>
+constexpr T dot(const Vec2<T>& a, const Vec2<T>& b) {
+  return a.x * b.x + a.y * b.y;
+}
+
+/// The z component of the 3-D cross product: > 0 when b is counter-clockwise of a.
+template <class T>
+constexpr T cross(const Vec2<T>& a, const Vec2<T>& b) {
+  return a.x * b.y - a.y * b.x;
+}
+
+template <class T>
+inline T norm(const Vec2<T>& a) {
+  return std::sqrt(dot(a, a));
+}
 
 /// A point or vector of the homotopy space (x, y, lambda) of eq. 13.
 template <class T>
