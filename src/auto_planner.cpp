@@ -507,26 +507,22 @@ void AutoPlanner::run() {
     // Legs that may still be split must stay close to the route's length; the
     // last ones may wander more.
     const double detour = leg.depth < kMaxDepth ? 1.08 : 3.0;
-    LegOutcome o = trace_leg(leg.route, false, detour);
-    bool ok = o.status == TrackStatus::success;
-    if (ok) {
+    // A leg counts when its curve reached the target and passes the exact check.
+    const auto passes = [&](LegOutcome& traced) {
+      if (traced.status != TrackStatus::success) return false;
       Problem one = problem_;
-      one.start = o.path.front();
-      one.goal = o.path.back();
-      ok = check_path(one, o.path).ok;
-      if (!ok) o.status = TrackStatus::collision;
-    }
+      one.start = traced.path.front();
+      one.goal = traced.path.back();
+      if (check_path(one, traced.path).ok) return true;
+      traced.status = TrackStatus::collision;
+      return false;
+    };
+    LegOutcome o = trace_leg(leg.route, false, detour);
+    bool ok = passes(o);
     if (!ok && straight) {
       // A straight stretch of the route: a weak field keeps the curve on it.
       o = trace_leg(leg.route, true, 3.0);
-      ok = o.status == TrackStatus::success;
-      if (ok) {
-        Problem one = problem_;
-        one.start = o.path.front();
-        one.goal = o.path.back();
-        ok = check_path(one, o.path).ok;
-        if (!ok) o.status = TrackStatus::collision;
-      }
+      ok = passes(o);
     }
     note("leg " + std::to_string(done.size()) + " depth " + std::to_string(leg.depth),
          ok ? PlanReason::goal_reached : reason_for(o.status), o.stats);

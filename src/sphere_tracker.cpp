@@ -146,7 +146,7 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
 }
 
 template <class T>
-void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
+void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v, int iterations) {
   TrackerState<T>& s = state_;
   const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
   const T len = norm(t);
@@ -155,7 +155,7 @@ void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v) {
   if (options_.step_control == StepControl::adaptive) {
     // Grow after an easy step, shrink after a laboured one; the clearance bound
     // is applied before the next prediction.
-    const int its = last_newton_iterations_;
+    const int its = iterations;
     const T factor = its <= 2 ? options_.growth : its <= 4 ? T(1) : T(0.7);
     r_new = std::fmin(options_.r_max, s.radius * factor);
   } else {
@@ -194,7 +194,7 @@ void SphereTracker<T>::finish_at_goal(StepRecord<T>& rec) {
 
 template <class T>
 bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
-                                              HomotopyValue<T>& vx) const {
+                                              HomotopyValue<T>& vx, int& iterations) const {
   const TrackerState<T>& s = state_;
   const Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   const int before = rec.newton_iterations;
@@ -213,7 +213,7 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
     ++rec.rotations;
     ok = attempt(rotated, rec, x, vx);
   }
-  last_newton_iterations_ = rec.newton_iterations - before;
+  iterations = rec.newton_iterations - before;
   return ok;
 }
 
@@ -255,7 +255,8 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   rec.predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   Point3<T> x{};
   HomotopyValue<T> vx{};  // H at x, from the corrector's last evaluation
-  bool ok = correct_with_rotations(rec, x, vx);
+  int iterations = 0;     // of the corrector run that succeeded, for the adaptive radius
+  bool ok = correct_with_rotations(rec, x, vx, iterations);
   // Adaptive: halve the radius and try again from the same point.
   while (!ok && adaptive) {
     s.radius *= T(0.5);
@@ -270,7 +271,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
       if (record) *record = rec;
       return s.status;
     }
-    ok = correct_with_rotations(rec, x, vx);
+    ok = correct_with_rotations(rec, x, vx, iterations);
   }
   s.shrinks += rec.shrinks;
   s.newton_iterations += rec.newton_iterations;
@@ -284,7 +285,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   rec.point = x;
   rec.accepted = true;
-  accept(x, vx);
+  accept(x, vx, iterations);
   if (s.status == TrackStatus::tracking) {
     const Point3<T> start = system_->start_point();
     if (!workspace_.contains(x.x, x.y)) {

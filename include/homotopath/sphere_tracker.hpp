@@ -186,10 +186,11 @@ class SphereTracker {
  private:
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
                HomotopyValue<T>& value) const;
-  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx) const;
+  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx,
+                              int& iterations) const;
   void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
-  void accept(const Point3<T>& x, const HomotopyValue<T>& v);
+  void accept(const Point3<T>& x, const HomotopyValue<T>& v, int iterations);
 
   const HomotopySystem<T>* system_;
   TrackerOptions<T> options_;
@@ -198,8 +199,7 @@ class SphereTracker {
   RadiusPolicy<T> radius_policy_;
   ReversalGuard<T> reversal_guard_;
   TrackerState<T> state_;
-  mutable int last_newton_iterations_ = 0;  // of the last corrector run, for the adaptive radius
-  T orientation_ = T(1);                    // the sg the tangent is computed with
+  T orientation_ = T(1);  // the sg the tangent is computed with
 };
 
 extern template struct NewtonCorrector<float>;
