@@ -14,12 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "bad_map_cases.hpp"
 #include "homotopath/io/map_file.hpp"
 
 namespace {
 
 const std::string kCli = HOMOTOPATH_CLI;
-const std::string kDataDir = std::string(HOMOTOPATH_SOURCE_DIR) + "/tests/data";
+using homotopath::test::kDataDir;
 const std::string kSmallMap = kDataDir + "/small_map.json";
 
 std::string quote(const std::string& text) {
@@ -92,31 +93,8 @@ bool is_png(const std::string& path) {
 
 // ---- bad maps: one test per file of tests/data/bad ------------------------------
 
-struct BadMapCase {
-  std::string name, field, fragment;
-};
-
-// Test names and failure messages show the case by its name.
-void PrintTo(const BadMapCase& c, std::ostream* out) {
-  *out << c.name;
-}
-
-std::vector<BadMapCase> read_bad_map_cases() {
-  std::vector<BadMapCase> cases;
-  std::ifstream in(kDataDir + "/bad/cases.txt");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    BadMapCase c;
-    std::getline(fields, c.name, '\t');
-    std::getline(fields, c.field, '\t');
-    std::getline(fields, c.fragment, '\t');
-    if (c.field == "-") c.field.clear();
-    cases.push_back(c);
-  }
-  return cases;
-}
+using homotopath::test::BadMapCase;
+using homotopath::test::read_bad_map_cases;
 
 class CliBadMap : public Cli, public testing::WithParamInterface<BadMapCase> {};
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bad_map_cases.hpp"
 #include "homotopath/io/map_file.hpp"
 #include "homotopath/path_check.hpp"
 
@@ -24,36 +25,10 @@ using homotopath::Problem;
 using homotopath::io::MapError;
 using homotopath::io::parse_map;
 
-const std::string kDataDir = std::string(HOMOTOPATH_SOURCE_DIR) + "/tests/data";
+using homotopath::test::kDataDir;
 
-// One bad map file of tests/data/bad/cases.txt.
-struct BadMapCase {
-  std::string name;      // tests/data/bad/NAME.json
-  std::string field;     // the field MapError names; empty for none
-  std::string fragment;  // part of the message
-};
-
-// Test names and failure messages show the case by its name.
-void PrintTo(const BadMapCase& c, std::ostream* out) {
-  *out << c.name;
-}
-
-std::vector<BadMapCase> read_bad_map_cases() {
-  std::vector<BadMapCase> cases;
-  std::ifstream in(kDataDir + "/bad/cases.txt");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    BadMapCase c;
-    std::getline(fields, c.name, '\t');
-    std::getline(fields, c.field, '\t');
-    std::getline(fields, c.fragment, '\t');
-    if (c.field == "-") c.field.clear();
-    cases.push_back(c);
-  }
-  return cases;
-}
+using homotopath::test::BadMapCase;
+using homotopath::test::read_bad_map_cases;
 
 std::string case_name(const testing::TestParamInfo<BadMapCase>& info) {
   return info.param.name;
