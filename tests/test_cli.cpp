@@ -146,6 +146,14 @@ TEST_F(Cli, SyntaxErrorMessageHasLineAndColumn) {
 
 // ---- plan ---------------------------------------------------------------------
 
+TEST_F(Cli, PaperModeReportsTheRepulsionsUsed) {
+  const CliRun r =
+      run("plan " + quote(kSmallMap) + " --set mode=paper -o " + quote(file("r.json")));
+  ASSERT_NE(r.exit_code, 2) << r.err;
+  const auto result = nlohmann::json::parse(read_file(file("r.json")));
+  EXPECT_EQ(result["parameters"]["repulsions"], nlohmann::json::array({1e-4, 1.0}));
+}
+
 TEST_F(Cli, PlanFindsAVerifiedPath) {
   const CliRun r = run("plan " + quote(kSmallMap) + " -o " + quote(file("r.json")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -156,7 +164,9 @@ TEST_F(Cli, PlanFindsAVerifiedPath) {
   EXPECT_EQ(result["path"].front(), nlohmann::json::array({0.0, 0.0}));
   EXPECT_EQ(result["path"].back(), nlohmann::json::array({1.0, 1.0}));
   EXPECT_GE(result["min_clearance"].get<double>(), 0);
-  EXPECT_EQ(result["parameters"]["repulsions"].size(), 2u);
+  // Auto mode chooses the repulsions per leg: the map's are not reported as used.
+  EXPECT_TRUE(result["parameters"]["repulsions"].is_null());
+  EXPECT_EQ(result["parameters"]["mode"], "auto");
   EXPECT_TRUE(has(r.err, "success")) << r.err;
   EXPECT_TRUE(has(r.err, "steps")) << r.err;
   EXPECT_TRUE(r.out.empty());

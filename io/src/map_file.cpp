@@ -776,9 +776,14 @@ std::string result_to_json(const PlanResult& result) {
                         {"time_ms", attempt.time_ms}});
   document["attempts"] = std::move(attempts);
   Json parameters = planner_to_json(result.parameters, EtaOutput::resolved);
-  Json repulsions = Json::array();
-  for (const ModelObstacle& model : result.model) repulsions.push_back(model.repulsion);
-  parameters["repulsions"] = std::move(repulsions);
+  // Auto mode chooses the repulsions per leg, so the map's values were not used.
+  if (result.parameters.mode == PlannerMode::paper) {
+    Json repulsions = Json::array();
+    for (const ModelObstacle& model : result.model) repulsions.push_back(model.repulsion);
+    parameters["repulsions"] = std::move(repulsions);
+  } else {
+    parameters["repulsions"] = nullptr;
+  }
   parameters["normalisation"] = {{"offset", point_json(result.normalisation.offset)},
                                  {"scale", result.normalisation.scale}};
   document["parameters"] = std::move(parameters);
