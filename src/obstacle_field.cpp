@@ -242,7 +242,15 @@ T ObstacleField<T>::clearance(T x, T y) const {
     const T u = std::fabs(dx * e.cos_psi[i] + dy * e.sin_psi[i]) - T(1) / e.inv_alpha[i];
     const T v = std::fabs(-dx * e.sin_psi[i] + dy * e.cos_psi[i]) - T(1) / e.inv_beta[i];
     const T out_u = u > T(0) ? u : T(0), out_v = v > T(0) ? v : T(0);
-    const T d = (u > T(0) || v > T(0)) ? std::sqrt(out_u * out_u + out_v * out_v) : (u > v ? u : v);
+    T d = (u > T(0) || v > T(0)) ? std::sqrt(out_u * out_u + out_v * out_v) : (u > v ? u : v);
+    // Inside the box the distance to the super-ellipse itself is still positive:
+    // N = S^(1/(2 eta)) is a 2eta-norm of (u/alpha, v/beta), 1/min(alpha, beta)-
+    // Lipschitz, and N = 1 on the boundary, so the distance is >= (N - 1) min(alpha, beta).
+    const ScaledPowers<T> q(e, i, eta_, x, y);
+    const T n = std::pow(q.u_even + q.v_even, T(1) / T(2 * eta_));
+    const T a = T(1) / e.inv_alpha[i], b = T(1) / e.inv_beta[i];
+    const T lipschitz_bound = (n - T(1)) * (a < b ? a : b);
+    if (lipschitz_bound > d) d = lipschitz_bound;
     best = d < best ? d : best;
   }
   return best;

@@ -2,8 +2,12 @@
 // inflated rectangle and is tight; the paper's model lies inside the rectangle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "homotopath/generators.hpp"
+#include "homotopath/obstacle_store.hpp"
 #include "homotopath/planner.hpp"
 
 namespace homotopath {
@@ -90,6 +94,47 @@ TEST(Normalisation, BoundsBecomeTheUnitSquare) {
   const Vec2d w = n.to_world(q);
   EXPECT_DOUBLE_EQ(w.x, 19);
   EXPECT_DOUBLE_EQ(w.y, 13);
+}
+
+}  // namespace
+}  // namespace homotopath
+
+namespace homotopath {
+namespace {
+
+TEST(ObstacleFieldClearance, IsALowerBoundOfTheDistanceToTheModels) {
+  ObstacleStore<double> store(1, 2);
+  ObstacleField<double> f = store.field(8);
+  f.add_circle(0.2, 0.2, 0.1, 1e-3);
+  f.add_super_ellipse(0.6, 0.6, 0.3, 0.05, 0.5, 1.0);
+  f.add_super_ellipse(0.3, 0.8, 0.1, 0.1, -0.3, 1.0);
+  // Dense boundary points of the three models.
+  std::vector<Vec2d> boundary;
+  for (int k = 0; k < 4000; ++k) {
+    const double t = 2 * kPi * k / 4000, c = std::cos(t), s = std::sin(t);
+    boundary.push_back({0.2 + 0.1 * c, 0.2 + 0.1 * s});
+    const struct {
+      double cx, cy, a, b, psi;
+    } e[2] = {{0.6, 0.6, 0.3, 0.05, 0.5}, {0.3, 0.8, 0.1, 0.1, -0.3}};
+    for (const auto& q : e) {
+      const double u = q.a * std::copysign(std::pow(std::abs(c), 1.0 / 8), c);
+      const double v = q.b * std::copysign(std::pow(std::abs(s), 1.0 / 8), s);
+      boundary.push_back({q.cx + u * std::cos(q.psi) - v * std::sin(q.psi),
+                          q.cy + u * std::sin(q.psi) + v * std::cos(q.psi)});
+    }
+  }
+  SplitMix64 rng(3);
+  int positive_bounds = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double x = rng.uniform(0, 1), y = rng.uniform(0, 1);
+    if (f.first_containing(x, y).inside) continue;
+    double exact = 1e300;
+    for (const Vec2d& b : boundary) exact = std::min(exact, std::hypot(x - b.x, y - b.y));
+    const double bound = f.clearance(x, y);
+    EXPECT_LE(bound, exact + 1e-9) << "at (" << x << ", " << y << ")";
+    positive_bounds += bound > 0;
+  }
+  EXPECT_GT(positive_bounds, 0);
 }
 
 }  // namespace

@@ -262,20 +262,22 @@ TEST(SuiteRegressions, HardCircleMaps) {
 // run with --gtest_also_run_disabled_tests; enable once they pass.
 // Maps that failed with the first version of auto mode and pass now.
 TEST(SuiteRegressions, FormerFailures) {
-  expect_right_answer("rooms", 7);   // was max_steps: a curve wandering off its leg
-  expect_right_answer("rooms", 10);  // was step_size_too_small: route point next to a wall's centre
-  expect_right_answer("mixed", 9);   // was collision
-  expect_right_answer("mixed", 17);  // was collision
+  expect_right_answer("rooms", 1);       // doorway far from the straight line
+  expect_right_answer("rooms", 7);       // was max_steps: a curve wandering off its leg
+  expect_right_answer("rooms", 10);      // was step_size_too_small: route point by a wall's centre
+  expect_right_answer("corridors", 1);   // turned serpentine
+  expect_right_answer("corridors", 10);  // maze 4x5, corridor 1.04 m
+  expect_right_answer("corridors", 36);  // maze 7x7
+  expect_right_answer("mixed", 9);       // was collision
+  expect_right_answer("mixed", 17);      // was collision
 }
 
 // The hardest maps that still fail (see docs/auto-mode.md); run with
 // --gtest_also_run_disabled_tests, enable when they pass.
 TEST(SuiteRegressions, DISABLED_HardestFailures) {
   expect_right_answer("dense-overlap", 0);  // step_size_too_small
-  expect_right_answer("rooms", 1);          // doorway far from the straight line
-  expect_right_answer("corridors", 1);      // turned serpentine
-  expect_right_answer("corridors", 10);     // maze 4x5, corridor 1.04 m
-  expect_right_answer("corridors", 36);     // maze 7x7
+  expect_right_answer("rooms", 2);          // step_size_too_small at a doorway
+  expect_right_answer("mixed", 8);          // goal next to a model
 }
 
 }  // namespace

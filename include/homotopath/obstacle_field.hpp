@@ -85,8 +85,9 @@ class ObstacleField {
   ObstacleHit first_containing(T x, T y) const;
 
   /// A lower bound of the distance from (x, y) to the nearest obstacle model:
-  /// exact for circles, the distance to the bounding box for super-ellipses
-  /// (which contains them). <= 0 inside a circle or a box; +inf without obstacles.
+  /// exact for circles; for super-ellipses the larger of the distance to the
+  /// bounding box and (N - 1) min(alpha, beta), N = S^(1/(2 eta)) (a Lipschitz
+  /// bound). <= 0 inside; +inf without obstacles.
   T clearance(T x, T y) const;
 
   const CircleBuffer<T>& circles() const { return circles_; }
