@@ -49,6 +49,7 @@ add_library(homotopath
   src/shortest_path.cpp
   src/suites.cpp
   src/auto_planner.cpp
+  src/route_clearance.cpp
   src/bug2.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC

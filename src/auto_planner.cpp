@@ -28,6 +28,7 @@
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "route_clearance.hpp"
 
 namespace homotopath {
 
@@ -190,7 +191,13 @@ class AutoPlanner {
   void run();
 
  private:
+  // A second route is tried only when it is at most this much longer than the
+  // shortest path.
+  static constexpr double kSecondRouteLength = 1.25;
+
   bool out_of_time() const { return Clock::now() > deadline_; }
+  double model_protrusion() const;
+  bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
   LegOutcome trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
 
@@ -218,14 +225,30 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   const double kappa = (m1 - m2) / (1 + m1);
   const int eta = params_.resolved_eta();
 
-  // Models and route in the leg frame.
+  // Route and models in the leg frame.
+  std::vector<Vec2d> leg_route;
+  leg_route.reserve(route.size());
+  for (const Vec2d& q : route) leg_route.push_back(frame.to_leg(q));
+  double route_length = 0;
+  for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
+    route_length += norm(leg_route[i + 1] - leg_route[i]);
+  // The trace stops once the curve is longer than this, so it stays inside the
+  // ellipse |P - A| + |P - B| <= budget: obstacles wholly outside it can neither be
+  // hit nor matter much, and are left out of the leg's field (the leg is checked
+  // against every obstacle anyway).
+  const double length_budget = detour * route_length + 0.01;
+  const Vec2d A{0, 0}, B{1, 1};
   std::vector<LegObstacle> obs;
   obs.reserve(result_.model.size());
   std::size_t circles = 0;
   for (const ModelObstacle& m : result_.model) {
+    const Vec2d centre = frame.to_leg(m.center);
+    const double reach =
+        (m.shape == ObstacleShape::circle ? m.radius : std::hypot(m.alpha, m.beta)) * frame.scale;
+    if (norm(centre - A) + norm(centre - B) - 2 * reach > length_budget) continue;
     LegObstacle o;
     o.circle = m.shape == ObstacleShape::circle;
-    o.c = frame.to_leg(m.center);
+    o.c = centre;
     o.radius = m.radius * frame.scale;
     o.alpha = m.alpha * frame.scale;
     o.beta = m.beta * frame.scale;
@@ -234,25 +257,17 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     circles += o.circle;
     obs.push_back(o);
   }
-  std::vector<Vec2d> leg_route;
-  leg_route.reserve(route.size());
-  for (const Vec2d& q : route) leg_route.push_back(frame.to_leg(q));
-
   // Signs from the side of the route each obstacle lies on, and the route point
   // next to it.
   const std::size_t n = obs.size();
   std::vector<double> sign(n), p(n, 0), gap(n);
   std::vector<Vec2d> near(n);
   std::vector<char> active(n, 0);
-  const Vec2d A{0, 0}, B{1, 1};
   const auto phi = [&](std::size_t j, Vec2d q) {
     const double lam = (q.y + m1 * q.x) / (1 + m1);
     const double ob_b = 1 / obs[j].ob(B);
     return 1 / obs[j].ob(q) - ob_b - (1 - lam) * (1 / obs[j].ob(A) - ob_b);
   };
-  double route_length = 0;
-  for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
-    route_length += norm(leg_route[i + 1] - leg_route[i]);
   std::size_t before_unused = 0;
   // Route samples at most 0.02 apart, for the obstacles that are not circles:
   // for a wall, the route point nearest to its centre is not the one nearest to it.
@@ -303,6 +318,18 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     const double offset = std::min(0.05 * gap[j], 0.01) * (weak ? 0.1 : 1.0);
     p[j] = sign[j] * std::fabs(kappa) * std::sqrt(2.0) * offset * ob_near;
     active[j] = !weak && gap[j] < 0.3;
+  }
+  // The least-squares fit below costs O(k^3) in the k active obstacles: keep the
+  // nearest ones.
+  constexpr std::size_t kMaxActive = 48;
+  {
+    std::vector<std::pair<double, std::size_t>> by_gap;
+    for (std::size_t j = 0; j < n; ++j)
+      if (active[j]) by_gap.push_back({gap[j], j});
+    if (by_gap.size() > kMaxActive) {
+      std::nth_element(by_gap.begin(), by_gap.begin() + kMaxActive, by_gap.end());
+      for (std::size_t k = kMaxActive; k < by_gap.size(); ++k) active[by_gap[k].second] = 0;
+    }
   }
   // Repulsions that put the curve through the route point next to each active
   // obstacle: g(P_i) = 0 is linear in p (least squares, each equation scaled to
@@ -401,7 +428,6 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   // A curve that wanders off the route is not wanted: stop it once it is longer
   // than `detour` times the route (or after kMaxLegSteps).
   double traced = 0;
-  const double length_budget = detour * route_length + 0.01;
   constexpr long kMaxLegSteps = 20000;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
@@ -435,13 +461,10 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   return out;
 }
 
-void AutoPlanner::run() {
-  // The route, with as much clearance as the map allows.
-  const double scale = result_.normalisation.scale;
-  // The route must keep out of the rectangles' models too, which stick out of
-  // the inflated rectangles, most at the corners of thin walls: its smallest
-  // clearance is 1.5 times the largest protrusion (from 64 boundary points).
-  double model_margin = 0;
+// The largest distance by which a rectangle's model sticks out of the inflated
+// rectangle (from 64 boundary points), over all rectangles; 0 without any.
+double AutoPlanner::model_protrusion() const {
+  double most = 0;
   for (std::size_t i = 0; i < result_.model.size(); ++i) {
     const ModelObstacle& m = result_.model[i];
     if (m.shape != ObstacleShape::rectangle) continue;
@@ -452,54 +475,63 @@ void AutoPlanner::run() {
       const double v = m.beta * std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
       const Vec2d q{m.center.x + u * std::cos(psi) - v * std::sin(psi),
                     m.center.y + u * std::sin(psi) + v * std::cos(psi)};
-      model_margin =
-          std::max(model_margin, point_distance(q, problem_.obstacles[i]) - problem_.robot_radius);
+      most = std::max(most, point_distance(q, problem_.obstacles[i]) - problem_.robot_radius);
     }
   }
-  const double c0 = params_.clearance / scale;  // world units
-  const double floor = 1.5 * model_margin;
-  // Rooms and corridors have room to spare and thin walls whose ends the curve
-  // must round: try a wider route first there. (On circle maps a route that
-  // does not exist is the reference's most expensive answer, so not there.)
-  std::vector<double> ladder;
-  if (model_margin > 0) ladder.push_back(2 * c0);
-  for (double c : {c0, c0 * 0.25, c0 * 0.05}) ladder.push_back(c);
-  ShortestPath route;
+  return most;
+}
+
+void AutoPlanner::run() {
+  // The exact shortest path decides whether a path exists at all.
+  const ShortestPath exact = shortest_path(problem_);
+  if (!exact.exists) {
+    result_.reason = PlanReason::no_path_exists;
+    result_.detail = "the free space does not connect start and goal";
+    return;
+  }
+  // Its polyline hugs the obstacles; the legs want room, c0 where the free space
+  // has it. The route must also keep out of the rectangles' models, which stick
+  // out of the inflated rectangles, most at the corners of thin walls: 1.5 times
+  // the largest protrusion.
+  const double c0 = params_.clearance / result_.normalisation.scale;  // world units
+  const double floor = 1.5 * model_protrusion();
+  const double room = std::max(c0, floor);
+  if (trace_route(widen_route(problem_, exact.polyline, room), "exact route, widened")) return;
+  if (result_.reason == PlanReason::time_limit) return;
+
+  // Second try: the shortest route that keeps `room` (or a quarter or a twentieth of
+  // c0, never less than the floor) everywhere, when one exists and is not much
+  // longer: it may take another gap, with more room on both sides.
   double last = -1;
-  for (double clearance : ladder) {
-    clearance = std::max(clearance, floor);
-    if (clearance == last) continue;
+  for (const double fraction : {1.0, 0.25, 0.05}) {
+    const double clearance = std::max(room * fraction, floor);
+    if (clearance == last || out_of_time()) break;
     last = clearance;
     ShortestPathOptions so;
     so.extra_clearance = clearance;
-    route = shortest_path(problem_, so);
-    if (route.exists) break;
-    if (out_of_time()) break;
+    const ShortestPath wide = shortest_path(problem_, so);
+    if (!wide.exists || wide.length > kSecondRouteLength * exact.length) continue;
+    trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
+    return;
   }
-  if (!route.exists) {
-    ShortestPathOptions so;
-    const ShortestPath exact = shortest_path(problem_, so);
-    if (!exact.exists) {
-      result_.reason = PlanReason::no_path_exists;
-      result_.detail = "the free space does not connect start and goal";
-      return;
-    }
-    route = exact;
-  }
+}
 
-  // Legs to trace, front first. A failed leg is split at the middle of its route.
+// Traces `route` leg by leg; on success fills the result's path. Legs that fail
+// are split at the middle of their route (an intermediate target).
+bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
+  // Legs to trace, front first.
   struct Leg {
     std::vector<Vec2d> route;
     int depth = 0;
   };
-  std::vector<Leg> todo{{route.polyline, 0}};
+  std::vector<Leg> todo{{route, 0}};
   std::vector<LegOutcome> done;
   constexpr int kMaxDepth = 8;
   while (!todo.empty()) {
     if (out_of_time()) {
       result_.reason = PlanReason::time_limit;
       result_.detail = "the time budget ran out after " + std::to_string(done.size()) + " legs";
-      return;
+      return false;
     }
     Leg leg = std::move(todo.back());
     todo.pop_back();
@@ -524,7 +556,7 @@ void AutoPlanner::run() {
       o = trace_leg(leg.route, true, 3.0);
       ok = passes(o);
     }
-    note("leg " + std::to_string(done.size()) + " depth " + std::to_string(leg.depth),
+    note(what + ": leg " + std::to_string(done.size()) + " depth " + std::to_string(leg.depth),
          ok ? PlanReason::goal_reached : reason_for(o.status), o.stats);
     result_.stats.steps += o.stats.steps;
     result_.stats.newton_iterations += o.stats.newton_iterations;
@@ -536,12 +568,11 @@ void AutoPlanner::run() {
     }
     if (leg.depth >= kMaxDepth || straight) {
       result_.reason = reason_for(o.status);
-      result_.detail = "a leg of the route failed after " + std::to_string(leg.depth) + " splits";
+      result_.detail = what + ": a leg failed after " + std::to_string(leg.depth) + " splits";
       result_.path = o.path;
       result_.lambda = o.lambda;
-      return;
+      return false;
     }
-    // Split at the middle: an intermediate target on the route.
     std::size_t before = 0;
     const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
     Leg first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
@@ -568,6 +599,8 @@ void AutoPlanner::run() {
   result_.path.back() = problem_.goal;
   result_.legs = static_cast<long>(done.size());
   result_.reason = PlanReason::goal_reached;
+  result_.detail.clear();
+  return true;
 }
 
 }  // namespace

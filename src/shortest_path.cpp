@@ -32,6 +32,10 @@ constexpr double kMaxPieceAngle = kPi / 4;
 // Doublings of an arc's pieces when its polygon clips a neighbour or leaves the bounds.
 constexpr int kMaxArcRefinements = 8;
 constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
+// Rounds of the growing obstacle set before the search takes every obstacle.
+constexpr int kMaxRounds = 24;
+// Rounds that add only the obstacles that block the path; later ones add their clusters.
+constexpr std::size_t kPlainRounds = 2;
 
 double distance_between(Vec2d a, Vec2d b) {
   return norm(a - b);
@@ -280,32 +284,52 @@ class ShortestPathSolver {
         tolerance_(kRelativeTolerance * map_size(problem, obstacles_)),
         margin_(kPolylineMarginInTolerances * tolerance_),
         grid_(obstacles_, map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_),
-              2 * margin_) {}
+              2 * margin_),
+        active_(obstacles_.size(), 0) {}
 
+  // The search runs over a growing set of active obstacles: first those the straight
+  // segment start -> goal enters, then, each round, those the round's path enters. A
+  // path among some of the obstacles is never longer than the shortest among all, so
+  // the first one that no obstacle blocks is the shortest; no path among some means
+  // none among all.
   ShortestPath solve() {
     ShortestPath result;
     const Vec2d start = problem_.start, goal = problem_.goal;
-    if (!point_is_free(start) || !point_is_free(goal)) return result;
-    if (!segment_is_blocked(start, goal, tolerance_)) {
+    if (!point_is_free(start, true) || !point_is_free(goal, true)) return result;
+    if (!segment_is_blocked(start, goal, tolerance_, true)) {
       result.exists = true;
       result.length = distance_between(start, goal);
       result.polyline = result.vertices = {start, goal};
       return result;
     }
-    add_hub(start, -1);
-    add_hub(goal, -1);
-    build_discs();
-    // Up to 4 common tangents per pair: reserve, so that big maps are not copied around.
-    const std::size_t pairs = discs_.size() * (discs_.size() + 3) / 2;
-    nodes_.reserve(std::min<std::size_t>(2 * pairs + 2, std::size_t{1} << 22));
-    edges_.reserve(std::min<std::size_t>(3 * pairs, std::size_t{1} << 22));
-    for (const std::uint32_t endpoint : {kStart, kGoal})
-      for (std::size_t j = 0; j < discs_.size(); ++j) add_tangents(endpoint, j);
-    search();
-    result.graph_nodes = nodes_.size() - 2;
-    result.graph_edges = edges_.size();
-    result.segments_checked = segments_checked_;
-    if (!(distance_[kGoal] < kInfinity)) return result;
+    const std::size_t n = obstacles_.size();
+    std::size_t active_count = 0;
+    if (options_.incremental) {
+      activate_blockers_of_segment(start, goal);
+      for (const char a : active_) active_count += a;
+    } else {
+      active_.assign(n, 1);
+      active_count = n;
+    }
+    for (;;) {
+      rounds_ = ++result.rounds;
+      build_graph();
+      search();
+      result.graph_nodes = nodes_.size() - 2;
+      result.graph_edges = edges_.size();
+      result.segments_checked = segments_checked_;
+      result.obstacles_used = active_count;
+      if (!(distance_[kGoal] < kInfinity)) return result;
+      if (active_count == n || !activate_blockers_of_route()) break;
+      std::size_t now = 0;
+      for (const char a : active_) now += a;
+      // Many rounds on a crowded map: take every obstacle at once.
+      if (result.rounds >= kMaxRounds) {
+        active_.assign(n, 1);
+        now = n;
+      }
+      active_count = now;
+    }
     result.exists = true;
     result.length = distance_[kGoal];
     trace_back(result);
@@ -364,21 +388,151 @@ class ShortestPathSolver {
     return point_distance(p, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
   }
 
-  bool point_is_free(Vec2d p) const {
+  // Free of the active obstacles (of all of them with `every_obstacle`).
+  bool point_is_free(Vec2d p, bool every_obstacle = false) const {
     return inside_bounds(p) && !grid_.any_at_point(p, [&](std::uint32_t k) {
-      return point_in_obstacle(p, k, tolerance_);
+      return (every_obstacle || active_[k]) && point_in_obstacle(p, k, tolerance_);
     });
   }
 
-  // The segment enters some inflated obstacle deeper than `slack`.
-  bool segment_is_blocked(Vec2d a, Vec2d b, double slack) {
+  bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
+    return segment_distance(a, b, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
+  }
+
+  // The segment enters some active inflated obstacle (any, with `every_obstacle`)
+  // deeper than `slack`.
+  bool segment_is_blocked(Vec2d a, Vec2d b, double slack, bool every_obstacle = false) {
     return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
-      return segment_distance(a, b, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
+      return (every_obstacle || active_[k]) && segment_enters(a, b, k, slack);
     });
+  }
+
+  // Activates the inactive obstacles the segment enters; true if there was one.
+  bool activate_blockers_of_segment(Vec2d a, Vec2d b) {
+    std::vector<std::uint32_t> found;
+    grid_.any_along_segment(a, b, [&](std::uint32_t k) {
+      if (!active_[k] && segment_enters(a, b, k, tolerance_)) found.push_back(k);
+      return false;
+    });
+    for (const std::uint32_t k : found) activate(k);
+    return !found.empty();
+  }
+
+  // Obstacle k, and after kPlainRounds rounds its cluster too.
+  void activate(std::uint32_t k) {
+    if (rounds_ > kPlainRounds)
+      activate_with_cluster(k);
+    else
+      active_[k] = 1;
+  }
+
+  // Activates obstacle k and every obstacle its inflated shape overlaps, and so on:
+  // a path blocked by one of a group of overlapping obstacles must go around the
+  // group, so they are all needed (this saves rounds, never changes the answer).
+  void activate_with_cluster(std::uint32_t first) {
+    if (active_[first]) return;
+    active_[first] = 1;
+    std::vector<std::uint32_t>& stack = cluster_stack_;
+    stack.assign(1, first);
+    while (!stack.empty()) {
+      const std::uint32_t k = stack.back();
+      stack.pop_back();
+      const InflatedObstacle& ok = obstacles_[k];
+      std::vector<std::uint32_t>& near = cluster_near_;
+      near.clear();
+      grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
+        if (!active_[j]) near.push_back(j);
+      });
+      for (const std::uint32_t j : near) {
+        if (active_[j] || !inflated_overlap(k, j)) continue;
+        active_[j] = 1;
+        stack.push_back(j);
+      }
+    }
+  }
+
+  // Whether the inflated obstacles k and j overlap (a circle's centre within reach
+  // of the other shape; for two rectangles, a corner of one inside the other).
+  bool inflated_overlap(std::uint32_t k, std::uint32_t j) const {
+    const InflatedObstacle& a = obstacles_[k];
+    const InflatedObstacle& b = obstacles_[j];
+    const Obstacle& sa = *a.shape;
+    const Obstacle& sb = *b.shape;
+    if (sa.shape == ObstacleShape::circle)
+      return point_distance(sa.center, sb) < sa.radius + a.inflation + b.inflation;
+    if (sb.shape == ObstacleShape::circle)
+      return point_distance(sb.center, sa) < sb.radius + a.inflation + b.inflation;
+    const RectangleFrame fa(sa), fb(sb);
+    for (int su = -1; su <= 1; su += 2)
+      for (int sv = -1; sv <= 1; sv += 2)
+        if (point_distance(fa.corner(su, sv), sb) < a.inflation + b.inflation ||
+            point_distance(fb.corner(su, sv), sa) < a.inflation + b.inflation)
+          return true;
+    return segment_enters(fa.corner(1, 1), fa.corner(-1, -1), j, -a.inflation) ||
+           segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -a.inflation);
+  }
+
+  void build_graph() {
+    discs_.clear();
+    nodes_.clear();
+    edges_.clear();
+    on_disc_.clear();
+    hub_segments_.clear();
+    distance_.clear();
+    via_edge_.clear();
+    settled_.clear();
+    add_hub(problem_.start, -1);
+    add_hub(problem_.goal, -1);
+    build_discs();
+    // Up to 4 common tangents per pair: reserve, so that big maps are not copied around.
+    const std::size_t pairs = discs_.size() * (discs_.size() + 3) / 2;
+    nodes_.reserve(std::min<std::size_t>(2 * pairs + 2, std::size_t{1} << 22));
+    edges_.reserve(std::min<std::size_t>(3 * pairs, std::size_t{1} << 22));
+    for (const std::uint32_t endpoint : {kStart, kGoal})
+      for (std::size_t j = 0; j < discs_.size(); ++j) add_tangents(endpoint, j);
+  }
+
+  // The edges of the path found, start to goal.
+  std::vector<std::uint32_t> route_edges() const {
+    std::vector<std::uint32_t> route;
+    for (std::uint32_t n = kGoal; n != kStart;) {
+      const Edge& e = edges_[via_edge_[n]];
+      route.push_back(via_edge_[n]);
+      n = e.from == n ? e.to : e.from;
+    }
+    std::reverse(route.begin(), route.end());
+    return route;
+  }
+
+  // Activates the inactive obstacles that the path found enters (its segments or
+  // arcs); true if there was one.
+  bool activate_blockers_of_route() {
+    bool found = false;
+    std::vector<std::pair<double, double>> ranges;
+    for (const std::uint32_t index : route_edges()) {
+      const Edge& e = edges_[index];
+      if (e.disc < 0) {
+        found |= activate_blockers_of_segment(nodes_[e.from].position, nodes_[e.to].position);
+        continue;
+      }
+      const Disc& disc = discs_[static_cast<std::size_t>(e.disc)];
+      const double begin = nodes_[e.from].angle, span = e.length / disc.radius;
+      std::vector<std::uint32_t> blockers;
+      for_each_near(disc, [&](std::uint32_t k) {
+        if (active_[k]) return;
+        ranges.clear();
+        if (add_blocked_ranges(disc, k, ranges) || arc_overlaps(disc, begin, span, ranges))
+          blockers.push_back(k);
+      });
+      for (const std::uint32_t k : blockers) activate(k);
+      found |= !blockers.empty();
+    }
+    return found;
   }
 
   void build_discs() {
     for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+      if (!active_[k]) continue;
       const Obstacle& o = *obstacles_[k].shape;
       if (o.shape == ObstacleShape::circle) {
         Disc d;
@@ -417,49 +571,59 @@ class ShortestPathSolver {
     }
   }
 
-  // The parts of the disc's circle inside other inflated obstacles: cut the circle where
-  // it crosses their boundaries and test the middle of every piece.
+  // The parts of the disc's circle inside other active inflated obstacles.
   void find_blocked_arcs(Disc& disc) {
+    for_each_near(disc, [&](std::uint32_t k) {
+      if (active_[k] && !disc.fully_blocked)
+        disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
+    });
+  }
+
+  template <class Visit>
+  void for_each_near(const Disc& disc, Visit&& visit) {
     Box reach;
     reach.include(disc.center);
     reach = reach.padded(disc.radius);
-    std::vector<double> cuts;
     grid_.for_each_in_box(reach, [&](std::uint32_t k) {
-      if (k == disc.obstacle || disc.fully_blocked) return;
-      const Obstacle& o = *obstacles_[k].shape;
-      const double inflation = obstacles_[k].inflation;
-      if (point_distance(disc.center, o) >= disc.radius + inflation - tolerance_) return;
-      cuts.clear();
-      if (o.shape == ObstacleShape::circle) {
-        add_circle_crossings(disc.center, disc.radius, o.center, o.radius + inflation, cuts);
-      } else {
-        const RectangleFrame f(o);
-        const double side_u = f.half_width + inflation, side_v = f.half_height + inflation;
-        for (int s = -1; s <= 1; s += 2) {
-          add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_u * (s * side_u))),
-                             f.axis_v, cuts);
-          add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_v * (s * side_v))),
-                             f.axis_u, cuts);
-          for (int t = -1; t <= 1; t += 2)
-            if (inflation > 0)
-              add_circle_crossings(disc.center, disc.radius, f.corner(s, t), inflation, cuts);
-        }
-      }
-      const auto inside_at = [&](double angle) {
-        return point_in_obstacle((disc.center + (unit_at(angle) * disc.radius)), k, tolerance_);
-      };
-      if (cuts.empty()) {
-        if (inside_at(0)) disc.fully_blocked = true;
-        return;
-      }
-      std::sort(cuts.begin(), cuts.end());
-      for (std::size_t i = 0; i < cuts.size(); ++i) {
-        const double begin = cuts[i];
-        const double end = i + 1 < cuts.size() ? cuts[i + 1] : cuts[0] + kTwoPi;
-        if (end > begin && inside_at((begin + end) / 2))
-          disc.blocked.push_back({begin, end - begin});
-      }
+      if (k != disc.obstacle) visit(k);
     });
+  }
+
+  // The disc's circle inside the inflated obstacle k: cut the circle where it crosses
+  // k's boundary and test the middle of every piece. True when all of it is inside.
+  bool add_blocked_ranges(const Disc& disc, std::size_t k,
+                          std::vector<std::pair<double, double>>& ranges) {
+    const Obstacle& o = *obstacles_[k].shape;
+    const double inflation = obstacles_[k].inflation;
+    if (point_distance(disc.center, o) >= disc.radius + inflation - tolerance_) return false;
+    std::vector<double>& cuts = cuts_;
+    cuts.clear();
+    if (o.shape == ObstacleShape::circle) {
+      add_circle_crossings(disc.center, disc.radius, o.center, o.radius + inflation, cuts);
+    } else {
+      const RectangleFrame f(o);
+      const double side_u = f.half_width + inflation, side_v = f.half_height + inflation;
+      for (int s = -1; s <= 1; s += 2) {
+        add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_u * (s * side_u))),
+                           f.axis_v, cuts);
+        add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_v * (s * side_v))),
+                           f.axis_u, cuts);
+        for (int t = -1; t <= 1; t += 2)
+          if (inflation > 0)
+            add_circle_crossings(disc.center, disc.radius, f.corner(s, t), inflation, cuts);
+      }
+    }
+    const auto inside_at = [&](double angle) {
+      return point_in_obstacle((disc.center + (unit_at(angle) * disc.radius)), k, tolerance_);
+    };
+    if (cuts.empty()) return inside_at(0);
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      const double begin = cuts[i];
+      const double end = i + 1 < cuts.size() ? cuts[i + 1] : cuts[0] + kTwoPi;
+      if (end > begin && inside_at((begin + end) / 2)) ranges.push_back({begin, end - begin});
+    }
+    return false;
   }
 
   std::uint32_t add_node(const Node& node) {
@@ -578,14 +742,22 @@ class ShortestPathSolver {
     }
   }
 
-  bool arc_is_blocked(const Disc& disc, double begin, double span) const {
+  // Whether the arc [begin, begin + span) overlaps one of the ranges by more than the
+  // tolerance.
+  bool arc_overlaps(const Disc& disc, double begin, double span,
+                    const std::vector<std::pair<double, double>>& ranges) const {
     const double slack = tolerance_ / disc.radius;
-    for (const auto& [blocked_begin, blocked_span] : disc.blocked)
+    for (const auto& [blocked_begin, blocked_span] : ranges)
       for (const double shift : {-kTwoPi, 0.0, kTwoPi}) {
         const double overlap = std::min(begin + span, blocked_begin + shift + blocked_span) -
                                std::max(begin, blocked_begin + shift);
         if (overlap > slack) return true;
       }
+    return false;
+  }
+
+  bool arc_is_blocked(const Disc& disc, double begin, double span) const {
+    if (arc_overlaps(disc, begin, span, disc.blocked)) return true;
     if (!problem_.bounds) return false;
     // The arc's ends are free nodes; its other extreme points are where it crosses an axis.
     for (int quarter = 0; quarter < 8; ++quarter) {
@@ -683,7 +855,9 @@ class ShortestPathSolver {
         if (e.state == EdgeState::blocked) continue;
         distance_[next] = through;
         via_edge_[next] = index;
-        open.push({through + distance_between(nodes_[next].position, goal), next});
+        open.push(
+            {through + options_.heuristic_weight * distance_between(nodes_[next].position, goal),
+             next});
       }
     }
   }
@@ -733,7 +907,7 @@ class ShortestPathSolver {
       Vec2d previous = arc_start;
       for (std::size_t i = 0; i <= polygon.size() && clear; ++i) {
         const Vec2d next = i < polygon.size() ? polygon[i] : end;
-        clear = !segment_is_blocked(previous, next, 0);
+        clear = !segment_is_blocked(previous, next, 0, true);
         previous = next;
       }
       if (clear) break;
@@ -742,13 +916,7 @@ class ShortestPathSolver {
   }
 
   void trace_back(ShortestPath& result) {
-    std::vector<std::uint32_t> route;  // edges, goal to start
-    for (std::uint32_t n = kGoal; n != kStart;) {
-      const Edge& e = edges_[via_edge_[n]];
-      route.push_back(via_edge_[n]);
-      n = e.from == n ? e.to : e.from;
-    }
-    std::reverse(route.begin(), route.end());
+    const std::vector<std::uint32_t> route = route_edges();
     result.vertices = {problem_.start};
     result.polyline = {problem_.start};
     std::uint32_t at = kStart;
@@ -788,6 +956,10 @@ class ShortestPathSolver {
   std::vector<std::vector<std::uint32_t>> hub_segments_;  // segments of each hub
   std::vector<char> expanded_;
   std::vector<std::pair<double, std::uint32_t>> arc_order_;
+  std::vector<double> cuts_;
+  std::vector<char> active_;
+  std::size_t rounds_ = 0;
+  std::vector<std::uint32_t> cluster_stack_, cluster_near_;
   std::vector<double> distance_;
   std::vector<std::uint32_t> via_edge_;
   std::vector<char> settled_;
@@ -799,6 +971,8 @@ class ShortestPathSolver {
 ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options) {
   if (!std::isfinite(options.extra_clearance) || options.extra_clearance < 0)
     throw InvalidInput("extra_clearance", "must be finite and >= 0");
+  if (!std::isfinite(options.heuristic_weight) || options.heuristic_weight < 1)
+    throw InvalidInput("heuristic_weight", "must be finite and >= 1");
   return ShortestPathSolver(problem, options).solve();
 }
 

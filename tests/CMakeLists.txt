@@ -36,3 +36,5 @@ target_link_libraries(homotopath_tests PRIVATE
   $<$<TARGET_EXISTS:homotopath_ompl>:homotopath_ompl>)
 target_compile_definitions(homotopath_tests PRIVATE
   $<$<TARGET_EXISTS:homotopath_ompl>:HOMOTOPATH_HAVE_OMPL=1>)
+# Internal parts with tests of their own (tests/test_route_clearance.cpp).
+target_include_directories(homotopath_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

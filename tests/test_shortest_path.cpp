@@ -14,6 +14,7 @@
 #include "homotopath/generators.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "homotopath/suites.hpp"
 
 namespace homotopath {
 namespace {
@@ -435,6 +436,49 @@ TEST(ShortestPath, FreeSpaceOfRoomsWithPointCorners) {
                           distance({0.35, 0.9}, {0.65, 0.1}) + distance({0.65, 0.1}, {0.67, 0.1}) +
                           distance({0.67, 0.1}, p.goal);
   EXPECT_NEAR(sp.length, expected, 1e-12);
+}
+
+// The growing obstacle set (the default) against the graph over every obstacle: the
+// same existence and length on maps of every suite, with and without extra clearance.
+TEST(ShortestPath, IncrementalSearchEqualsTheFullGraph) {
+  std::size_t maps = 0, several_rounds = 0;
+  for (const char* suite : {"paper-random", "dense-overlap", "rooms", "corridors", "mixed"})
+    for (std::size_t i = 0; i < 40; i += 5) {
+      const SuiteMap m = suite_map(suite, i);
+      for (const double clearance : {0.0, 0.01 * m.problem.robot_radius + 0.004}) {
+        SCOPED_TRACE(m.name + " clearance " + std::to_string(clearance));
+        ShortestPathOptions full, incremental;
+        full.incremental = false;
+        full.extra_clearance = incremental.extra_clearance = clearance;
+        const ShortestPath a = shortest_path(m.problem, full);
+        const ShortestPath b = shortest_path(m.problem, incremental);
+        ASSERT_EQ(a.exists, b.exists);
+        ++maps;
+        if (!a.exists) continue;
+        EXPECT_NEAR(b.length, a.length, 1e-9 * a.length);
+        EXPECT_LE(b.obstacles_used, m.problem.obstacles.size());
+        several_rounds += b.rounds > 1;
+      }
+    }
+  EXPECT_EQ(maps, 2u * 5u * 8u);
+  EXPECT_GT(several_rounds, 10u);  // the comparison exercised the rounds
+}
+
+// A weighted A* heuristic trades length for speed within its bound.
+TEST(ShortestPath, WeightedHeuristicStaysWithinItsBound) {
+  for (std::size_t i = 0; i < 100; i += 9) {
+    const SuiteMap m = suite_map("paper-random", i);
+    SCOPED_TRACE(m.name);
+    const ShortestPath exact = shortest_path(m.problem);
+    ShortestPathOptions o;
+    o.heuristic_weight = 1.5;
+    const ShortestPath weighted = shortest_path(m.problem, o);
+    ASSERT_EQ(exact.exists, weighted.exists);
+    if (!exact.exists) continue;
+    EXPECT_GE(weighted.length, exact.length * (1 - 1e-9));
+    EXPECT_LE(weighted.length, exact.length * 1.5);
+    expect_valid(m.problem, weighted);
+  }
 }
 
 }  // namespace

@@ -232,7 +232,8 @@ TEST(Suites, StructuredMapsAreSolvableOnASample) {
 
 // Regressions from homotopath_suite_bench: auto mode must give the right answer, a
 // verified path on a solvable map and no_path_exists on an unsolvable one.
-void expect_right_answer(const std::string& suite, std::size_t index) {
+// `max_ratio` > 0: the path is also at most that many times the optimum.
+void expect_right_answer(const std::string& suite, std::size_t index, double max_ratio = 0) {
   const SuiteMap m = suite_map(suite, index);
   SCOPED_TRACE(m.name + " (" + m.description + ")");
   const ShortestPath reference = shortest_path(m.problem);
@@ -247,6 +248,9 @@ void expect_right_answer(const std::string& suite, std::size_t index) {
   const PathCheck c = check_path(m.problem, r.path);
   EXPECT_TRUE(c.ok) << c.message;
   EXPECT_GE(path_length(r.path), reference.length * (1 - 1e-9));
+  if (max_ratio > 0) {
+    EXPECT_LE(path_length(r.path), reference.length * max_ratio);
+  }
 }
 
 // The slowest and the unsolvable maps of the circle suites, which auto mode answers.
@@ -258,9 +262,7 @@ TEST(SuiteRegressions, HardCircleMaps) {
   expect_right_answer("dense-overlap", 27);  // unsolvable, random endpoints
 }
 
-// Solvable maps auto mode failed on at the time of writing (docs/auto-mode.md):
-// run with --gtest_also_run_disabled_tests; enable once they pass.
-// Maps that failed with the first version of auto mode and pass now.
+// Maps that failed with earlier versions of auto mode and pass now.
 TEST(SuiteRegressions, FormerFailures) {
   expect_right_answer("rooms", 1);       // doorway far from the straight line
   expect_right_answer("rooms", 7);       // was max_steps: a curve wandering off its leg
@@ -270,14 +272,17 @@ TEST(SuiteRegressions, FormerFailures) {
   expect_right_answer("corridors", 36);  // maze 7x7
   expect_right_answer("mixed", 9);       // was collision
   expect_right_answer("mixed", 17);      // was collision
+  expect_right_answer("dense-overlap", 0);  // was step_size_too_small
+  expect_right_answer("rooms", 2);          // was step_size_too_small at a doorway
+  expect_right_answer("mixed", 8);          // was step_size_too_small: no route with clearance
+  expect_right_answer("mixed", 14, 1.25);   // was 3.04 times the optimum: a wide detour
+  expect_right_answer("mixed", 22, 1.25);   // was 2.33 times the optimum
 }
 
-// The hardest maps that still fail (see docs/auto-mode.md); run with
-// --gtest_also_run_disabled_tests, enable when they pass.
+// The hardest map that still fails (see docs/auto-mode.md); run with
+// --gtest_also_run_disabled_tests, enable when it passes.
 TEST(SuiteRegressions, DISABLED_HardestFailures) {
-  expect_right_answer("dense-overlap", 0);  // step_size_too_small
-  expect_right_answer("rooms", 2);          // step_size_too_small at a doorway
-  expect_right_answer("mixed", 8);          // goal next to a model
+  expect_right_answer("mixed", 29);  // step_size_too_small
 }
 
 }  // namespace

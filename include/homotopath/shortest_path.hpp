@@ -17,6 +17,14 @@ struct ShortestPathOptions {
   /// Discretisation of the arcs in ShortestPath::polyline (at least one piece per
   /// quarter turn whatever the value).
   std::size_t arc_points_per_radian = 16;
+  /// Search among a growing set of obstacles (those the straight segment enters, then
+  /// those each round's path enters) instead of all of them at once. The answer is the
+  /// same, exactly: a path among some obstacles that none of the others blocks is
+  /// shortest among all. false builds the graph over every obstacle (for comparison).
+  bool incremental = true;
+  /// A* weight on the straight-line distance to the goal: 1 gives the shortest path;
+  /// w > 1 one at most w times as long, found with fewer nodes expanded.
+  double heuristic_weight = 1;
 };
 
 struct ShortestPath {
@@ -35,11 +43,14 @@ struct ShortestPath {
   /// The graph is built as the A* search reaches it: a circle's common tangents and arcs
   /// are made when the search first arrives on that circle, and a segment is
   /// collision-checked only when the search would improve a node through it. The counts
-  /// are of the part built: free tangent points inside the bounds...
+  /// are of the part the last round built: free tangent points inside the bounds...
   std::size_t graph_nodes = 0;
   /// ...and free arcs plus tangent segments between such points (checked or not).
   std::size_t graph_edges = 0;
-  std::size_t segments_checked = 0;  ///< segment collision checks the search made
+  std::size_t segments_checked = 0;  ///< segment collision checks of all rounds
+  /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one.
+  std::size_t rounds = 0;
+  std::size_t obstacles_used = 0;
 };
 
 /// The shortest path for the disc robot of problem.robot_radius: obstacles are inflated
@@ -49,7 +60,7 @@ struct ShortestPath {
 /// start, goal, bounds and inflated obstacles). `exists` is false when the free space
 /// does not connect start and goal, and when start or goal lies inside an inflated
 /// obstacle or outside the bounds. Throws InvalidInput for a negative or non-finite
-/// extra_clearance.
+/// extra_clearance or a heuristic_weight below 1.
 ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options = {});
 
 }  // namespace homotopath
