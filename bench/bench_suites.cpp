@@ -547,6 +547,13 @@ int main(int argc, char** argv) {
     for (const Outcome& o : outcomes) all.push_back(&o);
     print_table_row(out, summarise("all", all));
   }
+  if (!args.compare_paper) {
+    // The time target is for 200 circles: the largest maps of the paper's protocol.
+    std::vector<const Outcome*> largest;
+    for (const Outcome& o : outcomes)
+      if (o.suite == "paper-random" && o.obstacles >= 181) largest.push_back(&o);
+    if (!largest.empty()) print_table_row(out, summarise("paper-random, 181-200 circles", largest));
+  }
   out << "\nsuccess = solved / solvable (solved: success and check_path() ok); no_path_exists ="
          " unsolvable maps so reported; ratio = path length / reference optimum over solved"
          " maps; p95 is nearest-rank.\n";

@@ -113,7 +113,18 @@ struct LegObstacle {
     const double u = (dx * std::cos(psi) + dy * std::sin(psi)) / alpha;
     const double v = (-dx * std::sin(psi) + dy * std::cos(psi)) / beta;
     // The normalised super-ellipse, as the leg's field uses it.
-    return std::pow(std::pow(u * u, eta) + std::pow(v * v, eta), 1.0 / eta) - 1;
+    double su = 1, sv = 1;  // u^(2 eta), v^(2 eta) by products
+    for (int k = 0; k < eta; ++k) {
+      su *= u * u;
+      sv *= v * v;
+    }
+    double root = su + sv;  // its eta-th root; eta is a power of two in auto mode
+    if ((eta & (eta - 1)) == 0) {
+      for (int k = eta; k > 1; k >>= 1) root = std::sqrt(root);
+    } else {
+      root = std::pow(root, 1.0 / eta);
+    }
+    return root - 1;
   }
   // The point of the bounding box (super-ellipse) or circle nearest to p.
   Vec2d nearest_point(Vec2d p) const {

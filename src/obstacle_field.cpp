@@ -17,6 +17,17 @@ inline void odd_even_powers(T s, int eta, T& odd, T& even) {
   even = s2 * q;
 }
 
+// s^(1/n) for s >= 0: repeated square roots when n is a power of two (eta = 2, 4, 8,
+// 16), several times cheaper than pow, which dominated auto mode's time in rooms.
+template <class T>
+inline T nth_root(T s, int n) {
+  if (n > 0 && (n & (n - 1)) == 0) {
+    for (; n > 1; n >>= 1) s = std::sqrt(s);
+    return s;
+  }
+  return std::pow(s, T(1) / T(n));
+}
+
 // p_i / R_i and the gradient of that term for super-ellipses [begin, begin + n)
 // (eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos). Eta > 0 fixes eta at
 // compile time so that the loop vectorises; Eta == 0 uses the run-time `eta`.
@@ -80,7 +91,7 @@ inline void normalised_super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::
     const std::size_t i = begin + k;
     const ScaledPowers<T> q(e, i, eta, x, y);
     const T sum = q.u_even + q.v_even;
-    const T root = std::pow(sum, T(1) / T(eta));
+    const T root = nth_root(sum, eta);
     const T inv = T(1) / (root - T(1));
     const T t = e.repulsion[i] * inv;
     // dR/du = (1/eta) S^(1/eta - 1) dS/du with dS/du = 2 eta u^(2 eta - 1) / alpha.
@@ -185,7 +196,7 @@ T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
 template <class T>
 T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
   const ScaledPowers<T> q(ellipses_, i, eta_, x, y);
-  if (normalised_) return std::pow(q.u_even + q.v_even, T(1) / T(eta_)) - T(1);
+  if (normalised_) return nth_root(q.u_even + q.v_even, eta_) - T(1);
   return q.u_even + q.v_even - T(1);
 }
 
@@ -247,7 +258,7 @@ T ObstacleField<T>::clearance(T x, T y) const {
     // N = S^(1/(2 eta)) is a 2eta-norm of (u/alpha, v/beta), 1/min(alpha, beta)-
     // Lipschitz, and N = 1 on the boundary, so the distance is >= (N - 1) min(alpha, beta).
     const ScaledPowers<T> q(e, i, eta_, x, y);
-    const T n = std::pow(q.u_even + q.v_even, T(1) / T(2 * eta_));
+    const T n = nth_root(q.u_even + q.v_even, 2 * eta_);
     const T a = T(1) / e.inv_alpha[i], b = T(1) / e.inv_beta[i];
     const T lipschitz_bound = (n - T(1)) * (a < b ? a : b);
     if (lipschitz_bound > d) d = lipschitz_bound;
