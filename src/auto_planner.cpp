@@ -274,10 +274,14 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   std::vector<double> sign(n), p(n, 0), gap(n);
   std::vector<Vec2d> near(n);
   std::vector<char> active(n, 0);
+  std::vector<double> inv_ob_a(n), inv_ob_b(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    inv_ob_a[j] = 1 / obs[j].ob(A);
+    inv_ob_b[j] = 1 / obs[j].ob(B);
+  }
   const auto phi = [&](std::size_t j, Vec2d q) {
     const double lam = (q.y + m1 * q.x) / (1 + m1);
-    const double ob_b = 1 / obs[j].ob(B);
-    return 1 / obs[j].ob(q) - ob_b - (1 - lam) * (1 / obs[j].ob(A) - ob_b);
+    return 1 / obs[j].ob(q) - inv_ob_b[j] - (1 - lam) * (inv_ob_a[j] - inv_ob_b[j]);
   };
   std::size_t before_unused = 0;
   // Route samples at most 0.02 apart, for the obstacles that are not circles:

@@ -25,9 +25,19 @@ double clearance_among(const Problem& problem, const std::vector<std::size_t>& n
   return c;
 }
 
+// The radius of a circle about the obstacle's centre that holds it.
+double reach(const Obstacle& o) {
+  return o.shape == ObstacleShape::circle ? o.radius : 0.5 * std::hypot(o.size.x, o.size.y);
+}
+
 bool segment_is_free(const Problem& problem, Vec2d a, Vec2d b) {
+  // Obstacles whose holding circle stays beyond the robot radius from the segment's
+  // holding circle need no exact test.
+  const Vec2d mid = (a + b) * 0.5;
+  const double half = 0.5 * norm(b - a) + problem.robot_radius;
   for (const Obstacle& o : problem.obstacles)
-    if (segment_distance(a, b, o) < problem.robot_radius) return false;
+    if (norm(o.center - mid) - reach(o) < half && segment_distance(a, b, o) < problem.robot_radius)
+      return false;
   return bounds_clearance(problem, a) >= 0 && bounds_clearance(problem, b) >= 0;
 }
 
@@ -50,9 +60,10 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
     // A point moves at most `target`: obstacles farther than 3 target cannot become
     // the nearest one below `target`.
     near.clear();
-    for (std::size_t k = 0; k < problem.obstacles.size(); ++k)
-      if (point_distance(v, problem.obstacles[k]) - problem.robot_radius < 3 * target)
-        near.push_back(k);
+    for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+      const Obstacle& o = problem.obstacles[k];
+      if (norm(o.center - v) - reach(o) - problem.robot_radius < 3 * target) near.push_back(k);
+    }
     double c = clearance_among(problem, near, v);
     // Up the clearance's gradient (forward differences), with halving steps.
     const double h = 1e-4 * target;
@@ -80,7 +91,9 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
-      if (segment_is_free(problem, out[i], out[i + 1])) continue;
+      const bool moved = out[i].x != route[i].x || out[i].y != route[i].y ||
+                         out[i + 1].x != route[i + 1].x || out[i + 1].y != route[i + 1].y;
+      if (!moved || segment_is_free(problem, out[i], out[i + 1])) continue;
       for (const std::size_t j : {i, i + 1})
         if (out[j].x != route[j].x || out[j].y != route[j].y) {
           out[j] = route[j];
