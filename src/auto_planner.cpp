@@ -268,6 +268,31 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     circles += o.circle;
     obs.push_back(o);
   }
+  // Route samples at most 0.02 apart, for the obstacles that are not circles:
+  // for a wall, the route point nearest to its centre is not the one nearest to it.
+  std::vector<Vec2d> dense;
+  std::vector<Vec2d> dense_dir;
+  if (circles < obs.size()) {
+    for (std::size_t i = 0; i + 1 < leg_route.size(); ++i) {
+      const Vec2d u = leg_route[i], d = leg_route[i + 1] - u;
+      const int pieces = std::max(1, static_cast<int>(std::ceil(norm(d) / 0.02)));
+      for (int k = 0; k <= pieces; ++k) {
+        dense.push_back({u.x + d.x * k / pieces, u.y + d.y * k / pieces});
+        dense_dir.push_back(d);
+      }
+    }
+    // The route keeps out of the true obstacles, not always out of the models: a
+    // super-ellipse's corners stick out of a rounded rectangle, and in a narrow gap
+    // its model can close the gap the route takes. Such a model would stop the
+    // curve, so the leg's field leaves it out (the exact check still sees it).
+    const auto blocks_route = [&](const LegObstacle& o) {
+      if (o.circle) return false;
+      for (const Vec2d& q : dense)
+        if (o.ob(q) <= 0) return true;
+      return false;
+    };
+    obs.erase(std::remove_if(obs.begin(), obs.end(), blocks_route), obs.end());
+  }
   // Signs from the side of the route each obstacle lies on, and the route point
   // next to it.
   const std::size_t n = obs.size();
@@ -284,20 +309,6 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     return 1 / obs[j].ob(q) - inv_ob_b[j] - (1 - lam) * (inv_ob_a[j] - inv_ob_b[j]);
   };
   std::size_t before_unused = 0;
-  // Route samples at most 0.02 apart, for the obstacles that are not circles:
-  // for a wall, the route point nearest to its centre is not the one nearest to it.
-  std::vector<Vec2d> dense;
-  std::vector<Vec2d> dense_dir;
-  if (circles < n) {
-    for (std::size_t i = 0; i + 1 < leg_route.size(); ++i) {
-      const Vec2d u = leg_route[i], d = leg_route[i + 1] - u;
-      const int pieces = std::max(1, static_cast<int>(std::ceil(norm(d) / 0.02)));
-      for (int k = 0; k <= pieces; ++k) {
-        dense.push_back({u.x + d.x * k / pieces, u.y + d.y * k / pieces});
-        dense_dir.push_back(d);
-      }
-    }
-  }
   for (std::size_t j = 0; j < n; ++j) {
     double dx = 1, dy = 1;
     Vec2d target = obs[j].c;  // the point of the obstacle the route passes

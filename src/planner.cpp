@@ -232,17 +232,19 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
 
   std::vector<Point3<double>> curve;
   TrackStatus status = TrackStatus::tracking;
-  if (field.first_containing(a.x, a.y).inside) {
+  if (k.mode == PlannerMode::automatic) {
+    // Auto mode leaves a model out of the legs whose route it blocks, so a start or
+    // goal inside a model (but free of the obstacle) is no obstacle there.
+    plan_auto(problem, k, options, result);
+    verify(problem, result.reason == PlanReason::goal_reached, result);
+    result.stats.time_ms = elapsed_ms(t_begin);
+    return result;
+  } else if (field.first_containing(a.x, a.y).inside) {
     result.reason = PlanReason::start_inside_model;
     result.detail = "the start lies inside the planning model of an obstacle";
   } else if (field.first_containing(b.x, b.y).inside) {
     result.reason = PlanReason::goal_inside_model;
     result.detail = "the goal lies inside the planning model of an obstacle";
-  } else if (k.mode == PlannerMode::automatic) {
-    plan_auto(problem, k, options, result);
-    verify(problem, result.reason == PlanReason::goal_reached, result);
-    result.stats.time_ms = elapsed_ms(t_begin);
-    return result;
   } else {
     SphereTracker<double> tracker(system, to, ws);
     curve.reserve(256);  // typical maps need 100-400 steps: few reallocations

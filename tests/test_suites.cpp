@@ -277,12 +277,14 @@ TEST(SuiteRegressions, FormerFailures) {
   expect_right_answer("mixed", 8);          // was step_size_too_small: no route with clearance
   expect_right_answer("mixed", 14, 1.25);   // was 3.04 times the optimum: a wide detour
   expect_right_answer("mixed", 22, 1.25);   // was 2.33 times the optimum
+  expect_right_answer("mixed", 29);         // was step_size_too_small: models closing a gap
 }
 
-// The hardest map that still fails (see docs/auto-mode.md); run with
-// --gtest_also_run_disabled_tests, enable when it passes.
-TEST(SuiteRegressions, DISABLED_HardestFailures) {
-  expect_right_answer("mixed", 29);  // step_size_too_small
+// Every map of every suite: a verified path on each solvable one, no_path_exists on
+// each other (the bench's success table, as a test).
+TEST(SuiteRegressions, EveryMapOfEverySuite) {
+  for (const std::string& suite : suite_names())
+    for (std::size_t i = 0; i < suite_size(suite); ++i) expect_right_answer(suite, i);
 }
 
 }  // namespace

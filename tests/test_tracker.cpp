@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "homotopath/obstacle_store.hpp"
+#include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/sphere_tracker.hpp"
 
@@ -98,11 +99,13 @@ TEST(TrackerEndings, StartInsideTheModelOnly) {
              0.5};  // 0.002 from the rectangle; its models reach 0.2044 (eta 8), 0.219 (eta 2)
   p.goal = {1, 1};
   p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
-  for (PlannerParameters k : {PlannerParameters{}, PlannerParameters::paper_mode()}) {
-    const PlanResult r = plan(p, k);
-    EXPECT_FALSE(r.success);
-    EXPECT_EQ(r.reason, PlanReason::start_inside_model) << to_string(k.mode);
-  }
+  const PlanResult paper = plan(p, PlannerParameters::paper_mode());
+  EXPECT_FALSE(paper.success);
+  EXPECT_EQ(paper.reason, PlanReason::start_inside_model);
+  // Auto mode leaves the model out of the leg that starts inside it.
+  const PlanResult automatic = plan(p);
+  EXPECT_TRUE(automatic.success) << to_string(automatic.reason) << ": " << automatic.detail;
+  EXPECT_TRUE(check_path(p, automatic.path).ok);
 }
 
 TEST(TrackerEndings, StopEndsWithTimeLimit) {
