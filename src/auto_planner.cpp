@@ -181,6 +181,23 @@ bool solve_dense(std::vector<double>& m, std::vector<double>& rhs, std::size_t n
   return true;
 }
 
+// The leg frame's start and goal.
+constexpr Vec2d kLegStart{0, 0}, kLegGoal{1, 1};
+
+// A leg of the route in its frame.
+struct Leg {
+  Vec2d a, b;  // world
+  LegFrame frame;
+  std::vector<Vec2d> route;  // leg frame, kLegStart .. kLegGoal
+  double route_length = 0;
+  double length_budget = 0;  // the longest curve traced
+  std::vector<LegObstacle> obstacles;
+  // Route samples at most 0.02 apart and their segments' directions (with rectangles).
+  std::vector<Vec2d> dense, dense_direction;
+
+  Leg(Vec2d from, Vec2d to) : a(from), b(to), frame(from, to) {}
+};
+
 struct LegOutcome {
   TrackStatus status = TrackStatus::tracking;
   std::vector<Vec2d> path;  // world units, a .. b
@@ -210,6 +227,12 @@ class AutoPlanner {
   double model_protrusion() const;
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
   LegOutcome trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const;
+  Leg make_leg(const std::vector<Vec2d>& route, double detour) const;
+  std::vector<double> choose_repulsions(const Leg& leg, bool weak) const;
+  void fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
+                      const std::vector<double>& sign, std::vector<char>& active,
+                      std::vector<double>& p) const;
+  LegOutcome track_leg(const Leg& leg, const std::vector<double>& p) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
 
   const Problem& problem_;
@@ -228,35 +251,32 @@ void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanSta
   result_.attempts.push_back(a);
 }
 
+// The leg from route.front() to route.back() in its frame, with the models it needs.
 // `detour`: the longest curve accepted, as a multiple of the route's length.
-LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const {
-  const Vec2d a = route.front(), b = route.back();
-  const LegFrame frame(a, b);
-  const double m1 = params_.m1, m2 = params_.m2;
-  const double kappa = (m1 - m2) / (1 + m1);
+Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const {
+  Leg leg(route.front(), route.back());
+  const LegFrame& frame = leg.frame;
   const int eta = params_.resolved_eta();
-
   // Route and models in the leg frame.
-  std::vector<Vec2d> leg_route;
+  std::vector<Vec2d>& leg_route = leg.route;
   leg_route.reserve(route.size());
   for (const Vec2d& q : route) leg_route.push_back(frame.to_leg(q));
-  double route_length = 0;
+  double& route_length = leg.route_length;
   for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
     route_length += norm(leg_route[i + 1] - leg_route[i]);
   // The trace stops once the curve is longer than this, so it stays inside the
   // ellipse |P - A| + |P - B| <= budget: obstacles wholly outside it can neither be
   // hit nor matter much, and are left out of the leg's field (the leg is checked
   // against every obstacle anyway).
-  const double length_budget = detour * route_length + 0.01;
-  const Vec2d A{0, 0}, B{1, 1};
-  std::vector<LegObstacle> obs;
+  leg.length_budget = detour * route_length + 0.01;
+  std::vector<LegObstacle>& obs = leg.obstacles;
   obs.reserve(result_.model.size());
-  std::size_t circles = 0;
   for (const ModelObstacle& m : result_.model) {
     const Vec2d centre = frame.to_leg(m.center);
     const double reach =
         (m.shape == ObstacleShape::circle ? m.radius : std::hypot(m.alpha, m.beta)) * frame.scale;
-    if (norm(centre - A) + norm(centre - B) - 2 * reach > length_budget) continue;
+    if (norm(centre - kLegStart) + norm(centre - kLegGoal) - 2 * reach > leg.length_budget)
+      continue;
     LegObstacle o;
     o.circle = m.shape == ObstacleShape::circle;
     o.c = centre;
@@ -265,14 +285,13 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     o.beta = m.beta * frame.scale;
     o.psi = m.angle_deg * kPi / 180 + frame.phi;
     o.eta = eta;
-    circles += o.circle;
     obs.push_back(o);
   }
   // Route samples at most 0.02 apart, for the obstacles that are not circles:
   // for a wall, the route point nearest to its centre is not the one nearest to it.
-  std::vector<Vec2d> dense;
-  std::vector<Vec2d> dense_dir;
-  if (circles < obs.size()) {
+  std::vector<Vec2d>& dense = leg.dense;
+  std::vector<Vec2d>& dense_dir = leg.dense_direction;
+  if (std::any_of(obs.begin(), obs.end(), [](const LegObstacle& o) { return !o.circle; })) {
     for (std::size_t i = 0; i + 1 < leg_route.size(); ++i) {
       const Vec2d u = leg_route[i], d = leg_route[i + 1] - u;
       const int pieces = std::max(1, static_cast<int>(std::ceil(norm(d) / 0.02)));
@@ -293,21 +312,24 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     };
     obs.erase(std::remove_if(obs.begin(), obs.end(), blocks_route), obs.end());
   }
-  // Signs from the side of the route each obstacle lies on, and the route point
-  // next to it.
+  return leg;
+}
+
+// The repulsions of a leg's obstacles: signs from the side of the route each lies on,
+// magnitudes fitted so that the curve passes through the route (weak: all small).
+std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) const {
+  const std::vector<LegObstacle>& obs = leg.obstacles;
+  const std::vector<Vec2d>& leg_route = leg.route;
+  const std::vector<Vec2d>& dense = leg.dense;
+  const std::vector<Vec2d>& dense_dir = leg.dense_direction;
+  const double route_length = leg.route_length;
+  const double m1 = params_.m1, m2 = params_.m2;
+  const double kappa = (m1 - m2) / (1 + m1);
+  // The route point next to each obstacle.
   const std::size_t n = obs.size();
   std::vector<double> sign(n), p(n, 0), gap(n);
   std::vector<Vec2d> near(n);
   std::vector<char> active(n, 0);
-  std::vector<double> inv_ob_a(n), inv_ob_b(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    inv_ob_a[j] = 1 / obs[j].ob(A);
-    inv_ob_b[j] = 1 / obs[j].ob(B);
-  }
-  const auto phi = [&](std::size_t j, Vec2d q) {
-    const double lam = (q.y + m1 * q.x) / (1 + m1);
-    return 1 / obs[j].ob(q) - inv_ob_b[j] - (1 - lam) * (inv_ob_a[j] - inv_ob_b[j]);
-  };
   std::size_t before_unused = 0;
   for (std::size_t j = 0; j < n; ++j) {
     double dx = 1, dy = 1;
@@ -331,7 +353,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     const double end_gap = 0.03;
     if (norm(near[j]) < end_gap)
       near[j] = point_at_fraction(leg_route, end_gap / route_length, before_unused);
-    else if (norm(near[j] - B) < end_gap)
+    else if (norm(near[j] - kLegGoal) < end_gap)
       near[j] = point_at_fraction(leg_route, 1 - end_gap / route_length, before_unused);
     const double cr = dx * (target.y - near[j].y) - dy * (target.x - near[j].x);
     // Centre on the left of the route: the curve must pass on its right (d < 0).
@@ -345,6 +367,30 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     p[j] = sign[j] * std::fabs(kappa) * std::sqrt(2.0) * offset * ob_near;
     active[j] = !weak && gap[j] < 0.3;
   }
+  if (!weak) fit_repulsions(leg, near, sign, active, p);
+  return p;
+}
+
+// Repulsions that put the curve through the route point `near` of each active
+// obstacle (section "Automatic repulsion" in docs/auto-mode.md); the others keep p.
+void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
+                                 const std::vector<double>& sign, std::vector<char>& active,
+                                 std::vector<double>& p) const {
+  const std::vector<LegObstacle>& obs = leg.obstacles;
+  const std::size_t n = obs.size();
+  const double m1 = params_.m1, m2 = params_.m2;
+  const double kappa = (m1 - m2) / (1 + m1);
+  std::vector<double> gap(n), inv_ob_a(n), inv_ob_b(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    gap[j] = std::max(obs[j].gap(near[j]), 1e-9);
+    inv_ob_a[j] = 1 / obs[j].ob(kLegStart);
+    inv_ob_b[j] = 1 / obs[j].ob(kLegGoal);
+  }
+  // omega's coefficient of p_j at q (eqs. 12, 13 with A = (0, 0), B = (1, 1)).
+  const auto phi = [&](std::size_t j, Vec2d q) {
+    const double lam = (q.y + m1 * q.x) / (1 + m1);
+    return 1 / obs[j].ob(q) - inv_ob_b[j] - (1 - lam) * (inv_ob_a[j] - inv_ob_b[j]);
+  };
   // The least-squares fit below costs O(k^3) in the k active obstacles: keep the
   // nearest ones.
   constexpr std::size_t kMaxActive = 48;
@@ -363,7 +409,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   std::vector<Vec2d> samples;
   for (std::size_t j = 0; j < n; ++j)
     if (active[j]) samples.push_back(near[j]);
-  for (int round = 0; round < 6 && !weak && !samples.empty(); ++round) {
+  for (int round = 0; round < 6 && !samples.empty(); ++round) {
     std::vector<std::size_t> idx;
     for (std::size_t j = 0; j < n; ++j)
       if (active[j]) idx.push_back(j);
@@ -409,7 +455,16 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     }
     if (all_good) break;
   }
+}
 
+// Traces the leg's homotopy curve with repulsions p.
+LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) const {
+  const std::vector<LegObstacle>& obs = leg.obstacles;
+  const LegFrame& frame = leg.frame;
+  const std::size_t n = obs.size();
+  std::size_t circles = 0;
+  for (const LegObstacle& o : obs) circles += o.circle;
+  const int eta = params_.resolved_eta();
   // Build the leg's field and trace.
   ObstacleStore<double> store(circles, n - circles);
   ObstacleField<double> field = store.field(eta);
@@ -420,7 +475,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
     else
       field.add_super_ellipse(obs[j].c.x, obs[j].c.y, obs[j].alpha, obs[j].beta, obs[j].psi, p[j]);
   }
-  const HomotopySystem<double> system(field, A, B, m1, m2);
+  const HomotopySystem<double> system(field, kLegStart, kLegGoal, params_.m1, params_.m2);
   TrackerOptions<double> to;
   to.step_control = StepControl::adaptive;
   to.r0 = params_.r0;
@@ -447,7 +502,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   }
   LegOutcome out;
   SphereTracker<double> tracker(system, to, ws);
-  out.path.push_back(a);
+  out.path.push_back(leg.a);
   out.lambda.push_back(0);
   TrackStatus status = tracker.state().status;
   StepRecord<double> rec;
@@ -457,7 +512,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   constexpr long kMaxLegSteps = 20000;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
-    if (traced > length_budget || tracker.state().steps >= kMaxLegSteps) {
+    if (traced > leg.length_budget || tracker.state().steps >= kMaxLegSteps) {
       status = TrackStatus::max_steps;
       break;
     }
@@ -477,7 +532,7 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
       out.lambda.push_back(q.lambda);
     }
   }
-  if (status == TrackStatus::success) out.path.back() = b;
+  if (status == TrackStatus::success) out.path.back() = leg.b;
   const TrackerState<double>& s = tracker.state();
   out.status = status;
   out.stats.steps = s.steps;
@@ -485,6 +540,11 @@ LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, do
   out.stats.reversals = s.reversals;
   out.stats.rotations = s.rotations;
   return out;
+}
+
+LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const {
+  const Leg leg = make_leg(route, detour);
+  return track_leg(leg, choose_repulsions(leg, weak));
 }
 
 // The largest distance by which a rectangle's model sticks out of the inflated
@@ -546,11 +606,11 @@ void AutoPlanner::run() {
 // are split at the middle of their route (an intermediate target).
 bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
   // Legs to trace, front first.
-  struct Leg {
+  struct Pending {
     std::vector<Vec2d> route;
     int depth = 0;
   };
-  std::vector<Leg> todo{{route, 0}};
+  std::vector<Pending> todo{{route, 0}};
   std::vector<LegOutcome> done;
   constexpr int kMaxDepth = 8;
   while (!todo.empty()) {
@@ -559,7 +619,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       result_.detail = "the time budget ran out after " + std::to_string(done.size()) + " legs";
       return false;
     }
-    Leg leg = std::move(todo.back());
+    Pending leg = std::move(todo.back());
     todo.pop_back();
     const bool straight = leg.route.size() <= 2;
     // Legs that may still be split must stay close to the route's length; the
@@ -601,10 +661,10 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     }
     std::size_t before = 0;
     const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
-    Leg first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
-              leg.depth + 1};
+    Pending first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
+                  leg.depth + 1};
     first.route.push_back(mid);
-    Leg second{{mid}, leg.depth + 1};
+    Pending second{{mid}, leg.depth + 1};
     second.route.insert(second.route.end(), leg.route.begin() + static_cast<long>(before) + 1,
                         leg.route.end());
     todo.push_back(std::move(second));
