@@ -197,6 +197,7 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
                                               HomotopyValue<T>& vx, int& iterations) const {
   const TrackerState<T>& s = state_;
   const Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
+  rec.predictor = predictor;  // of the radius tried last
   const int before = rec.newton_iterations;
   bool ok = attempt(predictor, rec, x, vx);
   // Correction (eqs. 29-36): rotate the predictor about the centre in the
@@ -252,7 +253,6 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     return s.status;
   }
 
-  rec.predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   Point3<T> x{};
   HomotopyValue<T> vx{};  // H at x, from the corrector's last evaluation
   int iterations = 0;     // of the corrector run that succeeded, for the adaptive radius

@@ -149,8 +149,8 @@ struct StepRecord {
   long step = 0;
   Point3<T> centre{};
   T radius{};
-  Point3<T> predictor{};      ///< the Euler predictor (before any rotation)
-  Point3<T> point{};          ///< the accepted point (meaningful when `accepted`)
+  Point3<T> predictor{};  ///< the Euler predictor (before any rotation) at the last radius tried
+  Point3<T> point{};      ///< the accepted point (meaningful when `accepted`)
   int newton_iterations = 0;  ///< summed over the predictor and any rotations
   bool reversal = false;      ///< a reversal was detected in this step
   int rotations = 0;          ///< rotated predictors tried in this step
