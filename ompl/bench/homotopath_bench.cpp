@@ -32,6 +32,7 @@
 #include "homotopath/ompl/adapter.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "homotopath/suites.hpp"
 
 namespace {
 
@@ -43,6 +44,10 @@ using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string> kAllPlanners = {"EHPPM", "Bug2",    "RRT", "RRTConnect", "RRTstar",
                                                "PRM",   "KPIECE1", "EST", "BITstar"};
+// One hard map of each generated suite (the regressions of tests/test_suites.cpp).
+constexpr const char* kSuiteSamples[] = {"suite:paper-random-099", "suite:dense-overlap-000",
+                                         "suite:rooms-002", "suite:corridors-010",
+                                         "suite:mixed-029"};
 
 bool is_optimising(const std::string& planner) {
   return planner == "RRTstar" || planner == "BITstar";
@@ -90,8 +95,9 @@ void usage() {
          "  --runs N          runs per planner and map (default 100, as the paper)\n"
          "  --time-limit S    seconds per run (default 10); RRTstar and BITstar use all of it\n"
          "  --planners LIST   from EHPPM,Bug2,RRT,RRTConnect,RRTstar,PRM,KPIECE1,EST,BITstar\n"
-         "  --maps LIST       map files (default: the paper's indoor maps, the 200-circle map,\n"
-         "                    indoor-room and corridor from maps/)\n"
+         "  --maps LIST       map files, or suite:NAME-NNN for a generated suite map (default:\n"
+         "                    the paper's indoor maps, the 200-circle map, indoor-room and\n"
+         "                    corridor from maps/, and one hard map of each suite)\n"
          "  --output DIR      where the .log, .md and .png files go (default ./comparison)\n"
          "  --check           exit 1 unless every path found passes the exact check\n"
          "  --ehppm-map-settings  EHPPM uses the map's planner keys (default: auto mode)\n";
@@ -134,11 +140,28 @@ struct MapSummary {
   std::map<std::string, std::vector<Run>> runs;
 };
 
+// A map file, or "suite:NAME-NNN" for map NNN of a generated suite (suites.hpp).
+homotopath::io::MapFile load_map(const std::string& map, std::string& name) {
+  const std::string prefix = "suite:";
+  if (map.compare(0, prefix.size(), prefix) != 0) {
+    name = std::filesystem::path(map).stem().string();
+    return homotopath::io::read_map_file(map);
+  }
+  const std::string id = map.substr(prefix.size());
+  const std::size_t dash = id.rfind('-');
+  if (dash == std::string::npos || dash + 1 == id.size() ||
+      id.find_first_not_of("0123456789", dash + 1) != std::string::npos)
+    throw homotopath::InvalidInput("--maps", "'" + map + "' is not suite:NAME-NNN");
+  const homotopath::SuiteMap m =
+      homotopath::suite_map(id.substr(0, dash), std::stoul(id.substr(dash + 1)));
+  name = m.name;
+  return {m.problem, {}};  // default planner settings
+}
+
 MapSummary run_map(const std::string& map_path, const Options& opt, int& check_failures) {
-  const homotopath::io::MapFile map = homotopath::io::read_map_file(map_path);
-  const homotopath::Problem& problem = map.problem;
   MapSummary summary;
-  summary.name = std::filesystem::path(map_path).stem().string();
+  const homotopath::io::MapFile map = load_map(map_path, summary.name);
+  const homotopath::Problem& problem = map.problem;
   const homotopath::ShortestPath reference = homotopath::shortest_path(problem);
   summary.optimum = reference.exists ? reference.length : std::nan("");
 
@@ -413,10 +436,12 @@ int main(int argc, char** argv) {
       std::cerr << "homotopath-bench: unknown planner " << p << "\n";
       return 2;
     }
-  if (opt.maps.empty())
+  if (opt.maps.empty()) {
     for (const char* m :
          {"paper-indoor-1", "paper-indoor-2", "random-circles-200", "indoor-room", "corridor"})
       opt.maps.push_back(std::string(HOMOTOPATH_MAPS_DIR) + "/" + m + ".json");
+    for (const char* m : kSuiteSamples) opt.maps.push_back(m);
+  }
   std::filesystem::create_directories(opt.output);
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
