@@ -553,6 +553,13 @@ int main(int argc, char** argv) {
     for (const Outcome& o : outcomes)
       if (o.suite == "paper-random" && o.obstacles >= 181) largest.push_back(&o);
     if (!largest.empty()) print_table_row(out, summarise("paper-random, 181-200 circles", largest));
+    // Auto mode starts with the same exact shortest path the reference computes: the
+    // reference's time is the route's share of the plan.
+    std::vector<double> route_ms;
+    for (const Outcome* o : largest) route_ms.push_back(o->reference_ms);
+    if (!largest.empty())
+      out << "\npaper-random, 181-200 circles: shortest_path() median " << fixed(median(route_ms), 3)
+          << " ms, max " << fixed(maximum(route_ms), 3) << " ms (auto mode's first step)\n";
   }
   out << "\nsuccess = solved / solvable (solved: success and check_path() ok); no_path_exists ="
          " unsolvable maps so reported; ratio = path length / reference optimum over solved"

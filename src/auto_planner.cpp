@@ -106,12 +106,13 @@ struct LegObstacle {
   bool circle = true;
   Vec2d c{};
   double radius = 0, alpha = 0, beta = 0, psi = 0;
+  double cos_psi = 1, sin_psi = 0;  // of psi: these run for every route sample
   int eta = 2;
   double ob(Vec2d p) const {
     const double dx = p.x - c.x, dy = p.y - c.y;
     if (circle) return dx * dx + dy * dy - radius * radius;
-    const double u = (dx * std::cos(psi) + dy * std::sin(psi)) / alpha;
-    const double v = (-dx * std::sin(psi) + dy * std::cos(psi)) / beta;
+    const double u = (dx * cos_psi + dy * sin_psi) / alpha;
+    const double v = (-dx * sin_psi + dy * cos_psi) / beta;
     // The normalised super-ellipse, as the leg's field uses it.
     double su = 1, sv = 1;  // u^(2 eta), v^(2 eta) by products
     for (int k = 0; k < eta; ++k) {
@@ -133,7 +134,7 @@ struct LegObstacle {
       const double d = std::max(std::hypot(dx, dy), 1e-300);
       return {c.x + dx * radius / d, c.y + dy * radius / d};
     }
-    const double cs = std::cos(psi), sn = std::sin(psi);
+    const double cs = cos_psi, sn = sin_psi;
     const double u = std::clamp(dx * cs + dy * sn, -alpha, alpha);
     const double v = std::clamp(-dx * sn + dy * cs, -beta, beta);
     return {c.x + u * cs - v * sn, c.y + u * sn + v * cs};
@@ -142,8 +143,8 @@ struct LegObstacle {
   double gap(Vec2d p) const {
     const double dx = p.x - c.x, dy = p.y - c.y;
     if (circle) return std::hypot(dx, dy) - radius;
-    const double u = std::fabs(dx * std::cos(psi) + dy * std::sin(psi)) - alpha;
-    const double v = std::fabs(-dx * std::sin(psi) + dy * std::cos(psi)) - beta;
+    const double u = std::fabs(dx * cos_psi + dy * sin_psi) - alpha;
+    const double v = std::fabs(-dx * sin_psi + dy * cos_psi) - beta;
     // The box distance, or where it is too small (inside the box, near a rounded
     // corner) the distance R = S^(1/eta) - 1 implies for a circle of the smaller
     // semi-axis.
@@ -284,6 +285,8 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const 
     o.alpha = m.alpha * frame.scale;
     o.beta = m.beta * frame.scale;
     o.psi = m.angle_deg * kPi / 180 + frame.phi;
+    o.cos_psi = std::cos(o.psi);
+    o.sin_psi = std::sin(o.psi);
     o.eta = eta;
     obs.push_back(o);
   }

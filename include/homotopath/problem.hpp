@@ -88,8 +88,9 @@ struct PlannerParameters {
   RectangleModel rectangle_model = RectangleModel::contain;
   double reversal_angle_deg = 60;  ///< eq. 28 tolerance, see TrackerOptions
   double workspace_margin = 0.5;   ///< without bounds: how far the curve may leave the map's box
-  /// Auto mode: the clearance the global route keeps from the inflated obstacles
-  /// (normalised units; smaller values are tried when the map is too tight).
+  /// Auto mode: the room the route gets from the inflated obstacles and the bounds
+  /// where the free space has it (normalised units); the second route keeps it, or a
+  /// quarter or a twentieth of it, everywhere.
   double clearance = 0.01;
 
   /// eta with 0 resolved to the mode's default.
