@@ -1,8 +1,8 @@
 // Auto mode: EHPPM without hand-set parameters.
 //
 // 1. A global route: the exact shortest path among the obstacles inflated by the
-//    robot radius plus a clearance (shortest_path.hpp). No route at clearance 0
-//    means no path exists.
+//    robot radius (shortest_path.hpp; none means no path exists), its points moved
+//    away from the obstacles where there is room (route_clearance.hpp).
 // 2. Each leg of the route is traced as one EHPPM homotopy curve in a frame where
 //    the leg runs from (0, 0) to (1, 1). The repulsions are chosen so that the
 //    curve passes through the route's points next to the obstacles: on the plane
@@ -12,10 +12,13 @@
 //    (eqs. 12, 13 and 30 with A = 0, 0, B = (1, 1)), and omega is linear in the
 //    repulsions p_i, so "the curve passes through P_i" is one linear equation per
 //    obstacle. Signs follow the side on which the route passes each obstacle
-//    (the paper's future work 1).
+//    (the paper's future work 1). A rectangle model the route passes through
+//    (it sticks out of the rectangle) is left out of that leg.
 // 3. The tracker uses adaptive step control (it never jumps over an obstacle).
 // 4. A leg that fails is split at the middle of its route (an intermediate
 //    target) and both halves are traced again, within the time budget.
+// 5. If a leg still fails: once more along the shortest route that keeps a
+//    clearance everywhere, when that route is not much longer.
 #include "auto_planner.hpp"
 
 #include <algorithm>
@@ -375,7 +378,7 @@ std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) co
 }
 
 // Repulsions that put the curve through the route point `near` of each active
-// obstacle (section "Automatic repulsion" in docs/auto-mode.md); the others keep p.
+// obstacle (README.md, "Auto mode", step 3); the others keep p.
 void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
                                  const std::vector<double>& sign, std::vector<char>& active,
                                  std::vector<double>& p) const {
@@ -589,12 +592,17 @@ void AutoPlanner::run() {
   if (result_.reason == PlanReason::time_limit) return;
 
   // Second try: the shortest route that keeps `room` (or a quarter or a twentieth of
-  // c0, never less than the floor) everywhere, when one exists and is not much
+  // it, never less than the floor) everywhere, when one exists and is not much
   // longer: it may take another gap, with more room on both sides.
   double last = -1;
   for (const double fraction : {1.0, 0.25, 0.05}) {
     const double clearance = std::max(room * fraction, floor);
-    if (clearance == last || out_of_time()) break;
+    if (out_of_time()) {
+      result_.reason = PlanReason::time_limit;
+      result_.detail = "the time budget ran out after the first route failed";
+      return;
+    }
+    if (clearance == last) break;
     last = clearance;
     ShortestPathOptions so;
     so.extra_clearance = clearance;
