@@ -558,8 +558,9 @@ int main(int argc, char** argv) {
     std::vector<double> route_ms;
     for (const Outcome* o : largest) route_ms.push_back(o->reference_ms);
     if (!largest.empty())
-      out << "\npaper-random, 181-200 circles: shortest_path() median " << fixed(median(route_ms), 3)
-          << " ms, max " << fixed(maximum(route_ms), 3) << " ms (auto mode's first step)\n";
+      out << "\npaper-random, 181-200 circles: shortest_path() median "
+          << fixed(median(route_ms), 3) << " ms, max " << fixed(maximum(route_ms), 3)
+          << " ms (auto mode's first step)\n";
   }
   out << "\nsuccess = solved / solvable (solved: success and check_path() ok); no_path_exists ="
          " unsolvable maps so reported; ratio = path length / reference optimum over solved"
