@@ -356,13 +356,14 @@ struct Arguments {
   std::string csv;
   bool compare_paper = false;
   bool verbose = false;
-  std::string export_directory;  ///< write the maps as map files here instead of planning
+  std::string export_directory;            ///< write the maps as map files here instead of planning
+  std::vector<std::uint64_t> variants{0};  ///< suite_map() variants: 0 is the suite itself
 };
 
 void usage(std::ostream& out) {
   out << "usage: homotopath_suite_bench [--suite NAME]... [--limit N] [--time-limit S]\n"
          "                              [--mode auto|paper] [--csv FILE] [--compare-paper]\n"
-         "                              [--verbose] [--list]\n"
+         "                              [--variants A-B] [--verbose] [--list]\n"
          "  --suite NAME     only this suite (repeatable); default: every suite\n"
          "  --limit N        only the first N maps of each suite\n"
          "  --time-limit S   plan() budget per map in seconds (default 1)\n"
@@ -371,6 +372,8 @@ void usage(std::ostream& out) {
          "  --compare-paper  on paper-random: auto mode against the paper's step control,\n"
          "                   eq. 37 variable radius and fixed r0, on the maps as generated and\n"
          "                   with the paper's protocol (no bounds, p = 1e-3 on every circle)\n"
+         "  --variants A-B   held-out maps: variants A to B of every map (the same generators,\n"
+         "                   other seeds; 0 is the suite itself, the default)\n"
          "  --verbose        one line per map\n"
          "  --export-json D  write the selected maps as map files D/NAME.json (for\n"
          "                   `homotopath plan D/NAME.json`) and plan nothing\n"
@@ -398,7 +401,16 @@ bool parse(int argc, char** argv, Arguments& a) {
       a.export_directory = value();
     else if (arg == "--verbose")
       a.verbose = true;
-    else if (arg == "--mode") {
+    else if (arg == "--variants") {
+      const std::string v = value();
+      const std::size_t dash = v.find('-');
+      const std::uint64_t first = std::stoull(v.substr(0, dash));
+      const std::uint64_t last =
+          dash == std::string::npos ? first : std::stoull(v.substr(dash + 1));
+      if (last < first) throw std::invalid_argument("--variants A-B needs A <= B");
+      a.variants.clear();
+      for (std::uint64_t k = first; k <= last; ++k) a.variants.push_back(k);
+    } else if (arg == "--mode") {
       const std::string m = value();
       if (m == "auto")
         a.mode = hp::PlannerMode::automatic;
@@ -498,7 +510,8 @@ int main(int argc, char** argv) {
   std::vector<hp::SuiteMap> maps;
   for (const std::string& s : args.suites) {
     const std::size_t n = args.limit ? std::min(args.limit, hp::suite_size(s)) : hp::suite_size(s);
-    for (std::size_t i = 0; i < n; ++i) maps.push_back(hp::suite_map(s, i));
+    for (const std::uint64_t variant : args.variants)
+      for (std::size_t i = 0; i < n; ++i) maps.push_back(hp::suite_map(s, i, variant));
   }
 
   if (!args.export_directory.empty()) return export_maps(maps, args.export_directory);

@@ -13,7 +13,7 @@
 //    repulsions p_i, so "the curve passes through P_i" is one linear equation per
 //    obstacle. Signs follow the side on which the route passes each obstacle
 //    (the paper's future work 1). A rectangle model the route passes through
-//    (it sticks out of the rectangle) is left out of that leg.
+//    (it sticks out of the rectangle) shrinks for that leg.
 // 3. The tracker uses adaptive step control (it never jumps over an obstacle).
 // 4. A leg that fails is split at the middle of its route (an intermediate
 //    target) and both halves are traced again, within the time budget.
@@ -185,6 +185,9 @@ bool solve_dense(std::vector<double>& m, std::vector<double>& rhs, std::size_t n
   return true;
 }
 
+// A route sample must lie outside a rectangle's model by this factor of its norm.
+constexpr double kModelRouteMargin = 1.02;
+
 // The leg frame's start and goal.
 constexpr Vec2d kLegStart{0, 0}, kLegGoal{1, 1};
 
@@ -309,14 +312,20 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const 
     // The route keeps out of the true obstacles, not always out of the models: a
     // super-ellipse's corners stick out of a rounded rectangle, and in a narrow gap
     // its model can close the gap the route takes. Such a model would stop the
-    // curve, so the leg's field leaves it out (the exact check still sees it).
-    const auto blocks_route = [&](const LegObstacle& o) {
-      if (o.circle) return false;
-      for (const Vec2d& q : dense)
-        if (o.ob(q) <= 0) return true;
-      return false;
-    };
-    obs.erase(std::remove_if(obs.begin(), obs.end(), blocks_route), obs.end());
+    // curve, so the leg shrinks it (both semi-axes by one factor) until every route
+    // sample lies a little outside it (the exact check still sees the rectangle).
+    for (LegObstacle& o : obs) {
+      if (o.circle) continue;
+      // ob + 1 = N^2 with N the super-ellipse's norm of the point: scaling the
+      // semi-axes by s divides N by s.
+      double smallest = std::numeric_limits<double>::infinity();
+      for (const Vec2d& q : dense) smallest = std::min(smallest, o.ob(q) + 1);
+      const double norm_min = std::sqrt(std::max(smallest, 0.0));
+      if (norm_min > kModelRouteMargin) continue;
+      const double s = norm_min / kModelRouteMargin;
+      o.alpha *= s;
+      o.beta *= s;
+    }
   }
   return leg;
 }

@@ -233,7 +233,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   std::vector<Point3<double>> curve;
   TrackStatus status = TrackStatus::tracking;
   if (k.mode == PlannerMode::automatic) {
-    // Auto mode leaves a model out of the legs whose route it blocks, so a start or
+    // Auto mode shrinks a model for the legs whose route it blocks, so a start or
     // goal inside a model (but free of the obstacle) is no obstacle there.
     plan_auto(problem, k, options, result);
     verify(problem, result.reason == PlanReason::goal_reached, result);

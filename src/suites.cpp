@@ -463,11 +463,16 @@ std::size_t suite_size(const std::string& suite) {
 }
 
 SuiteMap suite_map(const std::string& suite, std::size_t index) {
+  return suite_map(suite, index, 0);
+}
+
+SuiteMap suite_map(const std::string& suite, std::size_t index, std::uint64_t variant) {
   const SuiteSpec& spec = spec_of(suite);
   if (index >= spec.size)
     throw InvalidInput("index", "suite '" + suite + "' has " + std::to_string(spec.size) +
                                     " maps (got " + std::to_string(index) + ")");
-  const std::uint64_t seed = spec.seed_base + index;
+  // Variants draw from seeds far from the suite's own: 2^32 apart.
+  const std::uint64_t seed = spec.seed_base + index + (variant << 32);
   SuiteMap m;
   const std::string which = spec.name;
   if (which == "paper-random")
@@ -482,6 +487,7 @@ SuiteMap suite_map(const std::string& suite, std::size_t index) {
     m = mixed(seed);
   m.suite = spec.name;
   m.name = indexed_name(spec.name, index);
+  if (variant > 0) m.name += "-v" + std::to_string(variant);
   m.seed = seed;
   m.problem.name = m.name;
   return m;

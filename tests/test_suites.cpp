@@ -287,5 +287,33 @@ TEST(SuiteRegressions, EveryMapOfEverySuite) {
     for (std::size_t i = 0; i < suite_size(suite); ++i) expect_right_answer(suite, i);
 }
 
+// Held-out maps (variant 1: the same generators, other seeds; nothing was tuned on
+// them): never a wrong answer, and at most 2 of the solvable ones unsolved (1 in 320
+// at the time of writing: mixed-036-v1, whose shortest path runs through a 0.5 mm gap).
+TEST(SuiteRegressions, HeldOutMapsHaveNoWrongAnswers) {
+  std::size_t unsolved = 0;
+  for (const std::string& suite : suite_names())
+    for (std::size_t i = 0; i < suite_size(suite); ++i) {
+      const SuiteMap m = suite_map(suite, i, 1);
+      SCOPED_TRACE(m.name);
+      const ShortestPath reference = shortest_path(m.problem);
+      PlanOptions options;
+      options.time_limit_s = 60;
+      const PlanResult r = plan(m.problem, PlannerParameters{}, options);
+      if (!reference.exists) {
+        EXPECT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
+        continue;
+      }
+      EXPECT_NE(r.reason, PlanReason::no_path_exists);
+      if (!r.success) {
+        ++unsolved;
+        continue;
+      }
+      EXPECT_TRUE(check_path(m.problem, r.path).ok);
+      EXPECT_GE(path_length(r.path), reference.length * (1 - 1e-9));
+    }
+  EXPECT_LE(unsolved, 2u);
+}
+
 }  // namespace
 }  // namespace homotopath

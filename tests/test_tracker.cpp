@@ -102,7 +102,7 @@ TEST(TrackerEndings, StartInsideTheModelOnly) {
   const PlanResult paper = plan(p, PlannerParameters::paper_mode());
   EXPECT_FALSE(paper.success);
   EXPECT_EQ(paper.reason, PlanReason::start_inside_model);
-  // Auto mode leaves the model out of the leg that starts inside it.
+  // Auto mode shrinks the model for the leg that starts inside it.
   const PlanResult automatic = plan(p);
   EXPECT_TRUE(automatic.success) << to_string(automatic.reason) << ": " << automatic.detail;
   EXPECT_TRUE(check_path(p, automatic.path).ok);

@@ -33,6 +33,11 @@ std::size_t suite_size(const std::string& suite);
 /// an unknown suite or an index out of range.
 SuiteMap suite_map(const std::string& suite, std::size_t index);
 
+/// Map `index` of variant `variant` of `suite`: the same generator and parameters, drawn
+/// from another seed (variant 0 is the suite itself). For held-out checks: maps that
+/// nothing was tuned on. Named like "rooms-017-v3".
+SuiteMap suite_map(const std::string& suite, std::size_t index, std::uint64_t variant);
+
 /// Every map of `suite`, in index order. Throws InvalidInput for an unknown suite.
 std::vector<SuiteMap> suite_maps(const std::string& suite);
 
