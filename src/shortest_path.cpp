@@ -656,7 +656,11 @@ class ShortestPathSolver {
     if (disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
                                    dot(normal, disc.quarter_second) < -kQuadrantSlack))
       return false;
-    return point_is_free(disc.center + (normal * disc.radius));
+    const Vec2d p = disc.center + (normal * disc.radius);
+    // No active obstacle reaches into this circle (find_blocked_arcs found none): only
+    // the bounds can exclude the point, and the grid need not be asked.
+    if (disc.blocked.empty()) return inside_bounds(p);
+    return point_is_free(p);
   }
 
   std::uint32_t tangent_node(std::size_t j, Vec2d normal) {
