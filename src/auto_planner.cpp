@@ -185,8 +185,10 @@ bool solve_dense(std::vector<double>& m, std::vector<double>& rhs, std::size_t n
   return true;
 }
 
-// A route sample must lie outside a rectangle's model by this factor of its norm.
-constexpr double kModelRouteMargin = 1.02;
+// A route sample must lie outside a rectangle's model by this factor of its norm: right
+// at the model the 1/R term is near-singular and throws the curve about (1.02 gave
+// longer paths on the corridor maps than 1.25; 1.5 and 2 lost held-out maps).
+constexpr double kModelRouteMargin = 1.25;
 
 // The leg frame's start and goal.
 constexpr Vec2d kLegStart{0, 0}, kLegGoal{1, 1};
@@ -313,7 +315,8 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const 
     // super-ellipse's corners stick out of a rounded rectangle, and in a narrow gap
     // its model can close the gap the route takes. Such a model would stop the
     // curve, so the leg shrinks it (both semi-axes by one factor) until every route
-    // sample lies a little outside it (the exact check still sees the rectangle).
+    // sample lies outside it by kModelRouteMargin (the exact check still sees the
+    // rectangle).
     for (LegObstacle& o : obs) {
       if (o.circle) continue;
       // ob + 1 = N^2 with N the super-ellipse's norm of the point: scaling the
