@@ -230,11 +230,12 @@ TEST(Suites, StructuredMapsAreSolvableOnASample) {
   }
 }
 
-// Regressions from homotopath_suite_bench: auto mode must give the right answer, a
-// verified path on a solvable map and no_path_exists on an unsolvable one.
-// `max_ratio` > 0: the path is also at most that many times the optimum.
-void expect_right_answer(const std::string& suite, std::size_t index, double max_ratio = 0) {
-  const SuiteMap m = suite_map(suite, index);
+// Plans map m with the default parameters and checks the answer against the reference:
+// no_path_exists when it has no path; otherwise, when the plan succeeds, a verified
+// path no shorter than the optimum (and at most `max_ratio` times it when > 0). A
+// failed plan on a solvable map is a test failure with `require_success`. Returns false
+// only for a solvable map that was not solved.
+bool check_answer(const SuiteMap& m, bool require_success, double max_ratio = 0) {
   SCOPED_TRACE(m.name + " (" + m.description + ")");
   const ShortestPath reference = shortest_path(m.problem);
   PlanOptions options;
@@ -242,15 +243,25 @@ void expect_right_answer(const std::string& suite, std::size_t index, double max
   const PlanResult r = plan(m.problem, PlannerParameters{}, options);
   if (!reference.exists) {
     EXPECT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
-    return;
+    return true;
   }
-  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_NE(r.reason, PlanReason::no_path_exists);
+  if (!r.success) {
+    EXPECT_FALSE(require_success) << to_string(r.reason) << ": " << r.detail;
+    return false;
+  }
   const PathCheck c = check_path(m.problem, r.path);
   EXPECT_TRUE(c.ok) << c.message;
   EXPECT_GE(path_length(r.path), reference.length * (1 - 1e-9));
   if (max_ratio > 0) {
     EXPECT_LE(path_length(r.path), reference.length * max_ratio);
   }
+  return true;
+}
+
+// Map `index` of `suite` must be answered right and, when solvable, solved.
+void expect_right_answer(const std::string& suite, std::size_t index, double max_ratio = 0) {
+  check_answer(suite_map(suite, index), true, max_ratio);
 }
 
 // The slowest and the unsolvable maps of the circle suites, which auto mode answers.
@@ -293,25 +304,8 @@ TEST(SuiteRegressions, EveryMapOfEverySuite) {
 TEST(SuiteRegressions, HeldOutMapsHaveNoWrongAnswers) {
   std::size_t unsolved = 0;
   for (const std::string& suite : suite_names())
-    for (std::size_t i = 0; i < suite_size(suite); ++i) {
-      const SuiteMap m = suite_map(suite, i, 1);
-      SCOPED_TRACE(m.name);
-      const ShortestPath reference = shortest_path(m.problem);
-      PlanOptions options;
-      options.time_limit_s = 60;
-      const PlanResult r = plan(m.problem, PlannerParameters{}, options);
-      if (!reference.exists) {
-        EXPECT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
-        continue;
-      }
-      EXPECT_NE(r.reason, PlanReason::no_path_exists);
-      if (!r.success) {
-        ++unsolved;
-        continue;
-      }
-      EXPECT_TRUE(check_path(m.problem, r.path).ok);
-      EXPECT_GE(path_length(r.path), reference.length * (1 - 1e-9));
-    }
+    for (std::size_t i = 0; i < suite_size(suite); ++i)
+      unsolved += !check_answer(suite_map(suite, i, 1), false);
   EXPECT_LE(unsolved, 2u);
 }
 
