@@ -32,6 +32,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "route_clearance.hpp"
+#include "super_ellipse_math.hpp"
 
 namespace homotopath {
 
@@ -116,19 +117,11 @@ struct LegObstacle {
     if (circle) return dx * dx + dy * dy - radius * radius;
     const double u = (dx * cos_psi + dy * sin_psi) / alpha;
     const double v = (-dx * sin_psi + dy * cos_psi) / beta;
-    // The normalised super-ellipse, as the leg's field uses it.
-    double su = 1, sv = 1;  // u^(2 eta), v^(2 eta) by products
-    for (int k = 0; k < eta; ++k) {
-      su *= u * u;
-      sv *= v * v;
-    }
-    double root = su + sv;  // its eta-th root; eta is a power of two in auto mode
-    if ((eta & (eta - 1)) == 0) {
-      for (int k = eta; k > 1; k >>= 1) root = std::sqrt(root);
-    } else {
-      root = std::pow(root, 1.0 / eta);
-    }
-    return root - 1;
+    // The normalised super-ellipse R = S^(1/eta) - 1, as the leg's field uses it.
+    double u_odd, u_even, v_odd, v_even;
+    odd_even_powers(u, eta, u_odd, u_even);
+    odd_even_powers(v, eta, v_odd, v_even);
+    return nth_root(u_even + v_even, eta) - 1;
   }
   // The point of the bounding box (super-ellipse) or circle nearest to p.
   Vec2d nearest_point(Vec2d p) const {
@@ -239,8 +232,8 @@ class AutoPlanner {
   Leg make_leg(const std::vector<Vec2d>& route, double detour) const;
   std::vector<double> choose_repulsions(const Leg& leg, bool weak) const;
   void fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
-                      const std::vector<double>& sign, std::vector<char>& active,
-                      std::vector<double>& p) const;
+                      const std::vector<double>& gap, const std::vector<double>& sign,
+                      std::vector<char>& active, std::vector<double>& p) const;
   LegOutcome track_leg(const Leg& leg, const std::vector<double>& p) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
 
@@ -385,22 +378,22 @@ std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) co
     p[j] = sign[j] * std::fabs(kappa) * std::sqrt(2.0) * offset * ob_near;
     active[j] = !weak && gap[j] < 0.3;
   }
-  if (!weak) fit_repulsions(leg, near, sign, active, p);
+  if (!weak) fit_repulsions(leg, near, gap, sign, active, p);
   return p;
 }
 
 // Repulsions that put the curve through the route point `near` of each active
-// obstacle (README.md, "Auto mode", step 3); the others keep p.
+// obstacle (README.md, "Auto mode", step 3; `gap`: its clearance there); the others
+// keep p.
 void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
-                                 const std::vector<double>& sign, std::vector<char>& active,
-                                 std::vector<double>& p) const {
+                                 const std::vector<double>& gap, const std::vector<double>& sign,
+                                 std::vector<char>& active, std::vector<double>& p) const {
   const std::vector<LegObstacle>& obs = leg.obstacles;
   const std::size_t n = obs.size();
   const double m1 = params_.m1, m2 = params_.m2;
   const double kappa = (m1 - m2) / (1 + m1);
-  std::vector<double> gap(n), inv_ob_a(n), inv_ob_b(n);
+  std::vector<double> inv_ob_a(n), inv_ob_b(n);
   for (std::size_t j = 0; j < n; ++j) {
-    gap[j] = std::max(obs[j].gap(near[j]), 1e-9);
     inv_ob_a[j] = 1 / obs[j].ob(kLegStart);
     inv_ob_b[j] = 1 / obs[j].ob(kLegGoal);
   }

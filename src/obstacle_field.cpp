@@ -3,30 +3,11 @@
 #include <cmath>
 #include <limits>
 
+#include "super_ellipse_math.hpp"
+
 namespace homotopath {
 
 namespace {
-
-// s^(2 eta - 1) and s^(2 eta) for an integer eta >= 1, by products.
-template <class T>
-inline void odd_even_powers(T s, int eta, T& odd, T& even) {
-  const T s2 = s * s;
-  T q = T(1);
-  for (int k = 1; k < eta; ++k) q *= s2;
-  odd = s * q;
-  even = s2 * q;
-}
-
-// s^(1/n) for s >= 0: repeated square roots when n is a power of two (eta = 2, 4, 8,
-// 16), several times cheaper than pow, which dominated auto mode's time in rooms.
-template <class T>
-inline T nth_root(T s, int n) {
-  if (n > 0 && (n & (n - 1)) == 0) {
-    for (; n > 1; n >>= 1) s = std::sqrt(s);
-    return s;
-  }
-  return std::pow(s, T(1) / T(n));
-}
 
 // p_i / R_i and the gradient of that term for super-ellipses [begin, begin + n)
 // (eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos). Eta > 0 fixes eta at
