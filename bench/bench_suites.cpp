@@ -81,7 +81,12 @@ hp::Problem paper_protocol_problem(hp::Problem p) {
   return p;
 }
 
-Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, double time_limit_s) {
+double median(std::vector<double> v);
+
+// Plans the map `repeat` times (the answer is the same each time: plan() is
+// deterministic) and keeps the median times, which the machine's noise moves less.
+Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, double time_limit_s,
+                int repeat) {
   Outcome out;
   out.suite = map.suite;
   out.name = map.name;
@@ -90,27 +95,36 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   const hp::Problem problem =
       configuration.paper_protocol ? paper_protocol_problem(map.problem) : map.problem;
 
-  const auto reference_begin = Clock::now();
-  const hp::ShortestPath reference = hp::shortest_path(problem);
-  out.reference_ms = ms_since(reference_begin);
+  hp::ShortestPath reference;
+  std::vector<double> reference_ms, time_ms, wall_ms;
+  for (int r = 0; r < repeat; ++r) {
+    const auto reference_begin = Clock::now();
+    reference = hp::shortest_path(problem);
+    reference_ms.push_back(ms_since(reference_begin));
+  }
+  out.reference_ms = median(reference_ms);
   out.solvable = reference.exists;
   out.optimum = reference.length;
 
   hp::PlanOptions options;
   options.time_limit_s = time_limit_s;
   hp::PlanResult result;
-  const auto plan_begin = Clock::now();
-  try {
-    result = hp::plan(problem, configuration.parameters, options);
-  } catch (const std::exception& e) {
-    out.wall_ms = ms_since(plan_begin);
-    out.reason = "exception";
-    out.detail = e.what();
-    out.defects.push_back(std::string("plan() threw on a generated map: ") + e.what());
-    return out;
+  for (int r = 0; r < repeat; ++r) {
+    const auto plan_begin = Clock::now();
+    try {
+      result = hp::plan(problem, configuration.parameters, options);
+    } catch (const std::exception& e) {
+      out.wall_ms = ms_since(plan_begin);
+      out.reason = "exception";
+      out.detail = e.what();
+      out.defects.push_back(std::string("plan() threw on a generated map: ") + e.what());
+      return out;
+    }
+    wall_ms.push_back(ms_since(plan_begin));
+    time_ms.push_back(result.stats.time_ms);
   }
-  out.wall_ms = ms_since(plan_begin);
-  out.time_ms = result.stats.time_ms;
+  out.wall_ms = median(wall_ms);
+  out.time_ms = median(time_ms);
   out.success = result.success;
   out.reason = hp::to_string(result.reason);
   out.detail = result.detail;
@@ -352,6 +366,7 @@ struct Arguments {
   std::vector<std::string> suites;
   std::size_t limit = 0;  ///< 0: every map
   double time_limit_s = 1;
+  int repeat = 5;  ///< plans per map; its times are the median
   hp::PlannerMode mode = hp::PlannerMode::automatic;
   std::string csv;
   bool compare_paper = false;
@@ -361,12 +376,14 @@ struct Arguments {
 };
 
 void usage(std::ostream& out) {
-  out << "usage: homotopath_suite_bench [--suite NAME]... [--limit N] [--time-limit S]\n"
+  out << "usage: homotopath_suite_bench [--suite NAME]... [--limit N] [--time-limit S] [--repeat "
+         "N]\n"
          "                              [--mode auto|paper] [--csv FILE] [--compare-paper]\n"
          "                              [--variants A-B] [--verbose] [--list]\n"
          "  --suite NAME     only this suite (repeatable); default: every suite\n"
          "  --limit N        only the first N maps of each suite\n"
          "  --time-limit S   plan() budget per map in seconds (default 1)\n"
+         "  --repeat N       plan each map N times, keep the median times (default 5)\n"
          "  --mode M         auto (default parameters) or paper (PlannerParameters::paper_mode())\n"
          "  --csv FILE       one row per map and configuration\n"
          "  --compare-paper  on paper-random: auto mode against the paper's step control,\n"
@@ -393,7 +410,10 @@ bool parse(int argc, char** argv, Arguments& a) {
       a.limit = std::stoul(value());
     else if (arg == "--time-limit")
       a.time_limit_s = std::stod(value());
-    else if (arg == "--csv")
+    else if (arg == "--repeat") {
+      a.repeat = std::stoi(value());
+      if (a.repeat < 1) throw std::invalid_argument("--repeat needs N >= 1");
+    } else if (arg == "--csv")
       a.csv = value();
     else if (arg == "--compare-paper")
       a.compare_paper = true;
@@ -520,7 +540,8 @@ int main(int argc, char** argv) {
   out << "# homotopath_suite_bench\n\ncommand:";
   for (int i = 0; i < argc; ++i) out << " " << argv[i];
   out << "\ndate: " << utc_now() << "\ntime limit per plan: " << args.time_limit_s
-      << " s; times are PlanResult::stats.time_ms (steady clock), over every map of a row\n"
+      << " s; times are PlanResult::stats.time_ms (steady clock), each map's median of "
+      << args.repeat << " plans, over every map of a row\n"
       << "configurations:";
   for (const Configuration& c : configurations) out << " [" << c.label << "]";
   out << "\n\n";
@@ -531,7 +552,7 @@ int main(int argc, char** argv) {
   const auto run_begin = Clock::now();
   for (const Configuration& c : configurations) {
     for (const hp::SuiteMap& m : maps) {
-      outcomes.push_back(run_one(m, c, args.time_limit_s));
+      outcomes.push_back(run_one(m, c, args.time_limit_s, args.repeat));
       configuration_of.push_back(c.label);
       const Outcome& o = outcomes.back();
       if (args.verbose)

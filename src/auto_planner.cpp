@@ -24,6 +24,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -74,7 +76,7 @@ Vec2d closest_on_polyline(const std::vector<Vec2d>& line, Vec2d p, double* seg_d
     double t = l2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / l2 : 0;
     t = std::clamp(t, 0.0, 1.0);
     const Vec2d q{a.x + t * ab.x, a.y + t * ab.y};
-    const double d = norm(p - q);
+    const double d = dot(p - q, p - q);  // squared: the same nearest point, no root
     if (d < best_d) {
       best_d = d;
       best = q;
@@ -134,6 +136,22 @@ struct LegObstacle {
     const double u = std::clamp(dx * cs + dy * sn, -alpha, alpha);
     const double v = std::clamp(-dx * sn + dy * cs, -beta, beta);
     return {c.x + u * cs - v * sn, c.y + u * sn + v * cs};
+  }
+  // A lower bound of gap() for super-ellipses, cheap: the larger of the distances
+  // beyond the box's two slabs (negative inside them).
+  double slab_gap(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    return std::max(std::fabs(dx * cos_psi + dy * sin_psi) - alpha,
+                    std::fabs(-dx * sin_psi + dy * cos_psi) - beta);
+  }
+  // A lower bound of ob() + 1 for super-ellipses: the squared larger normalised
+  // coordinate (the super-ellipse's norm is at least the largest coordinate).
+  double ob_plus_one_bound(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    const double u = std::fabs(dx * cos_psi + dy * sin_psi) / alpha;
+    const double v = std::fabs(-dx * sin_psi + dy * cos_psi) / beta;
+    const double m = std::max(u, v);
+    return m * m;
   }
   // Distance-like clearance (lower bound for circles, box distance for super-ellipses).
   double gap(Vec2d p) const {
@@ -315,7 +333,8 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const 
       // ob + 1 = N^2 with N the super-ellipse's norm of the point: scaling the
       // semi-axes by s divides N by s.
       double smallest = std::numeric_limits<double>::infinity();
-      for (const Vec2d& q : dense) smallest = std::min(smallest, o.ob(q) + 1);
+      for (const Vec2d& q : dense)
+        if (o.ob_plus_one_bound(q) < smallest) smallest = std::min(smallest, o.ob(q) + 1);
       const double norm_min = std::sqrt(std::max(smallest, 0.0));
       if (norm_min > kModelRouteMargin) continue;
       const double s = norm_min / kModelRouteMargin;
@@ -350,6 +369,7 @@ std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) co
     } else {
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < dense.size(); ++k) {
+        if (obs[j].slab_gap(dense[k]) >= best) continue;  // gap() >= slab_gap()
         const double g = obs[j].gap(dense[k]);
         if (g < best) {
           best = g;
@@ -402,8 +422,7 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
     const double lam = (q.y + m1 * q.x) / (1 + m1);
     return 1 / obs[j].ob(q) - inv_ob_b[j] - (1 - lam) * (inv_ob_a[j] - inv_ob_b[j]);
   };
-  // The least-squares fit below costs O(k^3) in the k active obstacles: keep the
-  // nearest ones.
+  // The fit below costs O(k^3) in the k active obstacles: keep the nearest ones.
   constexpr std::size_t kMaxActive = 48;
   {
     std::vector<std::pair<double, std::size_t>> by_gap;
@@ -420,6 +439,10 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
   std::vector<Vec2d> samples;
   for (std::size_t j = 0; j < n; ++j)
     if (active[j]) samples.push_back(near[j]);
+  // phi of every obstacle at every sample, for all rounds of the fit.
+  std::vector<double> phi_at(samples.size() * n);
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    for (std::size_t j = 0; j < n; ++j) phi_at[s * n + j] = phi(j, samples[s]);
   for (int round = 0; round < 6 && !samples.empty(); ++round) {
     std::vector<std::size_t> idx;
     for (std::size_t j = 0; j < n; ++j)
@@ -427,13 +450,15 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
     const std::size_t na = idx.size();
     if (na == 0) break;
     std::vector<double> ata(na * na, 0), atb(na, 0), row(na);
-    for (const Vec2d& q : samples) {
+    for (std::size_t s = 0; s < samples.size(); ++s) {
+      const Vec2d q = samples[s];
+      const double* phi_q = &phi_at[s * n];
       double rhs = kappa * (q.y - q.x);
       for (std::size_t j = 0; j < n; ++j)
-        if (!active[j]) rhs -= p[j] * phi(j, q);
+        if (!active[j]) rhs -= p[j] * phi_q[j];
       double size = 0;
       for (std::size_t c = 0; c < na; ++c) {
-        row[c] = phi(idx[c], q);
+        row[c] = phi_q[idx[c]];
         size += row[c] * row[c];
       }
       const double w = 1 / std::sqrt(size + 1e-300);
@@ -518,12 +543,15 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   TrackStatus status = tracker.state().status;
   StepRecord<double> rec;
   // A curve that wanders off the route is not wanted: stop it once it is longer
-  // than `detour` times the route (or after kMaxLegSteps).
+  // than `detour` times the route (or after kMaxLegSteps). It stops as soon as that
+  // is certain: the rest of the curve is at least as long as the straight line to B,
+  // less the last step's chord (at most r_max), which the check before it no longer sees.
   double traced = 0;
   constexpr long kMaxLegSteps = 20000;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
-    if (traced > leg.length_budget || tracker.state().steps >= kMaxLegSteps) {
+    if (traced + std::max(norm(kLegGoal - last) - to.r_max, 0.0) > leg.length_budget ||
+        tracker.state().steps >= kMaxLegSteps) {
       status = TrackStatus::max_steps;
       break;
     }
@@ -629,6 +657,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
   std::vector<Pending> todo{{route, 0}};
   std::vector<LegOutcome> done;
   constexpr int kMaxDepth = 8;
+  Problem one = problem_;  // a leg's problem, for the exact check
   while (!todo.empty()) {
     if (out_of_time()) {
       result_.reason = PlanReason::time_limit;
@@ -644,7 +673,6 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     // A leg counts when its curve reached the target and passes the exact check.
     const auto passes = [&](LegOutcome& traced) {
       if (traced.status != TrackStatus::success) return false;
-      Problem one = problem_;
       one.start = traced.path.front();
       one.goal = traced.path.back();
       if (check_path(one, traced.path).ok) return true;

@@ -30,14 +30,56 @@ double reach(const Obstacle& o) {
   return o.shape == ObstacleShape::circle ? o.radius : 0.5 * std::hypot(o.size.x, o.size.y);
 }
 
-bool segment_is_free(const Problem& problem, Vec2d a, Vec2d b) {
-  // Obstacles whose holding circle stays beyond the robot radius from the segment's
-  // holding circle need no exact test.
-  const Vec2d mid = (a + b) * 0.5;
-  const double half = 0.5 * norm(b - a) + problem.robot_radius;
-  for (const Obstacle& o : problem.obstacles)
-    if (norm(o.center - mid) - reach(o) < half && segment_distance(a, b, o) < problem.robot_radius)
-      return false;
+// The obstacles that may come within `radius` of the robot at points near an anchor:
+// one scan of the map serves every point within `slack` of the anchor (the route's
+// points are close together).
+class NearbyObstacles {
+ public:
+  NearbyObstacles(const Problem& problem, double radius, double slack)
+      : problem_(problem), radius_(radius), slack_(slack) {}
+
+  // A superset of the obstacles within `radius` of the robot at p.
+  const std::vector<std::size_t>& around(Vec2d p) {
+    if (!scanned_ || norm(p - anchor_) > slack_) rescan(p);
+    return list_;
+  }
+  // Those that may come within `radius` of the robot on the segment a..b, or every
+  // obstacle when the segment is longer than the slack.
+  const std::vector<std::size_t>& along(Vec2d a, Vec2d b) {
+    if (norm(b - a) > slack_) {
+      all_.resize(problem_.obstacles.size());
+      for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
+      return all_;
+    }
+    if (!scanned_ || std::max(norm(a - anchor_), norm(b - anchor_)) > slack_) rescan(a);
+    return list_;
+  }
+
+ private:
+  // An obstacle within `radius` of the robot at p has its holding circle within
+  // radius + robot radius of p, so within radius + robot radius + slack of the anchor.
+  void rescan(Vec2d anchor) {
+    anchor_ = anchor;
+    scanned_ = true;
+    list_.clear();
+    const double within = radius_ + slack_ + problem_.robot_radius;
+    for (std::size_t k = 0; k < problem_.obstacles.size(); ++k) {
+      const Obstacle& o = problem_.obstacles[k];
+      if (norm(o.center - anchor) - reach(o) < within) list_.push_back(k);
+    }
+  }
+
+  const Problem& problem_;
+  const double radius_, slack_;
+  Vec2d anchor_{};
+  bool scanned_ = false;
+  std::vector<std::size_t> list_, all_;
+};
+
+bool segment_is_free(const Problem& problem, Vec2d a, Vec2d b,
+                     const std::vector<std::size_t>& candidates) {
+  for (const std::size_t k : candidates)
+    if (segment_distance(a, b, problem.obstacles[k]) < problem.robot_radius) return false;
   return bounds_clearance(problem, a) >= 0 && bounds_clearance(problem, b) >= 0;
 }
 
@@ -54,16 +96,12 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
                                double target) {
   std::vector<Vec2d> out = route;
   if (route.size() < 3 || !(target > 0)) return out;
-  std::vector<std::size_t> near;
+  // A point moves about `target`: obstacles farther than 3 target cannot become the
+  // nearest one below `target`.
+  NearbyObstacles nearby(problem, 3 * target, target);
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     Vec2d v = out[i];
-    // A point moves at most `target`: obstacles farther than 3 target cannot become
-    // the nearest one below `target`.
-    near.clear();
-    for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
-      const Obstacle& o = problem.obstacles[k];
-      if (norm(o.center - v) - reach(o) - problem.robot_radius < 3 * target) near.push_back(k);
-    }
+    const std::vector<std::size_t>& near = nearby.around(v);
     double c = clearance_among(problem, near, v);
     // Up the clearance's gradient (forward differences), with halving steps.
     const double h = 1e-4 * target;
@@ -88,12 +126,15 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
     out[i] = v;
   }
   // Keep the original points around any segment the moves made collide.
+  NearbyObstacles blockers(problem, 0, 4 * target);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
       const bool moved = out[i].x != route[i].x || out[i].y != route[i].y ||
                          out[i + 1].x != route[i + 1].x || out[i + 1].y != route[i + 1].y;
-      if (!moved || segment_is_free(problem, out[i], out[i + 1])) continue;
+      if (!moved ||
+          segment_is_free(problem, out[i], out[i + 1], blockers.along(out[i], out[i + 1])))
+        continue;
       for (const std::size_t j : {i, i + 1})
         if (out[j].x != route[j].x || out[j].y != route[j].y) {
           out[j] = route[j];

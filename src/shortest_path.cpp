@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -34,6 +33,12 @@ constexpr int kMaxArcRefinements = 8;
 constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
 // Rounds of the growing obstacle set before the search takes every obstacle.
 constexpr int kMaxRounds = 24;
+// Edges remember the round they were checked in (one byte): rounds stay below this.
+constexpr int kRoundLimit = kMaxRounds + 2;
+static_assert(kRoundLimit < 255, "rounds must fit Edge::checked_round");
+// A segment checked free in an earlier round is checked again against the obstacles
+// added since, one by one when there are at most this many, else by a grid walk.
+constexpr std::size_t kDirectRechecks = 24;
 // Rounds that add only the obstacles that block the path; later ones add their clusters.
 constexpr std::size_t kPlainRounds = 2;
 
@@ -225,6 +230,15 @@ struct Disc {
   // [begin, begin + span) angle ranges of the circle inside other obstacles.
   std::vector<std::pair<double, double>> blocked;
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
+  // The graph persists across rounds. Common tangents with discs [0, paired_upto)
+  // exist once the disc has been expanded; its arcs are rebuilt in every round that
+  // reaches it (expanded_round), since new tangent points and blocked ranges split them.
+  std::uint32_t paired_upto = 0;
+  std::uint32_t expanded_round = 0;
+  // The arcs built last stay right while no tangent point was added or died and no
+  // range was blocked since.
+  bool arcs_built = false, arcs_stale = false;
+  std::size_t arcs_nodes = 0;
 };
 
 constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
@@ -238,6 +252,7 @@ struct Node {
   std::int32_t hub = -1;   // index into the hubs' segment lists
   std::uint32_t segment = kNoEdge;
   std::uint32_t arcs[2] = {kNoEdge, kNoEdge};
+  bool dead = false;  // inside an obstacle added in a later round
 };
 
 enum class EdgeState : std::uint8_t { unchecked, free, blocked };
@@ -249,6 +264,7 @@ struct Edge {
   double length = 0;
   std::int32_t disc = -1;  // -1 for a straight segment, else the circle of the arc
   EdgeState state = EdgeState::unchecked;
+  std::uint8_t checked_round = 0;  // a free segment is free of the obstacles of rounds <= this
 };
 
 void add_line_crossings(Vec2d center, double radius, Vec2d point, Vec2d direction,
@@ -274,6 +290,39 @@ void add_circle_crossings(Vec2d center, double radius, Vec2d other_center, doubl
   angles.push_back(wrapped(direction + half_angle));
 }
 
+using OpenEntry = std::pair<double, std::uint32_t>;  // A*'s f and node
+
+// The search's big arrays, kept from call to call on each thread: a call on a map like
+// the last one then touches no fresh memory, which costs more than the search itself
+// (page faults on each new block: docs/benchmarks.md, "Shortest path").
+struct SearchArrays {
+  std::vector<Node> nodes;
+  std::vector<Edge> edges;
+  std::vector<double> distance;
+  std::vector<std::uint32_t> via_edge;
+  std::vector<char> settled;
+  std::vector<OpenEntry> open;
+
+  void clear() {
+    nodes.clear();
+    edges.clear();
+    distance.clear();
+    via_edge.clear();
+    settled.clear();
+    open.clear();
+  }
+  // Above this many nodes the arrays are returned to the system after the call.
+  static constexpr std::size_t kKeptNodes = std::size_t{1} << 18;
+  void release_if_large() {
+    if (nodes.capacity() > kKeptNodes) *this = SearchArrays{};
+  }
+};
+
+SearchArrays& thread_search_arrays() {
+  thread_local SearchArrays arrays;
+  return arrays;
+}
+
 class ShortestPathSolver {
  public:
   ShortestPathSolver(const Problem& problem, const ShortestPathOptions& options)
@@ -285,7 +334,15 @@ class ShortestPathSolver {
         margin_(kPolylineMarginInTolerances * tolerance_),
         grid_(obstacles_, map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_),
               2 * margin_),
-        active_(obstacles_.size(), 0) {}
+        arrays_(thread_search_arrays()),
+        nodes_(arrays_.nodes),
+        edges_(arrays_.edges),
+        distance_(arrays_.distance),
+        via_edge_(arrays_.via_edge),
+        settled_(arrays_.settled),
+        open_(arrays_.open),
+        active_(obstacles_.size(), 0),
+        round_of_(obstacles_.size(), 0) {}
 
   // The search runs over a growing set of active obstacles: first those the straight
   // segment start -> goal enters, then, each round, those the round's path enters. A
@@ -303,32 +360,23 @@ class ShortestPathSolver {
       return result;
     }
     const std::size_t n = obstacles_.size();
-    std::size_t active_count = 0;
     if (options_.incremental) {
       activate_blockers_of_segment(start, goal);
-      for (const char a : active_) active_count += a;
     } else {
-      active_.assign(n, 1);
-      active_count = n;
+      activate_all();
     }
     for (;;) {
       rounds_ = ++result.rounds;
-      build_graph();
+      update_graph();
       search();
       result.graph_nodes = nodes_.size() - 2;
       result.graph_edges = edges_.size();
       result.segments_checked = segments_checked_;
-      result.obstacles_used = active_count;
+      result.obstacles_used = activation_order_.size();
       if (!(distance_[kGoal] < kInfinity)) return result;
-      if (active_count == n || !activate_blockers_of_route()) break;
-      std::size_t now = 0;
-      for (const char a : active_) now += a;
+      if (activation_order_.size() == n || !activate_blockers_of_route()) break;
       // Many rounds on a crowded map: take every obstacle at once.
-      if (result.rounds >= kMaxRounds) {
-        active_.assign(n, 1);
-        now = n;
-      }
-      active_count = now;
+      if (result.rounds >= kMaxRounds) activate_all();
     }
     result.exists = true;
     result.length = distance_[kGoal];
@@ -407,6 +455,26 @@ class ShortestPathSolver {
     });
   }
 
+  // The segment, free of the obstacles of rounds <= after, enters one added since.
+  bool segment_blocked_since(Vec2d a, Vec2d b, std::size_t after) {
+    const std::size_t from = activated_upto_[after];
+    if (activation_order_.size() - from > kDirectRechecks)
+      return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
+        return active_[k] && round_of_[k] > after && segment_enters(a, b, k, tolerance_);
+      });
+    Box span;
+    span.include(a);
+    span.include(b);
+    for (std::size_t i = from; i < activation_order_.size(); ++i) {
+      const std::uint32_t k = activation_order_[i];
+      const Box& o = obstacles_[k].box;
+      if (o.hi.x < span.lo.x || o.lo.x > span.hi.x || o.hi.y < span.lo.y || o.lo.y > span.hi.y)
+        continue;
+      if (segment_enters(a, b, k, tolerance_)) return true;
+    }
+    return false;
+  }
+
   // Activates the inactive obstacles the segment enters; true if there was one.
   bool activate_blockers_of_segment(Vec2d a, Vec2d b) {
     std::vector<std::uint32_t> found;
@@ -423,7 +491,19 @@ class ShortestPathSolver {
     if (rounds_ > kPlainRounds)
       activate_with_cluster(k);
     else
-      active_[k] = 1;
+      mark_active(k);
+  }
+
+  // Obstacle k joins the graph in the next round.
+  void mark_active(std::uint32_t k) {
+    if (active_[k]) return;
+    active_[k] = 1;
+    round_of_[k] = static_cast<std::uint32_t>(rounds_ + 1);
+    activation_order_.push_back(k);
+  }
+
+  void activate_all() {
+    for (std::uint32_t k = 0; k < obstacles_.size(); ++k) mark_active(k);
   }
 
   // Activates obstacle k and every obstacle its inflated shape overlaps, and so on:
@@ -431,7 +511,7 @@ class ShortestPathSolver {
   // group, so they are all needed (this saves rounds, never changes the answer).
   void activate_with_cluster(std::uint32_t first) {
     if (active_[first]) return;
-    active_[first] = 1;
+    mark_active(first);
     std::vector<std::uint32_t>& stack = cluster_stack_;
     stack.assign(1, first);
     while (!stack.empty()) {
@@ -445,7 +525,7 @@ class ShortestPathSolver {
       });
       for (const std::uint32_t j : near) {
         if (active_[j] || !inflated_overlap(k, j)) continue;
-        active_[j] = 1;
+        mark_active(j);
         stack.push_back(j);
       }
     }
@@ -472,24 +552,59 @@ class ShortestPathSolver {
            segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -a.inflation);
   }
 
-  void build_graph() {
-    discs_.clear();
-    nodes_.clear();
-    edges_.clear();
-    on_disc_.clear();
-    hub_segments_.clear();
-    distance_.clear();
-    via_edge_.clear();
-    settled_.clear();
-    add_hub(problem_.start, -1);
-    add_hub(problem_.goal, -1);
+  // The graph of this round's obstacles: the last round's graph, with the tangent
+  // points and blocked ranges that the obstacles new in this round change, plus their
+  // discs and the tangents from start and goal to them. Common tangents and arcs are
+  // added as the search reaches the discs (expand()).
+  void update_graph() {
+    if (nodes_.empty()) {
+      add_hub(problem_.start, -1);
+      add_hub(problem_.goal, -1);
+    }
+    activated_upto_.resize(rounds_ + 1, 0);
+    activated_upto_[rounds_] = activation_order_.size();
+    const std::size_t old_discs = discs_.size();
+    for (std::size_t d = 0; d < old_discs; ++d) block_by_new_obstacles(d);
     build_discs();
-    // Up to 4 common tangents per pair: reserve, so that big maps are not copied around.
-    const std::size_t pairs = discs_.size() * (discs_.size() + 3) / 2;
-    nodes_.reserve(std::min<std::size_t>(2 * pairs + 2, std::size_t{1} << 22));
-    edges_.reserve(std::min<std::size_t>(3 * pairs, std::size_t{1} << 22));
     for (const std::uint32_t endpoint : {kStart, kGoal})
-      for (std::size_t j = 0; j < discs_.size(); ++j) add_tangents(endpoint, j);
+      for (std::size_t j = old_discs; j < discs_.size(); ++j) add_tangents(endpoint, j);
+    distance_.assign(nodes_.size(), kInfinity);
+    via_edge_.assign(nodes_.size(), kNoEdge);
+    settled_.assign(nodes_.size(), 0);
+  }
+
+  bool new_this_round(std::uint32_t k) const { return active_[k] && round_of_[k] == rounds_; }
+
+  // Disc d of an earlier round: the parts of its circle that this round's obstacles
+  // cover, and its tangent points inside them (they die).
+  void block_by_new_obstacles(std::size_t d) {
+    Disc& disc = discs_[d];
+    if (disc.fully_blocked) return;
+    std::vector<std::uint32_t>& near = cluster_near_;
+    near.clear();
+    for_each_near(disc, [&](std::uint32_t k) {
+      if (new_this_round(k)) near.push_back(k);
+    });
+    if (near.empty()) return;
+    if (disc.radius == 0) {
+      for (const std::uint32_t k : near)
+        if (point_in_obstacle(disc.center, k, tolerance_)) {
+          nodes_[disc.point_node].dead = true;
+          disc.point_node = kNoNode;
+          disc.fully_blocked = true;
+          return;
+        }
+      return;
+    }
+    for (const std::uint32_t k : near)
+      if (!disc.fully_blocked) disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
+    disc.arcs_stale = true;
+    for (const std::uint32_t n : on_disc_[d]) {
+      Node& node = nodes_[n];
+      if (disc.fully_blocked) node.dead = true;
+      for (std::size_t i = 0; i < near.size() && !node.dead; ++i)
+        node.dead = point_in_obstacle(node.position, near[i], tolerance_);
+    }
   }
 
   // The edges of the path found, start to goal.
@@ -530,9 +645,14 @@ class ShortestPathSolver {
     return found;
   }
 
+  // The discs of the obstacles new in this round.
   void build_discs() {
-    for (std::size_t k = 0; k < obstacles_.size(); ++k) {
-      if (!active_[k]) continue;
+    const std::size_t first = discs_.size();
+    std::vector<std::uint32_t>& added = cluster_stack_;
+    added.assign(activation_order_.begin() + static_cast<long>(activated_upto_[rounds_ - 1]),
+                 activation_order_.end());
+    std::sort(added.begin(), added.end());
+    for (const std::uint32_t k : added) {
       const Obstacle& o = *obstacles_[k].shape;
       if (o.shape == ObstacleShape::circle) {
         Disc d;
@@ -560,7 +680,8 @@ class ShortestPathSolver {
       }
     }
     on_disc_.resize(discs_.size());
-    for (Disc& d : discs_) {
+    for (std::size_t i = first; i < discs_.size(); ++i) {
+      Disc& d = discs_[i];
       if (d.radius > 0) {
         find_blocked_arcs(d);
       } else if (point_is_free(d.center)) {
@@ -773,20 +894,34 @@ class ShortestPathSolver {
     return false;
   }
 
-  // The first time the search reaches disc j: its common tangents with every disc not
-  // reached yet (those with reached discs exist already), then its arcs. A node's edges
-  // are thus complete before the search leaves it.
+  // The first time in a round that the search reaches disc j: its common tangents with
+  // every disc it has none with yet (a pair's tangents are made once, by the first of
+  // the two expanded), then its arcs. A node's edges are thus complete before the
+  // search leaves it.
   void expand(std::size_t j) {
-    expanded_[j] = 1;
-    for (std::size_t k = 0; k < discs_.size(); ++k)
-      if (!expanded_[k]) add_bitangents(std::min(j, k), std::max(j, k));
+    Disc& disc = discs_[j];
+    disc.expanded_round = static_cast<std::uint32_t>(rounds_);
+    const auto count = static_cast<std::uint32_t>(discs_.size());
+    for (std::uint32_t k = disc.paired_upto; k < count; ++k)
+      if (k != j && discs_[k].paired_upto <= j)
+        add_bitangents(std::min<std::size_t>(j, k), std::max<std::size_t>(j, k));
+    discs_[j].paired_upto = count;
     add_arcs(j);
   }
 
   // Arcs between consecutive nodes on the circle, where the arc is on the free boundary.
   void add_arcs(std::size_t j) {
-    const Disc& disc = discs_[j];
-    const std::vector<std::uint32_t>& on_disc = on_disc_[j];
+    Disc& disc = discs_[j];
+    std::vector<std::uint32_t>& on_disc = on_disc_[j];
+    if (disc.arcs_built && !disc.arcs_stale && on_disc.size() == disc.arcs_nodes) return;
+    disc.arcs_built = true;
+    disc.arcs_stale = false;
+    // Drop the tangent points that died and the arcs of earlier rounds.
+    on_disc.erase(std::remove_if(on_disc.begin(), on_disc.end(),
+                                 [&](std::uint32_t n) { return nodes_[n].dead; }),
+                  on_disc.end());
+    disc.arcs_nodes = on_disc.size();
+    for (const std::uint32_t n : on_disc) nodes_[n].arcs[0] = nodes_[n].arcs[1] = kNoEdge;
     if (disc.radius == 0 || on_disc.size() < 2) return;
     std::vector<std::pair<double, std::uint32_t>>& order = arc_order_;
     order.clear();
@@ -820,21 +955,21 @@ class ShortestPathSolver {
 
   // A* from start to goal; segments are collision-checked when they would improve a node.
   void search() {
-    expanded_.assign(discs_.size(), 0);
     const Vec2d goal = problem_.goal;
-    using Entry = std::pair<double, std::uint32_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    const auto later = std::greater<OpenEntry>();  // a min-heap on f
+    open_.clear();
     distance_[kStart] = 0;
-    open.push({distance_between(problem_.start, goal), kStart});
-    std::vector<std::uint32_t> incident;
-    while (!open.empty()) {
-      const std::uint32_t n = open.top().second;
-      open.pop();
+    open_.push_back({distance_between(problem_.start, goal), kStart});
+    std::vector<std::uint32_t>& incident = incident_;
+    while (!open_.empty()) {
+      std::pop_heap(open_.begin(), open_.end(), later);
+      const std::uint32_t n = open_.back().second;
+      open_.pop_back();
       if (settled_[n]) continue;
       settled_[n] = 1;
       if (n == kGoal) break;
       const std::int32_t disc = nodes_[n].disc;
-      if (disc >= 0 && !expanded_[static_cast<std::size_t>(disc)])
+      if (disc >= 0 && discs_[static_cast<std::size_t>(disc)].expanded_round != rounds_)
         expand(static_cast<std::size_t>(disc));
       const Node& node = nodes_[n];
       if (node.hub >= 0) {
@@ -847,21 +982,26 @@ class ShortestPathSolver {
       for (const std::uint32_t index : incident) {
         Edge& e = edges_[index];
         const std::uint32_t next = e.from == n ? e.to : e.from;
-        if (settled_[next]) continue;
+        if (settled_[next] || nodes_[next].dead) continue;
         const double through = distance_[n] + e.length;
         if (!(through < distance_[next])) continue;
-        if (e.state == EdgeState::unchecked) {
+        if (e.disc < 0 && (e.state == EdgeState::unchecked ||
+                           (e.state == EdgeState::free && e.checked_round < rounds_))) {
           ++segments_checked_;
-          e.state = segment_is_blocked(nodes_[e.from].position, nodes_[e.to].position, tolerance_)
-                        ? EdgeState::blocked
-                        : EdgeState::free;
+          const Vec2d a = nodes_[e.from].position, b = nodes_[e.to].position;
+          const bool blocked = e.state == EdgeState::unchecked
+                                   ? segment_is_blocked(a, b, tolerance_)
+                                   : segment_blocked_since(a, b, e.checked_round);
+          e.state = blocked ? EdgeState::blocked : EdgeState::free;
+          e.checked_round = static_cast<std::uint8_t>(rounds_);
         }
         if (e.state == EdgeState::blocked) continue;
         distance_[next] = through;
         via_edge_[next] = index;
-        open.push(
+        open_.push_back(
             {through + options_.heuristic_weight * distance_between(nodes_[next].position, goal),
              next});
+        std::push_heap(open_.begin(), open_.end(), later);
       }
     }
   }
@@ -954,19 +1094,24 @@ class ShortestPathSolver {
   const double margin_;
   ObstacleGrid grid_;
   std::vector<Disc> discs_;
-  std::vector<Node> nodes_;
-  std::vector<Edge> edges_;
+  SearchArrays& arrays_;
+  std::vector<Node>& nodes_;
+  std::vector<Edge>& edges_;
+  std::vector<double>& distance_;
+  std::vector<std::uint32_t>& via_edge_;
+  std::vector<char>& settled_;
+  std::vector<OpenEntry>& open_;
+  std::vector<std::uint32_t> incident_;
   std::vector<std::vector<std::uint32_t>> on_disc_;       // tangent nodes of each disc
   std::vector<std::vector<std::uint32_t>> hub_segments_;  // segments of each hub
-  std::vector<char> expanded_;
   std::vector<std::pair<double, std::uint32_t>> arc_order_;
   std::vector<double> cuts_;
   std::vector<char> active_;
+  std::vector<std::uint32_t> round_of_;          // of each active obstacle: when it joined
+  std::vector<std::uint32_t> activation_order_;  // active obstacles, by round
+  std::vector<std::size_t> activated_upto_;      // per round: active obstacles up to it
   std::size_t rounds_ = 0;
   std::vector<std::uint32_t> cluster_stack_, cluster_near_;
-  std::vector<double> distance_;
-  std::vector<std::uint32_t> via_edge_;
-  std::vector<char> settled_;
   std::size_t segments_checked_ = 0;
 };
 
@@ -977,7 +1122,11 @@ ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& op
     throw InvalidInput("extra_clearance", "must be finite and >= 0");
   if (!std::isfinite(options.heuristic_weight) || options.heuristic_weight < 1)
     throw InvalidInput("heuristic_weight", "must be finite and >= 1");
-  return ShortestPathSolver(problem, options).solve();
+  SearchArrays& arrays = thread_search_arrays();
+  arrays.clear();
+  ShortestPath path = ShortestPathSolver(problem, options).solve();
+  arrays.release_if_large();
+  return path;
 }
 
 }  // namespace homotopath

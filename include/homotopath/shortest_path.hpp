@@ -42,12 +42,16 @@ struct ShortestPath {
   std::vector<Vec2d> vertices;
   /// The graph is built as the A* search reaches it: a circle's common tangents and arcs
   /// are made when the search first arrives on that circle, and a segment is
-  /// collision-checked only when the search would improve a node through it. The counts
-  /// are of the part the last round built: free tangent points inside the bounds...
+  /// collision-checked only when the search would improve a node through it. The graph
+  /// is kept from round to round (points and segments that a new obstacle covers are
+  /// dropped, arcs are rebuilt); the counts are of everything all rounds built: tangent
+  /// points that were free inside the bounds when made...
   std::size_t graph_nodes = 0;
-  /// ...and free arcs plus tangent segments between such points (checked or not).
+  /// ...and arcs plus tangent segments between such points (checked or not).
   std::size_t graph_edges = 0;
-  std::size_t segments_checked = 0;  ///< segment collision checks of all rounds
+  /// Segment collision checks of all rounds (a segment found free is checked again,
+  /// against the obstacles added since, when a later round needs it).
+  std::size_t segments_checked = 0;
   /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one.
   std::size_t rounds = 0;
   std::size_t obstacles_used = 0;
@@ -60,7 +64,9 @@ struct ShortestPath {
 /// start, goal, bounds and inflated obstacles). `exists` is false when the free space
 /// does not connect start and goal, and when start or goal lies inside an inflated
 /// obstacle or outside the bounds. Throws InvalidInput for a negative or non-finite
-/// extra_clearance or a heuristic_weight below 1.
+/// extra_clearance or a heuristic_weight below 1. Thread-safe: each thread keeps the
+/// search's big arrays from one call to the next (up to 2^18 graph nodes' worth), so
+/// replanning allocates next to nothing; the first call on a thread pays for them.
 ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options = {});
 
 }  // namespace homotopath
