@@ -582,25 +582,56 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
 }
 
 LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const {
+  const auto t0 = Clock::now();
   const Leg leg = make_leg(route, detour);
-  return track_leg(leg, choose_repulsions(leg, weak));
+  const auto ta = Clock::now();
+  auto p = choose_repulsions(leg, weak);
+  const auto t1 = Clock::now();
+  LegOutcome o = track_leg(leg, p);
+  const auto t2 = Clock::now();
+  if (getenv("LEGSTAT")) {
+    std::size_t close = 0, rect = 0;
+    for (auto& ob : leg.obstacles) {
+      rect += !ob.circle;
+    }
+    fprintf(stderr,
+            "LEG n %zu close %zu len %.3f setup %.1f track %.1f status %d steps %ld make %.1f rect "
+            "%zu dense %zu\n",
+            leg.obstacles.size(), close, norm(leg.b - leg.a),
+            std::chrono::duration<double, std::micro>(t1 - t0).count(),
+            std::chrono::duration<double, std::micro>(t2 - t1).count(), (int)o.status,
+            o.stats.steps, std::chrono::duration<double, std::micro>(ta - t0).count(), rect,
+            leg.dense.size());
+  }
+  return o;
 }
 
 // The largest distance by which a rectangle's model sticks out of the inflated
 // rectangle (from 64 boundary points), over all rectangles; 0 without any.
 double AutoPlanner::model_protrusion() const {
+  // The 64 boundary points of the unit super-ellipse (for one eta at a time: every
+  // rectangle of a plan has the same).
+  constexpr int kPoints = 64;
+  double unit_u[kPoints], unit_v[kPoints];
+  int table_eta = 0;
   double most = 0;
   for (std::size_t i = 0; i < result_.model.size(); ++i) {
     const ModelObstacle& m = result_.model[i];
     if (m.shape != ObstacleShape::rectangle) continue;
-    const double psi = m.angle_deg * kPi / 180;
-    for (int k = 0; k < 64; ++k) {
-      const double t = 2 * kPi * k / 64, c = std::cos(t), sn = std::sin(t);
-      const double u = m.alpha * std::copysign(std::pow(std::fabs(c), 1.0 / m.eta), c);
-      const double v = m.beta * std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
-      const Vec2d q{m.center.x + u * std::cos(psi) - v * std::sin(psi),
-                    m.center.y + u * std::sin(psi) + v * std::cos(psi)};
-      most = std::max(most, point_distance(q, problem_.obstacles[i]) - problem_.robot_radius);
+    if (m.eta != table_eta) {
+      table_eta = m.eta;
+      for (int k = 0; k < kPoints; ++k) {
+        const double t = 2 * kPi * k / kPoints, c = std::cos(t), sn = std::sin(t);
+        unit_u[k] = std::copysign(std::pow(std::fabs(c), 1.0 / m.eta), c);
+        unit_v[k] = std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
+      }
+    }
+    const PreparedObstacle rectangle(problem_.obstacles[i]);
+    const double psi = m.angle_deg * kPi / 180, cos_psi = std::cos(psi), sin_psi = std::sin(psi);
+    for (int k = 0; k < kPoints; ++k) {
+      const double u = m.alpha * unit_u[k], v = m.beta * unit_v[k];
+      const Vec2d q{m.center.x + u * cos_psi - v * sin_psi, m.center.y + u * sin_psi + v * cos_psi};
+      most = std::max(most, point_distance(q, rectangle) - problem_.robot_radius);
     }
   }
   return most;

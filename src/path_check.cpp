@@ -18,19 +18,10 @@ double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
   return norm(Vec2d{ap.x - t * ab.x, ap.y - t * ab.y});
 }
 
-// The rectangle frame: u along the rotated width, v along the height.
-struct Frame {
-  Vec2d c;
-  double cs, sn, hw, hh;
-  Vec2d to_local(Vec2d p) const {
-    const Vec2d d = p - c;
-    return {d.x * cs + d.y * sn, -d.x * sn + d.y * cs};
-  }
-};
-
-Frame frame_of(const Obstacle& o) {
-  const double psi = o.angle_deg * kPi / 180;
-  return {o.center, std::cos(psi), std::sin(psi), o.size.x / 2, o.size.y / 2};
+// A point in the rectangle's frame: u along the rotated width, v along the height.
+Vec2d to_local(const PreparedObstacle& o, Vec2d p) {
+  const Vec2d d = p - o.center;
+  return {d.x * o.cos_angle + d.y * o.sin_angle, -d.x * o.sin_angle + d.y * o.cos_angle};
 }
 
 // Signed distance to the axis-aligned box [-hw, hw] x [-hh, hh].
@@ -101,16 +92,39 @@ double box_lower_bound(Vec2d lo, Vec2d hi, const Obstacle& o) {
 
 }  // namespace
 
+PreparedObstacle::PreparedObstacle(const Obstacle& o)
+    : circle(o.shape == ObstacleShape::circle), center(o.center), radius(o.radius) {
+  if (circle) return;
+  // Axis-aligned walls are common: no trigonometry for them (cos 0 and sin 0 are exact).
+  if (o.angle_deg != 0) {
+    const double psi = o.angle_deg * kPi / 180;
+    cos_angle = std::cos(psi);
+    sin_angle = std::sin(psi);
+  }
+  half_width = o.size.x / 2;
+  half_height = o.size.y / 2;
+}
+
+std::vector<PreparedObstacle> prepare_obstacles(const std::vector<Obstacle>& obstacles) {
+  return {obstacles.begin(), obstacles.end()};
+}
+
+double point_distance(Vec2d p, const PreparedObstacle& o) {
+  if (o.circle) return norm(p - o.center) - o.radius;
+  return box_signed_distance(to_local(o, p), o.half_width, o.half_height);
+}
+
+double segment_distance(Vec2d a, Vec2d b, const PreparedObstacle& o) {
+  if (o.circle) return point_segment_distance(o.center, a, b) - o.radius;
+  return segment_box_distance(to_local(o, a), to_local(o, b), o.half_width, o.half_height);
+}
+
 double point_distance(Vec2d p, const Obstacle& o) {
-  if (o.shape == ObstacleShape::circle) return norm(p - o.center) - o.radius;
-  const Frame f = frame_of(o);
-  return box_signed_distance(f.to_local(p), f.hw, f.hh);
+  return point_distance(p, PreparedObstacle(o));
 }
 
 double segment_distance(Vec2d a, Vec2d b, const Obstacle& o) {
-  if (o.shape == ObstacleShape::circle) return point_segment_distance(o.center, a, b) - o.radius;
-  const Frame f = frame_of(o);
-  return segment_box_distance(f.to_local(a), f.to_local(b), f.hw, f.hh);
+  return segment_distance(a, b, PreparedObstacle(o));
 }
 
 double path_length(const std::vector<Vec2d>& path) {
@@ -154,6 +168,7 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
   constexpr std::size_t kGroup = 8;
   const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
   double best = std::numeric_limits<double>::infinity();
+  const std::vector<PreparedObstacle> prepared = prepare_obstacles(problem.obstacles);
   for (std::size_t g = 0; g < segments; g += kGroup) {
     const std::size_t end = std::min(segments, g + kGroup);
     Vec2d lo = path[g], hi = path[g];
@@ -164,9 +179,10 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
     for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
       const Obstacle& o = problem.obstacles[k];
       if (box_lower_bound(lo, hi, o) >= best) continue;
+      const PreparedObstacle& po = prepared[k];
       for (std::size_t i = g; i < end; ++i) {
         const Vec2d a = path[i], b = path.size() > 1 ? path[i + 1] : path[i];
-        const double d = segment_distance(a, b, o);
+        const double d = segment_distance(a, b, po);
         if (d < best) {
           best = d;
           c.closest_segment = i;

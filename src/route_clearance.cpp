@@ -18,10 +18,11 @@ double bounds_clearance(const Problem& problem, Vec2d p) {
 }
 
 // The clearance at p among a few obstacles (indices) and the bounds.
-double clearance_among(const Problem& problem, const std::vector<std::size_t>& near, Vec2d p) {
+double clearance_among(const Problem& problem, const std::vector<PreparedObstacle>& obstacles,
+                       const std::vector<std::size_t>& near, Vec2d p) {
   double c = bounds_clearance(problem, p);
   for (const std::size_t k : near)
-    c = std::min(c, point_distance(p, problem.obstacles[k]) - problem.robot_radius);
+    c = std::min(c, point_distance(p, obstacles[k]) - problem.robot_radius);
   return c;
 }
 
@@ -76,10 +77,10 @@ class NearbyObstacles {
   std::vector<std::size_t> list_, all_;
 };
 
-bool segment_is_free(const Problem& problem, Vec2d a, Vec2d b,
-                     const std::vector<std::size_t>& candidates) {
+bool segment_is_free(const Problem& problem, const std::vector<PreparedObstacle>& obstacles,
+                     Vec2d a, Vec2d b, const std::vector<std::size_t>& candidates) {
   for (const std::size_t k : candidates)
-    if (segment_distance(a, b, problem.obstacles[k]) < problem.robot_radius) return false;
+    if (segment_distance(a, b, obstacles[k]) < problem.robot_radius) return false;
   return bounds_clearance(problem, a) >= 0 && bounds_clearance(problem, b) >= 0;
 }
 
@@ -99,21 +100,22 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
   // A point moves about `target`: obstacles farther than 3 target cannot become the
   // nearest one below `target`.
   NearbyObstacles nearby(problem, 3 * target, target);
+  const std::vector<PreparedObstacle> prepared = prepare_obstacles(problem.obstacles);
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     Vec2d v = out[i];
     const std::vector<std::size_t>& near = nearby.around(v);
-    double c = clearance_among(problem, near, v);
+    double c = clearance_among(problem, prepared, near, v);
     // Up the clearance's gradient (forward differences), with halving steps.
     const double h = 1e-4 * target;
     for (int iteration = 0; iteration < 4 && c < target; ++iteration) {
-      const Vec2d g{clearance_among(problem, near, {v.x + h, v.y}) - c,
-                    clearance_among(problem, near, {v.x, v.y + h}) - c};
+      const Vec2d g{clearance_among(problem, prepared, near, {v.x + h, v.y}) - c,
+                    clearance_among(problem, prepared, near, {v.x, v.y + h}) - c};
       const double gn = norm(g);
       if (!(gn > 0)) break;
       bool moved = false;
       for (double s = target - c; s > 1e-3 * target; s /= 2) {
         const Vec2d q = v + g * (s / gn);
-        const double cq = clearance_among(problem, near, q);
+        const double cq = clearance_among(problem, prepared, near, q);
         if (cq > c) {
           v = q;
           c = cq;
@@ -132,8 +134,8 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
       const bool moved = out[i].x != route[i].x || out[i].y != route[i].y ||
                          out[i + 1].x != route[i + 1].x || out[i + 1].y != route[i + 1].y;
-      if (!moved ||
-          segment_is_free(problem, out[i], out[i + 1], blockers.along(out[i], out[i + 1])))
+      if (!moved || segment_is_free(problem, prepared, out[i], out[i + 1],
+                                    blockers.along(out[i], out[i + 1])))
         continue;
       for (const std::size_t j : {i, i + 1})
         if (out[j].x != route[j].x || out[j].y != route[j].y) {

@@ -95,8 +95,9 @@ struct RectangleFrame {
 
 struct InflatedObstacle {
   const Obstacle* shape = nullptr;
-  double inflation = 0;  // robot radius + extra clearance
-  Box box;               // of the inflated shape
+  PreparedObstacle prepared;  // the true shape, for the distance queries
+  double inflation = 0;       // robot radius + extra clearance
+  Box box;                    // of the inflated shape
 };
 
 // A uniform grid of obstacle indices, each listed in every cell its (padded) box touches.
@@ -393,6 +394,7 @@ class ShortestPathSolver {
     for (const Obstacle& o : problem.obstacles) {
       InflatedObstacle io;
       io.shape = &o;
+      io.prepared = PreparedObstacle(o);
       io.inflation = inflation;
       if (o.shape == ObstacleShape::circle) {
         const double r = o.radius + inflation;
@@ -433,7 +435,7 @@ class ShortestPathSolver {
 
   // Strictly inside the inflated obstacle k, deeper than `slack`.
   bool point_in_obstacle(Vec2d p, std::size_t k, double slack) const {
-    return point_distance(p, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
+    return point_distance(p, obstacles_[k].prepared) < obstacles_[k].inflation - slack;
   }
 
   // Free of the active obstacles (of all of them with `every_obstacle`).
@@ -444,7 +446,7 @@ class ShortestPathSolver {
   }
 
   bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
-    return segment_distance(a, b, *obstacles_[k].shape) < obstacles_[k].inflation - slack;
+    return segment_distance(a, b, obstacles_[k].prepared) < obstacles_[k].inflation - slack;
   }
 
   // The segment enters some active inflated obstacle (any, with `every_obstacle`)
@@ -716,7 +718,8 @@ class ShortestPathSolver {
                           std::vector<std::pair<double, double>>& ranges) {
     const Obstacle& o = *obstacles_[k].shape;
     const double inflation = obstacles_[k].inflation;
-    if (point_distance(disc.center, o) >= disc.radius + inflation - tolerance_) return false;
+    if (point_distance(disc.center, obstacles_[k].prepared) >= disc.radius + inflation - tolerance_)
+      return false;
     std::vector<double>& cuts = cuts_;
     cuts.clear();
     if (o.shape == ObstacleShape::circle) {

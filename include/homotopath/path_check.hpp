@@ -10,6 +10,24 @@
 
 namespace homotopath {
 
+/// An obstacle with its rectangle's frame (cos and sin of its angle) worked out once,
+/// for code that asks for many distances to the same obstacles: the overloads below
+/// that take one give the same results as those taking the Obstacle, without the
+/// trigonometry on every call.
+struct PreparedObstacle {
+  PreparedObstacle() = default;
+  explicit PreparedObstacle(const Obstacle& obstacle);
+
+  bool circle = true;
+  Vec2d center{};
+  double radius = 0;                    ///< circles
+  double cos_angle = 1, sin_angle = 0;  ///< rectangles: the width's direction
+  double half_width = 0, half_height = 0;
+};
+
+/// The obstacles of a list, prepared.
+std::vector<PreparedObstacle> prepare_obstacles(const std::vector<Obstacle>& obstacles);
+
 /// Distance from segment [a, b] to the obstacle's true shape; 0 when they touch
 /// or intersect. For a segment that enters the shape, the result is minus the
 /// depth of the deepest point (a convex minimisation along the segment).
@@ -17,6 +35,9 @@ double segment_distance(Vec2d a, Vec2d b, const Obstacle& obstacle);
 
 /// Distance from a point to the obstacle's true shape, negative inside (signed).
 double point_distance(Vec2d p, const Obstacle& obstacle);
+
+double segment_distance(Vec2d a, Vec2d b, const PreparedObstacle& obstacle);
+double point_distance(Vec2d p, const PreparedObstacle& obstacle);
 
 struct PathCheck {
   bool ok = false;  ///< all of the conditions below hold

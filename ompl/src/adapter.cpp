@@ -166,7 +166,9 @@ Bounds planning_bounds(const Problem& problem) {
 // ---- the exact world -------------------------------------------------------------
 
 ExactValidityChecker::ExactValidityChecker(const ob::SpaceInformationPtr& si, Problem problem)
-    : ob::StateValidityChecker(si), problem_(std::move(problem)) {
+    : ob::StateValidityChecker(si),
+      problem_(std::move(problem)),
+      obstacles_(prepare_obstacles(problem_.obstacles)) {
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
 }
 
@@ -177,16 +179,18 @@ bool ExactValidityChecker::isValid(const ob::State* state) const {
 double ExactValidityChecker::clearance(const ob::State* state) const {
   const Vec2d p = to_point(state);
   double best = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : problem_.obstacles)
+  for (const PreparedObstacle& o : obstacles_)
     best = std::min(best, point_distance(p, o) - problem_.robot_radius);
   return best;
 }
 
 ExactMotionValidator::ExactMotionValidator(const ob::SpaceInformationPtr& si, Problem problem)
-    : ob::MotionValidator(si), problem_(std::move(problem)) {}
+    : ob::MotionValidator(si),
+      problem_(std::move(problem)),
+      obstacles_(prepare_obstacles(problem_.obstacles)) {}
 
 bool ExactMotionValidator::free_segment(Vec2d a, Vec2d b) const {
-  for (const Obstacle& o : problem_.obstacles)
+  for (const PreparedObstacle& o : obstacles_)
     if (segment_distance(a, b, o) - problem_.robot_radius < 0) return false;
   return true;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "homotopath/bug2.hpp"
+#include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/problem.hpp"
 
@@ -43,6 +44,7 @@ class ExactValidityChecker : public ob::StateValidityChecker {
 
  private:
   Problem problem_;
+  std::vector<PreparedObstacle> obstacles_;
 };
 
 /// A motion is valid when the exact segment distance (segment_distance) to every true
@@ -60,6 +62,7 @@ class ExactMotionValidator : public ob::MotionValidator {
  private:
   bool free_segment(Vec2d a, Vec2d b) const;
   Problem problem_;
+  std::vector<PreparedObstacle> obstacles_;
 };
 
 /// The plane projected onto itself (20 cells per side), for KPIECE1 and other
