@@ -24,8 +24,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -242,11 +240,15 @@ class AutoPlanner {
   // A second route is tried only when it is at most this much longer than the
   // shortest path.
   static constexpr double kSecondRouteLength = 1.25;
+  // A leg with more obstacles than this within its length budget is split before it
+  // is traced: on the suites, 3 of 76 such legs reached their target, and they cost
+  // most of the time on 200-circle maps (the fit alone is cubic in the obstacles).
+  static constexpr std::size_t kMaxLegObstacles = 64;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
   double model_protrusion() const;
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
-  LegOutcome trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const;
+  LegOutcome trace_leg(const Leg& leg, bool weak) const;
   Leg make_leg(const std::vector<Vec2d>& route, double detour) const;
   std::vector<double> choose_repulsions(const Leg& leg, bool weak) const;
   void fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
@@ -581,29 +583,8 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   return out;
 }
 
-LegOutcome AutoPlanner::trace_leg(const std::vector<Vec2d>& route, bool weak, double detour) const {
-  const auto t0 = Clock::now();
-  const Leg leg = make_leg(route, detour);
-  const auto ta = Clock::now();
-  auto p = choose_repulsions(leg, weak);
-  const auto t1 = Clock::now();
-  LegOutcome o = track_leg(leg, p);
-  const auto t2 = Clock::now();
-  if (getenv("LEGSTAT")) {
-    std::size_t close = 0, rect = 0;
-    for (auto& ob : leg.obstacles) {
-      rect += !ob.circle;
-    }
-    fprintf(stderr,
-            "LEG n %zu close %zu len %.3f setup %.1f track %.1f status %d steps %ld make %.1f rect "
-            "%zu dense %zu\n",
-            leg.obstacles.size(), close, norm(leg.b - leg.a),
-            std::chrono::duration<double, std::micro>(t1 - t0).count(),
-            std::chrono::duration<double, std::micro>(t2 - t1).count(), (int)o.status,
-            o.stats.steps, std::chrono::duration<double, std::micro>(ta - t0).count(), rect,
-            leg.dense.size());
-  }
-  return o;
+LegOutcome AutoPlanner::trace_leg(const Leg& leg, bool weak) const {
+  return track_leg(leg, choose_repulsions(leg, weak));
 }
 
 // The largest distance by which a rectangle's model sticks out of the inflated
@@ -686,6 +667,20 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     int depth = 0;
   };
   std::vector<Pending> todo{{route, 0}};
+  // The leg's two halves, at the middle of its route (an intermediate target), go
+  // first in line.
+  const auto split = [&todo](const Pending& leg) {
+    std::size_t before = 0;
+    const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
+    Pending first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
+                  leg.depth + 1};
+    first.route.push_back(mid);
+    Pending second{{mid}, leg.depth + 1};
+    second.route.insert(second.route.end(), leg.route.begin() + static_cast<long>(before) + 1,
+                        leg.route.end());
+    todo.push_back(std::move(second));
+    todo.push_back(std::move(first));
+  };
   std::vector<LegOutcome> done;
   constexpr int kMaxDepth = 8;
   Problem one = problem_;  // a leg's problem, for the exact check
@@ -710,11 +705,17 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       traced.status = TrackStatus::collision;
       return false;
     };
-    LegOutcome o = trace_leg(leg.route, false, detour);
+    const Leg model = make_leg(leg.route, detour);
+    const bool splittable = leg.depth < kMaxDepth && !straight;
+    if (splittable && model.obstacles.size() > kMaxLegObstacles) {
+      split(leg);
+      continue;
+    }
+    LegOutcome o = trace_leg(model, false);
     bool ok = passes(o);
     if (!ok && straight) {
       // A straight stretch of the route: a weak field keeps the curve on it.
-      o = trace_leg(leg.route, true, 3.0);
+      o = trace_leg(make_leg(leg.route, 3.0), true);
       ok = passes(o);
     }
     note(what + ": leg " + std::to_string(done.size()) + " depth " + std::to_string(leg.depth),
@@ -727,23 +728,14 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       done.push_back(std::move(o));
       continue;
     }
-    if (leg.depth >= kMaxDepth || straight) {
+    if (!splittable) {
       result_.reason = reason_for(o.status);
       result_.detail = what + ": a leg failed after " + std::to_string(leg.depth) + " splits";
       result_.path = o.path;
       result_.lambda = o.lambda;
       return false;
     }
-    std::size_t before = 0;
-    const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
-    Pending first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
-                  leg.depth + 1};
-    first.route.push_back(mid);
-    Pending second{{mid}, leg.depth + 1};
-    second.route.insert(second.route.end(), leg.route.begin() + static_cast<long>(before) + 1,
-                        leg.route.end());
-    todo.push_back(std::move(second));
-    todo.push_back(std::move(first));
+    split(leg);
   }
 
   // Join the legs.
