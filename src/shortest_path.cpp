@@ -239,7 +239,7 @@ struct Disc {
   // The arcs built last stay right while no tangent point was added or died and no
   // range was blocked since.
   bool arcs_built = false, arcs_stale = false;
-  std::size_t arcs_nodes = 0;
+  std::size_t sorted_upto = 0;  // of the disc's tangent nodes, those in its sorted order
 };
 
 constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
@@ -682,6 +682,7 @@ class ShortestPathSolver {
       }
     }
     on_disc_.resize(discs_.size());
+    disc_order_.resize(discs_.size());
     for (std::size_t i = first; i < discs_.size(); ++i) {
       Disc& d = discs_[i];
       if (d.radius > 0) {
@@ -913,36 +914,65 @@ class ShortestPathSolver {
   }
 
   // Arcs between consecutive nodes on the circle, where the arc is on the free boundary.
+  // The circle's nodes are kept sorted from round to round: new ones are merged in,
+  // dead ones leave, and only arcs whose ends changed (or, after new blocked ranges,
+  // all of them) are worked out again.
   void add_arcs(std::size_t j) {
     Disc& disc = discs_[j];
-    std::vector<std::uint32_t>& on_disc = on_disc_[j];
-    if (disc.arcs_built && !disc.arcs_stale && on_disc.size() == disc.arcs_nodes) return;
+    const std::vector<std::uint32_t>& on_disc = on_disc_[j];
+    const bool added = on_disc.size() > disc.sorted_upto;
+    if (disc.arcs_built && !disc.arcs_stale && !added) return;
+    const bool recheck = disc.arcs_stale;
     disc.arcs_built = true;
     disc.arcs_stale = false;
-    // Drop the tangent points that died and the arcs of earlier rounds.
-    on_disc.erase(std::remove_if(on_disc.begin(), on_disc.end(),
-                                 [&](std::uint32_t n) { return nodes_[n].dead; }),
-                  on_disc.end());
-    disc.arcs_nodes = on_disc.size();
-    for (const std::uint32_t n : on_disc) nodes_[n].arcs[0] = nodes_[n].arcs[1] = kNoEdge;
-    if (disc.radius == 0 || on_disc.size() < 2) return;
-    std::vector<std::pair<double, std::uint32_t>>& order = arc_order_;
-    order.clear();
-    for (const std::uint32_t n : on_disc) {
+    std::vector<std::pair<double, std::uint32_t>>& order = disc_order_[j];
+    if (recheck)
+      order.erase(std::remove_if(order.begin(), order.end(),
+                                 [&](const auto& entry) { return nodes_[entry.second].dead; }),
+                  order.end());
+    const std::size_t old_size = order.size();
+    for (std::size_t i = disc.sorted_upto; i < on_disc.size(); ++i) {
+      const std::uint32_t n = on_disc[i];
+      if (nodes_[n].dead) continue;
       double along = wrapped(nodes_[n].angle - disc.arc_begin);
       if (along > disc.arc_span) along = along > kPi ? 0 : disc.arc_span;  // quadrant slack
       nodes_[n].angle = wrapped(disc.arc_begin + along);
       order.push_back({along, n});
     }
-    std::sort(order.begin(), order.end());
+    disc.sorted_upto = on_disc.size();
+    std::sort(order.begin() + static_cast<long>(old_size), order.end());
+    if (old_size > 0 && order.size() > old_size) {
+      merged_.resize(order.size());
+      std::merge(order.begin(), order.begin() + static_cast<long>(old_size),
+                 order.begin() + static_cast<long>(old_size), order.end(), merged_.begin());
+      order.swap(merged_);
+    }
+    if (disc.radius == 0) return;
+    if (order.size() < 2) {
+      for (const auto& entry : order)
+        nodes_[entry.second].arcs[0] = nodes_[entry.second].arcs[1] = kNoEdge;
+      return;
+    }
     const bool closed = disc.arc_span == kTwoPi;
+    if (!closed) {
+      nodes_[order.front().second].arcs[0] = kNoEdge;
+      nodes_[order.back().second].arcs[1] = kNoEdge;
+    }
     const std::size_t arcs = closed ? order.size() : order.size() - 1;
     for (std::size_t i = 0; i < arcs; ++i) {
       const auto& [along_from, from] = order[i];
       const auto& [along_to, to] = order[(i + 1) % order.size()];
+      const std::uint32_t existing = nodes_[from].arcs[1];
+      const bool same = existing != kNoEdge && edges_[existing].to == to;
+      if (same && !recheck) continue;
       const double span =
           i + 1 < order.size() ? along_to - along_from : kTwoPi - along_from + along_to;
-      if (arc_is_blocked(disc, wrapped(disc.arc_begin + along_from), span)) continue;
+      if (arc_is_blocked(disc, wrapped(disc.arc_begin + along_from), span)) {
+        nodes_[from].arcs[1] = kNoEdge;
+        nodes_[to].arcs[0] = kNoEdge;
+        continue;
+      }
+      if (same) continue;
       Edge e;
       e.from = from;
       e.to = to;
@@ -1105,9 +1135,11 @@ class ShortestPathSolver {
   std::vector<char>& settled_;
   std::vector<OpenEntry>& open_;
   std::vector<std::uint32_t> incident_;
-  std::vector<std::vector<std::uint32_t>> on_disc_;       // tangent nodes of each disc
+  std::vector<std::vector<std::uint32_t>> on_disc_;  // tangent nodes of each disc
+  // Each disc's live tangent nodes, ccw from its arc's beginning: (angle along, node).
+  std::vector<std::vector<std::pair<double, std::uint32_t>>> disc_order_;
+  std::vector<std::pair<double, std::uint32_t>> merged_;
   std::vector<std::vector<std::uint32_t>> hub_segments_;  // segments of each hub
-  std::vector<std::pair<double, std::uint32_t>> arc_order_;
   std::vector<double> cuts_;
   std::vector<char> active_;
   std::vector<std::uint32_t> round_of_;          // of each active obstacle: when it joined
