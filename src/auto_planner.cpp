@@ -63,27 +63,53 @@ struct LegFrame {
   }
 };
 
-// Closest point of a polyline to p.
-Vec2d closest_on_polyline(const std::vector<Vec2d>& line, Vec2d p, double* seg_dir_x = nullptr,
-                          double* seg_dir_y = nullptr) {
-  Vec2d best = line.front();
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec2d a = line[i], ab = line[i + 1] - a;
-    const double l2 = ab.x * ab.x + ab.y * ab.y;
-    double t = l2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / l2 : 0;
-    t = std::clamp(t, 0.0, 1.0);
-    const Vec2d q{a.x + t * ab.x, a.y + t * ab.y};
-    const double d = dot(p - q, p - q);  // squared: the same nearest point, no root
-    if (d < best_d) {
-      best_d = d;
-      best = q;
-      if (seg_dir_x) *seg_dir_x = ab.x;
-      if (seg_dir_y) *seg_dir_y = ab.y;
+// The nearest point of a polyline to p, and the direction of its segment. Runs of
+// kRun segments have bounding boxes: a run whose box is farther than the best point
+// so far is skipped (the answer is that of a scan of every segment).
+class NearestOnPolyline {
+ public:
+  explicit NearestOnPolyline(const std::vector<Vec2d>& line) : line_(line) {
+    for (std::size_t i = 0; i + 1 < line.size(); i += kRun) {
+      Vec2d lo = line[i], hi = line[i];
+      for (std::size_t k = i + 1; k <= std::min(i + kRun, line.size() - 1); ++k) {
+        lo = {std::min(lo.x, line[k].x), std::min(lo.y, line[k].y)};
+        hi = {std::max(hi.x, line[k].x), std::max(hi.y, line[k].y)};
+      }
+      runs_.push_back({lo, hi});
     }
   }
-  return best;
-}
+
+  Vec2d operator()(Vec2d p, Vec2d& direction) const {
+    Vec2d best = line_.front();
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 0; r < runs_.size(); ++r) {
+      const Vec2d lo = runs_[r].first, hi = runs_[r].second;
+      const double bx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+      const double by = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+      if (bx * bx + by * by > best_d) continue;
+      const std::size_t end = std::min(r * kRun + kRun, line_.size() - 1);
+      for (std::size_t i = r * kRun; i < end; ++i) {
+        const Vec2d a = line_[i], ab = line_[i + 1] - a;
+        const double l2 = ab.x * ab.x + ab.y * ab.y;
+        double t = l2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / l2 : 0;
+        t = std::clamp(t, 0.0, 1.0);
+        const Vec2d q{a.x + t * ab.x, a.y + t * ab.y};
+        const double d = dot(p - q, p - q);  // squared: the same nearest point, no root
+        if (d < best_d) {
+          best_d = d;
+          best = q;
+          direction = ab;
+        }
+      }
+    }
+    return best;
+  }
+
+ private:
+  static constexpr std::size_t kRun = 8;
+  const std::vector<Vec2d>& line_;
+  std::vector<std::pair<Vec2d, Vec2d>> runs_;  // bounding boxes (lo, hi)
+};
 
 // The point at a fraction of the polyline's arc length, and the index of the
 // vertex before it.
@@ -363,11 +389,15 @@ std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) co
   std::vector<Vec2d> near(n);
   std::vector<char> active(n, 0);
   std::size_t before_unused = 0;
+  const NearestOnPolyline nearest_on_route(leg_route);
   for (std::size_t j = 0; j < n; ++j) {
     double dx = 1, dy = 1;
     Vec2d target = obs[j].c;  // the point of the obstacle the route passes
     if (obs[j].circle) {
-      near[j] = closest_on_polyline(leg_route, obs[j].c, &dx, &dy);
+      Vec2d direction{dx, dy};
+      near[j] = nearest_on_route(obs[j].c, direction);
+      dx = direction.x;
+      dy = direction.y;
     } else {
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < dense.size(); ++k) {
