@@ -254,6 +254,9 @@ struct Node {
   std::uint32_t segment = kNoEdge;
   std::uint32_t arcs[2] = {kNoEdge, kNoEdge};
   bool dead = false;  // inside an obstacle added in a later round
+  // A tangent point: the way round its circle (+1 ccw, -1 cw) of a taut path that
+  // leaves along its segment; 0 when the segment has no length (either way).
+  std::int8_t leave_sense = 0;
 };
 
 enum class EdgeState : std::uint8_t { unchecked, free, blocked };
@@ -300,7 +303,7 @@ struct SearchArrays {
   std::vector<Node> nodes;
   std::vector<Edge> edges;
   std::vector<double> distance;
-  std::vector<std::uint32_t> via_edge;
+  std::vector<std::uint32_t> via_edge, via_state;  // of each search state
   std::vector<char> settled;
   std::vector<OpenEntry> open;
 
@@ -309,6 +312,7 @@ struct SearchArrays {
     edges.clear();
     distance.clear();
     via_edge.clear();
+    via_state.clear();
     settled.clear();
     open.clear();
   }
@@ -340,6 +344,7 @@ class ShortestPathSolver {
         edges_(arrays_.edges),
         distance_(arrays_.distance),
         via_edge_(arrays_.via_edge),
+        via_state_(arrays_.via_state),
         settled_(arrays_.settled),
         open_(arrays_.open),
         active_(obstacles_.size(), 0),
@@ -374,13 +379,13 @@ class ShortestPathSolver {
       result.graph_edges = edges_.size();
       result.segments_checked = segments_checked_;
       result.obstacles_used = activation_order_.size();
-      if (!(distance_[kGoal] < kInfinity)) return result;
+      if (!(distance_[state_of(kGoal, -1)] < kInfinity)) return result;
       if (activation_order_.size() == n || !activate_blockers_of_route()) break;
       // Many rounds on a crowded map: take every obstacle at once.
       if (result.rounds >= kMaxRounds) activate_all();
     }
     result.exists = true;
-    result.length = distance_[kGoal];
+    result.length = distance_[state_of(kGoal, -1)];
     trace_back(result);
     return result;
   }
@@ -570,9 +575,10 @@ class ShortestPathSolver {
     build_discs();
     for (const std::uint32_t endpoint : {kStart, kGoal})
       for (std::size_t j = old_discs; j < discs_.size(); ++j) add_tangents(endpoint, j);
-    distance_.assign(nodes_.size(), kInfinity);
-    via_edge_.assign(nodes_.size(), kNoEdge);
-    settled_.assign(nodes_.size(), 0);
+    distance_.assign(2 * nodes_.size(), kInfinity);
+    via_edge_.assign(2 * nodes_.size(), kNoEdge);
+    via_state_.assign(2 * nodes_.size(), 0);
+    settled_.assign(2 * nodes_.size(), 0);
   }
 
   bool new_this_round(std::uint32_t k) const { return active_[k] && round_of_[k] == rounds_; }
@@ -612,11 +618,8 @@ class ShortestPathSolver {
   // The edges of the path found, start to goal.
   std::vector<std::uint32_t> route_edges() const {
     std::vector<std::uint32_t> route;
-    for (std::uint32_t n = kGoal; n != kStart;) {
-      const Edge& e = edges_[via_edge_[n]];
-      route.push_back(via_edge_[n]);
-      n = e.from == n ? e.to : e.from;
-    }
+    for (std::uint32_t s = state_of(kGoal, -1); s != state_of(kStart, -1); s = via_state_[s])
+      route.push_back(via_edge_[s]);
     std::reverse(route.begin(), route.end());
     return route;
   }
@@ -754,9 +757,12 @@ class ShortestPathSolver {
   std::uint32_t add_node(const Node& node) {
     const auto index = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(node);
-    distance_.push_back(kInfinity);
-    via_edge_.push_back(kNoEdge);
-    settled_.push_back(0);
+    for (int sense = 0; sense < 2; ++sense) {
+      distance_.push_back(kInfinity);
+      via_edge_.push_back(kNoEdge);
+      via_state_.push_back(0);
+      settled_.push_back(0);
+    }
     if (node.disc >= 0 && node.hub < 0)
       on_disc_[static_cast<std::size_t>(node.disc)].push_back(index);
     return index;
@@ -811,9 +817,22 @@ class ShortestPathSolver {
     e.from = a;
     e.to = b;
     e.length = distance_between(nodes_[a].position, nodes_[b].position);
+    set_leave_sense(a, b);
+    set_leave_sense(b, a);
     edges_.push_back(e);
     attach(a, static_cast<std::uint32_t>(edges_.size() - 1));
     attach(b, static_cast<std::uint32_t>(edges_.size() - 1));
+  }
+
+  // Leaving tangent point n towards `other` goes on round n's circle ccw when the
+  // segment turns left of the radius out to n.
+  void set_leave_sense(std::uint32_t n, std::uint32_t other) {
+    Node& node = nodes_[n];
+    if (node.hub >= 0 || node.disc < 0) return;
+    const Vec2d out = node.position - discs_[static_cast<std::size_t>(node.disc)].center;
+    const Vec2d along = nodes_[other].position - node.position;
+    const double turn = out.x * along.y - out.y * along.x;
+    node.leave_sense = static_cast<std::int8_t>(turn > 0 ? 1 : turn < 0 ? -1 : 0);
   }
 
   // The two tangents from a free point (start or goal) to disc j.
@@ -986,56 +1005,92 @@ class ShortestPathSolver {
     }
   }
 
-  // A* from start to goal; segments are collision-checked when they would improve a node.
+  // Search states: a hub has one (2 n); a tangent point two, one for each way round its
+  // circle that the path is going (2 n for cw, 2 n + 1 for ccw).
+  static std::uint32_t state_of(std::uint32_t n, int sense) { return 2 * n + (sense > 0 ? 1 : 0); }
+
+  // A* from start to goal over taut paths only: a shortest path is smooth where it
+  // touches a circle, so after arriving along a segment it goes on round the circle
+  // the way it was heading, and it leaves along a segment only when that segment
+  // goes on the same way. This prunes the arcs and segments no shortest path takes.
+  // Segments are collision-checked when they would improve a state.
   void search() {
     const Vec2d goal = problem_.goal;
     const auto later = std::greater<OpenEntry>();  // a min-heap on f
     open_.clear();
-    distance_[kStart] = 0;
-    open_.push_back({distance_between(problem_.start, goal), kStart});
-    std::vector<std::uint32_t>& incident = incident_;
+    distance_[state_of(kStart, -1)] = 0;
+    open_.push_back({distance_between(problem_.start, goal), state_of(kStart, -1)});
+    // Reaching `next` by edge `index` in state `to` from state `from`.
+    const auto relax = [&](std::uint32_t from, std::uint32_t index, std::uint32_t next,
+                           std::uint32_t to) {
+      if (settled_[to]) return;
+      Edge& e = edges_[index];
+      const double through = distance_[from] + e.length;
+      if (!(through < distance_[to])) return;
+      if (e.disc < 0 && (e.state == EdgeState::unchecked ||
+                         (e.state == EdgeState::free && e.checked_round < rounds_))) {
+        ++segments_checked_;
+        const Vec2d a = nodes_[e.from].position, b = nodes_[e.to].position;
+        const bool blocked = e.state == EdgeState::unchecked
+                                 ? segment_is_blocked(a, b, tolerance_)
+                                 : segment_blocked_since(a, b, e.checked_round);
+        e.state = blocked ? EdgeState::blocked : EdgeState::free;
+        e.checked_round = static_cast<std::uint8_t>(rounds_);
+      }
+      if (e.state == EdgeState::blocked) return;
+      distance_[to] = through;
+      via_edge_[to] = index;
+      via_state_[to] = from;
+      open_.push_back(
+          {through + options_.heuristic_weight * distance_between(nodes_[next].position, goal),
+           to});
+      std::push_heap(open_.begin(), open_.end(), later);
+    };
+    // Along a segment: a tangent point is reached heading round its circle against
+    // the way its segment leaves (either way for a segment without length).
+    const auto relax_segment = [&](std::uint32_t from, std::uint32_t n, std::uint32_t index) {
+      const Edge& e = edges_[index];
+      const std::uint32_t next = e.from == n ? e.to : e.from;
+      const Node& other = nodes_[next];
+      if (other.dead) return;
+      if (other.hub >= 0) {
+        relax(from, index, next, state_of(next, -1));
+      } else if (other.leave_sense != 0) {
+        relax(from, index, next, state_of(next, -other.leave_sense));
+      } else {
+        relax(from, index, next, state_of(next, -1));
+        relax(from, index, next, state_of(next, 1));
+      }
+    };
     while (!open_.empty()) {
       std::pop_heap(open_.begin(), open_.end(), later);
-      const std::uint32_t n = open_.back().second;
+      const std::uint32_t s = open_.back().second;
       open_.pop_back();
-      if (settled_[n]) continue;
-      settled_[n] = 1;
+      if (settled_[s]) continue;
+      settled_[s] = 1;
+      const std::uint32_t n = s / 2;
       if (n == kGoal) break;
       const std::int32_t disc = nodes_[n].disc;
       if (disc >= 0 && discs_[static_cast<std::size_t>(disc)].expanded_round != rounds_)
         expand(static_cast<std::size_t>(disc));
       const Node& node = nodes_[n];
       if (node.hub >= 0) {
-        incident = hub_segments_[static_cast<std::size_t>(node.hub)];
-      } else {
-        incident.clear();
-        for (const std::uint32_t e : {node.segment, node.arcs[0], node.arcs[1]})
-          if (e != kNoEdge) incident.push_back(e);
+        std::vector<std::uint32_t>& segments = incident_;
+        segments = hub_segments_[static_cast<std::size_t>(node.hub)];
+        for (const std::uint32_t index : segments) relax_segment(s, n, index);
+        continue;
       }
-      for (const std::uint32_t index : incident) {
-        Edge& e = edges_[index];
+      const int sense = s % 2 ? 1 : -1;
+      // arcs[1] runs ccw from n, arcs[0] arrives ccw at n (so runs cw from it).
+      const std::uint32_t arc = sense > 0 ? node.arcs[1] : node.arcs[0];
+      const std::uint32_t segment = node.segment;
+      const bool may_leave = node.leave_sense == 0 || node.leave_sense == sense;
+      if (arc != kNoEdge) {
+        const Edge& e = edges_[arc];
         const std::uint32_t next = e.from == n ? e.to : e.from;
-        if (settled_[next] || nodes_[next].dead) continue;
-        const double through = distance_[n] + e.length;
-        if (!(through < distance_[next])) continue;
-        if (e.disc < 0 && (e.state == EdgeState::unchecked ||
-                           (e.state == EdgeState::free && e.checked_round < rounds_))) {
-          ++segments_checked_;
-          const Vec2d a = nodes_[e.from].position, b = nodes_[e.to].position;
-          const bool blocked = e.state == EdgeState::unchecked
-                                   ? segment_is_blocked(a, b, tolerance_)
-                                   : segment_blocked_since(a, b, e.checked_round);
-          e.state = blocked ? EdgeState::blocked : EdgeState::free;
-          e.checked_round = static_cast<std::uint8_t>(rounds_);
-        }
-        if (e.state == EdgeState::blocked) continue;
-        distance_[next] = through;
-        via_edge_[next] = index;
-        open_.push_back(
-            {through + options_.heuristic_weight * distance_between(nodes_[next].position, goal),
-             next});
-        std::push_heap(open_.begin(), open_.end(), later);
+        if (!nodes_[next].dead) relax(s, arc, next, state_of(next, sense));
       }
+      if (segment != kNoEdge && may_leave) relax_segment(s, n, segment);
     }
   }
 
@@ -1132,6 +1187,7 @@ class ShortestPathSolver {
   std::vector<Edge>& edges_;
   std::vector<double>& distance_;
   std::vector<std::uint32_t>& via_edge_;
+  std::vector<std::uint32_t>& via_state_;
   std::vector<char>& settled_;
   std::vector<OpenEntry>& open_;
   std::vector<std::uint32_t> incident_;
