@@ -230,6 +230,15 @@ struct Disc {
   bool fully_blocked = false;
   // [begin, begin + span) angle ranges of the circle inside other obstacles.
   std::vector<std::pair<double, double>> blocked;
+  // The same ranges widened by an angular slack, as end directions: a tangent point
+  // outside all of them is free of every obstacle reaching into the circle, with no
+  // point test; one inside gets the exact test.
+  struct Sector {
+    Vec2d first, last;
+    bool wide;  // more than half a turn
+  };
+  std::vector<Sector> near_blocked;
+  bool near_blocked_everywhere = false;
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
   // The graph persists across rounds. Common tangents with discs [0, paired_upto)
   // exist once the disc has been expanded; its arcs are rebuilt in every round that
@@ -606,6 +615,7 @@ class ShortestPathSolver {
     }
     for (const std::uint32_t k : near)
       if (!disc.fully_blocked) disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
+    index_blocked(disc);
     disc.arcs_stale = true;
     for (const std::uint32_t n : on_disc_[d]) {
       Node& node = nodes_[n];
@@ -704,6 +714,32 @@ class ShortestPathSolver {
       if (active_[k] && !disc.fully_blocked)
         disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
     });
+    index_blocked(disc);
+  }
+
+  // Disc::near_blocked for the ranges not yet in it. The slack, 1e-6 rad plus the
+  // tolerance's angle, is far above the rounding of the ranges' ends.
+  void index_blocked(Disc& disc) const {
+    const double slack = 1e-6 + tolerance_ / disc.radius;
+    for (std::size_t i = disc.near_blocked.size(); i < disc.blocked.size(); ++i) {
+      const auto [begin, span] = disc.blocked[i];
+      const double wide_span = span + 2 * slack;
+      if (wide_span >= kTwoPi) disc.near_blocked_everywhere = true;
+      disc.near_blocked.push_back(
+          {unit_at(begin - slack), unit_at(begin + span + slack), wide_span > kPi});
+    }
+  }
+
+  // Whether the direction lies in one of the disc's widened blocked ranges.
+  static bool near_a_blocked_range(const Disc& disc, Vec2d normal) {
+    if (disc.near_blocked_everywhere) return true;
+    const auto cross = [](Vec2d a, Vec2d b) { return a.x * b.y - a.y * b.x; };
+    for (const Disc::Sector& r : disc.near_blocked) {
+      const bool inside = r.wide ? !(cross(r.last, normal) >= 0 && cross(normal, r.first) >= 0)
+                                 : cross(r.first, normal) > 0 && cross(normal, r.last) > 0;
+      if (inside) return true;
+    }
+    return false;
   }
 
   template <class Visit>
@@ -790,7 +826,7 @@ class ShortestPathSolver {
     const Vec2d p = disc.center + (normal * disc.radius);
     // No active obstacle reaches into this circle (find_blocked_arcs found none): only
     // the bounds can exclude the point, and the grid need not be asked.
-    if (disc.blocked.empty()) return inside_bounds(p);
+    if (disc.blocked.empty() || !near_a_blocked_range(disc, normal)) return inside_bounds(p);
     return point_is_free(p);
   }
 
