@@ -3,7 +3,6 @@
 
 #ifdef HOMOTOPATH_HAVE_RENDER
 
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -118,18 +117,13 @@ TEST_F(RenderTest, DrawsAFailedPlan) {
   EXPECT_GT(png_size(read_all(file("failed.png"))).height, 0u);
 }
 
-TEST_F(RenderTest, ManyCirclesRenderQuickly) {
+// How fast it draws is for a benchmark; this checks that a crowded map draws at all.
+TEST_F(RenderTest, ManyCirclesRender) {
   homotopath::RandomCirclesOptions generator;
   generator.count = 250;
   const Problem problem = homotopath::random_circles(generator);
   const PlanResult result = homotopath::plan(problem);
-  render::render_png(problem, &result, file("warm-up.png"));  // font caches
-  const auto begin = std::chrono::steady_clock::now();
   render::render_png(problem, &result, file("circles.png"));
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-  // About 60 ms here; the bound is loose for sanitizer builds and busy machines.
-  EXPECT_LT(ms, 2000);
   EXPECT_EQ(png_size(read_all(file("circles.png"))).width, 900u);
 }
 

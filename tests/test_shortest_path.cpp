@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -399,26 +398,19 @@ TEST(ShortestPath, DenseOverlappingCirclesAgreeWithTheGridPlanner) {
   RecordProperty("worst_grid_over_exact", std::to_string(worst_ratio));
 }
 
-TEST(ShortestPath, PaperProtocolMapsGiveCheckedPathsQuickly) {
-  std::vector<double> millis;
+// Times belong in the benchmarks (homotopath_suite_bench); this checks the answers.
+TEST(ShortestPath, PaperProtocolMapsGiveCheckedPaths) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     RandomCirclesOptions o;
     o.count = 200;
     o.seed = seed;
     const Problem p = random_circles(o);
-    const auto t0 = std::chrono::steady_clock::now();
     const ShortestPath sp = shortest_path(p);
-    const auto t1 = std::chrono::steady_clock::now();
-    millis.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     if (!sp.exists) continue;
     expect_valid(p, sp);
     EXPECT_GT(sp.graph_nodes, 0u);
     EXPECT_GT(sp.graph_edges, sp.graph_nodes / 2);
   }
-  std::sort(millis.begin(), millis.end());
-  RecordProperty("median_ms", std::to_string(millis[millis.size() / 2]));
-  std::cout << "shortest_path, 200 circles: median " << millis[millis.size() / 2] << " ms, max "
-            << millis.back() << " ms\n";
 }
 
 TEST(ShortestPath, FreeSpaceOfRoomsWithPointCorners) {
