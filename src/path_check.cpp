@@ -162,13 +162,15 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
     }
   }
 
-  // Segments in groups of kGroup share a bounding box; an obstacle whose lower
-  // bound to that box is no better than the best clearance so far cannot change
-  // the minimum, so it is skipped. The result is still exact.
+  // Segments in groups of kGroup share a bounding box, and the path has one too: an
+  // obstacle whose lower bound to a box is no better than the best clearance so far
+  // cannot change the minimum, so it is skipped (most obstacles by the path's box
+  // alone). The result is still exact.
   constexpr std::size_t kGroup = 8;
   const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
-  double best = std::numeric_limits<double>::infinity();
-  const std::vector<PreparedObstacle> prepared = prepare_obstacles(problem.obstacles);
+  std::vector<std::pair<Vec2d, Vec2d>> groups;
+  groups.reserve((segments + kGroup - 1) / kGroup);
+  Vec2d path_lo = path.front(), path_hi = path.front();
   for (std::size_t g = 0; g < segments; g += kGroup) {
     const std::size_t end = std::min(segments, g + kGroup);
     Vec2d lo = path[g], hi = path[g];
@@ -176,10 +178,18 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
       lo = {std::min(lo.x, path[i].x), std::min(lo.y, path[i].y)};
       hi = {std::max(hi.x, path[i].x), std::max(hi.y, path[i].y)};
     }
-    for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
-      const Obstacle& o = problem.obstacles[k];
-      if (box_lower_bound(lo, hi, o) >= best) continue;
-      const PreparedObstacle& po = prepared[k];
+    groups.push_back({lo, hi});
+    path_lo = {std::min(path_lo.x, lo.x), std::min(path_lo.y, lo.y)};
+    path_hi = {std::max(path_hi.x, hi.x), std::max(path_hi.y, hi.y)};
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+    const Obstacle& o = problem.obstacles[k];
+    if (box_lower_bound(path_lo, path_hi, o) >= best) continue;
+    const PreparedObstacle po(o);
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+      if (box_lower_bound(groups[gi].first, groups[gi].second, o) >= best) continue;
+      const std::size_t g = gi * kGroup, end = std::min(segments, g + kGroup);
       for (std::size_t i = g; i < end; ++i) {
         const Vec2d a = path[i], b = path.size() > 1 ? path[i + 1] : path[i];
         const double d = segment_distance(a, b, po);
