@@ -39,8 +39,15 @@ static_assert(kRoundLimit < 255, "rounds must fit Edge::checked_round");
 // A segment checked free in an earlier round is checked again against the obstacles
 // added since, one by one when there are at most this many, else by a grid walk.
 constexpr std::size_t kDirectRechecks = 24;
-// Rounds that add only the obstacles that block the path; later ones add their clusters.
+// Rounds that add only the obstacles that block the path, or their clusters when those
+// are small; later rounds add every blocker's cluster.
 constexpr std::size_t kPlainRounds = 2;
+// A cluster of at most this many overlapping obstacles joins with its blocker from the
+// first round: a path must go round all of it. Big clusters wait (in dense fields most of
+// a cluster is far from the path). 16, against none: paper-random's mean search time
+// 0.31 -> 0.25 ms, its 181-200-circle maps' median 1.02 -> 0.74 ms and max 2.16 ->
+// 1.56 ms; mixed's mean 0.069 -> 0.091 ms. 4 and 8 did less for paper-random's mean and max.
+constexpr std::size_t kSmallCluster = 16;
 
 double distance_between(Vec2d a, Vec2d b) {
   return norm(a - b);
@@ -502,12 +509,41 @@ class ShortestPathSolver {
     return !found.empty();
   }
 
-  // Obstacle k, and after kPlainRounds rounds its cluster too.
+  // Obstacle k with its cluster: from the start if the cluster is small, else after
+  // kPlainRounds rounds.
   void activate(std::uint32_t k) {
-    if (rounds_ > kPlainRounds)
+    if (rounds_ > kPlainRounds) {
       activate_with_cluster(k);
-    else
+    } else if (small_cluster(k)) {
+      for (const std::uint32_t j : cluster_members_) mark_active(j);
+    } else {
       mark_active(k);
+    }
+  }
+
+  // Whether the inactive obstacles that overlap obstacle k, transitively, are at most
+  // kSmallCluster (then cluster_members_ lists them, k first).
+  bool small_cluster(std::uint32_t first) {
+    if (active_[first]) return false;
+    cluster_members_.assign(1, first);
+    for (std::size_t i = 0; i < cluster_members_.size(); ++i) {
+      const std::uint32_t k = cluster_members_[i];
+      const InflatedObstacle& ok = obstacles_[k];
+      std::vector<std::uint32_t>& near = cluster_near_;
+      near.clear();
+      grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
+        if (!active_[j]) near.push_back(j);
+      });
+      for (const std::uint32_t j : near) {
+        if (std::find(cluster_members_.begin(), cluster_members_.end(), j) !=
+                cluster_members_.end() ||
+            !inflated_overlap(k, j))
+          continue;
+        cluster_members_.push_back(j);
+        if (cluster_members_.size() > kSmallCluster) return false;
+      }
+    }
+    return true;
   }
 
   // Obstacle k joins the graph in the next round.
@@ -1238,7 +1274,7 @@ class ShortestPathSolver {
   std::vector<std::uint32_t> activation_order_;  // active obstacles, by round
   std::vector<std::size_t> activated_upto_;      // per round: active obstacles up to it
   std::size_t rounds_ = 0;
-  std::vector<std::uint32_t> cluster_stack_, cluster_near_;
+  std::vector<std::uint32_t> cluster_stack_, cluster_near_, cluster_members_;
   std::size_t segments_checked_ = 0;
 };
 
