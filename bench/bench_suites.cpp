@@ -51,6 +51,8 @@ struct Outcome {
   std::string reason;     ///< PlanReason, or "exception"
   std::string detail;
   double length = 0;  ///< path_length() of the reported path
+  /// The largest turn between consecutive segments of the reported path, degrees.
+  double max_turn_deg = 0;
   double ratio = std::numeric_limits<double>::quiet_NaN();
   double time_ms = 0;  ///< PlanResult::stats.time_ms
   double wall_ms = 0;  ///< steady clock around plan()
@@ -82,6 +84,27 @@ hp::Problem paper_protocol_problem(hp::Problem p) {
 }
 
 double median(std::vector<double> v);
+
+// The largest angle between consecutive segments of a polyline (segments of no length
+// skipped), in degrees: 0 for a straight line, 180 for a reversal.
+double largest_turn_deg(const std::vector<hp::Vec2d>& path) {
+  double most = 0;
+  hp::Vec2d last{};
+  bool have_last = false;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const hp::Vec2d d = path[i + 1] - path[i];
+    const double l = hp::norm(d);
+    if (!(l > 0)) continue;
+    const hp::Vec2d u = d * (1 / l);
+    if (have_last) {
+      const double c = std::clamp(u.x * last.x + u.y * last.y, -1.0, 1.0);
+      most = std::max(most, std::acos(c) * 180 / 3.14159265358979323846);
+    }
+    last = u;
+    have_last = true;
+  }
+  return most;
+}
 
 // Plans the map `repeat` times (the answer is the same each time: plan() is
 // deterministic) and keeps the median times, which the machine's noise moves less.
@@ -135,6 +158,7 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   const hp::PathCheck check = hp::check_path(problem, result.path);
   out.verified = check.ok;
   out.length = hp::path_length(result.path);
+  out.max_turn_deg = largest_turn_deg(result.path);
   if (!check.ok) out.defects.push_back("reported success fails check_path(): " + check.message);
   if (!out.solvable) {
     out.defects.push_back("success on a map the reference calls unsolvable");
@@ -347,7 +371,7 @@ void write_csv(const std::string& path, const std::vector<Outcome>& outcomes,
   }
   f.precision(10);
   f << "configuration,suite,name,description,obstacles,solvable,optimum,reference_ms,success,"
-       "verified,reason,length,ratio,time_ms,wall_ms,legs,attempts,defects,detail\n";
+       "verified,reason,length,ratio,time_ms,wall_ms,legs,attempts,max_turn_deg,defects,detail\n";
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const Outcome& o = outcomes[i];
     std::string defects;
@@ -357,8 +381,8 @@ void write_csv(const std::string& path, const std::vector<Outcome>& outcomes,
       << (o.solvable ? o.optimum : -1) << "," << o.reference_ms << "," << o.success << ","
       << o.verified << "," << o.reason << "," << o.length << ","
       << (std::isnan(o.ratio) ? -1 : o.ratio) << "," << o.time_ms << "," << o.wall_ms << ","
-      << o.legs << "," << o.attempts << "," << csv_field(defects) << "," << csv_field(o.detail)
-      << "\n";
+      << o.legs << "," << o.attempts << "," << o.max_turn_deg << "," << csv_field(defects) << ","
+      << csv_field(o.detail) << "\n";
   }
 }
 
@@ -615,6 +639,23 @@ int main(int argc, char** argv) {
     print_worst(out, outcomes, 10);
     print_failures_and_ratios(out, outcomes, 10);
   }
+
+  for (const Configuration& c : configurations) {
+    std::vector<double> turns;
+    const Outcome* sharpest = nullptr;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      const Outcome& o = outcomes[i];
+      if (configuration_of[i] != c.label || !o.verified) continue;
+      turns.push_back(o.max_turn_deg);
+      if (!sharpest || o.max_turn_deg > sharpest->max_turn_deg) sharpest = &o;
+    }
+    if (sharpest)
+      out << "\n[" << c.label << "] largest turn between consecutive path segments, per solved "
+          << "map: median " << fixed(median(turns), 1) << " deg, p95 "
+          << fixed(percentile(turns, 95), 1) << " deg, max " << fixed(maximum(turns), 1) << " deg ("
+          << sharpest->name << ")";
+  }
+  out << "\n";
 
   std::vector<double> reference_ms;
   for (const Outcome& o : outcomes) reference_ms.push_back(o.reference_ms);

@@ -270,6 +270,8 @@ class AutoPlanner {
   // is traced: on the suites, 3 of 76 such legs reached their target, and they cost
   // most of the time on 200-circle maps (the fit alone is cubic in the obstacles).
   static constexpr std::size_t kMaxLegObstacles = 64;
+  // The largest turn between consecutive path segments the step control aims for.
+  static constexpr double kMaxTurnDeg = 30;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
   double model_protrusion() const;
@@ -282,6 +284,7 @@ class AutoPlanner {
                       std::vector<char>& active, std::vector<double>& p) const;
   LegOutcome track_leg(const Leg& leg, const std::vector<double>& p) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
+  void smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& after) const;
 
   const Problem& problem_;
   const PlannerParameters& params_;
@@ -552,6 +555,7 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   // the leg is cheaper than following it.
   to.r_min = 1e-4;
   to.clearance_fraction = 0.9;
+  to.max_turn_deg = kMaxTurnDeg;
   to.tolerance = 1e-9;
   to.max_newton = 8;
   to.rotation_deg = params_.rotation_deg;
@@ -688,6 +692,84 @@ void AutoPlanner::run() {
   }
 }
 
+// The point at arc length `along` from the start of a polyline (clamped to its length),
+// the index of the vertex before it and the unit direction of its segment.
+Vec2d point_along(const std::vector<Vec2d>& line, double along, std::size_t& before,
+                  Vec2d& direction) {
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec2d d = line[i + 1] - line[i];
+    const double l = norm(d);
+    if (!(l > 0)) continue;
+    direction = d * (1 / l);
+    before = i;
+    if (along <= l || i + 2 == line.size()) return line[i] + d * (std::min(along, l) / l);
+    along -= l;
+  }
+  before = 0;
+  return line.front();
+}
+
+// Two legs meet at their shared target with a corner: their curves leave and reach
+// the targets in the directions their own fields give. The corner is replaced by a
+// cubic Bezier curve from the point `arm` before the target on the first leg to the
+// point `arm` after it on the second, tangent to both legs there (G1); it is kept only
+// if it passes the exact check, else the arms halve (at most kBlendTries times), and
+// when none passes the corner stays. The arm starts at a quarter of the shorter leg.
+void AutoPlanner::smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& after) const {
+  constexpr int kBlendTries = 6;
+  std::vector<Vec2d> reversed(before.path.rbegin(), before.path.rend());
+  const double arm0 = 0.25 * std::min(path_length(before.path), path_length(after.path));
+  // The legs' own spacing: the blend gets points about as far apart.
+  const double spacing =
+      std::max(path_length(before.path) / static_cast<double>(before.path.size()), 1e-12);
+  std::vector<Vec2d> blend;
+  for (double arm = arm0; arm > 0 && blend.empty(); arm /= 2) {
+    if (arm < arm0 / std::pow(2.0, kBlendTries - 1) * 0.99) break;
+    std::size_t back_index = 0, ahead_index = 0;
+    Vec2d back_direction{}, ahead_direction{};
+    const Vec2d a = point_along(reversed, arm, back_index, back_direction);
+    const Vec2d b = point_along(after.path, arm, ahead_index, ahead_direction);
+    const Vec2d arrive = back_direction * -1.0;  // the first leg's direction at a
+    const double chord = norm(b - a);
+    if (!(chord > 0)) break;
+    const Vec2d c1 = a + arrive * (chord / 3), c2 = b - ahead_direction * (chord / 3);
+    const int pieces = std::clamp(static_cast<int>(std::ceil(2 * arm / spacing)), 4, 64);
+    std::vector<Vec2d> curve;
+    for (int k = 0; k <= pieces; ++k) {
+      const double t = static_cast<double>(k) / pieces, u = 1 - t;
+      curve.push_back(a * (u * u * u) + c1 * (3 * u * u * t) + c2 * (3 * u * t * t) +
+                      b * (t * t * t));
+    }
+    scratch.start = a;
+    scratch.goal = b;
+    if (!check_path(scratch, curve).ok) continue;
+    // The first leg keeps its points up to a, then the blend's first half; the second
+    // starts at the blend's middle (the shared target) and goes on after b.
+    const std::size_t keep_before = before.path.size() - 1 - back_index;  // points before a
+    const std::size_t middle = curve.size() / 2;
+    const double lambda_a = before.lambda[keep_before - 1];
+    const double lambda_b = after.lambda[ahead_index + 1];
+    before.path.resize(keep_before);
+    before.lambda.resize(keep_before);
+    for (std::size_t k = 0; k <= middle; ++k) {
+      before.path.push_back(curve[k]);
+      before.lambda.push_back(lambda_a + (1 - lambda_a) * static_cast<double>(k) / middle);
+    }
+    std::vector<Vec2d> rest(curve.begin() + static_cast<long>(middle), curve.end());
+    std::vector<double> rest_lambda;
+    for (std::size_t k = middle; k < curve.size(); ++k)
+      rest_lambda.push_back(lambda_b * static_cast<double>(k - middle) /
+                            static_cast<double>(curve.size() - 1 - middle));
+    rest.insert(rest.end(), after.path.begin() + static_cast<long>(ahead_index) + 1,
+                after.path.end());
+    rest_lambda.insert(rest_lambda.end(), after.lambda.begin() + static_cast<long>(ahead_index) + 1,
+                       after.lambda.end());
+    after.path = std::move(rest);
+    after.lambda = std::move(rest_lambda);
+    blend = std::move(curve);
+  }
+}
+
 // Traces `route` leg by leg; on success fills the result's path. Legs that fail
 // are split at the middle of their route (an intermediate target).
 bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
@@ -768,7 +850,8 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     split(leg);
   }
 
-  // Join the legs.
+  // Join the legs, each corner at a shared target rounded off.
+  for (std::size_t i = 1; i < done.size(); ++i) smooth_join(one, done[i - 1], done[i]);
   result_.path.clear();
   result_.lambda.clear();
   for (std::size_t i = 0; i < done.size(); ++i) {

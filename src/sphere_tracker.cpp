@@ -140,9 +140,27 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
     rec.reversal = true;
     return false;
   }
+  if (turns_too_sharply(c.point)) {
+    rec.too_sharp = true;
+    return false;
+  }
   out = c.point;
   value = c.value;
   return true;
+}
+
+template <class T>
+bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x) const {
+  const TrackerState<T>& s = state_;
+  if (!(options_.max_turn_deg > T(0)) || options_.step_control != StepControl::adaptive ||
+      !s.has_previous || !(s.radius > T(8) * options_.r_min))
+    return false;
+  const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
+  const T bx = x.x - s.point.x, by = x.y - s.point.y;
+  const T la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+  if (!(la > T(0)) || !(lb > T(0))) return false;
+  const T pi = T(3.14159265358979323846);
+  return (ax * bx + ay * by) < std::cos(options_.max_turn_deg * pi / T(180)) * la * lb;
 }
 
 template <class T>
@@ -199,7 +217,16 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
   const Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   rec.predictor = predictor;  // of the radius tried last
   const int before = rec.newton_iterations;
+  const bool refused_before = rec.too_sharp;
+  rec.too_sharp = false;
   bool ok = attempt(predictor, rec, x, vx);
+  const bool refused = rec.too_sharp;
+  rec.too_sharp = refused_before || refused;
+  // Too sharp a turn wants a smaller sphere, not a rotated predictor.
+  if (refused) {
+    iterations = rec.newton_iterations - before;
+    return false;
+  }
   // Correction (eqs. 29-36): rotate the predictor about the centre in the
   // (x, y) plane, clockwise first, and put it back on H1 = 0 with eq. 30.
   const T pi = T(3.14159265358979323846);

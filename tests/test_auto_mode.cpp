@@ -2,12 +2,14 @@
 // unsolvable map is reported as no_path_exists; the budget is honoured.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "homotopath/generators.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "homotopath/suites.hpp"
 
 namespace homotopath {
 namespace {
@@ -92,6 +94,31 @@ TEST(AutoMode, TimeLimitIsHonoured) {
   const PlanResult r = plan(p, PlannerParameters{}, o);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, PlanReason::time_limit) << r.detail;
+}
+
+// Legs meet at their intermediate targets (lambda = 1 there) with a blend, not a corner:
+// on maps of several legs, the path turns at a join no more than 10 degrees (without the
+// blends: up to 91 degrees on the suites, median 11).
+TEST(AutoMode, LegsJoinWithoutCorners) {
+  for (const auto& [suite, index] : {std::pair<const char*, std::size_t>{"corridors", 10},
+                                     {"paper-random", 99},
+                                     {"rooms", 2},
+                                     {"mixed", 29}}) {
+    const SuiteMap m = suite_map(suite, index);
+    const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
+    ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    ASSERT_GT(r.legs, 1) << m.name;
+    long joins = 0;
+    for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
+      if (r.lambda[k] != 1.0) continue;
+      ++joins;
+      const Vec2d u = r.path[k] - r.path[k - 1], v = r.path[k + 1] - r.path[k];
+      const double cosine = dot(u, v) / (norm(u) * norm(v));
+      const double turn = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+      EXPECT_LE(turn, 10.0) << m.name << " at path point " << k;
+    }
+    EXPECT_EQ(joins, r.legs - 1) << m.name;
+  }
 }
 
 }  // namespace

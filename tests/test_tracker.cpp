@@ -2,7 +2,9 @@
 // nothing runs past its budget.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
@@ -133,6 +135,51 @@ TEST(TrackerEndings, FloatTrackerReachesTheGoal) {
   while (s == TrackStatus::tracking) s = t.step();
   EXPECT_EQ(s, TrackStatus::success);
   EXPECT_EQ(t.state().point.x, 1.0f);
+}
+
+// The angle between consecutive chords of a traced path, degrees.
+double turn_deg(const Point3<double>& a, const Point3<double>& b, const Point3<double>& c) {
+  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+  const double cosine = (ux * vx + uy * vy) / (std::hypot(ux, uy) * std::hypot(vx, vy));
+  return std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180 / 3.14159265358979323846;
+}
+
+// Adaptive control with max_turn_deg: no accepted chord turns from the one before by
+// more than the limit (the step into the goal excepted: it is not a traced chord).
+// Without the limit the same curve, at the same largest radius, turns more.
+TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
+  ObstacleStore<double> store(3, 0);
+  ObstacleField<double> f = store.field();
+  f.add_circle(0.3, 0.25, 0.08, 2e-3);
+  f.add_circle(0.5, 0.55, 0.1, -2e-3);
+  f.add_circle(0.75, 0.7, 0.06, 2e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  double largest[2] = {0, 0};
+  for (const double limit : {0.0, 12.0}) {
+    TrackerOptions<double> o;
+    o.step_control = StepControl::adaptive;
+    o.r_max = 0.2;
+    o.max_turn_deg = limit;
+    SphereTracker<double> t(sys, o);
+    std::vector<Point3<double>> points{t.state().point};
+    StepRecord<double> rec;
+    TrackStatus s = TrackStatus::tracking;
+    bool refused = false;
+    while (s == TrackStatus::tracking) {
+      s = t.step(&rec);
+      refused |= rec.too_sharp;
+      if (rec.accepted && s == TrackStatus::tracking) points.push_back(t.state().point);
+    }
+    ASSERT_EQ(s, TrackStatus::success);
+    for (std::size_t i = 1; i + 1 < points.size(); ++i)
+      largest[limit > 0] =
+          std::max(largest[limit > 0], turn_deg(points[i - 1], points[i], points[i + 1]));
+    if (limit > 0) {
+      EXPECT_TRUE(refused);
+      EXPECT_LE(largest[1], limit + 1e-9);
+    }
+  }
+  EXPECT_GT(largest[0], 12.0);
 }
 
 TEST(TrackerEndings, ReasonNamesAreDistinct) {

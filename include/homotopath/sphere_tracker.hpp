@@ -65,6 +65,11 @@ struct TrackerOptions {
   T r_max = T(0.05);              ///< largest radius
   T clearance_fraction = T(0.5);  ///< r <= this times the clearance of the last point
   T growth = T(1.5);              ///< radius factor after an easy step (<= 2 Newton updates)
+  /// A corrected point whose chord turns from the last chord by more than this
+  /// (degrees, in the x-y plane) is retried at half the radius, so that the path's
+  /// polyline follows the curve's bends (0: no limit). The radius does not go below
+  /// 8 r_min for it.
+  T max_turn_deg = T(0);
 };
 
 /// The box the accepted points must stay in (normalised coordinates).
@@ -153,9 +158,10 @@ struct StepRecord {
   Point3<T> point{};      ///< the accepted point (meaningful when `accepted`)
   int newton_iterations = 0;  ///< summed over the predictor and any rotations
   bool reversal = false;      ///< a reversal was detected in this step
-  int rotations = 0;          ///< rotated predictors tried in this step
-  int shrinks = 0;            ///< adaptive step control: radius halvings in this step
-  T mu{};                     ///< mu at the step's base point (the one the predictor used)
+  bool too_sharp = false;  ///< a point was refused in this step for turning more than max_turn_deg
+  int rotations = 0;       ///< rotated predictors tried in this step
+  int shrinks = 0;         ///< adaptive step control: radius halvings in this step
+  T mu{};                  ///< mu at the step's base point (the one the predictor used)
   bool accepted = false;
 };
 
@@ -186,6 +192,7 @@ class SphereTracker {
  private:
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
                HomotopyValue<T>& value) const;
+  bool turns_too_sharply(const Point3<T>& x) const;
   bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx,
                               int& iterations) const;
   void finish_at_goal(StepRecord<T>& rec);
