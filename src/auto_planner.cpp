@@ -267,9 +267,12 @@ class AutoPlanner {
   // shortest path.
   static constexpr double kSecondRouteLength = 1.25;
   // A leg with more obstacles than this within its length budget is split before it
-  // is traced: on the suites, 3 of 76 such legs reached their target, and they cost
-  // most of the time on 200-circle maps (the fit alone is cubic in the obstacles).
-  static constexpr std::size_t kMaxLegObstacles = 64;
+  // is traced: such legs often fail (on the suites 3 of 76 legs above 64 obstacles
+  // reached their target, 13 of 35 with 41-50), a failed leg costs most of the time
+  // on crowded maps, and the fit is cubic in the obstacles. Against 64, 24 took the
+  // 181-200-circle maps from 1.47 to 1.41 ms (held-out: 1.50 to 1.08 ms), every suite's
+  // median down or equal, the same maps solved (32 gave 1.41 and 1.08 ms too).
+  static constexpr std::size_t kMaxLegObstacles = 24;
   // The largest turn between consecutive path segments the step control aims for.
   static constexpr double kMaxTurnDeg = 30;
 
