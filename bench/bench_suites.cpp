@@ -51,8 +51,10 @@ struct Outcome {
   std::string reason;     ///< PlanReason, or "exception"
   std::string detail;
   double length = 0;  ///< path_length() of the reported path
-  /// The largest turn between consecutive segments of the reported path, degrees.
+  /// The largest turn between consecutive segments of the reported path, degrees, and
+  /// the largest at a join of two legs (a path point with lambda = 1 before the goal).
   double max_turn_deg = 0;
+  double max_join_turn_deg = 0;
   double ratio = std::numeric_limits<double>::quiet_NaN();
   double time_ms = 0;  ///< PlanResult::stats.time_ms
   double wall_ms = 0;  ///< steady clock around plan()
@@ -86,8 +88,10 @@ hp::Problem paper_protocol_problem(hp::Problem p) {
 double median(std::vector<double> v);
 
 // The largest angle between consecutive segments of a polyline (segments of no length
-// skipped), in degrees: 0 for a straight line, 180 for a reversal.
-double largest_turn_deg(const std::vector<hp::Vec2d>& path) {
+// skipped), in degrees: 0 for a straight line, 180 for a reversal. With `only`, only
+// at the points it marks.
+double largest_turn_deg(const std::vector<hp::Vec2d>& path,
+                        const std::vector<char>* only = nullptr) {
   double most = 0;
   hp::Vec2d last{};
   bool have_last = false;
@@ -96,7 +100,7 @@ double largest_turn_deg(const std::vector<hp::Vec2d>& path) {
     const double l = hp::norm(d);
     if (!(l > 0)) continue;
     const hp::Vec2d u = d * (1 / l);
-    if (have_last) {
+    if (have_last && (!only || (*only)[i])) {
       const double c = std::clamp(u.x * last.x + u.y * last.y, -1.0, 1.0);
       most = std::max(most, std::acos(c) * 180 / 3.14159265358979323846);
     }
@@ -159,6 +163,10 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   out.verified = check.ok;
   out.length = hp::path_length(result.path);
   out.max_turn_deg = largest_turn_deg(result.path);
+  std::vector<char> joins(result.path.size(), 0);
+  for (std::size_t i = 1; i + 1 < result.path.size() && i < result.lambda.size(); ++i)
+    joins[i] = result.lambda[i] == 1.0;
+  out.max_join_turn_deg = largest_turn_deg(result.path, &joins);
   if (!check.ok) out.defects.push_back("reported success fails check_path(): " + check.message);
   if (!out.solvable) {
     out.defects.push_back("success on a map the reference calls unsolvable");
@@ -371,7 +379,8 @@ void write_csv(const std::string& path, const std::vector<Outcome>& outcomes,
   }
   f.precision(10);
   f << "configuration,suite,name,description,obstacles,solvable,optimum,reference_ms,success,"
-       "verified,reason,length,ratio,time_ms,wall_ms,legs,attempts,max_turn_deg,defects,detail\n";
+       "verified,reason,length,ratio,time_ms,wall_ms,legs,attempts,max_turn_deg,"
+       "max_join_turn_deg,defects,detail\n";
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const Outcome& o = outcomes[i];
     std::string defects;
@@ -381,8 +390,8 @@ void write_csv(const std::string& path, const std::vector<Outcome>& outcomes,
       << (o.solvable ? o.optimum : -1) << "," << o.reference_ms << "," << o.success << ","
       << o.verified << "," << o.reason << "," << o.length << ","
       << (std::isnan(o.ratio) ? -1 : o.ratio) << "," << o.time_ms << "," << o.wall_ms << ","
-      << o.legs << "," << o.attempts << "," << o.max_turn_deg << "," << csv_field(defects) << ","
-      << csv_field(o.detail) << "\n";
+      << o.legs << "," << o.attempts << "," << o.max_turn_deg << "," << o.max_join_turn_deg << ","
+      << csv_field(defects) << "," << csv_field(o.detail) << "\n";
   }
 }
 
@@ -641,19 +650,25 @@ int main(int argc, char** argv) {
   }
 
   for (const Configuration& c : configurations) {
-    std::vector<double> turns;
+    std::vector<double> turns, join_turns;
     const Outcome* sharpest = nullptr;
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const Outcome& o = outcomes[i];
       if (configuration_of[i] != c.label || !o.verified) continue;
       turns.push_back(o.max_turn_deg);
+      if (o.legs > 1) join_turns.push_back(o.max_join_turn_deg);
       if (!sharpest || o.max_turn_deg > sharpest->max_turn_deg) sharpest = &o;
     }
-    if (sharpest)
-      out << "\n[" << c.label << "] largest turn between consecutive path segments, per solved "
-          << "map: median " << fixed(median(turns), 1) << " deg, p95 "
-          << fixed(percentile(turns, 95), 1) << " deg, max " << fixed(maximum(turns), 1) << " deg ("
-          << sharpest->name << ")";
+    if (!sharpest) continue;
+    out << "\n[" << c.label << "] largest turn between consecutive path segments, per solved "
+        << "map: median " << fixed(median(turns), 1) << " deg, p95 "
+        << fixed(percentile(turns, 95), 1) << " deg, max " << fixed(maximum(turns), 1) << " deg ("
+        << sharpest->name << ")";
+    if (!join_turns.empty())
+      out << "\n[" << c.label << "] largest turn at a join of two legs, per map of several legs ("
+          << join_turns.size() << "): median " << fixed(median(join_turns), 1) << " deg, p95 "
+          << fixed(percentile(join_turns, 95), 1) << " deg, max " << fixed(maximum(join_turns), 1)
+          << " deg";
   }
   out << "\n";
 

@@ -273,7 +273,8 @@ class AutoPlanner {
   // 181-200-circle maps from 1.47 to 1.41 ms (held-out: 1.50 to 1.08 ms), every suite's
   // median down or equal, the same maps solved (32 gave 1.41 and 1.08 ms too).
   static constexpr std::size_t kMaxLegObstacles = 24;
-  // The largest turn between consecutive path segments the step control aims for.
+  // A traced point whose chord turns more than this (degrees) from the last chord is
+  // tried again at half the radius (TrackerOptions::max_turn_deg).
   static constexpr double kMaxTurnDeg = 30;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
@@ -716,8 +717,10 @@ Vec2d point_along(const std::vector<Vec2d>& line, double along, std::size_t& bef
 // the targets in the directions their own fields give. The corner is replaced by a
 // cubic Bezier curve from the point `arm` before the target on the first leg to the
 // point `arm` after it on the second, tangent to both legs there (G1); it is kept only
-// if it passes the exact check, else the arms halve (at most kBlendTries times), and
+// if it passes the exact check, else the arms halve (kBlendTries sizes in all), and
 // when none passes the corner stays. The arm starts at a quarter of the shorter leg.
+// The blend passes beside the target, not through it; its middle point is where the
+// first leg's lambda ends at 1 and the second's begins at 0.
 void AutoPlanner::smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& after) const {
   constexpr int kBlendTries = 6;
   std::vector<Vec2d> reversed(before.path.rbegin(), before.path.rend());

@@ -248,8 +248,9 @@ struct Disc {
   bool near_blocked_everywhere = false;
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
   // The graph persists across rounds. Common tangents with discs [0, paired_upto)
-  // exist once the disc has been expanded; its arcs are rebuilt in every round that
-  // reaches it (expanded_round), since new tangent points and blocked ranges split them.
+  // exist once the disc has been expanded; its arcs are brought up to date in every
+  // round that reaches it (expanded_round), since new tangent points and blocked
+  // ranges split them.
   std::uint32_t paired_upto = 0;
   std::uint32_t expanded_round = 0;
   // The arcs built last stay right while no tangent point was added or died and no
@@ -313,8 +314,8 @@ void add_circle_crossings(Vec2d center, double radius, Vec2d other_center, doubl
 using OpenEntry = std::pair<double, std::uint32_t>;  // A*'s f and node
 
 // The search's big arrays, kept from call to call on each thread: a call on a map like
-// the last one then touches no fresh memory, which costs more than the search itself
-// (page faults on each new block: docs/benchmarks.md, "Shortest path").
+// the last one then touches no fresh memory, whose page faults cost more than the search
+// itself (docs/auto-mode.md, "Second pass on speed").
 struct SearchArrays {
   std::vector<Node> nodes;
   std::vector<Edge> edges;
