@@ -527,24 +527,26 @@ class ShortestPathSolver {
   bool small_cluster(std::uint32_t first) {
     if (active_[first]) return false;
     cluster_members_.assign(1, first);
-    for (std::size_t i = 0; i < cluster_members_.size(); ++i) {
-      const std::uint32_t k = cluster_members_[i];
-      const InflatedObstacle& ok = obstacles_[k];
-      std::vector<std::uint32_t>& near = cluster_near_;
-      near.clear();
-      grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
-        if (!active_[j]) near.push_back(j);
-      });
-      for (const std::uint32_t j : near) {
+    for (std::size_t i = 0; i < cluster_members_.size(); ++i)
+      for (const std::uint32_t j : inactive_overlapping(cluster_members_[i])) {
         if (std::find(cluster_members_.begin(), cluster_members_.end(), j) !=
-                cluster_members_.end() ||
-            !inflated_overlap(k, j))
+            cluster_members_.end())
           continue;
         cluster_members_.push_back(j);
         if (cluster_members_.size() > kSmallCluster) return false;
       }
-    }
     return true;
+  }
+
+  // The inactive obstacles whose inflated shapes overlap obstacle k's (cluster_near_).
+  const std::vector<std::uint32_t>& inactive_overlapping(std::uint32_t k) {
+    const InflatedObstacle& ok = obstacles_[k];
+    std::vector<std::uint32_t>& near = cluster_near_;
+    near.clear();
+    grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
+      if (!active_[j] && inflated_overlap(k, j)) near.push_back(j);
+    });
+    return near;
   }
 
   // Obstacle k joins the graph in the next round.
@@ -570,14 +572,7 @@ class ShortestPathSolver {
     while (!stack.empty()) {
       const std::uint32_t k = stack.back();
       stack.pop_back();
-      const InflatedObstacle& ok = obstacles_[k];
-      std::vector<std::uint32_t>& near = cluster_near_;
-      near.clear();
-      grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
-        if (!active_[j]) near.push_back(j);
-      });
-      for (const std::uint32_t j : near) {
-        if (active_[j] || !inflated_overlap(k, j)) continue;
+      for (const std::uint32_t j : inactive_overlapping(k)) {
         mark_active(j);
         stack.push_back(j);
       }
