@@ -98,7 +98,7 @@ TEST(AutoMode, TimeLimitIsHonoured) {
 
 // Legs meet at their intermediate targets (lambda = 1 there) with a blend, not a corner:
 // on maps of several legs, the path turns at a join no more than 10 degrees (without the
-// blends: up to 91 degrees on the suites, median 11).
+// blends, a suite map's largest join turn was 23.6 degrees at the median, up to 91).
 TEST(AutoMode, LegsJoinWithoutCorners) {
   for (const auto& [suite, index] : {std::pair<const char*, std::size_t>{"corridors", 10},
                                      {"paper-random", 99},
