@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -313,9 +315,9 @@ void add_circle_crossings(Vec2d center, double radius, Vec2d other_center, doubl
 
 using OpenEntry = std::pair<double, std::uint32_t>;  // A*'s f and node
 
-// The search's big arrays, kept from call to call on each thread: a call on a map like
-// the last one then touches no fresh memory, whose page faults cost more than the search
-// itself (docs/auto-mode.md, "Second pass on speed").
+// The search's big arrays, kept from call to call: a call on a map like an earlier one
+// then touches no fresh memory, whose page faults cost more than the search itself
+// (docs/auto-mode.md, "Second pass on speed").
 struct SearchArrays {
   std::vector<Node> nodes;
   std::vector<Edge> edges;
@@ -340,14 +342,56 @@ struct SearchArrays {
   }
 };
 
-SearchArrays& thread_search_arrays() {
-  thread_local SearchArrays arrays;
-  return arrays;
+// A few sets of arrays for the whole process, lent to one search at a time. A pool and
+// not a thread_local, so that callers who plan each query on a new thread (OMPL's
+// benchmark does) reuse the memory too.
+class SearchArraysPool {
+ public:
+  std::unique_ptr<SearchArrays> take() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        std::unique_ptr<SearchArrays> arrays = std::move(free_.back());
+        free_.pop_back();
+        return arrays;
+      }
+    }
+    return std::make_unique<SearchArrays>();
+  }
+  void give_back(std::unique_ptr<SearchArrays> arrays) {
+    arrays->release_if_large();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.size() < kKept) free_.push_back(std::move(arrays));
+  }
+
+ private:
+  static constexpr std::size_t kKept = 4;  // sets kept for searches that run at once
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<SearchArrays>> free_;
+};
+
+SearchArraysPool& search_arrays_pool() {
+  static SearchArraysPool pool;
+  return pool;
 }
+
+// One set of arrays on loan from the pool for the lifetime of a search.
+class SearchArraysLease {
+ public:
+  SearchArraysLease() : arrays_(search_arrays_pool().take()) { arrays_->clear(); }
+  ~SearchArraysLease() { search_arrays_pool().give_back(std::move(arrays_)); }
+  SearchArraysLease(const SearchArraysLease&) = delete;
+  SearchArraysLease& operator=(const SearchArraysLease&) = delete;
+  SearchArrays& arrays() { return *arrays_; }
+
+ private:
+  std::unique_ptr<SearchArrays> arrays_;
+};
 
 class ShortestPathSolver {
  public:
-  ShortestPathSolver(const Problem& problem, const ShortestPathOptions& options)
+  ShortestPathSolver(const Problem& problem, const ShortestPathOptions& options,
+                     SearchArrays& arrays)
       : problem_(problem),
         options_(options),
         inflation_(problem.robot_radius + options.extra_clearance),
@@ -356,7 +400,7 @@ class ShortestPathSolver {
         margin_(kPolylineMarginInTolerances * tolerance_),
         grid_(obstacles_, map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_),
               2 * margin_),
-        arrays_(thread_search_arrays()),
+        arrays_(arrays),
         nodes_(arrays_.nodes),
         edges_(arrays_.edges),
         distance_(arrays_.distance),
@@ -1281,11 +1325,8 @@ ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& op
     throw InvalidInput("extra_clearance", "must be finite and >= 0");
   if (!std::isfinite(options.heuristic_weight) || options.heuristic_weight < 1)
     throw InvalidInput("heuristic_weight", "must be finite and >= 1");
-  SearchArrays& arrays = thread_search_arrays();
-  arrays.clear();
-  ShortestPath path = ShortestPathSolver(problem, options).solve();
-  arrays.release_if_large();
-  return path;
+  SearchArraysLease lease;
+  return ShortestPathSolver(problem, options, lease.arrays()).solve();
 }
 
 }  // namespace homotopath

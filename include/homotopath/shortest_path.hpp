@@ -64,9 +64,10 @@ struct ShortestPath {
 /// start, goal, bounds and inflated obstacles). `exists` is false when the free space
 /// does not connect start and goal, and when start or goal lies inside an inflated
 /// obstacle or outside the bounds. Throws InvalidInput for a negative or non-finite
-/// extra_clearance or a heuristic_weight below 1. Thread-safe: each thread keeps the
-/// search's big arrays from one call to the next (up to 2^18 graph nodes' worth), so
-/// replanning allocates next to nothing; the first call on a thread pays for them.
+/// extra_clearance or a heuristic_weight below 1. Thread-safe. The search's big arrays
+/// are kept from one call to the next in a small process-wide pool (4 sets of up to
+/// 2^18 graph nodes' worth), so replanning, on any thread, allocates next to nothing;
+/// the first calls pay for them.
 ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options = {});
 
 }  // namespace homotopath
