@@ -6,9 +6,10 @@ option(HOMOTOPATH_BENCH_MAPS "Benchmark every maps/*.json (needs homotopath::io)
 
 file(GLOB HOMOTOPATH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_suites\\.cpp$")  # own main, below
+find_package(Threads REQUIRED)
 add_executable(homotopath_bench ${HOMOTOPATH_BENCH_SOURCES})
 target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath benchmark::benchmark
-                      homotopath_warnings)
+                      Threads::Threads homotopath_warnings)
 if(HOMOTOPATH_BENCH_MAPS AND TARGET homotopath::io)
   target_link_libraries(homotopath_bench PRIVATE homotopath::io)
   target_compile_definitions(homotopath_bench PRIVATE HOMOTOPATH_BENCH_MAPS=1)

@@ -1,16 +1,19 @@
 // Whole-plan benchmarks: homotopath::plan() including the exact path check, on the
-// worked example (Section VII-A), on every maps/*.json found at run time, and on
-// random circles 10, 20, ..., 200 with fixed and variable radius (Fig. 24a).
+// worked example (Section VII-A), on every maps/*.json found at run time, on random
+// circles 10, 20, ..., 200 with fixed and variable radius (Fig. 24a), and auto mode on a
+// 200-circle suite map planned on the calling thread and on a new thread.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench_common.hpp"
 #include "homotopath/planner.hpp"
+#include "homotopath/suites.hpp"
 
 #if HOMOTOPATH_BENCH_MAPS
 #include <exception>
@@ -57,6 +60,29 @@ BENCHMARK(BM_RandomCircles)
     ->ArgNames({"n", "variable"})
     ->ArgsProduct({benchmark::CreateDenseRange(10, 200, 10), {0, 1}})
     ->Unit(benchmark::kMicrosecond);
+
+// Auto mode on a crowded suite map (paper-random-099: 200 circles), each plan on the
+// calling thread (the baseline) or on a thread of its own, as harnesses and executors
+// that start a thread per query do (OMPL's benchmark does): the route search's arrays
+// come from a process-wide pool, so a new thread should cost little more.
+void BM_AutoCrowded(benchmark::State& state) {
+  const hp::Problem p = hp::suite_map("paper-random", 99).problem;
+  const bool fresh_thread = state.range(0) != 0;
+  hp::PlanResult r;
+  for (auto _ : state) {
+    if (fresh_thread) {
+      std::thread worker([&] { r = hp::plan(p); });
+      worker.join();
+    } else {
+      r = hp::plan(p);
+    }
+    benchmark::DoNotOptimize(r.path.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["success"] = r.success ? 1 : 0;
+  state.counters["legs"] = static_cast<double>(r.legs);
+}
+BENCHMARK(BM_AutoCrowded)->ArgName("fresh_thread")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 #if HOMOTOPATH_BENCH_MAPS
 // One benchmark per maps/*.json, with the parameters the file sets.
