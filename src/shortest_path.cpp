@@ -379,7 +379,12 @@ SearchArraysPool& search_arrays_pool() {
 class SearchArraysLease {
  public:
   SearchArraysLease() : arrays_(search_arrays_pool().take()) { arrays_->clear(); }
-  ~SearchArraysLease() { search_arrays_pool().give_back(std::move(arrays_)); }
+  ~SearchArraysLease() {
+    try {
+      search_arrays_pool().give_back(std::move(arrays_));
+    } catch (...) {  // no memory or no lock: the arrays are freed instead of kept
+    }
+  }
   SearchArraysLease(const SearchArraysLease&) = delete;
   SearchArraysLease& operator=(const SearchArraysLease&) = delete;
   SearchArrays& arrays() { return *arrays_; }
