@@ -724,20 +724,19 @@ Vec2d point_along(const std::vector<Vec2d>& line, double along, std::size_t& bef
 void AutoPlanner::smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& after) const {
   constexpr int kBlendTries = 6;
   std::vector<Vec2d> reversed(before.path.rbegin(), before.path.rend());
-  const double arm0 = 0.25 * std::min(path_length(before.path), path_length(after.path));
+  const double before_length = path_length(before.path);
+  double arm = 0.25 * std::min(before_length, path_length(after.path));
+  if (!(arm > 0)) return;
   // The legs' own spacing: the blend gets points about as far apart.
-  const double spacing =
-      std::max(path_length(before.path) / static_cast<double>(before.path.size()), 1e-12);
-  std::vector<Vec2d> blend;
-  for (double arm = arm0; arm > 0 && blend.empty(); arm /= 2) {
-    if (arm < arm0 / std::pow(2.0, kBlendTries - 1) * 0.99) break;
+  const double spacing = std::max(before_length / static_cast<double>(before.path.size()), 1e-12);
+  for (int attempt = 0; attempt < kBlendTries; ++attempt, arm /= 2) {
     std::size_t back_index = 0, ahead_index = 0;
     Vec2d back_direction{}, ahead_direction{};
     const Vec2d a = point_along(reversed, arm, back_index, back_direction);
     const Vec2d b = point_along(after.path, arm, ahead_index, ahead_direction);
     const Vec2d arrive = back_direction * -1.0;  // the first leg's direction at a
     const double chord = norm(b - a);
-    if (!(chord > 0)) break;
+    if (!(chord > 0)) return;
     const Vec2d c1 = a + arrive * (chord / 3), c2 = b - ahead_direction * (chord / 3);
     const int pieces = std::clamp(static_cast<int>(std::ceil(2 * arm / spacing)), 4, 64);
     std::vector<Vec2d> curve;
@@ -772,7 +771,7 @@ void AutoPlanner::smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& 
                        after.lambda.end());
     after.path = std::move(rest);
     after.lambda = std::move(rest_lambda);
-    blend = std::move(curve);
+    return;
   }
 }
 

@@ -48,8 +48,10 @@ class NearbyObstacles {
   // obstacle when the segment is longer than the slack.
   const std::vector<std::size_t>& along(Vec2d a, Vec2d b) {
     if (norm(b - a) > slack_) {
-      all_.resize(problem_.obstacles.size());
-      for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
+      if (all_.size() != problem_.obstacles.size()) {
+        all_.resize(problem_.obstacles.size());
+        for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
+      }
       return all_;
     }
     if (!scanned_ || std::max(norm(a - anchor_), norm(b - anchor_)) > slack_) rescan(a);
