@@ -41,16 +41,17 @@ struct ShortestPath {
   /// boundaries), goal.
   std::vector<Vec2d> vertices;
   /// The graph is built as the A* search reaches it: a circle's common tangents and arcs
-  /// are made when the search first arrives on that circle, and a segment is
-  /// collision-checked only when the search would improve a node through it. The graph
-  /// is kept from round to round (points and segments that a new obstacle covers are
-  /// dropped, arcs are rebuilt); the counts are of everything all rounds built: tangent
-  /// points that were free inside the bounds when made...
+  /// are made when the search first arrives on that circle, and a tangent segment is
+  /// made only if it is free when made. The graph is kept from round to round (points
+  /// and segments that a new obstacle covers are dropped, arcs are rebuilt, a segment
+  /// is checked against the obstacles added since when the search would improve a node
+  /// through it); the counts are of everything all rounds built: tangent points of free
+  /// segments, inside the bounds when made...
   std::size_t graph_nodes = 0;
   /// ...and arcs plus tangent segments between such points (checked or not).
   std::size_t graph_edges = 0;
-  /// Segment collision checks of all rounds (a segment found free is checked again,
-  /// against the obstacles added since, when a later round needs it).
+  /// Segment collision checks of all rounds: every tangent segment when made, and again
+  /// against the obstacles added since when a later round needs it.
   std::size_t segments_checked = 0;
   /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one.
   std::size_t rounds = 0;
