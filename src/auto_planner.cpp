@@ -270,9 +270,10 @@ class AutoPlanner {
   // is traced: such legs often fail (on the suites 3 of 76 legs above 64 obstacles
   // reached their target, 13 of 35 with 41-50), a failed leg costs most of the time
   // on crowded maps, and the fit is cubic in the obstacles. Against 64, 24 took the
-  // 181-200-circle maps from 1.47 to 1.41 ms (held-out: 1.50 to 1.08 ms), every suite's
-  // median down or equal, the same maps solved (32 gave 1.41 and 1.08 ms too).
-  static constexpr std::size_t kMaxLegObstacles = 24;
+  // 181-200-circle maps from 1.47 to 1.41 ms (held-out: 1.50 to 1.08 ms). Against 24,
+  // 8 gave shorter paths with smaller turns on every suite, every suite's p95 time
+  // down, the same maps solved (held-out too); docs/auto-mode.md, item 10.
+  static constexpr std::size_t kMaxLegObstacles = 8;
   // A traced point whose chord turns more than this (degrees) from the last chord is
   // tried again at half the radius (TrackerOptions::max_turn_deg).
   static constexpr double kMaxTurnDeg = 30;

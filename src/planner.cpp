@@ -185,6 +185,14 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   result.normalisation = normalisation_for(problem);
   result.model = obstacle_models(problem, k);
   const Normalisation& nz = result.normalisation;
+  if (k.mode == PlannerMode::automatic) {
+    // Auto mode shrinks a model for the legs whose route it blocks, so a start or
+    // goal inside a model (but free of the obstacle) is no obstacle there.
+    plan_auto(problem, k, options, result);
+    verify(problem, result.reason == PlanReason::goal_reached, result);
+    result.stats.time_ms = elapsed_ms(t_begin);
+    return result;
+  }
 
   std::size_t circles = 0;
   for (const Obstacle& o : problem.obstacles) circles += o.shape == ObstacleShape::circle;
@@ -232,14 +240,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
 
   std::vector<Point3<double>> curve;
   TrackStatus status = TrackStatus::tracking;
-  if (k.mode == PlannerMode::automatic) {
-    // Auto mode shrinks a model for the legs whose route it blocks, so a start or
-    // goal inside a model (but free of the obstacle) is no obstacle there.
-    plan_auto(problem, k, options, result);
-    verify(problem, result.reason == PlanReason::goal_reached, result);
-    result.stats.time_ms = elapsed_ms(t_begin);
-    return result;
-  } else if (field.first_containing(a.x, a.y).inside) {
+  if (field.first_containing(a.x, a.y).inside) {
     result.reason = PlanReason::start_inside_model;
     result.detail = "the start lies inside the planning model of an obstacle";
   } else if (field.first_containing(b.x, b.y).inside) {

@@ -102,6 +102,24 @@ struct RectangleFrame {
   }
 };
 
+// A segment set up for many tests of whether it comes within some reach of a point:
+// squared distances, no root and no division.
+struct SegmentProbe {
+  Vec2d a, b, ab;
+  double length_squared;
+
+  SegmentProbe(Vec2d from, Vec2d to) : a(from), b(to), ab(to - from), length_squared(dot(ab, ab)) {}
+  bool within(Vec2d p, double reach) const {
+    if (!(reach > 0)) return false;
+    const Vec2d ap = p - a;
+    const double along = dot(ap, ab), reach2 = reach * reach;
+    if (along <= 0) return dot(ap, ap) < reach2;
+    if (along >= length_squared) return dot(p - b, p - b) < reach2;
+    // The squared distance to the line, times length_squared.
+    return dot(ap, ap) * length_squared - along * along < reach2 * length_squared;
+  }
+};
+
 struct InflatedObstacle {
   const Obstacle* shape = nullptr;
   PreparedObstacle prepared;  // the true shape, for the distance queries
@@ -239,15 +257,16 @@ struct Disc {
   bool fully_blocked = false;
   // [begin, begin + span) angle ranges of the circle inside other obstacles.
   std::vector<std::pair<double, double>> blocked;
-  // The same ranges widened by an angular slack, as end directions: a tangent point
-  // outside all of them is free of every obstacle reaching into the circle, with no
-  // point test; one inside gets the exact test.
+  // The same ranges shrunk by an angular slack, as end directions (none for a range
+  // narrower than twice the slack): a tangent point inside one is a dead end, both
+  // its arcs crossing the range, and is not made. One outside them all may still lie
+  // in an obstacle near a range's end, which the check of its segment then finds.
   struct Sector {
     Vec2d first, last;
     bool wide;  // more than half a turn
   };
-  std::vector<Sector> near_blocked;
-  bool near_blocked_everywhere = false;
+  std::vector<Sector> deep_blocked;
+  std::size_t ranges_indexed = 0;      // of `blocked`, those deep_blocked has seen
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
   // The graph persists across rounds. Common tangents with discs [0, paired_upto)
   // exist once the disc has been expanded; its arcs are brought up to date in every
@@ -520,21 +539,28 @@ class ShortestPathSolver {
   bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
     return segment_distance(a, b, obstacles_[k].prepared) < obstacles_[k].inflation - slack;
   }
+  bool segment_enters(const SegmentProbe& s, std::size_t k, double slack) const {
+    const PreparedObstacle& o = obstacles_[k].prepared;
+    if (o.circle) return s.within(o.center, o.radius + obstacles_[k].inflation - slack);
+    return segment_enters(s.a, s.b, k, slack);
+  }
 
   // The segment enters some active inflated obstacle (any, with `every_obstacle`)
   // deeper than `slack`.
   bool segment_is_blocked(Vec2d a, Vec2d b, double slack, bool every_obstacle = false) {
+    const SegmentProbe probe(a, b);
     return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
-      return (every_obstacle || active_[k]) && segment_enters(a, b, k, slack);
+      return (every_obstacle || active_[k]) && segment_enters(probe, k, slack);
     });
   }
 
   // The segment, free of the obstacles of rounds <= after, enters one added since.
   bool segment_blocked_since(Vec2d a, Vec2d b, std::size_t after) {
     const std::size_t from = activated_upto_[after];
+    const SegmentProbe probe(a, b);
     if (activation_order_.size() - from > kDirectRechecks)
       return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
-        return active_[k] && round_of_[k] > after && segment_enters(a, b, k, tolerance_);
+        return active_[k] && round_of_[k] > after && segment_enters(probe, k, tolerance_);
       });
     Box span;
     span.include(a);
@@ -544,7 +570,7 @@ class ShortestPathSolver {
       const Box& o = obstacles_[k].box;
       if (o.hi.x < span.lo.x || o.lo.x > span.hi.x || o.hi.y < span.lo.y || o.lo.y > span.hi.y)
         continue;
-      if (segment_enters(a, b, k, tolerance_)) return true;
+      if (segment_enters(probe, k, tolerance_)) return true;
     }
     return false;
   }
@@ -552,8 +578,9 @@ class ShortestPathSolver {
   // Activates the inactive obstacles the segment enters; true if there was one.
   bool activate_blockers_of_segment(Vec2d a, Vec2d b) {
     std::vector<std::uint32_t> found;
+    const SegmentProbe probe(a, b);
     grid_.any_along_segment(a, b, [&](std::uint32_t k) {
-      if (!active_[k] && segment_enters(a, b, k, tolerance_)) found.push_back(k);
+      if (!active_[k] && segment_enters(probe, k, tolerance_)) found.push_back(k);
       return false;
     });
     for (const std::uint32_t k : found) activate(k);
@@ -799,24 +826,24 @@ class ShortestPathSolver {
     index_blocked(disc);
   }
 
-  // Disc::near_blocked for the ranges not yet in it. The slack, 1e-6 rad plus the
-  // tolerance's angle, is far above the rounding of the ranges' ends.
+  // Disc::deep_blocked for the ranges not yet in it. The slack, 1e-6 rad plus the
+  // tolerance's angle, is above arc_overlaps()'s (an arc into a range by more is
+  // blocked) and far above the rounding of the ranges' ends.
   void index_blocked(Disc& disc) const {
     const double slack = 1e-6 + tolerance_ / disc.radius;
-    for (std::size_t i = disc.near_blocked.size(); i < disc.blocked.size(); ++i) {
-      const auto [begin, span] = disc.blocked[i];
-      const double wide_span = span + 2 * slack;
-      if (wide_span >= kTwoPi) disc.near_blocked_everywhere = true;
-      disc.near_blocked.push_back(
-          {unit_at(begin - slack), unit_at(begin + span + slack), wide_span > kPi});
+    for (; disc.ranges_indexed < disc.blocked.size(); ++disc.ranges_indexed) {
+      const auto [begin, span] = disc.blocked[disc.ranges_indexed];
+      const double deep_span = span - 2 * slack;
+      if (deep_span > 0)
+        disc.deep_blocked.push_back(
+            {unit_at(begin + slack), unit_at(begin + span - slack), deep_span > kPi});
     }
   }
 
-  // Whether the direction lies in one of the disc's widened blocked ranges.
-  static bool near_a_blocked_range(const Disc& disc, Vec2d normal) {
-    if (disc.near_blocked_everywhere) return true;
+  // Whether the direction lies in one of the disc's shrunk blocked ranges.
+  static bool deep_in_a_blocked_range(const Disc& disc, Vec2d normal) {
     const auto cross = [](Vec2d a, Vec2d b) { return a.x * b.y - a.y * b.x; };
-    for (const Disc::Sector& r : disc.near_blocked) {
+    for (const Disc::Sector& r : disc.deep_blocked) {
       const bool inside = r.wide ? !(cross(r.last, normal) >= 0 && cross(normal, r.first) >= 0)
                                  : cross(r.first, normal) > 0 && cross(normal, r.last) > 0;
       if (inside) return true;
@@ -897,19 +924,16 @@ class ShortestPathSolver {
   }
 
   // Whether a tangent touching disc j in the unit direction `normal` from its centre
-  // touches it on the free boundary (not inside an obstacle, on a corner's quarter,
-  // inside the bounds).
+  // may touch it on the free boundary: on a corner's quarter, inside the bounds, not
+  // deep in a blocked range (segment_is_free_now() does the rest).
   bool tangent_point_is_free(std::size_t j, Vec2d normal) const {
     const Disc& disc = discs_[j];
     if (disc.radius == 0) return disc.point_node != kNoNode;
     if (disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
                                    dot(normal, disc.quarter_second) < -kQuadrantSlack))
       return false;
-    const Vec2d p = disc.center + (normal * disc.radius);
-    // No active obstacle reaches into this circle (find_blocked_arcs found none): only
-    // the bounds can exclude the point, and the grid need not be asked.
-    if (disc.blocked.empty() || !near_a_blocked_range(disc, normal)) return inside_bounds(p);
-    return point_is_free(p);
+    return !deep_in_a_blocked_range(disc, normal) &&
+           inside_bounds(disc.center + (normal * disc.radius));
   }
 
   std::uint32_t tangent_node(std::size_t j, Vec2d normal) {
