@@ -289,7 +289,7 @@ class AutoPlanner {
                       std::vector<char>& active, std::vector<double>& p) const;
   LegOutcome track_leg(const Leg& leg, const std::vector<double>& p) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
-  void smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& after) const;
+  void smooth_join(LegOutcome& before, LegOutcome& after) const;
 
   const Problem& problem_;
   const PlannerParameters& params_;
@@ -722,7 +722,7 @@ Vec2d point_along(const std::vector<Vec2d>& line, double along, std::size_t& bef
 // when none passes the corner stays. The arm starts at a quarter of the shorter leg.
 // The blend passes beside the target, not through it; its middle point is where the
 // first leg's lambda ends at 1 and the second's begins at 0.
-void AutoPlanner::smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& after) const {
+void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
   constexpr int kBlendTries = 6;
   std::vector<Vec2d> reversed(before.path.rbegin(), before.path.rend());
   const double before_length = path_length(before.path);
@@ -746,9 +746,7 @@ void AutoPlanner::smooth_join(Problem& scratch, LegOutcome& before, LegOutcome& 
       curve.push_back(a * (u * u * u) + c1 * (3 * u * u * t) + c2 * (3 * u * t * t) +
                       b * (t * t * t));
     }
-    scratch.start = a;
-    scratch.goal = b;
-    if (!check_path(scratch, curve).ok) continue;
+    if (!path_is_clear(problem_, curve)) continue;
     // The first leg keeps its points up to a, then the blend's first half; the second
     // starts at the blend's middle (the shared target) and goes on after b.
     const std::size_t keep_before = before.path.size() - 1 - back_index;  // points before a
@@ -801,7 +799,6 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
   };
   std::vector<LegOutcome> done;
   constexpr int kMaxDepth = 8;
-  Problem one = problem_;  // a leg's problem, for the exact check
   while (!todo.empty()) {
     if (out_of_time()) {
       result_.reason = PlanReason::time_limit;
@@ -817,9 +814,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     // A leg counts when its curve reached the target and passes the exact check.
     const auto passes = [&](LegOutcome& traced) {
       if (traced.status != TrackStatus::success) return false;
-      one.start = traced.path.front();
-      one.goal = traced.path.back();
-      if (check_path(one, traced.path).ok) return true;
+      if (path_is_clear(problem_, traced.path)) return true;
       traced.status = TrackStatus::collision;
       return false;
     };
@@ -857,7 +852,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
   }
 
   // Join the legs, each corner at a shared target rounded off.
-  for (std::size_t i = 1; i < done.size(); ++i) smooth_join(one, done[i - 1], done[i]);
+  for (std::size_t i = 1; i < done.size(); ++i) smooth_join(done[i - 1], done[i]);
   result_.path.clear();
   result_.lambda.clear();
   for (std::size_t i = 0; i < done.size(); ++i) {

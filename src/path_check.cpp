@@ -82,12 +82,84 @@ double segment_box_distance(Vec2d a, Vec2d b, double hw, double hh) {
   return best;
 }
 
-// A lower bound of the distance from any point of the box [lo, hi] to the obstacle.
-double box_lower_bound(Vec2d lo, Vec2d hi, const Obstacle& o) {
-  const double dx = std::max({lo.x - o.center.x, 0.0, o.center.x - hi.x});
-  const double dy = std::max({lo.y - o.center.y, 0.0, o.center.y - hi.y});
-  const double reach = o.shape == ObstacleShape::circle ? o.radius : norm(o.size) / 2;
-  return std::sqrt(dx * dx + dy * dy) - reach;
+// An obstacle's centre and the radius of a circle about it that holds it.
+struct ObstacleReach {
+  Vec2d center;
+  double reach;
+  explicit ObstacleReach(const Obstacle& o)
+      : center(o.center), reach(o.shape == ObstacleShape::circle ? o.radius : norm(o.size) / 2) {}
+  // Whether no point of the box [lo, hi] is nearer to the obstacle than `distance`
+  // (squared distances: this runs for every obstacle and group of segments).
+  bool box_at_least(const std::pair<Vec2d, Vec2d>& box, double distance) const {
+    const double dx = std::max({box.first.x - center.x, 0.0, center.x - box.second.x});
+    const double dy = std::max({box.first.y - center.y, 0.0, center.y - box.second.y});
+    const double needed = distance + reach;
+    return needed <= 0 || dx * dx + dy * dy >= needed * needed;
+  }
+};
+
+// Segments in groups of kGroup share a bounding box (first), and the path has one too
+// (last): an obstacle that no box comes near enough to matter is skipped, most of
+// them by the path's box alone.
+constexpr std::size_t kGroup = 8;
+
+std::vector<std::pair<Vec2d, Vec2d>> group_boxes(const std::vector<Vec2d>& path) {
+  const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
+  std::vector<std::pair<Vec2d, Vec2d>> groups;
+  groups.reserve((segments + kGroup - 1) / kGroup + 1);
+  Vec2d path_lo = path.front(), path_hi = path.front();
+  for (std::size_t g = 0; g < segments; g += kGroup) {
+    const std::size_t end = std::min(segments, g + kGroup);
+    Vec2d lo = path[g], hi = path[g];
+    for (std::size_t i = g; i <= std::min(end, path.size() - 1); ++i) {
+      lo = {std::min(lo.x, path[i].x), std::min(lo.y, path[i].y)};
+      hi = {std::max(hi.x, path[i].x), std::max(hi.y, path[i].y)};
+    }
+    groups.push_back({lo, hi});
+    path_lo = {std::min(path_lo.x, lo.x), std::min(path_lo.y, lo.y)};
+    path_hi = {std::max(path_hi.x, hi.x), std::max(path_hi.y, hi.y)};
+  }
+  groups.push_back({path_lo, path_hi});
+  return groups;
+}
+
+// Calls visit(i, d) with segment i's distance d to obstacle k for the segments of the
+// groups not ruled out by `at_least(box)`; stops when visit returns false.
+template <class AtLeast, class Visit>
+bool visit_segments(const std::vector<Vec2d>& path,
+                    const std::vector<std::pair<Vec2d, Vec2d>>& groups, const Obstacle& o,
+                    AtLeast&& at_least, Visit&& visit) {
+  if (at_least(groups.back())) return true;
+  const PreparedObstacle po(o);
+  const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
+  for (std::size_t gi = 0; gi + 1 < groups.size(); ++gi) {
+    if (at_least(groups[gi])) continue;
+    const std::size_t g = gi * kGroup, end = std::min(segments, g + kGroup);
+    for (std::size_t i = g; i < end; ++i) {
+      const Vec2d a = path[i], b = path.size() > 1 ? path[i + 1] : path[i];
+      if (!visit(i, segment_distance(a, b, po))) return false;
+    }
+  }
+  return true;
+}
+
+// The first vertex that is not finite, or -1.
+long first_non_finite(const std::vector<Vec2d>& path) {
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (!std::isfinite(path[i].x) || !std::isfinite(path[i].y)) return static_cast<long>(i);
+  return -1;
+}
+
+// The first vertex outside the bounds, or -1.
+long first_outside(const Problem& problem, const std::vector<Vec2d>& path) {
+  if (!problem.bounds) return -1;
+  const Bounds& b = *problem.bounds;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Vec2d p = path[i];
+    if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y)
+      return static_cast<long>(i);
+  }
+  return -1;
 }
 
 }  // namespace
@@ -127,6 +199,22 @@ double segment_distance(Vec2d a, Vec2d b, const Obstacle& o) {
   return segment_distance(a, b, PreparedObstacle(o));
 }
 
+bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
+  if (path.empty() || first_non_finite(path) >= 0 || first_outside(problem, path) >= 0)
+    return false;
+  const std::vector<std::pair<Vec2d, Vec2d>> groups = group_boxes(path);
+  const double r = problem.robot_radius;
+  for (const Obstacle& o : problem.obstacles) {
+    const ObstacleReach reach(o);
+    const bool clear = visit_segments(
+        path, groups, o,
+        [&](const std::pair<Vec2d, Vec2d>& box) { return reach.box_at_least(box, r); },
+        [&](std::size_t, double d) { return !(d < r); });
+    if (!clear) return false;
+  }
+  return true;
+}
+
 double path_length(const std::vector<Vec2d>& path) {
   double s = 0;
   for (std::size_t i = 1; i < path.size(); ++i) s += norm(path[i] - path[i - 1]);
@@ -145,61 +233,31 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
   c.starts_at_start = near(path.front(), problem.start);
   c.ends_at_goal = near(path.back(), problem.goal);
 
-  c.inside_bounds = true;
-  long outside_vertex = -1;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const Vec2d p = path[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-      c.message = "vertex " + std::to_string(i) + " is not finite";
-      return c;
-    }
-    if (problem.bounds && outside_vertex < 0) {
-      const Bounds& b = *problem.bounds;
-      if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y) {
-        c.inside_bounds = false;
-        outside_vertex = static_cast<long>(i);
-      }
-    }
+  const long non_finite = first_non_finite(path);
+  if (non_finite >= 0) {
+    c.message = "vertex " + std::to_string(non_finite) + " is not finite";
+    return c;
   }
+  const long outside_vertex = first_outside(problem, path);
+  c.inside_bounds = outside_vertex < 0;
 
-  // Segments in groups of kGroup share a bounding box, and the path has one too: an
-  // obstacle whose lower bound to a box is no better than the best clearance so far
-  // cannot change the minimum, so it is skipped (most obstacles by the path's box
-  // alone). The result is still exact.
-  constexpr std::size_t kGroup = 8;
-  const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
-  std::vector<std::pair<Vec2d, Vec2d>> groups;
-  groups.reserve((segments + kGroup - 1) / kGroup);
-  Vec2d path_lo = path.front(), path_hi = path.front();
-  for (std::size_t g = 0; g < segments; g += kGroup) {
-    const std::size_t end = std::min(segments, g + kGroup);
-    Vec2d lo = path[g], hi = path[g];
-    for (std::size_t i = g; i <= std::min(end, path.size() - 1); ++i) {
-      lo = {std::min(lo.x, path[i].x), std::min(lo.y, path[i].y)};
-      hi = {std::max(hi.x, path[i].x), std::max(hi.y, path[i].y)};
-    }
-    groups.push_back({lo, hi});
-    path_lo = {std::min(path_lo.x, lo.x), std::min(path_lo.y, lo.y)};
-    path_hi = {std::max(path_hi.x, hi.x), std::max(path_hi.y, hi.y)};
-  }
+  // An obstacle that no box comes nearer to than the best clearance so far cannot
+  // change the minimum: the result is exact.
+  const std::vector<std::pair<Vec2d, Vec2d>> groups = group_boxes(path);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
-    const Obstacle& o = problem.obstacles[k];
-    if (box_lower_bound(path_lo, path_hi, o) >= best) continue;
-    const PreparedObstacle po(o);
-    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
-      if (box_lower_bound(groups[gi].first, groups[gi].second, o) >= best) continue;
-      const std::size_t g = gi * kGroup, end = std::min(segments, g + kGroup);
-      for (std::size_t i = g; i < end; ++i) {
-        const Vec2d a = path[i], b = path.size() > 1 ? path[i + 1] : path[i];
-        const double d = segment_distance(a, b, po);
-        if (d < best) {
-          best = d;
-          c.closest_segment = i;
-          c.closest_obstacle = static_cast<long>(k);
-        }
-      }
-    }
+    const ObstacleReach reach(problem.obstacles[k]);
+    visit_segments(
+        path, groups, problem.obstacles[k],
+        [&](const std::pair<Vec2d, Vec2d>& box) { return reach.box_at_least(box, best); },
+        [&](std::size_t i, double d) {
+          if (d < best) {
+            best = d;
+            c.closest_segment = i;
+            c.closest_obstacle = static_cast<long>(k);
+          }
+          return true;
+        });
   }
   c.min_clearance = best - problem.robot_radius;
   c.collision_free = !(c.min_clearance < 0);

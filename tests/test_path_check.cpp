@@ -100,6 +100,49 @@ TEST(PathCheck, GroupedPruningGivesTheSameMinimumAsBruteForce) {
   EXPECT_DOUBLE_EQ(check_path(p, path).min_clearance, brute);
 }
 
+// path_is_clear() must give check_path()'s verdict (the endpoints aside) on paths that
+// pass close to obstacles and cut some: random zig-zags through 200 circles and 30
+// rotated rectangles, with and without a robot radius.
+TEST(PathCheck, PathIsClearAgreesWithCheckPath) {
+  RandomCirclesOptions o;
+  o.count = 200;
+  o.seed = 9;
+  Problem p = random_circles(o);
+  SplitMix64 rng(3);
+  for (int k = 0; k < 30; ++k)
+    p.obstacles.push_back(Obstacle::rectangle({rng.uniform(0, 1), rng.uniform(0, 1)},
+                                              {rng.uniform(0.002, 0.05), rng.uniform(0.002, 0.05)},
+                                              rng.uniform(-90, 90)));
+  int clear = 0, blocked = 0;
+  for (const double radius : {0.0, 0.003}) {
+    p.robot_radius = radius;
+    for (int trial = 0; trial < 300; ++trial) {
+      std::vector<Vec2d> path;
+      Vec2d at{rng.uniform(0, 1), rng.uniform(0, 1)};
+      const int points = 2 + trial % 40;
+      for (int i = 0; i < points; ++i) {
+        path.push_back(at);
+        at = {std::clamp(at.x + rng.uniform(-0.01, 0.01), 0.0, 1.0),
+              std::clamp(at.y + rng.uniform(-0.01, 0.01), 0.0, 1.0)};
+      }
+      p.start = path.front();
+      p.goal = path.back();
+      const bool expected = check_path(p, path).ok;
+      EXPECT_EQ(path_is_clear(p, path), expected) << "radius " << radius << " trial " << trial;
+      (expected ? clear : blocked) += 1;
+    }
+  }
+  // Both verdicts occur often enough for the comparison to mean something.
+  EXPECT_GT(clear, 100);
+  EXPECT_GT(blocked, 100);
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  p.obstacles.clear();
+  EXPECT_TRUE(path_is_clear(p, {{0.5, 0.5}, {1, 1}}));
+  EXPECT_FALSE(path_is_clear(p, {{0.5, 0.5}, {1.01, 1}}));
+  EXPECT_FALSE(path_is_clear(p, {{0.5, 0.5}, {std::nan(""), 1}}));
+  EXPECT_FALSE(path_is_clear(p, {}));
+}
+
 TEST(PathCheck, Length) {
   EXPECT_DOUBLE_EQ(path_length({{0, 0}, {3, 4}, {3, 5}}), 6);
   EXPECT_DOUBLE_EQ(path_length({{1, 1}}), 0);

@@ -58,6 +58,11 @@ struct PathCheck {
 PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
                      double endpoint_tolerance = 1e-9);
 
+/// check_path()'s verdict without the endpoint tests: every vertex finite and inside
+/// the bounds, every segment at least robot_radius from every true obstacle. It stops
+/// at the first failure and works out no clearance, so it is faster.
+bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path);
+
 /// Sum of segment lengths.
 double path_length(const std::vector<Vec2d>& path);
 
