@@ -130,6 +130,7 @@ struct InflatedObstacle {
 // A uniform grid of obstacle indices, each listed in every cell its (padded) box touches.
 class ObstacleGrid {
  public:
+  ObstacleGrid() = default;
   ObstacleGrid(const std::vector<InflatedObstacle>& obstacles, const Box& extent, double pad)
       : origin_(extent.lo), last_visit_(obstacles.size(), 0) {
     const double width = extent.hi.x - extent.lo.x, height = extent.hi.y - extent.lo.y;
@@ -140,25 +141,24 @@ class ObstacleGrid {
     if (!(cell_size_ > 0)) cell_size_ = std::max({width, height, 1.0});
     columns_ = std::clamp(static_cast<int>(std::ceil(width / cell_size_)), 1, kMaxCells);
     rows_ = std::clamp(static_cast<int>(std::ceil(height / cell_size_)), 1, kMaxCells);
-    std::vector<int> x0(obstacles.size()), x1(obstacles.size()), y0(obstacles.size()),
-        y1(obstacles.size());
-    cell_begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    cells_of_.resize(obstacles.size());
     for (std::size_t k = 0; k < obstacles.size(); ++k) {
       const Box b = obstacles[k].box.padded(pad);
-      x0[k] = column(b.lo.x);
-      x1[k] = column(b.hi.x);
-      y0[k] = row(b.lo.y);
-      y1[k] = row(b.hi.y);
-      for (int y = y0[k]; y <= y1[k]; ++y)
-        for (int x = x0[k]; x <= x1[k]; ++x) ++cell_begin_[cell_index(x, y) + 1];
+      cells_of_[k] = {column(b.lo.x), column(b.hi.x), row(b.lo.y), row(b.hi.y)};
     }
-    for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
-    items_.resize(cell_begin_.back());
-    std::vector<std::uint32_t> fill(cell_begin_.begin(), cell_begin_.end() - 1);
-    for (std::size_t k = 0; k < obstacles.size(); ++k)
-      for (int y = y0[k]; y <= y1[k]; ++y)
-        for (int x = x0[k]; x <= x1[k]; ++x)
-          items_[fill[cell_index(x, y)]++] = static_cast<std::uint32_t>(k);
+    fill_cells([](std::size_t) { return true; });
+  }
+
+  // The same grid with only the obstacles k with keep[k] set.
+  void select(const ObstacleGrid& all, const std::vector<char>& keep) {
+    origin_ = all.origin_;
+    cell_size_ = all.cell_size_;
+    columns_ = all.columns_;
+    rows_ = all.rows_;
+    cells_of_ = all.cells_of_;
+    last_visit_.assign(all.last_visit_.size(), 0);
+    visit_ = 0;
+    fill_cells([&](std::size_t k) { return keep[k] != 0; });
   }
 
   // Calls hit(k) for the obstacles listed in p's cell; true as soon as one returns true.
@@ -224,6 +224,28 @@ class ObstacleGrid {
  private:
   static constexpr int kMaxCells = 1024;  // per side
 
+  // Each cell's list of the obstacles `listed` accepts whose padded boxes touch it.
+  template <class Listed>
+  void fill_cells(Listed&& listed) {
+    cell_begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    for (std::size_t k = 0; k < cells_of_.size(); ++k) {
+      if (!listed(k)) continue;
+      const CellRange& r = cells_of_[k];
+      for (int y = r.y0; y <= r.y1; ++y)
+        for (int x = r.x0; x <= r.x1; ++x) ++cell_begin_[cell_index(x, y) + 1];
+    }
+    for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
+    items_.resize(cell_begin_.back());
+    fill_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
+    for (std::size_t k = 0; k < cells_of_.size(); ++k) {
+      if (!listed(k)) continue;
+      const CellRange& r = cells_of_[k];
+      for (int y = r.y0; y <= r.y1; ++y)
+        for (int x = r.x0; x <= r.x1; ++x)
+          items_[fill_[cell_index(x, y)]++] = static_cast<std::uint32_t>(k);
+    }
+  }
+
   int column(double x) const { return to_cell((x - origin_.x) / cell_size_, columns_); }
   int row(double y) const { return to_cell((y - origin_.y) / cell_size_, rows_); }
   static int to_cell(double t, int count) {
@@ -234,10 +256,14 @@ class ObstacleGrid {
            static_cast<std::size_t>(x);
   }
 
+  struct CellRange {
+    int x0, x1, y0, y1;
+  };
   Vec2d origin_;
   double cell_size_ = 1;
   int columns_ = 1, rows_ = 1;
-  std::vector<std::uint32_t> cell_begin_, items_;
+  std::vector<CellRange> cells_of_;  // of each obstacle's padded box
+  std::vector<std::uint32_t> cell_begin_, items_, fill_;
   std::vector<std::uint32_t> last_visit_;
   std::uint32_t visit_ = 0;
 };
@@ -531,9 +557,10 @@ class ShortestPathSolver {
 
   // Free of the active obstacles (of all of them with `every_obstacle`).
   bool point_is_free(Vec2d p, bool every_obstacle = false) const {
-    return inside_bounds(p) && !grid_.any_at_point(p, [&](std::uint32_t k) {
-      return (every_obstacle || active_[k]) && point_in_obstacle(p, k, tolerance_);
-    });
+    return inside_bounds(p) &&
+           !(every_obstacle ? grid_ : active_grid_).any_at_point(p, [&](std::uint32_t k) {
+             return point_in_obstacle(p, k, tolerance_);
+           });
   }
 
   bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
@@ -549,8 +576,8 @@ class ShortestPathSolver {
   // deeper than `slack`.
   bool segment_is_blocked(Vec2d a, Vec2d b, double slack, bool every_obstacle = false) {
     const SegmentProbe probe(a, b);
-    return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
-      return (every_obstacle || active_[k]) && segment_enters(probe, k, slack);
+    return (every_obstacle ? grid_ : active_grid_).any_along_segment(a, b, [&](std::uint32_t k) {
+      return segment_enters(probe, k, slack);
     });
   }
 
@@ -559,8 +586,8 @@ class ShortestPathSolver {
     const std::size_t from = activated_upto_[after];
     const SegmentProbe probe(a, b);
     if (activation_order_.size() - from > kDirectRechecks)
-      return grid_.any_along_segment(a, b, [&](std::uint32_t k) {
-        return active_[k] && round_of_[k] > after && segment_enters(probe, k, tolerance_);
+      return active_grid_.any_along_segment(a, b, [&](std::uint32_t k) {
+        return round_of_[k] > after && segment_enters(probe, k, tolerance_);
       });
     Box span;
     span.include(a);
@@ -688,6 +715,7 @@ class ShortestPathSolver {
     }
     activated_upto_.resize(rounds_ + 1, 0);
     activated_upto_[rounds_] = activation_order_.size();
+    active_grid_.select(grid_, active_);
     const std::size_t old_discs = discs_.size();
     for (std::size_t d = 0; d < old_discs; ++d) block_by_new_obstacles(d);
     build_discs();
@@ -708,9 +736,12 @@ class ShortestPathSolver {
     if (disc.fully_blocked) return;
     std::vector<std::uint32_t>& near = cluster_near_;
     near.clear();
-    for_each_near(disc, [&](std::uint32_t k) {
-      if (new_this_round(k)) near.push_back(k);
-    });
+    for_each_near(
+        disc,
+        [&](std::uint32_t k) {
+          if (new_this_round(k)) near.push_back(k);
+        },
+        true);
     if (near.empty()) return;
     if (disc.radius == 0) {
       for (const std::uint32_t k : near)
@@ -819,10 +850,12 @@ class ShortestPathSolver {
 
   // The parts of the disc's circle inside other active inflated obstacles.
   void find_blocked_arcs(Disc& disc) {
-    for_each_near(disc, [&](std::uint32_t k) {
-      if (active_[k] && !disc.fully_blocked)
-        disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
-    });
+    for_each_near(
+        disc,
+        [&](std::uint32_t k) {
+          if (!disc.fully_blocked) disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
+        },
+        true);
     index_blocked(disc);
   }
 
@@ -852,11 +885,11 @@ class ShortestPathSolver {
   }
 
   template <class Visit>
-  void for_each_near(const Disc& disc, Visit&& visit) {
+  void for_each_near(const Disc& disc, Visit&& visit, bool active_only = false) {
     Box reach;
     reach.include(disc.center);
     reach = reach.padded(disc.radius);
-    grid_.for_each_in_box(reach, [&](std::uint32_t k) {
+    (active_only ? active_grid_ : grid_).for_each_in_box(reach, [&](std::uint32_t k) {
       if (k != disc.obstacle) visit(k);
     });
   }
@@ -1336,7 +1369,8 @@ class ShortestPathSolver {
   const std::vector<InflatedObstacle> obstacles_;
   const double tolerance_;
   const double margin_;
-  ObstacleGrid grid_;
+  ObstacleGrid grid_;         // every obstacle
+  ObstacleGrid active_grid_;  // the active ones, from the start of each round
   std::vector<Disc> discs_;
   SearchArrays& arrays_;
   std::vector<Node>& nodes_;
