@@ -282,7 +282,8 @@ class AutoPlanner {
   double model_protrusion() const;
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
   LegOutcome trace_leg(const Leg& leg, bool weak) const;
-  Leg make_leg(const std::vector<Vec2d>& route, double detour) const;
+  Leg make_leg(const std::vector<Vec2d>& route, double detour,
+               std::size_t most_obstacles = std::numeric_limits<std::size_t>::max()) const;
   std::vector<double> choose_repulsions(const Leg& leg, bool weak) const;
   void fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
                       const std::vector<double>& gap, const std::vector<double>& sign,
@@ -308,8 +309,11 @@ void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanSta
 }
 
 // The leg from route.front() to route.back() in its frame, with the models it needs.
-// `detour`: the longest curve accepted, as a multiple of the route's length.
-Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const {
+// `detour`: the longest curve accepted, as a multiple of the route's length. A leg
+// found to have more than `most_obstacles` is returned as soon as that is known,
+// unfinished (it is to be split, not traced).
+Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
+                          std::size_t most_obstacles) const {
   Leg leg(route.front(), route.back());
   const LegFrame& frame = leg.frame;
   const int eta = params_.resolved_eta();
@@ -344,6 +348,7 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour) const 
     o.sin_psi = std::sin(o.psi);
     o.eta = eta;
     obs.push_back(o);
+    if (obs.size() > most_obstacles) return leg;
   }
   // Route samples at most 0.02 apart, for the obstacles that are not circles:
   // for a wall, the route point nearest to its centre is not the one nearest to it.
@@ -818,8 +823,9 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       traced.status = TrackStatus::collision;
       return false;
     };
-    const Leg model = make_leg(leg.route, detour);
     const bool splittable = leg.depth < kMaxDepth && !straight;
+    const Leg model = make_leg(
+        leg.route, detour, splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());
     if (splittable && model.obstacles.size() > kMaxLegObstacles) {
       split(leg);
       continue;
