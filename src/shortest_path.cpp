@@ -283,6 +283,9 @@ struct Disc {
   bool fully_blocked = false;
   // [begin, begin + span) angle ranges of the circle inside other obstacles.
   std::vector<std::pair<double, double>> blocked;
+  // The active obstacles that reach into the circle: a tangent segment from it is
+  // most often blocked by one of them, tested first.
+  std::vector<std::uint32_t> neighbours;
   // The same ranges shrunk by an angular slack, as end directions (none for a range
   // narrower than twice the slack): a tangent point inside one is a dead end, both
   // its arcs crossing the range, and is not made. One outside them all may still lie
@@ -753,8 +756,7 @@ class ShortestPathSolver {
         }
       return;
     }
-    for (const std::uint32_t k : near)
-      if (!disc.fully_blocked) disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
+    for (const std::uint32_t k : near) add_blocker(disc, k);
     index_blocked(disc);
     disc.arcs_stale = true;
     for (const std::uint32_t n : on_disc_[d]) {
@@ -851,12 +853,16 @@ class ShortestPathSolver {
   // The parts of the disc's circle inside other active inflated obstacles.
   void find_blocked_arcs(Disc& disc) {
     for_each_near(
-        disc,
-        [&](std::uint32_t k) {
-          if (!disc.fully_blocked) disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
-        },
-        true);
+        disc, [&](std::uint32_t k) { add_blocker(disc, k); }, true);
     index_blocked(disc);
+  }
+
+  // The disc's ranges inside active obstacle k, if it reaches into the circle.
+  void add_blocker(Disc& disc, std::uint32_t k) {
+    if (disc.fully_blocked) return;
+    const std::size_t before = disc.blocked.size();
+    disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
+    if (disc.blocked.size() > before) disc.neighbours.push_back(k);
   }
 
   // Disc::deep_blocked for the ranges not yet in it. The slack, 1e-6 rad plus the
@@ -997,6 +1003,20 @@ class ShortestPathSolver {
     return !segment_is_blocked(a, b, tolerance_);
   }
 
+  // The same for a common tangent of discs a and b, tried first against the obstacles
+  // that reach into them: near its ends, where most blocked tangents are blocked
+  // (181-200-circle maps: route 0.40 -> 0.38 ms).
+  bool tangent_is_free_now(Vec2d p, Vec2d q, const Disc& a, const Disc& b) {
+    const SegmentProbe probe(p, q);
+    for (const Disc* disc : {&a, &b})
+      for (const std::uint32_t k : disc->neighbours)
+        if (segment_enters(probe, k, tolerance_)) {
+          ++segments_checked_;
+          return false;
+        }
+    return segment_is_free_now(p, q);
+  }
+
   // Adds the segment between nodes a and b, which segment_is_free_now() accepted.
   void add_segment(std::uint32_t a, std::uint32_t b) {
     Edge e;
@@ -1073,9 +1093,11 @@ class ShortestPathSolver {
       for (const double side : {-1.0, 1.0}) {
         const Vec2d normal = (u * along) + (v * (side * across));
         const Vec2d normal_b = normal * b_side;
-        if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
-            segment_is_free_now(a.center + (normal * a.radius), b.center + (normal_b * b.radius)))
-          add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+        if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b)) {
+          const Vec2d p = a.center + (normal * a.radius), q = b.center + (normal_b * b.radius);
+          if (tangent_is_free_now(p, q, a, b))
+            add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+        }
         if (across == 0) break;
       }
     }
