@@ -583,6 +583,9 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
     }
   }
   LegOutcome out;
+  // Most legs take 30-60 points: room for that many, and more as needed.
+  out.path.reserve(64);
+  out.lambda.reserve(64);
   SphereTracker<double> tracker(system, to, ws);
   out.path.push_back(leg.a);
   out.lambda.push_back(0);
@@ -746,6 +749,7 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
     const Vec2d c1 = a + arrive * (chord / 3), c2 = b - ahead_direction * (chord / 3);
     const int pieces = std::clamp(static_cast<int>(std::ceil(2 * arm / spacing)), 4, 64);
     std::vector<Vec2d> curve;
+    curve.reserve(static_cast<std::size_t>(pieces) + 1);
     for (int k = 0; k <= pieces; ++k) {
       const double t = static_cast<double>(k) / pieces, u = 1 - t;
       curve.push_back(a * (u * u * u) + c1 * (3 * u * u * t) + c2 * (3 * u * t * t) +
@@ -764,8 +768,12 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
       before.path.push_back(curve[k]);
       before.lambda.push_back(lambda_a + (1 - lambda_a) * static_cast<double>(k) / middle);
     }
-    std::vector<Vec2d> rest(curve.begin() + static_cast<long>(middle), curve.end());
+    const std::size_t rest_size = curve.size() - middle + after.path.size() - ahead_index - 1;
+    std::vector<Vec2d> rest;
+    rest.reserve(rest_size);
+    rest.insert(rest.end(), curve.begin() + static_cast<long>(middle), curve.end());
     std::vector<double> rest_lambda;
+    rest_lambda.reserve(rest_size);
     for (std::size_t k = middle; k < curve.size(); ++k)
       rest_lambda.push_back(lambda_b * static_cast<double>(k - middle) /
                             static_cast<double>(curve.size() - 1 - middle));

@@ -18,20 +18,34 @@ const char* to_string(PlannerMode mode) {
 
 namespace {
 
-void require_finite(double v, const std::string& field) {
-  if (!std::isfinite(v)) throw InvalidInput(field, "must be a finite number");
+// The checks take the field's name as text or as a function that makes it: a valid
+// map of many obstacles then builds no strings (it did 800 per plan of 200 circles).
+std::string name_of(const char* name) {
+  return name;
 }
-void require_finite(Vec2d v, const std::string& field) {
-  require_finite(v.x, field + "[0]");
-  require_finite(v.y, field + "[1]");
-}
-void require_positive(double v, const std::string& field) {
-  require_finite(v, field);
-  if (!(v > 0)) throw InvalidInput(field, "must be > 0 (got " + std::to_string(v) + ")");
+template <class MakeName>
+std::string name_of(const MakeName& make_name) {
+  return make_name();
 }
 
-std::string obstacle_field(std::size_t i) {
-  return "obstacles[" + std::to_string(i) + "]";
+template <class Name>
+void require_finite(double v, const Name& field) {
+  if (!std::isfinite(v)) throw InvalidInput(name_of(field), "must be a finite number");
+}
+template <class Name>
+void require_finite(Vec2d v, const Name& field) {
+  if (!std::isfinite(v.x)) throw InvalidInput(name_of(field) + "[0]", "must be a finite number");
+  if (!std::isfinite(v.y)) throw InvalidInput(name_of(field) + "[1]", "must be a finite number");
+}
+template <class Name>
+void require_positive(double v, const Name& field) {
+  require_finite(v, field);
+  if (!(v > 0)) throw InvalidInput(name_of(field), "must be > 0 (got " + std::to_string(v) + ")");
+}
+
+// The name of a field of obstacle i: obstacles[i].part.
+auto obstacle_field(std::size_t i, const char* part) {
+  return [i, part] { return "obstacles[" + std::to_string(i) + "]." + part; };
 }
 
 void check_point_free(const Problem& p, Vec2d q, const std::string& field) {
@@ -64,52 +78,50 @@ void validate(const Problem& p, const PlannerParameters& k) {
   }
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
-    const std::string f = obstacle_field(i);
-    require_finite(o.center, f + ".center");
+    require_finite(o.center, obstacle_field(i, "center"));
     if (o.shape == ObstacleShape::circle) {
-      require_positive(o.radius, f + ".radius");
+      require_positive(o.radius, obstacle_field(i, "radius"));
     } else {
-      require_positive(o.size.x, f + ".size[0]");
-      require_positive(o.size.y, f + ".size[1]");
-      require_finite(o.angle_deg, f + ".angle_deg");
+      require_positive(o.size.x, obstacle_field(i, "size[0]"));
+      require_positive(o.size.y, obstacle_field(i, "size[1]"));
+      require_finite(o.angle_deg, obstacle_field(i, "angle_deg"));
     }
-    if (o.repulsion) require_finite(*o.repulsion, f + ".repulsion");
+    if (o.repulsion) require_finite(*o.repulsion, obstacle_field(i, "repulsion"));
   }
   if (p.start.x == p.goal.x && p.start.y == p.goal.y)
     throw InvalidInput("goal", "equals the start");
   check_point_free(p, p.start, "start");
   check_point_free(p, p.goal, "goal");
 
-  const std::string pl = "planner.";
-  require_finite(k.m1, pl + "m1");
-  require_finite(k.m2, pl + "m2");
+  require_finite(k.m1, "planner.m1");
+  require_finite(k.m2, "planner.m2");
   if (k.m1 == k.m2)
-    throw InvalidInput(pl + "m2", "must differ from m1 (the lines must cross only at the goal)");
+    throw InvalidInput("planner.m2", "must differ from m1 (the lines must cross only at the goal)");
   // eq. 30 divides by b + m1 (a - x0) - y0: the start must not lie on L1.
   const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
   if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
                              (std::fabs(p.goal.x - p.start.x) + std::fabs(p.goal.y - p.start.y))))
-    throw InvalidInput(pl + "m1",
+    throw InvalidInput("planner.m1",
                        "puts the start on the line L1 through the goal (eq. 30 undefined)");
-  require_positive(k.r0, pl + "r0");
-  require_finite(k.delta, pl + "delta");
+  require_positive(k.r0, "planner.r0");
+  require_finite(k.delta, "planner.delta");
   if (k.delta < 1)
-    throw InvalidInput(pl + "delta", "must be >= 1 (eq. 37 keeps r in [r0, delta r0])");
-  require_positive(k.tolerance, pl + "tolerance");
-  if (k.max_newton < 1) throw InvalidInput(pl + "max_newton", "must be >= 1");
-  require_finite(k.rotation_deg, pl + "rotation_deg");
+    throw InvalidInput("planner.delta", "must be >= 1 (eq. 37 keeps r in [r0, delta r0])");
+  require_positive(k.tolerance, "planner.tolerance");
+  if (k.max_newton < 1) throw InvalidInput("planner.max_newton", "must be >= 1");
+  require_finite(k.rotation_deg, "planner.rotation_deg");
   if (!(k.rotation_deg > 0 && k.rotation_deg < 180))
-    throw InvalidInput(pl + "rotation_deg", "must be in (0, 180)");
+    throw InvalidInput("planner.rotation_deg", "must be in (0, 180)");
   if (k.eta < 0 || k.eta > 32)
-    throw InvalidInput(pl + "eta", "must be an integer in [1, 32], or 0 for the mode's default");
-  if (k.max_steps < 1) throw InvalidInput(pl + "max_steps", "must be >= 1");
-  require_finite(k.reversal_angle_deg, pl + "reversal_angle_deg");
+    throw InvalidInput("planner.eta", "must be an integer in [1, 32], or 0 for the mode's default");
+  if (k.max_steps < 1) throw InvalidInput("planner.max_steps", "must be >= 1");
+  require_finite(k.reversal_angle_deg, "planner.reversal_angle_deg");
   if (!(k.reversal_angle_deg > 0 && k.reversal_angle_deg < 180))
-    throw InvalidInput(pl + "reversal_angle_deg", "must be in (0, 180)");
-  require_finite(k.clearance, pl + "clearance");
-  if (!(k.clearance > 0)) throw InvalidInput(pl + "clearance", "must be > 0");
-  require_finite(k.workspace_margin, pl + "workspace_margin");
-  if (k.workspace_margin < 0) throw InvalidInput(pl + "workspace_margin", "must be >= 0");
+    throw InvalidInput("planner.reversal_angle_deg", "must be in (0, 180)");
+  require_finite(k.clearance, "planner.clearance");
+  if (!(k.clearance > 0)) throw InvalidInput("planner.clearance", "must be > 0");
+  require_finite(k.workspace_margin, "planner.workspace_margin");
+  if (k.workspace_margin < 0) throw InvalidInput("planner.workspace_margin", "must be >= 0");
 }
 
 }  // namespace homotopath

@@ -374,6 +374,10 @@ struct SearchArrays {
   std::vector<std::uint32_t> via_edge, via_state;  // of each search state
   std::vector<char> settled;
   std::vector<OpenEntry> open;
+  // Lists of each disc and each hub: they stay (emptied, with their capacity) from call
+  // to call, so that a call fills them without allocating; only the first `used` count.
+  std::vector<std::vector<std::uint32_t>> on_disc, hub_segments;
+  std::vector<std::vector<std::pair<double, std::uint32_t>>> disc_order;
 
   void clear() {
     nodes.clear();
@@ -383,6 +387,9 @@ struct SearchArrays {
     via_state.clear();
     settled.clear();
     open.clear();
+    for (auto& list : on_disc) list.clear();
+    for (auto& list : hub_segments) list.clear();
+    for (auto& list : disc_order) list.clear();
   }
   // Above this many nodes the arrays are returned to the system after the call.
   static constexpr std::size_t kKeptNodes = std::size_t{1} << 18;
@@ -462,6 +469,9 @@ class ShortestPathSolver {
         via_state_(arrays_.via_state),
         settled_(arrays_.settled),
         open_(arrays_.open),
+        on_disc_(arrays_.on_disc),
+        disc_order_(arrays_.disc_order),
+        hub_segments_(arrays_.hub_segments),
         active_(obstacles_.size(), 0),
         round_of_(obstacles_.size(), 0) {}
 
@@ -836,8 +846,8 @@ class ShortestPathSolver {
         discs_.push_back(d);
       }
     }
-    on_disc_.resize(discs_.size());
-    disc_order_.resize(discs_.size());
+    if (on_disc_.size() < discs_.size()) on_disc_.resize(discs_.size());
+    if (disc_order_.size() < discs_.size()) disc_order_.resize(discs_.size());
     for (std::size_t i = first; i < discs_.size(); ++i) {
       Disc& d = discs_[i];
       if (d.radius > 0) {
@@ -957,8 +967,8 @@ class ShortestPathSolver {
     Node node;
     node.position = position;
     node.disc = disc;
-    node.hub = static_cast<std::int32_t>(hub_segments_.size());
-    hub_segments_.emplace_back();
+    node.hub = static_cast<std::int32_t>(hubs_++);
+    if (hub_segments_.size() < hubs_) hub_segments_.emplace_back();
     return add_node(node);
   }
 
@@ -1337,7 +1347,7 @@ class ShortestPathSolver {
     std::size_t pieces = static_cast<std::size_t>(
         std::ceil(std::fabs(turn) * std::max(per_radian, 1 / kMaxPieceAngle)));
     pieces = std::max<std::size_t>(pieces, 1);
-    std::vector<Vec2d> polygon;
+    std::vector<Vec2d>& polygon = polygon_;
     for (int attempt = 0; attempt <= kMaxArcRefinements; ++attempt, pieces *= 2) {
       const double piece = turn / static_cast<double>(pieces);
       const double corner_radius = (disc.radius + margin_) / std::cos(piece / 2);
@@ -1403,12 +1413,14 @@ class ShortestPathSolver {
   std::vector<char>& settled_;
   std::vector<OpenEntry>& open_;
   std::vector<std::uint32_t> incident_;
-  std::vector<std::vector<std::uint32_t>> on_disc_;  // tangent nodes of each disc
+  std::vector<std::vector<std::uint32_t>>& on_disc_;  // tangent nodes of each disc
   // Each disc's live tangent nodes, ccw from its arc's beginning: (angle along, node).
-  std::vector<std::vector<std::pair<double, std::uint32_t>>> disc_order_;
+  std::vector<std::vector<std::pair<double, std::uint32_t>>>& disc_order_;
   std::vector<std::pair<double, std::uint32_t>> merged_;
-  std::vector<std::vector<std::uint32_t>> hub_segments_;  // segments of each hub
+  std::vector<std::vector<std::uint32_t>>& hub_segments_;  // segments of each hub
+  std::size_t hubs_ = 0;
   std::vector<double> cuts_;
+  std::vector<Vec2d> polygon_;  // append_arc()'s
   std::vector<char> active_;
   std::vector<std::uint32_t> round_of_;          // of each active obstacle: when it joined
   std::vector<std::uint32_t> activation_order_;  // active obstacles, by round
