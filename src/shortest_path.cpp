@@ -44,11 +44,14 @@ constexpr std::size_t kDirectRechecks = 24;
 // Rounds that add only the obstacles that block the path, or their clusters when those
 // are small; later rounds add every blocker's cluster.
 constexpr std::size_t kPlainRounds = 2;
-// A cluster of at most this many overlapping obstacles joins with its blocker from the
-// first round: a path must go round all of it. Big clusters wait (in dense fields most of
-// a cluster is far from the path). 16, against none: paper-random's mean search time
-// 0.31 -> 0.25 ms, its 181-200-circle maps' median 1.02 -> 0.74 ms and max 2.16 ->
-// 1.56 ms; mixed's mean 0.069 -> 0.091 ms. 4 and 8 did less for paper-random's mean and max.
+// A cluster of overlapping obstacles that brings at most this many discs to the graph
+// (a circle one, a rectangle its four corners) joins with its blocker from the first
+// round: a path must go round all of it. Big clusters wait (in dense fields most of a
+// cluster is far from the path). 16 circles, against none: paper-random's mean search
+// time 0.31 -> 0.25 ms, its 181-200-circle maps' median 1.02 -> 0.74 ms and max 2.16 ->
+// 1.56 ms; 4 and 8 did less for paper-random's mean and max. Counting a rectangle as
+// four (it was one): the rooms' route 0.039 -> 0.011 ms, mixed 0.031 -> 0.026 ms
+// (medians; suite and held-out maps), the circle suites unchanged.
 constexpr std::size_t kSmallCluster = 16;
 
 double distance_between(Vec2d a, Vec2d b) {
@@ -639,20 +642,27 @@ class ShortestPathSolver {
     }
   }
 
-  // Whether the inactive obstacles that overlap obstacle k, transitively, are at most
-  // kSmallCluster (then cluster_members_ lists them, k first).
+  // Whether the inactive obstacles that overlap obstacle k, transitively, bring at most
+  // kSmallCluster discs (then cluster_members_ lists them, k first).
   bool small_cluster(std::uint32_t first) {
     if (active_[first]) return false;
     cluster_members_.assign(1, first);
+    std::size_t discs = discs_of(first);
     for (std::size_t i = 0; i < cluster_members_.size(); ++i)
       for (const std::uint32_t j : inactive_overlapping(cluster_members_[i])) {
         if (std::find(cluster_members_.begin(), cluster_members_.end(), j) !=
             cluster_members_.end())
           continue;
         cluster_members_.push_back(j);
-        if (cluster_members_.size() > kSmallCluster) return false;
+        discs += discs_of(j);
+        if (discs > kSmallCluster) return false;
       }
     return true;
+  }
+
+  // The discs obstacle k brings to the graph: a circle one, a rectangle its four corners.
+  std::size_t discs_of(std::uint32_t k) const {
+    return obstacles_[k].shape->shape == ObstacleShape::circle ? 1 : 4;
   }
 
   // The inactive obstacles whose inflated shapes overlap obstacle k's (cluster_near_).
