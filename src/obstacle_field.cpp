@@ -63,26 +63,41 @@ struct ScaledPowers {
 
 // The normalised form R = S^(1/eta) - 1 with S = (u/alpha)^(2 eta) + (v/beta)^(2 eta):
 // the same super-ellipse R = 0, but R grows like a squared distance far away, as
-// a circle's C does, instead of like distance^(2 eta).
-template <class T>
+// a circle's C does, instead of like distance^(2 eta). Eta > 0 fixes eta at compile
+// time (auto mode's 8: the powers and roots unrolled; with clearance()'s, plans in
+// rooms 0.274 -> 0.264 ms, corridors 1.50 -> 1.44 ms); the operations and so the
+// results are those of the run-time loop (Eta == 0).
+template <class T, int Eta>
 inline void normalised_super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin,
-                                           std::size_t n, int eta, T x, T y, T* term, T* gx,
-                                           T* gy) {
+                                           std::size_t n, int eta, T x, T y, T* __restrict term,
+                                           T* __restrict gx, T* __restrict gy) {
+  const int k_eta = Eta > 0 ? Eta : eta;
+  const T* __restrict ex = e.cx + begin;
+  const T* __restrict ey = e.cy + begin;
+  const T* __restrict ec = e.cos_psi + begin;
+  const T* __restrict es = e.sin_psi + begin;
+  const T* __restrict ea = e.inv_alpha + begin;
+  const T* __restrict eb = e.inv_beta + begin;
+  const T* __restrict ep = e.repulsion + begin;
+#pragma omp simd
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = begin + k;
-    const ScaledPowers<T> q(e, i, eta, x, y);
-    const T sum = q.u_even + q.v_even;
-    const T root = nth_root(sum, eta);
+    const T dx = x - ex[k];
+    const T dy = y - ey[k];
+    T u_odd, u_even, v_odd, v_even;
+    odd_even_powers((dx * ec[k] + dy * es[k]) * ea[k], k_eta, u_odd, u_even);
+    odd_even_powers((-dx * es[k] + dy * ec[k]) * eb[k], k_eta, v_odd, v_even);
+    const T sum = u_even + v_even;
+    const T root = nth_root(sum, k_eta);
     const T inv = T(1) / (root - T(1));
-    const T t = e.repulsion[i] * inv;
+    const T t = ep[k] * inv;
     // dR/du = (1/eta) S^(1/eta - 1) dS/du with dS/du = 2 eta u^(2 eta - 1) / alpha.
     const T factor = sum > T(0) ? T(2) * root / sum : T(0);
-    const T dr_du = factor * q.u_odd * e.inv_alpha[i];
-    const T dr_dv = factor * q.v_odd * e.inv_beta[i];
+    const T dr_du = factor * u_odd * ea[k];
+    const T dr_dv = factor * v_odd * eb[k];
     const T g = -t * inv;
     term[k] = t;
-    gx[k] = g * (dr_du * e.cos_psi[i] - dr_dv * e.sin_psi[i]);
-    gy[k] = g * (dr_du * e.sin_psi[i] + dr_dv * e.cos_psi[i]);
+    gx[k] = g * (dr_du * ec[k] - dr_dv * es[k]);
+    gy[k] = g * (dr_du * es[k] + dr_dv * ec[k]);
   }
 }
 
@@ -148,7 +163,17 @@ FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
     for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
       const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
       if (normalised_) {
-        normalised_super_ellipse_terms(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+        switch (eta_) {
+          case 4:
+            normalised_super_ellipse_terms<T, 4>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
+          case 8:
+            normalised_super_ellipse_terms<T, 8>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
+          default:
+            normalised_super_ellipse_terms<T, 0>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
+        }
       } else {
         switch (eta_) {
           case 1: super_ellipse_terms<T, 1>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
@@ -227,6 +252,17 @@ T ObstacleField<T>::clearance(T x, T y) const {
     }
     best = best_gap;
   }
+  switch (eta_) {
+    case 4: return super_ellipse_clearance<4>(x, y, best);
+    case 8: return super_ellipse_clearance<8>(x, y, best);
+    default: return super_ellipse_clearance<0>(x, y, best);
+  }
+}
+
+template <class T>
+template <int Eta>
+T ObstacleField<T>::super_ellipse_clearance(T x, T y, T best) const {
+  const int eta = Eta > 0 ? Eta : eta_;
   const SuperEllipseBuffer<T>& e = ellipses_;
   for (std::size_t i = 0; i < ellipse_count_; ++i) {
     const T dx = x - e.cx[i];
@@ -238,8 +274,8 @@ T ObstacleField<T>::clearance(T x, T y) const {
     // Inside the box the distance to the super-ellipse itself is still positive:
     // N = S^(1/(2 eta)) is a 2eta-norm of (u/alpha, v/beta), 1/min(alpha, beta)-
     // Lipschitz, and N = 1 on the boundary, so the distance is >= (N - 1) min(alpha, beta).
-    const ScaledPowers<T> q(e, i, eta_, x, y);
-    const T n = nth_root(q.u_even + q.v_even, 2 * eta_);
+    const ScaledPowers<T> q(e, i, eta, x, y);
+    const T n = nth_root(q.u_even + q.v_even, 2 * eta);
     const T a = T(1) / e.inv_alpha[i], b = T(1) / e.inv_beta[i];
     const T lipschitz_bound = (n - T(1)) * (a < b ? a : b);
     if (lipschitz_bound > d) d = lipschitz_bound;

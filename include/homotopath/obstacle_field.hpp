@@ -94,6 +94,10 @@ class ObstacleField {
   const SuperEllipseBuffer<T>& super_ellipses() const { return ellipses_; }
 
  private:
+  // clearance() for the super-ellipses, below `best`; Eta > 0 fixes eta at compile time.
+  template <int Eta>
+  T super_ellipse_clearance(T x, T y, T best) const;
+
   CircleBuffer<T> circles_;
   SuperEllipseBuffer<T> ellipses_;
   std::size_t circle_count_ = 0;
