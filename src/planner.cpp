@@ -92,7 +92,11 @@ Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
   double m = std::max(margin_through(A, b, A, B, eta), margin_through(a, B, A, B, eta));
   for (int j = 0; j < kTangents; ++j) {
     const double t = (j + 0.5) * step;
-    m = std::max(m, margin_through(a + reach * std::cos(t), b + reach * std::sin(t), A, B, eta));
+    const double p = a + reach * std::cos(t), q = b + reach * std::sin(t);
+    // A vertex already inside the super-ellipse of margin m has its root below m (g
+    // decreases), and Newton's from below cannot exceed it: no need to solve.
+    if (power(p / (A + m), 2 * eta) + power(q / (B + m), 2 * eta) - 1 <= 0) continue;
+    m = std::max(m, margin_through(p, q, A, B, eta));
   }
   // Newton stops just below each root: a relative nudge puts every vertex inside.
   m = m * (1 + 1e-9) + 1e-12 * (A + B);
