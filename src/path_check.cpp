@@ -82,19 +82,38 @@ double segment_box_distance(Vec2d a, Vec2d b, double hw, double hh) {
   return best;
 }
 
-// An obstacle's centre and the radius of a circle about it that holds it.
+// An obstacle's centre, the radius of a circle about it that holds it, and its
+// axis-aligned bounding box (which holds a long wall far more tightly).
 struct ObstacleReach {
   Vec2d center;
   double reach;
+  Vec2d lo, hi;
   explicit ObstacleReach(const Obstacle& o)
-      : center(o.center), reach(o.shape == ObstacleShape::circle ? o.radius : norm(o.size) / 2) {}
-  // Whether no point of the box [lo, hi] is nearer to the obstacle than `distance`
-  // (squared distances: this runs for every obstacle and group of segments).
+      : center(o.center), reach(o.shape == ObstacleShape::circle ? o.radius : norm(o.size) / 2) {
+    Vec2d half{reach, reach};
+    if (o.shape == ObstacleShape::rectangle) {
+      const double psi = o.angle_deg * kPi / 180, c = std::fabs(std::cos(psi)),
+                   s = std::fabs(std::sin(psi));
+      // A rounding margin: the box must hold the rectangle, not cut its corners.
+      half =
+          Vec2d{(c * o.size.x + s * o.size.y) / 2, (s * o.size.x + c * o.size.y) / 2} * (1 + 1e-12);
+    }
+    lo = center - half;
+    hi = center + half;
+  }
+  // Whether no point of the box is nearer to the obstacle than `distance` (squared
+  // distances: this runs for every obstacle and group of segments).
   bool box_at_least(const std::pair<Vec2d, Vec2d>& box, double distance) const {
     const double dx = std::max({box.first.x - center.x, 0.0, center.x - box.second.x});
     const double dy = std::max({box.first.y - center.y, 0.0, center.y - box.second.y});
     const double needed = distance + reach;
-    return needed <= 0 || dx * dx + dy * dy >= needed * needed;
+    if (needed <= 0 || dx * dx + dy * dy >= needed * needed) return true;
+    // Apart from the bounding box by g > 0: every point is outside, at g or more
+    // (touching it, g = 0, says nothing: a point may be inside).
+    const double gx = std::max({box.first.x - hi.x, 0.0, lo.x - box.second.x});
+    const double gy = std::max({box.first.y - hi.y, 0.0, lo.y - box.second.y});
+    const double g2 = gx * gx + gy * gy;
+    return g2 > 0 && (distance <= 0 || g2 >= distance * distance);
   }
 };
 
