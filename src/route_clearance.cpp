@@ -31,28 +31,111 @@ double reach(const Obstacle& o) {
   return o.shape == ObstacleShape::circle ? o.radius : 0.5 * std::hypot(o.size.x, o.size.y);
 }
 
+// The obstacles in bins of a uniform grid by the boxes of their holding circles, for
+// "which obstacles may be near this box" without a scan of the whole map.
+class ObstacleBins {
+ public:
+  explicit ObstacleBins(const Problem& problem) {
+    const std::size_t n = problem.obstacles.size();
+    if (n == 0) return;
+    lo_ = hi_ = problem.obstacles.front().center;
+    for (const Obstacle& o : problem.obstacles) {
+      const double r = reach(o);
+      lo_ = {std::min(lo_.x, o.center.x - r), std::min(lo_.y, o.center.y - r)};
+      hi_ = {std::max(hi_.x, o.center.x + r), std::max(hi_.y, o.center.y + r)};
+    }
+    // About one obstacle per bin.
+    const double w = hi_.x - lo_.x, h = hi_.y - lo_.y;
+    size_ =
+        std::max({std::sqrt(w * h / static_cast<double>(n)), w / kMaxBins, h / kMaxBins, 1e-300});
+    columns_ = std::clamp(static_cast<int>(std::ceil(w / size_)), 1, kMaxBins);
+    rows_ = std::clamp(static_cast<int>(std::ceil(h / size_)), 1, kMaxBins);
+    begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    std::vector<std::size_t> fill;
+    for (int pass = 0; pass < 2; ++pass) {  // count, then fill
+      if (pass == 1) {
+        for (std::size_t c = 1; c < begin_.size(); ++c) begin_[c] += begin_[c - 1];
+        items_.resize(begin_.back());
+        fill.assign(begin_.begin(), begin_.end() - 1);
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        const Obstacle& o = problem.obstacles[k];
+        const double r = reach(o);
+        for (int y = row(o.center.y - r); y <= row(o.center.y + r); ++y)
+          for (int x = column(o.center.x - r); x <= column(o.center.x + r); ++x) {
+            const std::size_t c = bin_index(x, y);
+            if (pass == 0)
+              ++begin_[c + 1];
+            else
+              items_[fill[c]++] = k;
+          }
+      }
+    }
+    seen_.assign(n, 0);
+  }
+
+  // Calls visit(k) once for each obstacle whose holding circle's box meets [lo, hi].
+  template <class Visit>
+  void in_box(Vec2d lo, Vec2d hi, Visit&& visit) {
+    if (items_.empty()) return;
+    ++stamp_;
+    for (int y = row(lo.y); y <= row(hi.y); ++y)
+      for (int x = column(lo.x); x <= column(hi.x); ++x) {
+        const std::size_t c = bin_index(x, y);
+        for (std::size_t i = begin_[c]; i < begin_[c + 1]; ++i) {
+          const std::size_t k = items_[i];
+          if (seen_[k] == stamp_) continue;
+          seen_[k] = stamp_;
+          visit(k);
+        }
+      }
+  }
+
+ private:
+  static constexpr int kMaxBins = 512;  // per side
+  int column(double x) const { return bin((x - lo_.x) / size_, columns_); }
+  int row(double y) const { return bin((y - lo_.y) / size_, rows_); }
+  static int bin(double t, int count) {
+    return static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(count - 1)));
+  }
+  std::size_t bin_index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(columns_) +
+           static_cast<std::size_t>(x);
+  }
+
+  Vec2d lo_{}, hi_{};
+  double size_ = 1;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::size_t> begin_, items_;
+  std::vector<unsigned> seen_;
+  unsigned stamp_ = 0;
+};
+
 // The obstacles that may come within `radius` of the robot at points near an anchor:
-// one scan of the map serves every point within `slack` of the anchor (the route's
-// points are close together).
+// one query of the bins serves every point within `slack` of the anchor (the route's
+// points are close together). The lists' order is the bins', not the indices': their
+// users take minima and any-of, which do not depend on it.
 class NearbyObstacles {
  public:
-  NearbyObstacles(const Problem& problem, double radius, double slack)
-      : problem_(problem), radius_(radius), slack_(slack) {}
+  NearbyObstacles(const Problem& problem, ObstacleBins& bins, double radius, double slack)
+      : problem_(problem), bins_(bins), radius_(radius), slack_(slack) {}
 
   // A superset of the obstacles within `radius` of the robot at p.
   const std::vector<std::size_t>& around(Vec2d p) {
     if (!scanned_ || norm(p - anchor_) > slack_) rescan(p);
     return list_;
   }
-  // Those that may come within `radius` of the robot on the segment a..b, or every
-  // obstacle when the segment is longer than the slack.
+  // Those that may come within `radius` of the robot on the segment a..b: for a
+  // segment longer than the slack, those whose holding circles' boxes meet its box
+  // widened by radius + robot radius.
   const std::vector<std::size_t>& along(Vec2d a, Vec2d b) {
     if (norm(b - a) > slack_) {
-      if (all_.size() != problem_.obstacles.size()) {
-        all_.resize(problem_.obstacles.size());
-        for (std::size_t k = 0; k < all_.size(); ++k) all_[k] = k;
-      }
-      return all_;
+      const double pad = radius_ + problem_.robot_radius;
+      segment_list_.clear();
+      bins_.in_box({std::min(a.x, b.x) - pad, std::min(a.y, b.y) - pad},
+                   {std::max(a.x, b.x) + pad, std::max(a.y, b.y) + pad},
+                   [&](std::size_t k) { segment_list_.push_back(k); });
+      return segment_list_;
     }
     if (!scanned_ || std::max(norm(a - anchor_), norm(b - anchor_)) > slack_) rescan(a);
     return list_;
@@ -66,17 +149,19 @@ class NearbyObstacles {
     scanned_ = true;
     list_.clear();
     const double within = radius_ + slack_ + problem_.robot_radius;
-    for (std::size_t k = 0; k < problem_.obstacles.size(); ++k) {
-      const Obstacle& o = problem_.obstacles[k];
-      if (norm(o.center - anchor) - reach(o) < within) list_.push_back(k);
-    }
+    bins_.in_box(anchor - Vec2d{within, within}, anchor + Vec2d{within, within},
+                 [&](std::size_t k) {
+                   const Obstacle& o = problem_.obstacles[k];
+                   if (norm(o.center - anchor) - reach(o) < within) list_.push_back(k);
+                 });
   }
 
   const Problem& problem_;
+  ObstacleBins& bins_;
   const double radius_, slack_;
   Vec2d anchor_{};
   bool scanned_ = false;
-  std::vector<std::size_t> list_, all_;
+  std::vector<std::size_t> list_, segment_list_;
 };
 
 bool segment_is_free(const Problem& problem, const std::vector<PreparedObstacle>& obstacles,
@@ -101,7 +186,8 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
   if (route.size() < 3 || !(target > 0)) return out;
   // A point moves about `target`: obstacles farther than 3 target cannot become the
   // nearest one below `target`.
-  NearbyObstacles nearby(problem, 3 * target, target);
+  ObstacleBins bins(problem);
+  NearbyObstacles nearby(problem, bins, 3 * target, target);
   const std::vector<PreparedObstacle> prepared = prepare_obstacles(problem.obstacles);
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     Vec2d v = out[i];
@@ -130,7 +216,7 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
     out[i] = v;
   }
   // Keep the original points around any segment the moves made collide.
-  NearbyObstacles blockers(problem, 0, 4 * target);
+  NearbyObstacles blockers(problem, bins, 0, 4 * target);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
