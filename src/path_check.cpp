@@ -117,6 +117,17 @@ struct ObstacleReach {
   }
 };
 
+// Whether no point of the box is nearer to the obstacle than `distance`, by a circle
+// about its centre that holds it (for a rectangle one of radius (w + h) / 2, no root):
+// the first test for every obstacle, before any set-up.
+bool far_from_box(const Obstacle& o, const std::pair<Vec2d, Vec2d>& box, double distance) {
+  const double dx = std::max({box.first.x - o.center.x, 0.0, o.center.x - box.second.x});
+  const double dy = std::max({box.first.y - o.center.y, 0.0, o.center.y - box.second.y});
+  const double needed =
+      distance + (o.shape == ObstacleShape::circle ? o.radius : 0.5 * (o.size.x + o.size.y));
+  return needed <= 0 || dx * dx + dy * dy >= needed * needed;
+}
+
 // Segments in groups of kGroup share a bounding box (first), and the path has one too
 // (last): an obstacle that no box comes near enough to matter is skipped, most of
 // them by the path's box alone.
@@ -224,6 +235,7 @@ bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
   const std::vector<std::pair<Vec2d, Vec2d>> groups = group_boxes(path);
   const double r = problem.robot_radius;
   for (const Obstacle& o : problem.obstacles) {
+    if (far_from_box(o, groups.back(), r)) continue;
     const ObstacleReach reach(o);
     const bool clear = visit_segments(
         path, groups, o,
@@ -265,6 +277,7 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
   const std::vector<std::pair<Vec2d, Vec2d>> groups = group_boxes(path);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+    if (far_from_box(problem.obstacles[k], groups.back(), best)) continue;
     const ObstacleReach reach(problem.obstacles[k]);
     visit_segments(
         path, groups, problem.obstacles[k],
