@@ -1,7 +1,8 @@
 // homotopath-bench: EHPPM, Bug2 and OMPL's sampling planners on homotopath maps, in
 // OMPL's own harness (ompl::tools::Benchmark), as in Section VIII of the paper. Writes
 // OMPL's .log files (ompl_benchmark_statistics.py, Planner Arena), a markdown summary
-// per map and box plots of time and length per planner.
+// per map and box plots of time and length per planner. EHPPM, Bug2 and the harness's
+// fastest OMPL planner are then timed again by direct calls (time_direct_calls()).
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -138,7 +139,82 @@ struct MapSummary {
   std::string name;
   double optimum = 0;
   std::map<std::string, std::vector<Run>> runs;
+  // The same planners called directly (direct_runs), see time_direct_calls().
+  std::map<std::string, std::vector<Run>> direct_runs;
 };
+
+// The time to a usable path of a run that succeeded (EHPPM and Bug2: as returned;
+// sampling planners: plus simplification), in ms.
+double usable_ms(const std::string& planner, const Run& r) {
+  return (r.first_s + (is_ours(planner) ? 0 : r.simplify_s)) * 1e3;
+}
+
+// The median usable time of the runs that succeeded and passed the exact check.
+double median_usable_ms(const std::string& planner, const std::vector<Run>& runs) {
+  std::vector<double> t;
+  for (const Run& r : runs)
+    if (r.exact && r.checked_ok) t.push_back(usable_ms(planner, r));
+  return t.empty() ? std::nan("") : median(t);
+}
+
+// OMPL's harness times planner->solve(condition, 0.1): that starts a thread that
+// evaluates the condition (reading the process's memory use) and sleeps in 1 ms steps,
+// and solve() returns only after joining it, so a planner that takes more than the
+// thread's start-up pays up to 1 ms more than it planned. A program that calls
+// SimpleSetup::solve(seconds) pays none of it. So EHPPM, Bug2 and the fastest OMPL
+// planner of the harness run are also timed as that program would: the planner
+// cleared, then planner->solve(timedPlannerTerminationCondition(limit)), then for
+// a sampling planner the simplification, each path checked exactly.
+void time_direct_calls(MapSummary& summary, const Options& opt, og::SimpleSetup& ss,
+                       const homotopath::Problem& problem,
+                       const std::map<std::string, ob::PlannerPtr>& planners,
+                       const std::shared_ptr<ob::PathLengthOptimizationObjective>& objective,
+                       int& check_failures) {
+  std::string fastest;
+  double fastest_ms = std::numeric_limits<double>::infinity();
+  for (const auto& [name, runs] : summary.runs) {
+    const double t = median_usable_ms(name, runs);
+    if (!is_ours(name) && !is_optimising(name) && t < fastest_ms) {
+      fastest_ms = t;
+      fastest = name;
+    }
+  }
+  const ob::ProblemDefinitionPtr& pdef = ss.getProblemDefinition();
+  objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  for (const auto& [name, planner] : planners) {
+    if (!is_ours(name) && name != fastest) continue;
+    std::vector<Run>& runs = summary.direct_runs[name];
+    for (unsigned k = 0; k < opt.runs; ++k) {
+      planner->clear();
+      pdef->clearSolutionPaths();
+      Run run;
+      const Clock::time_point t0 = Clock::now();
+      planner->solve(ob::timedPlannerTerminationCondition(opt.time_limit_s));
+      run.first_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      run.run_time_s = run.first_s;
+      run.exact = pdef->hasExactSolution();
+      if (run.exact) {
+        auto& path = static_cast<og::PathGeometric&>(*pdef->getSolutionPath());
+        const bool raw_ok = homotopath::check_path(problem, homotopath::ompl::to_polyline(path)).ok;
+        bool simple_ok = true;
+        if (!is_ours(name)) {
+          const Clock::time_point t1 = Clock::now();
+          ss.simplifySolution(opt.time_limit_s);
+          run.simplify_s = std::chrono::duration<double>(Clock::now() - t1).count();
+          simple_ok =
+              homotopath::check_path(problem, homotopath::ompl::to_polyline(ss.getSolutionPath()))
+                  .ok;
+        }
+        run.checked_ok = raw_ok && simple_ok;
+        if (!run.checked_ok) {
+          ++check_failures;
+          std::cerr << "EXACT CHECK FAILED: " << summary.name << " " << name << " (direct call)\n";
+        }
+      }
+      runs.push_back(run);
+    }
+  }
+}
 
 // A map file, or "suite:NAME-NNN" for map NNN of a generated suite (suites.hpp).
 homotopath::io::MapFile load_map(const std::string& map, std::string& name) {
@@ -182,6 +258,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       });
 
   ot::Benchmark benchmark(*ss, summary.name);
+  std::map<std::string, ob::PlannerPtr> planners;
   // Our names, by planner: OMPL may rename a planner (BIT* with k-nearest is "kBITstar").
   auto labels = std::make_shared<std::map<const ob::Planner*, std::string>>();
   auto label_of = [labels](const ob::PlannerPtr& planner) { return labels->at(planner.get()); };
@@ -218,6 +295,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       throw std::invalid_argument("unknown planner " + name);
     }
     (*labels)[p.get()] = name;
+    planners[name] = p;
     benchmark.addPlanner(p);
   }
   benchmark.setPlannerSwitchEvent([objective, label_of](const ob::PlannerPtr& planner) {
@@ -291,6 +369,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
   benchmark.addExperimentParameter("optimum length", "REAL", std::to_string(summary.optimum));
   benchmark.benchmark(request);
   benchmark.saveResultsToFile((opt.output + "/" + summary.name + ".log").c_str());
+  time_direct_calls(summary, opt, *ss, problem, planners, objective, check_failures);
   return summary;
 }
 
@@ -373,6 +452,28 @@ std::string write_summary(const MapSummary& m, const Options& opt) {
        << ehppm->successes << "/" << ehppm->runs << " (target 100 %): " << (all ? "met" : "NOT met")
        << "; median length " << fmt(ratio, 4)
        << " × optimum (target ≤ 1.10): " << (ratio <= 1.10 ? "met" : "NOT met") << ".\n\n";
+  }
+  if (!m.direct_runs.empty()) {
+    md << "Direct calls (each planner cleared, then `solve()` with a plain time-limit "
+          "condition as `SimpleSetup::solve(seconds)` calls it, without the harness's "
+          "condition thread; "
+       << opt.runs << " runs):\n\n"
+       << "| planner | success | solve median / worst (ms) | usable path median (ms) |\n"
+       << "|---|---|---|---|\n";
+    for (const auto& [name, runs] : m.direct_runs) {
+      const Row r = make_row(name, runs);
+      md << "| " << name << " | " << r.successes << "/" << r.runs << " | " << fmt(median(r.first))
+         << " / " << fmt(worst(r.first)) << " | " << fmt(median(r.usable)) << " |\n";
+    }
+    const auto e = m.direct_runs.find("EHPPM");
+    for (const auto& [name, runs] : m.direct_runs) {
+      if (is_ours(name) || e == m.direct_runs.end()) continue;
+      const double speedup = median_usable_ms(name, runs) / median_usable_ms("EHPPM", e->second);
+      md << "\nDirect calls: EHPPM vs " << name << ": " << fmt(speedup) << "× "
+         << (speedup > 1 ? "faster" : "slower or equal")
+         << " (target > 1, aim 3): " << (speedup > 1 ? "met" : "NOT met") << ".\n";
+    }
+    md << "\n";
   }
   md << "![time](" << m.name << "-time.png) ![length](" << m.name << "-length.png)\n\n";
 
