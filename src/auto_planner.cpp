@@ -272,7 +272,8 @@ class AutoPlanner {
   // on crowded maps, and the fit is cubic in the obstacles. Against 64, 24 took the
   // 181-200-circle maps from 1.47 to 1.41 ms (held-out: 1.50 to 1.08 ms). Against 24,
   // 8 gave shorter paths with smaller turns on every suite, every suite's p95 time
-  // down, the same maps solved (held-out too); docs/auto-mode.md, item 10.
+  // down, the same maps solved (held-out too): docs/auto-mode.md, "Third pass on
+  // speed", item 5.
   static constexpr std::size_t kMaxLegObstacles = 8;
   // A traced point whose chord turns more than this (degrees) from the last chord is
   // tried again at half the radius (TrackerOptions::max_turn_deg).

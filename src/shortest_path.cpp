@@ -378,7 +378,8 @@ struct SearchArrays {
   std::vector<char> settled;
   std::vector<OpenEntry> open;
   // Lists of each disc and each hub: they stay (emptied, with their capacity) from call
-  // to call, so that a call fills them without allocating; only the first `used` count.
+  // to call, so that a call fills them without allocating; a call uses the first as many
+  // as it has discs and hubs.
   std::vector<std::vector<std::uint32_t>> on_disc, hub_segments;
   std::vector<std::vector<std::pair<double, std::uint32_t>>> disc_order;
 
@@ -1016,7 +1017,7 @@ class ShortestPathSolver {
   // Whether the segment is free of the active obstacles. A tangent segment is made
   // only if it is: on crowded maps most tangents between the circles near a path are
   // blocked (86 % of those checked on the 181-200-circle maps), and a blocked one would
-  // cost two nodes, places in two circles' arcs and search time (route 0.70 -> 0.49 ms
+  // cost two nodes, places in two circles' arcs and search time (route 0.70 -> 0.50 ms
   // there, though more segments are checked). Blocked stays blocked as obstacles join.
   bool segment_is_free_now(Vec2d a, Vec2d b) {
     ++segments_checked_;
