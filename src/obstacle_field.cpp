@@ -10,9 +10,14 @@ namespace homotopath {
 namespace {
 
 // p_i / R_i and the gradient of that term for super-ellipses [begin, begin + n)
-// (eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos). Eta > 0 fixes eta at
-// compile time so that the loop vectorises; Eta == 0 uses the run-time `eta`.
-template <class T, int Eta>
+// (eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos, S = (u/alpha)^(2 eta) +
+// (v/beta)^(2 eta)): R = S - 1, or with Normalised the form R = S^(1/eta) - 1, the same
+// super-ellipse R = 0 but growing like a squared distance far away, as a circle's C
+// does, instead of like distance^(2 eta). Eta > 0 fixes eta at compile time so that
+// the loop vectorises and the powers and roots unroll (auto mode's eta = 8: with
+// clearance()'s, plans in rooms 0.274 -> 0.264 ms, corridors 1.50 -> 1.44 ms); the
+// operations and so the results are those of the run-time loop (Eta == 0).
+template <class T, int Eta, bool Normalised>
 inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n,
                                 int eta, T x, T y, T* __restrict term, T* __restrict gx,
                                 T* __restrict gy) {
@@ -34,17 +39,26 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
     T u_odd, u_even, v_odd, v_even;
     odd_even_powers(su, k_eta, u_odd, u_even);
     odd_even_powers(sv, k_eta, v_odd, v_even);
-    const T inv = T(1) / (u_even + v_even - T(1));
+    const T sum = u_even + v_even;
+    // 1 / R, and dR/dS times 2 eta (dS/du = 2 eta u^(2 eta - 1) / alpha).
+    T inv, factor;
+    if constexpr (Normalised) {
+      // dR/dS = (1/eta) S^(1/eta - 1).
+      const T root = nth_root(sum, k_eta);
+      inv = T(1) / (root - T(1));
+      factor = sum > T(0) ? T(2) * root / sum : T(0);
+    } else {
+      inv = T(1) / (sum - T(1));
+      factor = two_eta;
+    }
     const T t = ep[i] * inv;
     // dR/du, dR/dv, then the chain rule through the rotation.
-    const T dr_du = two_eta * u_odd * ea[i];
-    const T dr_dv = two_eta * v_odd * eb[i];
-    const T dr_dx = dr_du * ec[i] - dr_dv * es[i];
-    const T dr_dy = dr_du * es[i] + dr_dv * ec[i];
+    const T dr_du = factor * u_odd * ea[i];
+    const T dr_dv = factor * v_odd * eb[i];
     const T g = -t * inv;
     term[i] = t;
-    gx[i] = g * dr_dx;
-    gy[i] = g * dr_dy;
+    gx[i] = g * (dr_du * ec[i] - dr_dv * es[i]);
+    gy[i] = g * (dr_du * es[i] + dr_dv * ec[i]);
   }
 }
 
@@ -60,46 +74,6 @@ struct ScaledPowers {
     odd_even_powers((-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i], eta, v_odd, v_even);
   }
 };
-
-// The normalised form R = S^(1/eta) - 1 with S = (u/alpha)^(2 eta) + (v/beta)^(2 eta):
-// the same super-ellipse R = 0, but R grows like a squared distance far away, as
-// a circle's C does, instead of like distance^(2 eta). Eta > 0 fixes eta at compile
-// time (auto mode's 8: the powers and roots unrolled; with clearance()'s, plans in
-// rooms 0.274 -> 0.264 ms, corridors 1.50 -> 1.44 ms); the operations and so the
-// results are those of the run-time loop (Eta == 0).
-template <class T, int Eta>
-inline void normalised_super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin,
-                                           std::size_t n, int eta, T x, T y, T* __restrict term,
-                                           T* __restrict gx, T* __restrict gy) {
-  const int k_eta = Eta > 0 ? Eta : eta;
-  const T* __restrict ex = e.cx + begin;
-  const T* __restrict ey = e.cy + begin;
-  const T* __restrict ec = e.cos_psi + begin;
-  const T* __restrict es = e.sin_psi + begin;
-  const T* __restrict ea = e.inv_alpha + begin;
-  const T* __restrict eb = e.inv_beta + begin;
-  const T* __restrict ep = e.repulsion + begin;
-#pragma omp simd
-  for (std::size_t k = 0; k < n; ++k) {
-    const T dx = x - ex[k];
-    const T dy = y - ey[k];
-    T u_odd, u_even, v_odd, v_even;
-    odd_even_powers((dx * ec[k] + dy * es[k]) * ea[k], k_eta, u_odd, u_even);
-    odd_even_powers((-dx * es[k] + dy * ec[k]) * eb[k], k_eta, v_odd, v_even);
-    const T sum = u_even + v_even;
-    const T root = nth_root(sum, k_eta);
-    const T inv = T(1) / (root - T(1));
-    const T t = ep[k] * inv;
-    // dR/du = (1/eta) S^(1/eta - 1) dS/du with dS/du = 2 eta u^(2 eta - 1) / alpha.
-    const T factor = sum > T(0) ? T(2) * root / sum : T(0);
-    const T dr_du = factor * u_odd * ea[k];
-    const T dr_dv = factor * v_odd * eb[k];
-    const T g = -t * inv;
-    term[k] = t;
-    gx[k] = g * (dr_du * ec[k] - dr_dv * es[k]);
-    gy[k] = g * (dr_du * es[k] + dr_dv * ec[k]);
-  }
-}
 
 }  // namespace
 
@@ -165,21 +139,29 @@ FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
       if (normalised_) {
         switch (eta_) {
           case 4:
-            normalised_super_ellipse_terms<T, 4>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            super_ellipse_terms<T, 4, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
             break;
           case 8:
-            normalised_super_ellipse_terms<T, 8>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            super_ellipse_terms<T, 8, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
             break;
           default:
-            normalised_super_ellipse_terms<T, 0>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            super_ellipse_terms<T, 0, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
             break;
         }
       } else {
         switch (eta_) {
-          case 1: super_ellipse_terms<T, 1>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
-          case 2: super_ellipse_terms<T, 2>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
-          case 3: super_ellipse_terms<T, 3>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
-          default: super_ellipse_terms<T, 0>(ellipses_, begin, n, eta_, x, y, term, gx, gy); break;
+          case 1:
+            super_ellipse_terms<T, 1, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
+          case 2:
+            super_ellipse_terms<T, 2, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
+          case 3:
+            super_ellipse_terms<T, 3, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
+          default:
+            super_ellipse_terms<T, 0, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
+            break;
         }
       }
       for (std::size_t i = 0; i < n; ++i) {
