@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "box_grid.hpp"
 #include "homotopath/path_check.hpp"
 
 namespace homotopath {
@@ -31,85 +32,19 @@ double reach(const Obstacle& o) {
   return o.shape == ObstacleShape::circle ? o.radius : 0.5 * std::hypot(o.size.x, o.size.y);
 }
 
-// The obstacles in bins of a uniform grid by the boxes of their holding circles, for
-// "which obstacles may be near this box" without a scan of the whole map.
-class ObstacleBins {
- public:
-  explicit ObstacleBins(const Problem& problem) {
-    const std::size_t n = problem.obstacles.size();
-    if (n == 0) return;
-    lo_ = hi_ = problem.obstacles.front().center;
-    for (const Obstacle& o : problem.obstacles) {
-      const double r = reach(o);
-      lo_ = {std::min(lo_.x, o.center.x - r), std::min(lo_.y, o.center.y - r)};
-      hi_ = {std::max(hi_.x, o.center.x + r), std::max(hi_.y, o.center.y + r)};
-    }
-    // About one obstacle per bin.
-    const double w = hi_.x - lo_.x, h = hi_.y - lo_.y;
-    size_ =
-        std::max({std::sqrt(w * h / static_cast<double>(n)), w / kMaxBins, h / kMaxBins, 1e-300});
-    columns_ = std::clamp(static_cast<int>(std::ceil(w / size_)), 1, kMaxBins);
-    rows_ = std::clamp(static_cast<int>(std::ceil(h / size_)), 1, kMaxBins);
-    begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
-    std::vector<std::size_t> fill;
-    for (int pass = 0; pass < 2; ++pass) {  // count, then fill
-      if (pass == 1) {
-        for (std::size_t c = 1; c < begin_.size(); ++c) begin_[c] += begin_[c - 1];
-        items_.resize(begin_.back());
-        fill.assign(begin_.begin(), begin_.end() - 1);
-      }
-      for (std::size_t k = 0; k < n; ++k) {
-        const Obstacle& o = problem.obstacles[k];
-        const double r = reach(o);
-        for (int y = row(o.center.y - r); y <= row(o.center.y + r); ++y)
-          for (int x = column(o.center.x - r); x <= column(o.center.x + r); ++x) {
-            const std::size_t c = bin_index(x, y);
-            if (pass == 0)
-              ++begin_[c + 1];
-            else
-              items_[fill[c]++] = k;
-          }
-      }
-    }
-    seen_.assign(n, 0);
+// The grid of the obstacles by the boxes of their holding circles, about one cell per
+// obstacle.
+BoxGrid holding_circle_grid(const Problem& problem) {
+  std::vector<AxisBox> boxes;
+  AxisBox extent;
+  for (const Obstacle& o : problem.obstacles) {
+    const double r = reach(o);
+    boxes.push_back({{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}});
+    extent.include(boxes.back());
   }
-
-  // Calls visit(k) once for each obstacle whose holding circle's box meets [lo, hi].
-  template <class Visit>
-  void in_box(Vec2d lo, Vec2d hi, Visit&& visit) {
-    if (items_.empty()) return;
-    ++stamp_;
-    for (int y = row(lo.y); y <= row(hi.y); ++y)
-      for (int x = column(lo.x); x <= column(hi.x); ++x) {
-        const std::size_t c = bin_index(x, y);
-        for (std::size_t i = begin_[c]; i < begin_[c + 1]; ++i) {
-          const std::size_t k = items_[i];
-          if (seen_[k] == stamp_) continue;
-          seen_[k] = stamp_;
-          visit(k);
-        }
-      }
-  }
-
- private:
-  static constexpr int kMaxBins = 512;  // per side
-  int column(double x) const { return bin((x - lo_.x) / size_, columns_); }
-  int row(double y) const { return bin((y - lo_.y) / size_, rows_); }
-  static int bin(double t, int count) {
-    return static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(count - 1)));
-  }
-  std::size_t bin_index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(columns_) +
-           static_cast<std::size_t>(x);
-  }
-
-  Vec2d lo_{}, hi_{};
-  double size_ = 1;
-  int columns_ = 1, rows_ = 1;
-  std::vector<std::size_t> begin_, items_;
-  std::vector<unsigned> seen_;
-  unsigned stamp_ = 0;
-};
+  if (boxes.empty()) extent = {{0, 0}, {1, 1}};
+  return BoxGrid(boxes, extent, 1.0, 512);
+}
 
 // The obstacles that may come within `radius` of the robot at points near an anchor:
 // one query of the bins serves every point within `slack` of the anchor (the route's
@@ -117,7 +52,7 @@ class ObstacleBins {
 // users take minima and any-of, which do not depend on it.
 class NearbyObstacles {
  public:
-  NearbyObstacles(const Problem& problem, ObstacleBins& bins, double radius, double slack)
+  NearbyObstacles(const Problem& problem, BoxGrid& bins, double radius, double slack)
       : problem_(problem), bins_(bins), radius_(radius), slack_(slack) {}
 
   // A superset of the obstacles within `radius` of the robot at p.
@@ -132,9 +67,9 @@ class NearbyObstacles {
     if (norm(b - a) > slack_) {
       const double pad = radius_ + problem_.robot_radius;
       segment_list_.clear();
-      bins_.in_box({std::min(a.x, b.x) - pad, std::min(a.y, b.y) - pad},
-                   {std::max(a.x, b.x) + pad, std::max(a.y, b.y) + pad},
-                   [&](std::size_t k) { segment_list_.push_back(k); });
+      bins_.for_each_in_box({{std::min(a.x, b.x) - pad, std::min(a.y, b.y) - pad},
+                             {std::max(a.x, b.x) + pad, std::max(a.y, b.y) + pad}},
+                            [&](std::uint32_t k) { segment_list_.push_back(k); });
       return segment_list_;
     }
     if (!scanned_ || std::max(norm(a - anchor_), norm(b - anchor_)) > slack_) rescan(a);
@@ -149,15 +84,15 @@ class NearbyObstacles {
     scanned_ = true;
     list_.clear();
     const double within = radius_ + slack_ + problem_.robot_radius;
-    bins_.in_box(anchor - Vec2d{within, within}, anchor + Vec2d{within, within},
-                 [&](std::size_t k) {
-                   const Obstacle& o = problem_.obstacles[k];
-                   if (norm(o.center - anchor) - reach(o) < within) list_.push_back(k);
-                 });
+    bins_.for_each_in_box({anchor - Vec2d{within, within}, anchor + Vec2d{within, within}},
+                          [&](std::uint32_t k) {
+                            const Obstacle& o = problem_.obstacles[k];
+                            if (norm(o.center - anchor) - reach(o) < within) list_.push_back(k);
+                          });
   }
 
   const Problem& problem_;
-  ObstacleBins& bins_;
+  BoxGrid& bins_;
   const double radius_, slack_;
   Vec2d anchor_{};
   bool scanned_ = false;
@@ -186,7 +121,7 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
   if (route.size() < 3 || !(target > 0)) return out;
   // A point moves about `target`: obstacles farther than 3 target cannot become the
   // nearest one below `target`.
-  ObstacleBins bins(problem);
+  BoxGrid bins = holding_circle_grid(problem);
   NearbyObstacles nearby(problem, bins, 3 * target, target);
   const std::vector<PreparedObstacle> prepared = prepare_obstacles(problem.obstacles);
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "box_grid.hpp"
 #include "homotopath/path_check.hpp"
 
 namespace homotopath {
@@ -71,22 +72,7 @@ double wrapped(double angle) {
   return a >= kTwoPi ? 0 : a;
 }
 
-struct Box {
-  Vec2d lo{kInfinity, kInfinity};
-  Vec2d hi{-kInfinity, -kInfinity};
-
-  void include(Vec2d p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
-  void include(const Box& b) {
-    include(b.lo);
-    include(b.hi);
-  }
-  Box padded(double margin) const {
-    return {{lo.x - margin, lo.y - margin}, {hi.x + margin, hi.y + margin}};
-  }
-};
+using Box = AxisBox;
 
 // A rectangle's frame: its centre, unit axes along width and height, half sizes.
 struct RectangleFrame {
@@ -128,147 +114,6 @@ struct InflatedObstacle {
   PreparedObstacle prepared;  // the true shape, for the distance queries
   double inflation = 0;       // robot radius + extra clearance
   Box box;                    // of the inflated shape
-};
-
-// A uniform grid of obstacle indices, each listed in every cell its (padded) box touches.
-class ObstacleGrid {
- public:
-  ObstacleGrid() = default;
-  ObstacleGrid(const std::vector<InflatedObstacle>& obstacles, const Box& extent, double pad)
-      : origin_(extent.lo), last_visit_(obstacles.size(), 0) {
-    const double width = extent.hi.x - extent.lo.x, height = extent.hi.y - extent.lo.y;
-    // About two cells per obstacle: few obstacles per cell, short walks along segments.
-    const double cells = std::max(1.0, 2.0 * static_cast<double>(obstacles.size()));
-    cell_size_ =
-        std::max({std::sqrt(width * height / cells), width / kMaxCells, height / kMaxCells});
-    if (!(cell_size_ > 0)) cell_size_ = std::max({width, height, 1.0});
-    columns_ = std::clamp(static_cast<int>(std::ceil(width / cell_size_)), 1, kMaxCells);
-    rows_ = std::clamp(static_cast<int>(std::ceil(height / cell_size_)), 1, kMaxCells);
-    cells_of_.resize(obstacles.size());
-    for (std::size_t k = 0; k < obstacles.size(); ++k) {
-      const Box b = obstacles[k].box.padded(pad);
-      cells_of_[k] = {column(b.lo.x), column(b.hi.x), row(b.lo.y), row(b.hi.y)};
-    }
-    fill_cells([](std::size_t) { return true; });
-  }
-
-  // The same grid with only the obstacles k with keep[k] set.
-  void select(const ObstacleGrid& all, const std::vector<char>& keep) {
-    origin_ = all.origin_;
-    cell_size_ = all.cell_size_;
-    columns_ = all.columns_;
-    rows_ = all.rows_;
-    cells_of_ = all.cells_of_;
-    last_visit_.assign(all.last_visit_.size(), 0);
-    visit_ = 0;
-    fill_cells([&](std::size_t k) { return keep[k] != 0; });
-  }
-
-  // Calls hit(k) for the obstacles listed in p's cell; true as soon as one returns true.
-  template <class Hit>
-  bool any_at_point(Vec2d p, Hit&& hit) const {
-    const std::size_t c = cell_index(column(p.x), row(p.y));
-    for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i)
-      if (hit(items_[i])) return true;
-    return false;
-  }
-
-  // Calls hit(k) once for each obstacle listed in a cell the segment crosses, walking
-  // from a to b (a grid walk after Amanatides and Woo); true as soon as one returns true.
-  template <class Hit>
-  bool any_along_segment(Vec2d a, Vec2d b, Hit&& hit) {
-    ++visit_;
-    int x = column(a.x), y = row(a.y);
-    const int end_x = column(b.x), end_y = row(b.y);
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
-    const double delta_x = dx != 0 ? cell_size_ / std::fabs(dx) : kInfinity;
-    const double delta_y = dy != 0 ? cell_size_ / std::fabs(dy) : kInfinity;
-    double next_x =
-        dx != 0 ? (origin_.x + (x + (dx > 0 ? 1 : 0)) * cell_size_ - a.x) / dx : kInfinity;
-    double next_y =
-        dy != 0 ? (origin_.y + (y + (dy > 0 ? 1 : 0)) * cell_size_ - a.y) / dy : kInfinity;
-    // Rounding may step past the last cell: never walk more cells than the two spans.
-    for (int steps = std::abs(end_x - x) + std::abs(end_y - y); steps >= 0; --steps) {
-      const std::size_t c = cell_index(x, y);
-      for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
-        const std::uint32_t k = items_[i];
-        if (last_visit_[k] == visit_) continue;
-        last_visit_[k] = visit_;
-        if (hit(k)) return true;
-      }
-      if (next_x < next_y) {
-        x = std::clamp(x + step_x, 0, columns_ - 1);
-        next_x += delta_x;
-      } else {
-        y = std::clamp(y + step_y, 0, rows_ - 1);
-        next_y += delta_y;
-      }
-    }
-    return false;
-  }
-
-  // Calls visit(k) once for each obstacle listed in a cell the box touches.
-  template <class Visit>
-  void for_each_in_box(const Box& box, Visit&& visit) {
-    ++visit_;
-    for (int y = row(box.lo.y); y <= row(box.hi.y); ++y)
-      for (int x = column(box.lo.x); x <= column(box.hi.x); ++x) {
-        const std::size_t c = cell_index(x, y);
-        for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
-          const std::uint32_t k = items_[i];
-          if (last_visit_[k] == visit_) continue;
-          last_visit_[k] = visit_;
-          visit(k);
-        }
-      }
-  }
-
- private:
-  static constexpr int kMaxCells = 1024;  // per side
-
-  // Each cell's list of the obstacles `listed` accepts whose padded boxes touch it.
-  template <class Listed>
-  void fill_cells(Listed&& listed) {
-    cell_begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
-    for (std::size_t k = 0; k < cells_of_.size(); ++k) {
-      if (!listed(k)) continue;
-      const CellRange& r = cells_of_[k];
-      for (int y = r.y0; y <= r.y1; ++y)
-        for (int x = r.x0; x <= r.x1; ++x) ++cell_begin_[cell_index(x, y) + 1];
-    }
-    for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
-    items_.resize(cell_begin_.back());
-    fill_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
-    for (std::size_t k = 0; k < cells_of_.size(); ++k) {
-      if (!listed(k)) continue;
-      const CellRange& r = cells_of_[k];
-      for (int y = r.y0; y <= r.y1; ++y)
-        for (int x = r.x0; x <= r.x1; ++x)
-          items_[fill_[cell_index(x, y)]++] = static_cast<std::uint32_t>(k);
-    }
-  }
-
-  int column(double x) const { return to_cell((x - origin_.x) / cell_size_, columns_); }
-  int row(double y) const { return to_cell((y - origin_.y) / cell_size_, rows_); }
-  static int to_cell(double t, int count) {
-    return static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(count - 1)));
-  }
-  std::size_t cell_index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(columns_) +
-           static_cast<std::size_t>(x);
-  }
-
-  struct CellRange {
-    int x0, x1, y0, y1;
-  };
-  Vec2d origin_;
-  double cell_size_ = 1;
-  int columns_ = 1, rows_ = 1;
-  std::vector<CellRange> cells_of_;  // of each obstacle's padded box
-  std::vector<std::uint32_t> cell_begin_, items_, fill_;
-  std::vector<std::uint32_t> last_visit_;
-  std::uint32_t visit_ = 0;
 };
 
 // A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
@@ -463,8 +308,8 @@ class ShortestPathSolver {
         obstacles_(inflate(problem, inflation_)),
         tolerance_(kRelativeTolerance * map_size(problem, obstacles_)),
         margin_(kPolylineMarginInTolerances * tolerance_),
-        grid_(obstacles_, map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_),
-              2 * margin_),
+        grid_(padded_boxes(obstacles_, 2 * margin_),
+              map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_), 2.0, kMaxGridCells),
         arrays_(arrays),
         nodes_(arrays_.nodes),
         edges_(arrays_.edges),
@@ -542,6 +387,14 @@ class ShortestPathSolver {
       inflated.push_back(io);
     }
     return inflated;
+  }
+
+  // The obstacles' boxes, padded: the grid lists an obstacle in the cells of its box.
+  static std::vector<Box> padded_boxes(const std::vector<InflatedObstacle>& obstacles, double pad) {
+    std::vector<Box> boxes;
+    boxes.reserve(obstacles.size());
+    for (const InflatedObstacle& o : obstacles) boxes.push_back(o.box.padded(pad));
+    return boxes;
   }
 
   static Box map_extent(const Problem& problem, const std::vector<InflatedObstacle>& obstacles) {
@@ -1412,8 +1265,10 @@ class ShortestPathSolver {
   const std::vector<InflatedObstacle> obstacles_;
   const double tolerance_;
   const double margin_;
-  ObstacleGrid grid_;         // every obstacle
-  ObstacleGrid active_grid_;  // the active ones, from the start of each round
+  // About two cells per obstacle: few obstacles per cell, short walks along segments.
+  static constexpr int kMaxGridCells = 1024;  // per side
+  BoxGrid grid_;                              // every obstacle
+  BoxGrid active_grid_;                       // the active ones, from the start of each round
   std::vector<Disc> discs_;
   SearchArrays& arrays_;
   std::vector<Node>& nodes_;
