@@ -88,15 +88,14 @@ struct ObstacleReach {
   Vec2d center;
   double reach;
   Vec2d lo, hi;
-  explicit ObstacleReach(const Obstacle& o)
-      : center(o.center), reach(o.shape == ObstacleShape::circle ? o.radius : norm(o.size) / 2) {
+  explicit ObstacleReach(const PreparedObstacle& o)
+      : center(o.center), reach(o.circle ? o.radius : std::hypot(o.half_width, o.half_height)) {
     Vec2d half{reach, reach};
-    if (o.shape == ObstacleShape::rectangle) {
-      const double psi = o.angle_deg * kPi / 180, c = std::fabs(std::cos(psi)),
-                   s = std::fabs(std::sin(psi));
+    if (!o.circle) {
+      const double c = std::fabs(o.cos_angle), s = std::fabs(o.sin_angle);
       // A rounding margin: the box must hold the rectangle, not cut its corners.
-      half =
-          Vec2d{(c * o.size.x + s * o.size.y) / 2, (s * o.size.x + c * o.size.y) / 2} * (1 + 1e-12);
+      half = Vec2d{c * o.half_width + s * o.half_height, s * o.half_width + c * o.half_height} *
+             (1 + 1e-12);
     }
     lo = center - half;
     hi = center + half;
@@ -153,14 +152,13 @@ std::vector<std::pair<Vec2d, Vec2d>> group_boxes(const std::vector<Vec2d>& path)
   return groups;
 }
 
-// Calls visit(i, d) with segment i's distance d to obstacle k for the segments of the
+// Calls visit(i, d) with segment i's distance d to the obstacle for the segments of the
 // groups not ruled out by `at_least(box)`; stops when visit returns false.
 template <class AtLeast, class Visit>
 bool visit_segments(const std::vector<Vec2d>& path,
-                    const std::vector<std::pair<Vec2d, Vec2d>>& groups, const Obstacle& o,
+                    const std::vector<std::pair<Vec2d, Vec2d>>& groups, const PreparedObstacle& po,
                     AtLeast&& at_least, Visit&& visit) {
   if (at_least(groups.back())) return true;
-  const PreparedObstacle po(o);
   const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
   for (std::size_t gi = 0; gi + 1 < groups.size(); ++gi) {
     if (at_least(groups[gi])) continue;
@@ -236,9 +234,10 @@ bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
   const double r = problem.robot_radius;
   for (const Obstacle& o : problem.obstacles) {
     if (far_from_box(o, groups.back(), r)) continue;
-    const ObstacleReach reach(o);
+    const PreparedObstacle po(o);
+    const ObstacleReach reach(po);
     const bool clear = visit_segments(
-        path, groups, o,
+        path, groups, po,
         [&](const std::pair<Vec2d, Vec2d>& box) { return reach.box_at_least(box, r); },
         [&](std::size_t, double d) { return !(d < r); });
     if (!clear) return false;
@@ -278,9 +277,10 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
     if (far_from_box(problem.obstacles[k], groups.back(), best)) continue;
-    const ObstacleReach reach(problem.obstacles[k]);
+    const PreparedObstacle po(problem.obstacles[k]);
+    const ObstacleReach reach(po);
     visit_segments(
-        path, groups, problem.obstacles[k],
+        path, groups, po,
         [&](const std::pair<Vec2d, Vec2d>& box) { return reach.box_at_least(box, best); },
         [&](std::size_t i, double d) {
           if (d < best) {

@@ -388,7 +388,7 @@ Row make_row(const std::string& planner, const std::vector<Run>& runs) {
     ++row.successes;
     row.first.push_back(r.first_s * 1e3);
     row.simplify.push_back(r.simplify_s * 1e3);
-    row.usable.push_back((r.first_s + (is_ours(planner) ? 0 : r.simplify_s)) * 1e3);
+    row.usable.push_back(usable_ms(planner, r));
     row.length.push_back(r.length);
     row.simplified.push_back(r.simplified_length);
     row.usable_length.push_back(is_ours(planner) ? r.length : r.simplified_length);
