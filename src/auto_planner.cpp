@@ -131,6 +131,29 @@ Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::si
   return line.front();
 }
 
+// The index of the polyline's inner vertex farthest from its chord (Douglas-Peucker's
+// split point) when that is more than a tenth of the chord from it and within the
+// middle 70 % of the polyline's length; else 0.
+std::size_t farthest_from_chord(const std::vector<Vec2d>& line) {
+  const Vec2d a = line.front(), ab = line.back() - a;
+  const double chord = norm(ab);
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
+  double farthest = 0.1 * chord, along = 0, farthest_along = 0;
+  std::size_t index = 0;
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+    along += norm(line[i] - line[i - 1]);
+    const Vec2d ap = line[i] - a;
+    const double d = chord > 0 ? std::fabs(ab.x * ap.y - ab.y * ap.x) / chord : norm(ap);
+    if (d > farthest) {
+      farthest = d;
+      index = i;
+      farthest_along = along;
+    }
+  }
+  return farthest_along > 0.15 * total && farthest_along < 0.85 * total ? index : 0;
+}
+
 // Obstacle models in a leg frame (value of Ob_i and the data to build the field).
 struct LegObstacle {
   bool circle = true;
@@ -160,6 +183,13 @@ struct LegObstacle {
     const double u = std::clamp(dx * cs + dy * sn, -alpha, alpha);
     const double v = std::clamp(-dx * sn + dy * cs, -beta, beta);
     return {c.x + u * cs - v * sn, c.y + u * sn + v * cs};
+  }
+  // The distance from p to the super-ellipse's bounding box (0 inside).
+  double box_distance(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    const double u = std::max(std::fabs(dx * cos_psi + dy * sin_psi) - alpha, 0.0);
+    const double v = std::max(std::fabs(-dx * sin_psi + dy * cos_psi) - beta, 0.0);
+    return std::hypot(u, v);
   }
   // A lower bound of gap() for super-ellipses, cheap: the larger of the distances
   // beyond the box's two slabs (negative inside them).
@@ -333,22 +363,27 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
   std::vector<LegObstacle>& obs = leg.obstacles;
   obs.reserve(result_.model.size());
   for (const ModelObstacle& m : result_.model) {
-    const Vec2d centre = frame.to_leg(m.center);
-    const double reach =
-        (m.shape == ObstacleShape::circle ? m.radius : std::hypot(m.alpha, m.beta)) * frame.scale;
-    if (norm(centre - kLegStart) + norm(centre - kLegGoal) - 2 * reach > leg.length_budget)
-      continue;
     LegObstacle o;
     o.circle = m.shape == ObstacleShape::circle;
-    o.c = centre;
+    o.c = frame.to_leg(m.center);
     o.radius = m.radius * frame.scale;
     o.alpha = m.alpha * frame.scale;
     o.beta = m.beta * frame.scale;
-    o.psi = m.angle_deg * kPi / 180 + frame.phi;
-    o.cos_psi = std::cos(o.psi);
-    o.sin_psi = std::sin(o.psi);
-    o.eta = eta;
-    obs.push_back(o);
+    // Every point P of the model has |P - A| + |P - B| >= d(A) + d(B), with d the
+    // distance to the model's disc or (super-ellipses) its bounding box: a long wall
+    // is left out unless it comes near the leg, not whenever its bounding circle does.
+    if (o.circle) {
+      if (norm(o.c - kLegStart) + norm(o.c - kLegGoal) - 2 * o.radius > leg.length_budget) continue;
+      o.eta = eta;
+      obs.push_back(o);
+    } else {
+      o.psi = m.angle_deg * kPi / 180 + frame.phi;
+      o.cos_psi = std::cos(o.psi);
+      o.sin_psi = std::sin(o.psi);
+      o.eta = eta;
+      if (o.box_distance(kLegStart) + o.box_distance(kLegGoal) > leg.length_budget) continue;
+      obs.push_back(o);
+    }
     if (obs.size() > most_obstacles) return leg;
   }
   // Route samples at most 0.02 apart, for the obstacles that are not circles:
@@ -748,7 +783,12 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
     const double chord = norm(b - a);
     if (!(chord > 0)) return;
     const Vec2d c1 = a + arrive * (chord / 3), c2 = b - ahead_direction * (chord / 3);
-    const int pieces = std::clamp(static_cast<int>(std::ceil(2 * arm / spacing)), 4, 64);
+    // Points about as far apart as the legs', and at least one per 5 degrees of the
+    // blend's turn, so that no corner is left at its points (the join included).
+    const double turn_deg =
+        std::acos(std::clamp(dot(arrive, ahead_direction), -1.0, 1.0)) * 180 / kPi;
+    const int pieces =
+        std::clamp(static_cast<int>(std::ceil(std::max(2 * arm / spacing, turn_deg / 5))), 4, 64);
     std::vector<Vec2d> curve;
     curve.reserve(static_cast<std::size_t>(pieces) + 1);
     for (int k = 0; k <= pieces; ++k) {
@@ -800,6 +840,16 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
   // The leg's two halves, at the middle of its route (an intermediate target), go
   // first in line.
   const auto split = [&todo](const Pending& leg) {
+    // The first split is at the route's vertex farthest from its chord, when there is
+    // one well inside it: both halves are then nearer straight. Deeper splits made so
+    // lost corridor maps (docs/auto-mode.md, "Fourth pass on speed").
+    const std::size_t corner = leg.depth == 0 ? farthest_from_chord(leg.route) : 0;
+    if (corner > 0) {
+      const auto at = leg.route.begin() + static_cast<long>(corner);
+      todo.push_back({{at, leg.route.end()}, leg.depth + 1});
+      todo.push_back({{leg.route.begin(), at + 1}, leg.depth + 1});
+      return;
+    }
     std::size_t before = 0;
     const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
     Pending first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},

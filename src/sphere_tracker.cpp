@@ -140,7 +140,7 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
     rec.reversal = true;
     return false;
   }
-  if (turns_too_sharply(c.point)) {
+  if (turns_too_sharply(c.point, c.value)) {
     rec.too_sharp = true;
     return false;
   }
@@ -150,16 +150,26 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
 }
 
 template <class T>
-bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x) const {
+bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const {
   const TrackerState<T>& s = state_;
   if (!(options_.max_turn_deg > T(0)) || options_.step_control != StepControl::adaptive ||
-      !s.has_previous || !(s.radius > T(8) * options_.r_min))
+      !(s.radius > T(8) * options_.r_min))
     return false;
-  const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
-  const T bx = x.x - s.point.x, by = x.y - s.point.y;
-  const T la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
-  if (!(la > T(0)) || !(lb > T(0))) return false;
   const T pi = T(3.14159265358979323846);
+  const T bx = x.x - s.point.x, by = x.y - s.point.y;
+  const T lb = std::sqrt(bx * bx + by * by);
+  if (!(lb > T(0))) return false;
+  // The chord against the curve's tangent at its end: on an arc that angle is half the
+  // turn to the next chord of the same length, so a chord longer than the curve's bend
+  // allows is refused before a short one has to turn sharply after it.
+  const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
+  const T lt = std::sqrt(t.x * t.x + t.y * t.y);
+  if (lt > T(0) && (bx * t.x + by * t.y) < std::cos(options_.max_turn_deg * pi / T(360)) * lb * lt)
+    return true;
+  if (!s.has_previous) return false;
+  const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
+  const T la = std::sqrt(ax * ax + ay * ay);
+  if (!(la > T(0))) return false;
   return (ax * bx + ay * by) < std::cos(options_.max_turn_deg * pi / T(180)) * la * lb;
 }
 

@@ -192,7 +192,7 @@ class SphereTracker {
  private:
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
                HomotopyValue<T>& value) const;
-  bool turns_too_sharply(const Point3<T>& x) const;
+  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const;
   bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx,
                               int& iterations) const;
   void finish_at_goal(StepRecord<T>& rec);
