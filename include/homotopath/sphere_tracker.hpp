@@ -66,9 +66,10 @@ struct TrackerOptions {
   T clearance_fraction = T(0.5);  ///< r <= this times the clearance of the last point
   T growth = T(1.5);              ///< radius factor after an easy step (<= 2 Newton updates)
   /// A corrected point whose chord turns from the last chord by more than this
-  /// (degrees, in the x-y plane) is retried at half the radius, so that the path's
-  /// polyline follows the curve's bends (0: no limit). The radius does not go below
-  /// 8 r_min for it.
+  /// (degrees, in the x-y plane), or meets the curve's tangent at the point at more
+  /// than half of it, is retried at half the radius, so that the path's polyline
+  /// follows the curve's bends (0: no limit). The radius does not go below 8 r_min
+  /// for it.
   T max_turn_deg = T(0);
 };
 
