@@ -121,5 +121,23 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
   }
 }
 
+// The tracker's turn limit (30 degrees in auto mode) holds along the whole path: before
+// the chord-tangent test a long chord could be followed by a millimetre one turning
+// 76-85 degrees on these maps.
+TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
+  for (const std::size_t index : {26, 46}) {
+    const SuiteMap m = suite_map("rooms", index);
+    const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
+    ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
+      const Vec2d u = r.path[k] - r.path[k - 1], v = r.path[k + 1] - r.path[k];
+      if (!(norm(u) > 0) || !(norm(v) > 0)) continue;
+      const double cosine = dot(u, v) / (norm(u) * norm(v));
+      const double turn = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+      EXPECT_LE(turn, 30.5) << m.name << " at path point " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace homotopath
