@@ -163,6 +163,27 @@ TEST(OmplAdapter, EhppmHonoursAnExpiredTerminationCondition) {
   EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
 }
 
+// A condition that turns true during the plan stops it, in auto mode (paper-indoor-1,
+// about 300 steps) and in paper mode (indoor-room's settings, 100 steps): the third
+// evaluation, before planning and then every 8 tracking steps, ends it at step 16.
+TEST(OmplAdapter, EhppmStopsWhenTheConditionTurnsTrue) {
+  for (const char* name : {"paper-indoor-1", "indoor-room"}) {
+    const io::MapFile map = io::read_map_file(map_path(name));
+    auto ss = homotopath::ompl::make_simple_setup(map.problem);
+    auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem,
+                                                             map.parameters);
+    ss->setPlanner(planner);
+    ss->setup();
+    int evaluations = 0;
+    const ob::PlannerTerminationCondition third([&evaluations] { return ++evaluations >= 3; });
+    const ob::PlannerStatus status = planner->solve(third);
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT) << name;
+    EXPECT_EQ(evaluations, 3) << name;
+    EXPECT_EQ(planner->last_result().reason, PlanReason::time_limit) << name;
+    EXPECT_FALSE(ss->getProblemDefinition()->hasSolution()) << name;
+  }
+}
+
 TEST(OmplAdapter, Bug2PlannerSolvesAndReportsTrapped) {
   const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
   auto ss = homotopath::ompl::make_simple_setup(map.problem);

@@ -312,10 +312,13 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
 
   PlanOptions options;
   options.time_limit_s = time_limit_s_;
-  if (parameters_.mode == PlannerMode::paper)
-    options.on_step = [&ptc](const StepRecord<double>&) {
-      if (ptc()) throw TerminationRequested{};
-    };
+  // The condition is checked every kStepsPerCheck tracking steps (in auto mode a step
+  // takes about a microsecond, a timed condition's clock read a few percent of that).
+  constexpr long kStepsPerCheck = 8;
+  long steps = 0;
+  options.on_step = [&ptc, &steps](const StepRecord<double>&) {
+    if (++steps % kStepsPerCheck == 0 && ptc()) throw TerminationRequested{};
+  };
   try {
     result_ = plan(query, parameters_, options);
   } catch (const TerminationRequested&) {
