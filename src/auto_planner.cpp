@@ -132,14 +132,14 @@ Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::si
 }
 
 // The index of the polyline's inner vertex farthest from its chord (Douglas-Peucker's
-// split point) when that is more than a tenth of the chord from it and within the
+// split point) when that is more than `least` times the chord from it and within the
 // middle 70 % of the polyline's length; else 0.
-std::size_t farthest_from_chord(const std::vector<Vec2d>& line) {
+std::size_t farthest_from_chord(const std::vector<Vec2d>& line, double least = 0.1) {
   const Vec2d a = line.front(), ab = line.back() - a;
   const double chord = norm(ab);
   double total = 0;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
-  double farthest = 0.1 * chord, along = 0, farthest_along = 0;
+  double farthest = least * chord, along = 0, farthest_along = 0;
   std::size_t index = 0;
   for (std::size_t i = 1; i + 1 < line.size(); ++i) {
     along += norm(line[i] - line[i - 1]);
@@ -308,6 +308,9 @@ class AutoPlanner {
   // A traced point whose chord turns more than this (degrees) from the last chord is
   // tried again at half the radius (TrackerOptions::max_turn_deg).
   static constexpr double kMaxTurnDeg = 30;
+  // The whole route is split before it is traced when its vertex farthest from the
+  // chord is farther than this fraction of the chord.
+  static constexpr double kStraySplit = 0.3;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
   double model_protrusion() const;
@@ -883,6 +886,13 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       return false;
     };
     const bool splittable = leg.depth < kMaxDepth && !straight;
+    // A route that strays from its chord by more than kStraySplit of it is split
+    // before it is traced: one curve seldom follows it (rooms 20 % and corridors 25 %
+    // faster; docs/auto-mode.md, "Fourth pass on speed").
+    if (splittable && leg.depth == 0 && farthest_from_chord(leg.route, kStraySplit) > 0) {
+      split(leg);
+      continue;
+    }
     const Leg model = make_leg(
         leg.route, detour, splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());
     if (splittable && model.obstacles.size() > kMaxLegObstacles) {
