@@ -605,7 +605,9 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   to.r_min = 1e-4;
   to.clearance_fraction = 0.9;
   to.max_turn_deg = kMaxTurnDeg;
-  to.tolerance = 1e-9;
+  // A residual of 1e-6 puts a point within about 1e-6 leg lengths of the curve, far
+  // below what a path needs; 1e-9 cost 5-10 % more time in Newton updates.
+  to.tolerance = 1e-6;
   to.max_newton = 8;
   to.rotation_deg = params_.rotation_deg;
   to.reversal_angle_deg = params_.reversal_angle_deg;
