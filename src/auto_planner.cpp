@@ -412,7 +412,17 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
       if (o.circle) continue;
       // ob + 1 = N^2 with N the super-ellipse's norm of the point: scaling the
       // semi-axes by s divides N by s.
-      double smallest = std::numeric_limits<double>::infinity();
+      // Starting from the sample of the smallest bound, the bound skips nearly all others.
+      std::size_t first = 0;
+      double least_bound = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < dense.size(); ++k) {
+        const double b = o.ob_plus_one_bound(dense[k]);
+        if (b < least_bound) {
+          least_bound = b;
+          first = k;
+        }
+      }
+      double smallest = o.ob(dense[first]) + 1;
       for (const Vec2d& q : dense)
         if (o.ob_plus_one_bound(q) < smallest) smallest = std::min(smallest, o.ob(q) + 1);
       const double norm_min = std::sqrt(std::max(smallest, 0.0));
@@ -451,17 +461,29 @@ std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) co
       dx = direction.x;
       dy = direction.y;
     } else {
-      double best = std::numeric_limits<double>::infinity();
+      // The first sample of the smallest gap. Starting from the one of the smallest
+      // slab gap, gap() >= slab_gap() skips nearly all others.
+      std::size_t nearest = 0;
+      double least_slab = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < dense.size(); ++k) {
-        if (obs[j].slab_gap(dense[k]) >= best) continue;  // gap() >= slab_gap()
-        const double g = obs[j].gap(dense[k]);
-        if (g < best) {
-          best = g;
-          near[j] = dense[k];
-          dx = dense_dir[k].x;
-          dy = dense_dir[k].y;
+        const double sg = obs[j].slab_gap(dense[k]);
+        if (sg < least_slab) {
+          least_slab = sg;
+          nearest = k;
         }
       }
+      double best = obs[j].gap(dense[nearest]);
+      for (std::size_t k = 0; k < dense.size(); ++k) {
+        if (k == nearest || obs[j].slab_gap(dense[k]) > best) continue;
+        const double g = obs[j].gap(dense[k]);
+        if (g < best || (g == best && k < nearest)) {
+          best = g;
+          nearest = k;
+        }
+      }
+      near[j] = dense[nearest];
+      dx = dense_dir[nearest].x;
+      dy = dense_dir[nearest].y;
       target = obs[j].nearest_point(near[j]);
     }
     // g vanishes at A and B whatever p is: a route point there says nothing.
