@@ -701,9 +701,11 @@ LegOutcome AutoPlanner::trace_leg(const Leg& leg, bool weak) const {
 // rectangle (from 64 boundary points), over all rectangles; 0 without any.
 double AutoPlanner::model_protrusion() const {
   // The 64 boundary points of the unit super-ellipse (for one eta at a time: every
-  // rectangle of a plan has the same).
-  constexpr int kPoints = 64;
-  double unit_u[kPoints], unit_v[kPoints];
+  // rectangle of a plan has the same). The model and the rectangle are both symmetric
+  // about the rectangle's axes, so the 17 points of one quadrant (k = 0..16) give the
+  // same largest distance as all 64 (up to rounding).
+  constexpr int kPoints = 64, kQuadrant = kPoints / 4 + 1;
+  double unit_u[kQuadrant], unit_v[kQuadrant];
   int table_eta = 0;
   double most = 0;
   for (std::size_t i = 0; i < result_.model.size(); ++i) {
@@ -711,7 +713,7 @@ double AutoPlanner::model_protrusion() const {
     if (m.shape != ObstacleShape::rectangle) continue;
     if (m.eta != table_eta) {
       table_eta = m.eta;
-      for (int k = 0; k < kPoints; ++k) {
+      for (int k = 0; k < kQuadrant; ++k) {
         const double t = 2 * kPi * k / kPoints, c = std::cos(t), sn = std::sin(t);
         unit_u[k] = std::copysign(std::pow(std::fabs(c), 1.0 / m.eta), c);
         unit_v[k] = std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
@@ -719,7 +721,7 @@ double AutoPlanner::model_protrusion() const {
     }
     const PreparedObstacle rectangle(problem_.obstacles[i]);
     const double psi = m.angle_deg * kPi / 180, cos_psi = std::cos(psi), sin_psi = std::sin(psi);
-    for (int k = 0; k < kPoints; ++k) {
+    for (int k = 0; k < kQuadrant; ++k) {
       const double u = m.alpha * unit_u[k], v = m.beta * unit_v[k];
       const Vec2d q{m.center.x + u * cos_psi - v * sin_psi, m.center.y + u * sin_psi + v * cos_psi};
       most = std::max(most, point_distance(q, rectangle) - problem_.robot_radius);
