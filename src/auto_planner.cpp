@@ -132,14 +132,14 @@ Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::si
 }
 
 // The index of the polyline's inner vertex farthest from its chord (Douglas-Peucker's
-// split point) when that is more than `least` times the chord from it and within the
+// split point) when that is more than a tenth of the chord from it and within the
 // middle 70 % of the polyline's length; else 0.
-std::size_t farthest_from_chord(const std::vector<Vec2d>& line, double least = 0.1) {
+std::size_t farthest_from_chord(const std::vector<Vec2d>& line) {
   const Vec2d a = line.front(), ab = line.back() - a;
   const double chord = norm(ab);
   double total = 0;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
-  double farthest = least * chord, along = 0, farthest_along = 0;
+  double farthest = 0.1 * chord, along = 0, farthest_along = 0;
   std::size_t index = 0;
   for (std::size_t i = 1; i + 1 < line.size(); ++i) {
     along += norm(line[i] - line[i - 1]);
@@ -308,9 +308,6 @@ class AutoPlanner {
   // A traced point whose chord turns more than this (degrees) from the last chord is
   // tried again at half the radius (TrackerOptions::max_turn_deg).
   static constexpr double kMaxTurnDeg = 30;
-  // The whole route is split before it is traced when its vertex farthest from the
-  // chord is farther than this fraction of the chord.
-  static constexpr double kStraySplit = 0.3;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
   double model_protrusion() const;
@@ -857,8 +854,9 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
   }
 }
 
-// Traces `route` leg by leg; on success fills the result's path. Legs that fail
-// are split at the middle of their route (an intermediate target).
+// Traces `route` leg by leg; on success fills the result's path. A whole route that
+// bends is split first at its corner; legs that fail are split at the middle of their
+// route (an intermediate target).
 bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
   // Legs to trace, front first.
   struct Pending {
@@ -866,13 +864,9 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     int depth = 0;
   };
   std::vector<Pending> todo{{route, 0}};
-  // The leg's two halves, at the middle of its route (an intermediate target), go
-  // first in line.
-  const auto split = [&todo](const Pending& leg) {
-    // The first split is at the route's vertex farthest from its chord, when there is
-    // one well inside it: both halves are then nearer straight. Deeper splits made so
-    // lost corridor maps (docs/auto-mode.md, "Fourth pass on speed").
-    const std::size_t corner = leg.depth == 0 ? farthest_from_chord(leg.route) : 0;
+  // The leg's two halves go first in line: split at route vertex `corner`, or when
+  // that is 0 at the middle of the route (an intermediate target).
+  const auto split = [&todo](const Pending& leg, std::size_t corner) {
     if (corner > 0) {
       const auto at = leg.route.begin() + static_cast<long>(corner);
       todo.push_back({{at, leg.route.end()}, leg.depth + 1});
@@ -912,17 +906,22 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       return false;
     };
     const bool splittable = leg.depth < kMaxDepth && !straight;
-    // A route that strays from its chord by more than kStraySplit of it is split
-    // before it is traced: one curve seldom follows it (rooms 20 % and corridors 25 %
-    // faster; docs/auto-mode.md, "Fourth pass on speed").
-    if (splittable && leg.depth == 0 && farthest_from_chord(leg.route, kStraySplit) > 0) {
-      split(leg);
-      continue;
+    // A whole route that strays from its chord (by more than a tenth of it, at a
+    // vertex in its middle 70 %) is split there before it is traced: one curve seldom
+    // follows it, and both halves are nearer straight. Rooms 0.23 -> 0.10 ms with the
+    // walls left out of legs they do not reach; splitting deeper legs so too lost
+    // corridor maps (docs/auto-mode.md, "Fourth pass on speed").
+    if (splittable && leg.depth == 0) {
+      const std::size_t corner = farthest_from_chord(leg.route);
+      if (corner > 0) {
+        split(leg, corner);
+        continue;
+      }
     }
     const Leg model = make_leg(
         leg.route, detour, splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());
     if (splittable && model.obstacles.size() > kMaxLegObstacles) {
-      split(leg);
+      split(leg, 0);
       continue;
     }
     LegOutcome o = trace_leg(model, false);
@@ -949,7 +948,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       result_.lambda = o.lambda;
       return false;
     }
-    split(leg);
+    split(leg, 0);
   }
 
   // Join the legs, each corner at a shared target rounded off.
