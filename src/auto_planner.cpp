@@ -15,7 +15,8 @@
 //    (the paper's future work 1). A rectangle model the route passes through
 //    (it sticks out of the rectangle) shrinks for that leg.
 // 3. The tracker uses adaptive step control (it never jumps over an obstacle).
-// 4. A leg that fails is split at the middle of its route (an intermediate
+// 4. A route that bends is first split at its corner (the vertex farthest from its
+//    chord). A leg that fails is split at the middle of its route (an intermediate
 //    target) and both halves are traced again, within the time budget.
 // 5. If a leg still fails: once more along the shortest route that keeps a
 //    clearance everywhere, when that route is not much longer.
@@ -908,9 +909,8 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     const bool splittable = leg.depth < kMaxDepth && !straight;
     // A whole route that strays from its chord (by more than a tenth of it, at a
     // vertex in its middle 70 %) is split there before it is traced: one curve seldom
-    // follows it, and both halves are nearer straight. Rooms 0.23 -> 0.10 ms with the
-    // walls left out of legs they do not reach; splitting deeper legs so too lost
-    // corridor maps (docs/auto-mode.md, "Fourth pass on speed").
+    // follows it, and both halves are nearer straight. Splitting deeper legs so too
+    // lost corridor maps (docs/auto-mode.md, "Fourth pass on speed", item 2).
     if (splittable && leg.depth == 0) {
       const std::size_t corner = farthest_from_chord(leg.route);
       if (corner > 0) {
