@@ -266,6 +266,7 @@ struct Leg {
   std::vector<Vec2d> route;  // leg frame, kLegStart .. kLegGoal
   double route_length = 0;
   double length_budget = 0;  // the longest curve traced
+  long max_steps = 20000;    // the most tracking steps
   std::vector<LegObstacle> obstacles;
   // Route samples at most 0.02 apart and their segments' directions (with rectangles).
   std::vector<Vec2d> dense, dense_direction;
@@ -309,6 +310,11 @@ class AutoPlanner {
   // A traced point whose chord turns more than this (degrees) from the last chord is
   // tried again at half the radius (TrackerOptions::max_turn_deg).
   static constexpr double kMaxTurnDeg = 30;
+  // A leg's trace stops after this many steps (most take 30-60) when there is a
+  // fallback, a split or for a straight stretch the weak field: a curve that creeps
+  // along an obstacle at a tiny radius costs more than the fallback (paper-random-099:
+  // a straight leg of 1362 steps; docs/auto-mode.md, "Fourth pass on speed", item 6).
+  static constexpr long kStepsBeforeFallback = 400;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
   double model_protrusion() const;
@@ -653,15 +659,14 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   TrackStatus status = tracker.state().status;
   StepRecord<double> rec;
   // A curve that wanders off the route is not wanted: stop it once it is longer
-  // than `detour` times the route (or after kMaxLegSteps). It stops as soon as that
+  // than `detour` times the route (or after leg.max_steps). It stops as soon as that
   // is certain: the rest of the curve is at least as long as the straight line to B,
   // less the last step's chord (at most r_max), which the check before it no longer sees.
   double traced = 0;
-  constexpr long kMaxLegSteps = 20000;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
     if (traced + std::max(norm(kLegGoal - last) - to.r_max, 0.0) > leg.length_budget ||
-        tracker.state().steps >= kMaxLegSteps) {
+        tracker.state().steps >= leg.max_steps) {
       status = TrackStatus::max_steps;
       break;
     }
@@ -918,12 +923,13 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
         continue;
       }
     }
-    const Leg model = make_leg(
-        leg.route, detour, splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());
+    Leg model = make_leg(leg.route, detour,
+                         splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());
     if (splittable && model.obstacles.size() > kMaxLegObstacles) {
       split(leg, 0);
       continue;
     }
+    if (splittable || straight) model.max_steps = kStepsBeforeFallback;
     LegOutcome o = trace_leg(model, false);
     bool ok = passes(o);
     if (!ok && straight) {
