@@ -82,7 +82,7 @@ std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem);
 /// Termination: OMPL's condition cannot tell its remaining time, so plan() gets the
 /// budget of the parameter "time_limit" (seconds; set it to your solve time), and the
 /// condition itself is checked before planning and every 8 tracking steps (in auto mode
-/// also of legs that fail). Status: EXACT_SOLUTION
+/// counted over all its legs, failed ones included). Status: EXACT_SOLUTION
 /// for a path that passed check_path(); INFEASIBLE (OMPL >= 1.6; ABORT before, with infeasible()
 /// true) when the exact reference proves that no path exists; TIMEOUT when the budget or the
 /// termination condition ended the plan; ABORT for any other failure (see last_result()).
