@@ -915,7 +915,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     // A whole route that strays from its chord (by more than a tenth of it, at a
     // vertex in its middle 70 %) is split there before it is traced: one curve seldom
     // follows it, and both halves are nearer straight. Splitting deeper legs so too
-    // lost corridor maps (docs/auto-mode.md, "Fourth pass on speed", item 2).
+    // lost a suite map (docs/auto-mode.md, "Fourth pass on speed", item 2).
     if (splittable && leg.depth == 0) {
       const std::size_t corner = farthest_from_chord(leg.route);
       if (corner > 0) {
