@@ -115,9 +115,7 @@ class NearestOnPolyline {
 // The point at a fraction of the polyline's arc length, and the index of the
 // vertex before it.
 Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::size_t& before) {
-  double total = 0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
-  double want = total * fraction;
+  double want = path_length(line) * fraction;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     const double l = norm(line[i + 1] - line[i]);
     if (want <= l || i + 2 == line.size()) {
@@ -138,8 +136,7 @@ Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::si
 std::size_t farthest_from_chord(const std::vector<Vec2d>& line) {
   const Vec2d a = line.front(), ab = line.back() - a;
   const double chord = norm(ab);
-  double total = 0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
+  const double total = path_length(line);
   double farthest = 0.1 * chord, along = 0, farthest_along = 0;
   std::size_t index = 0;
   for (std::size_t i = 1; i + 1 < line.size(); ++i) {
@@ -359,14 +356,12 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
   std::vector<Vec2d>& leg_route = leg.route;
   leg_route.reserve(route.size());
   for (const Vec2d& q : route) leg_route.push_back(frame.to_leg(q));
-  double& route_length = leg.route_length;
-  for (std::size_t i = 0; i + 1 < leg_route.size(); ++i)
-    route_length += norm(leg_route[i + 1] - leg_route[i]);
+  leg.route_length = path_length(leg_route);
   // The trace stops once the curve is longer than this, so it stays inside the
   // ellipse |P - A| + |P - B| <= budget: obstacles wholly outside it can neither be
   // hit nor matter much, and are left out of the leg's field (the leg is checked
   // against every obstacle anyway).
-  leg.length_budget = detour * route_length + 0.01;
+  leg.length_budget = detour * leg.route_length + 0.01;
   std::vector<LegObstacle>& obs = leg.obstacles;
   obs.reserve(result_.model.size());
   for (const ModelObstacle& m : result_.model) {
