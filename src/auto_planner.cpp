@@ -305,8 +305,15 @@ class AutoPlanner {
   // speed", item 5.
   static constexpr std::size_t kMaxLegObstacles = 8;
   // A traced point whose chord turns more than this (degrees) from the last chord is
-  // tried again at half the radius (TrackerOptions::max_turn_deg).
-  static constexpr double kMaxTurnDeg = 30;
+  // tried again at half the radius (TrackerOptions::max_turn_deg). With the largest
+  // radius below, 15 gave smaller turns than 30 with a radius of 0.05 (p95 of each
+  // path's largest turn 28.3 -> 14.9 degrees) in fewer steps (docs/auto-mode.md,
+  // "Fifth pass on speed").
+  static constexpr double kMaxTurnDeg = 15;
+  // The largest sphere radius in the leg frame (the leg is sqrt 2 long): the turn
+  // limit and the clearance bound shorten the chords where the curve bends or nears
+  // an obstacle, so straight stretches take a few long chords.
+  static constexpr double kMaxRadius = 0.2;
   // A leg's trace stops after this many steps (most take 30-60) when there is a
   // fallback, a split or for a straight stretch the weak field: a curve that creeps
   // along an obstacle at a tiny radius costs more than the fallback (paper-random-099:
@@ -620,7 +627,7 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   TrackerOptions<double> to;
   to.step_control = StepControl::adaptive;
   to.r0 = params_.r0;
-  to.r_max = 0.05;
+  to.r_max = kMaxRadius;
   // A curve that needs steps below 1e-4 of the leg hugs an obstacle: splitting
   // the leg is cheaper than following it.
   to.r_min = 1e-4;

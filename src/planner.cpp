@@ -19,9 +19,11 @@ double default_repulsion(const Obstacle& o) {
   return o.shape == ObstacleShape::circle ? 1e-4 : 1.0;
 }
 
+// s^n by squaring.
 double power(double s, int n) {
   double r = 1;
-  for (int k = 0; k < n; ++k) r *= s;
+  for (; n > 0; n >>= 1, s *= s)
+    if (n & 1) r *= s;
   return r;
 }
 
@@ -83,21 +85,43 @@ PlanReason reason_for(TrackStatus status) {
 Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
   // The inflated rectangle's corner is a quarter arc of radius r about (a, b).
   // The polygon of kTangents + 1 tangent lines to that arc contains it, and the
-  // super-ellipse is convex: containing the polygon's vertices is enough. They lie
-  // r / cos(pi / (4 kTangents)) from the corner, which overstates r by 0.12%.
-  constexpr int kTangents = 16;
+  // super-ellipse is convex: containing the polygon's vertices (and the arc's ends) is
+  // enough. They lie r / cos(pi / (4 kTangents)) from the corner, which overstates r
+  // by 0.12%.
+  constexpr int kTangents = 16, kPoints = kTangents + 2;
   const double A = a + r, B = b + r;
-  const double step = kPi / 2 / kTangents;
-  const double reach = r / std::cos(step / 2);
-  double m = std::max(margin_through(A, b, A, B, eta), margin_through(a, B, A, B, eta));
+  // The vertices' directions from the corner, at (j + 1/2) pi / (2 kTangents), and
+  // the cosine of half the angle between them.
+  static const struct Fan {
+    double cos_t[kTangents], sin_t[kTangents], cos_half;
+    Fan() {
+      const double step = kPi / 2 / kTangents;
+      for (int j = 0; j < kTangents; ++j) {
+        cos_t[j] = std::cos((j + 0.5) * step);
+        sin_t[j] = std::sin((j + 0.5) * step);
+      }
+      cos_half = std::cos(step / 2);
+    }
+  } fan;
+  const double reach = r / fan.cos_half;
+  double p[kPoints] = {A, a}, q[kPoints] = {b, B};
   for (int j = 0; j < kTangents; ++j) {
-    const double t = (j + 0.5) * step;
-    const double p = a + reach * std::cos(t), q = b + reach * std::sin(t);
-    // A vertex already inside the super-ellipse of margin m has its root below m (g
-    // decreases), and Newton's from below cannot exceed it: no need to solve.
-    if (power(p / (A + m), 2 * eta) + power(q / (B + m), 2 * eta) - 1 <= 0) continue;
-    m = std::max(m, margin_through(p, q, A, B, eta));
+    p[j + 2] = a + reach * fan.cos_t[j];
+    q[j + 2] = b + reach * fan.sin_t[j];
   }
+  // g(m) of a point is positive while the super-ellipse of margin m leaves it out.
+  const auto outside = [&](int j, double m) {
+    return power(p[j] / (A + m), 2 * eta) + power(q[j] / (B + m), 2 * eta) - 1;
+  };
+  // The margin is the largest point's root. The point farthest outside at m = 0 is
+  // nearly always that one: its root first, and a point already inside the margin's
+  // super-ellipse has its root below it (g decreases) and needs no Newton solve.
+  int first = 0;
+  for (int j = 1; j < kPoints; ++j)
+    if (outside(j, 0) > outside(first, 0)) first = j;
+  double m = margin_through(p[first], q[first], A, B, eta);
+  for (int j = 0; j < kPoints; ++j)
+    if (j != first && outside(j, m) > 0) m = std::max(m, margin_through(p[j], q[j], A, B, eta));
   // Newton stops just below each root: a relative nudge puts every vertex inside.
   m = m * (1 + 1e-9) + 1e-12 * (A + B);
   return {A + m, B + m};

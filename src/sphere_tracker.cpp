@@ -166,11 +166,37 @@ bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue
   const T lt = std::sqrt(t.x * t.x + t.y * t.y);
   if (lt > T(0) && (bx * t.x + by * t.y) < std::cos(options_.max_turn_deg * pi / T(360)) * lb * lt)
     return true;
+  return turns_from_last_chord(bx, by, lb);
+}
+
+template <class T>
+bool SphereTracker<T>::turns_from_last_chord(T bx, T by, T lb) const {
+  const TrackerState<T>& s = state_;
   if (!s.has_previous) return false;
+  const T pi = T(3.14159265358979323846);
   const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
   const T la = std::sqrt(ax * ax + ay * ay);
   if (!(la > T(0))) return false;
   return (ax * bx + ay * by) < std::cos(options_.max_turn_deg * pi / T(180)) * la * lb;
+}
+
+template <class T>
+bool SphereTracker<T>::may_finish_at_goal() {
+  TrackerState<T>& s = state_;
+  const Point3<T> goal = system_->goal_point();
+  const T d = norm(goal - s.centre);
+  if (!(d <= s.radius)) return false;
+  // The chord to B obeys the turn limit too: a sphere that holds B far off the
+  // curve's last direction (the curve bends just before B) is shrunk to half the
+  // distance, so the last chords follow the bend.
+  if (!(options_.max_turn_deg > T(0)) || options_.step_control != StepControl::adaptive ||
+      !(d > T(16) * options_.r_min))
+    return true;
+  const T bx = goal.x - s.point.x, by = goal.y - s.point.y;
+  const T lb = std::sqrt(bx * bx + by * by);
+  if (!(lb > T(0)) || !turns_from_last_chord(bx, by, lb)) return true;
+  s.radius = T(0.5) * d;
+  return false;
 }
 
 template <class T>
@@ -280,11 +306,11 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
       return s.status;
     }
   }
+  // The path ends when the sphere reaches B.
+  const bool at_goal = may_finish_at_goal();
   rec.centre = s.centre;
   rec.radius = s.radius;
-
-  // The path ends when the sphere reaches B.
-  if (norm(system_->goal_point() - s.centre) <= s.radius) {
+  if (at_goal) {
     finish_at_goal(rec);
     if (record) *record = rec;
     return s.status;
@@ -299,8 +325,9 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     s.radius *= T(0.5);
     ++rec.shrinks;
     if (!(s.radius >= options_.r_min)) break;
+    const bool reached = may_finish_at_goal();
     rec.radius = s.radius;
-    if (norm(system_->goal_point() - s.centre) <= s.radius) {
+    if (reached) {
       finish_at_goal(rec);
       s.newton_iterations += rec.newton_iterations;
       s.rotations += rec.rotations;

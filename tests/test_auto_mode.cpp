@@ -121,11 +121,12 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
   }
 }
 
-// The tracker's turn limit (30 degrees in auto mode) holds along the whole path: before
+// The tracker's turn limit (15 degrees in auto mode) holds along the whole path: before
 // the chord-tangent test a long chord could be followed by a millimetre one turning
-// 76-85 degrees on these maps.
+// 76-85 degrees on these maps, and before the last chord to a leg's target obeyed the
+// limit, such a chord turned 74 degrees on rooms-050.
 TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
-  for (const std::size_t index : {26, 46}) {
+  for (const std::size_t index : {26, 46, 50}) {
     const SuiteMap m = suite_map("rooms", index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
     ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
@@ -134,7 +135,7 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
       if (!(norm(u) > 0) || !(norm(v) > 0)) continue;
       const double cosine = dot(u, v) / (norm(u) * norm(v));
       const double turn = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / 3.14159265358979323846;
-      EXPECT_LE(turn, 30.5) << m.name << " at path point " << k;
+      EXPECT_LE(turn, 15.5) << m.name << " at path point " << k;
     }
   }
 }

@@ -110,7 +110,7 @@ TEST_F(RenderTest, WritesAMapWithoutAResult) {
 TEST_F(RenderTest, DrawsAFailedPlan) {
   const Problem problem = small_problem();
   homotopath::PlannerParameters parameters;
-  parameters.max_steps = 20;  // stops half way: a partial path
+  parameters.max_steps = 3;  // stops early: a partial path
   const PlanResult result = homotopath::plan(problem, parameters);
   ASSERT_FALSE(result.success);
   render::render_png(problem, &result, file("failed.png"));

@@ -69,7 +69,7 @@ struct TrackerOptions {
   /// (degrees, in the x-y plane), or meets the curve's tangent at the point at more
   /// than half of it, is retried at half the radius, so that the path's polyline
   /// follows the curve's bends (0: no limit). The radius does not go below 8 r_min
-  /// for it.
+  /// for it. The last chord, to B, is held to the same limit against the chord before.
   T max_turn_deg = T(0);
 };
 
@@ -194,6 +194,10 @@ class SphereTracker {
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
                HomotopyValue<T>& value) const;
   bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const;
+  bool turns_from_last_chord(T bx, T by, T lb) const;
+  // B lies in the sphere and the chord to it keeps to the turn limit (else the
+  // radius shrinks to half the distance to B).
+  bool may_finish_at_goal();
   bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx,
                               int& iterations) const;
   void finish_at_goal(StepRecord<T>& rec);
