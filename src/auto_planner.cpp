@@ -155,6 +155,10 @@ std::size_t farthest_from_chord(const std::vector<Vec2d>& line) {
 // Obstacle models in a leg frame (value of Ob_i and the data to build the field).
 struct LegObstacle {
   bool circle = true;
+  // The model holds the inflated obstacle (a circle, or a containing super-ellipse
+  // not shrunk for the leg): a curve that keeps out of it keeps out of the obstacle.
+  bool holds_obstacle = true;
+  std::size_t index = 0;  // in Problem::obstacles
   Vec2d c{};
   double radius = 0, alpha = 0, beta = 0, psi = 0;
   double cos_psi = 1, sin_psi = 0;  // of psi: these run for every route sample
@@ -314,7 +318,7 @@ class AutoPlanner {
   // limit and the clearance bound shorten the chords where the curve bends or nears
   // an obstacle, so straight stretches take a few long chords.
   static constexpr double kMaxRadius = 0.2;
-  // A leg's trace stops after this many steps (most take 30-60) when there is a
+  // A leg's trace stops after this many steps (most take 15-40) when there is a
   // fallback, a split or for a straight stretch the weak field: a curve that creeps
   // along an obstacle at a tiny radius costs more than the fallback (paper-random-099:
   // a straight leg of 1362 steps; docs/auto-mode.md, "Fourth pass on speed", item 6).
@@ -371,9 +375,13 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
   leg.length_budget = detour * leg.route_length + 0.01;
   std::vector<LegObstacle>& obs = leg.obstacles;
   obs.reserve(result_.model.size());
-  for (const ModelObstacle& m : result_.model) {
+  const bool contained = params_.rectangle_model == RectangleModel::contain;
+  for (std::size_t i = 0; i < result_.model.size(); ++i) {
+    const ModelObstacle& m = result_.model[i];
     LegObstacle o;
     o.circle = m.shape == ObstacleShape::circle;
+    o.index = i;
+    o.holds_obstacle = o.circle || contained;
     o.c = frame.to_leg(m.center);
     o.radius = m.radius * frame.scale;
     o.alpha = m.alpha * frame.scale;
@@ -436,6 +444,7 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
       const double s = norm_min / kModelRouteMargin;
       o.alpha *= s;
       o.beta *= s;
+      o.holds_obstacle = false;
     }
   }
   return leg;
@@ -651,8 +660,15 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
             std::max(ws.y_max, q.y)};
     }
   }
+  // The obstacles whose models do not hold them: each chord is checked against their
+  // true shapes as it is accepted, so that a curve that cuts one stops there rather
+  // than at B (paper-indoor-2: at chord 9 of 55). The others cannot be cut: the
+  // chords stay in spheres free of their models (the whole leg is checked anyway).
+  std::vector<PreparedObstacle> unheld;
+  for (const LegObstacle& o : obs)
+    if (!o.holds_obstacle) unheld.emplace_back(problem_.obstacles[o.index]);
   LegOutcome out;
-  // Most legs take 30-60 points: room for that many, and more as needed.
+  // Most legs take 15-40 points: room for that many, and more as needed.
   out.path.reserve(64);
   out.lambda.reserve(64);
   SphereTracker<double> tracker(system, to, ws);
@@ -660,14 +676,15 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   out.lambda.push_back(0);
   TrackStatus status = tracker.state().status;
   StepRecord<double> rec;
-  // A curve that wanders off the route is not wanted: stop it once it is longer
-  // than `detour` times the route (or after leg.max_steps). It stops as soon as that
-  // is certain: the rest of the curve is at least as long as the straight line to B,
-  // less the last step's chord (at most r_max), which the check before it no longer sees.
+  // A curve that wanders off the route is not wanted: stop it once its polyline is
+  // certain to end longer than `detour` times the route (or after leg.max_steps): the
+  // rest is at least as long as the straight line to B. (Until the largest radius
+  // grew to 0.2, the last chord was not counted; counting it gave shorter paths and
+  // stopped such curves earlier: docs/auto-mode.md, "Fifth pass on speed".)
   double traced = 0;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
-    if (traced + std::max(norm(kLegGoal - last) - to.r_max, 0.0) > leg.length_budget ||
+    if (traced + norm(kLegGoal - last) > leg.length_budget ||
         tracker.state().steps >= leg.max_steps) {
       status = TrackStatus::max_steps;
       break;
@@ -684,11 +701,15 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
       const Point3<double>& q = tracker.state().point;
       traced += norm(Vec2d{q.x, q.y} - last);
       last = {q.x, q.y};
-      out.path.push_back(frame.to_world({q.x, q.y}));
+      const Vec2d from = out.path.back(),
+                  to_point = status == TrackStatus::success ? leg.b : frame.to_world(last);
+      out.path.push_back(to_point);
       out.lambda.push_back(q.lambda);
+      for (const PreparedObstacle& u : unheld)
+        if (segment_distance(from, to_point, u) < problem_.robot_radius)
+          status = TrackStatus::collision;
     }
   }
-  if (status == TrackStatus::success) out.path.back() = leg.b;
   const TrackerState<double>& s = tracker.state();
   out.status = status;
   out.stats.steps = s.steps;
