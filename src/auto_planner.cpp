@@ -394,6 +394,11 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
       o.eta = eta;
       obs.push_back(o);
     } else {
+      // The box's distance is at least that of its circumscribed circle: most far
+      // obstacles are left out by that, before any trigonometry.
+      if (norm(o.c - kLegStart) + norm(o.c - kLegGoal) - 2 * std::hypot(o.alpha, o.beta) >
+          leg.length_budget)
+        continue;
       o.psi = m.angle_deg * kPi / 180 + frame.phi;
       o.cos_psi = std::cos(o.psi);
       o.sin_psi = std::sin(o.psi);
@@ -706,7 +711,7 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
       out.path.push_back(to_point);
       out.lambda.push_back(q.lambda);
       for (const PreparedObstacle& u : unheld)
-        if (segment_distance(from, to_point, u) < problem_.robot_radius)
+        if (segment_within(from, to_point, u, problem_.robot_radius))
           status = TrackStatus::collision;
     }
   }

@@ -219,6 +219,17 @@ double segment_distance(Vec2d a, Vec2d b, const PreparedObstacle& o) {
   return segment_box_distance(to_local(o, a), to_local(o, b), o.half_width, o.half_height);
 }
 
+bool segment_within(Vec2d a, Vec2d b, const PreparedObstacle& o, double distance) {
+  if (o.circle || !(distance > 0)) return segment_distance(a, b, o) < distance;
+  // Chebyshev distance <= Euclidean: a segment that misses the box grown by `distance`
+  // on every side is no nearer than that; one that meets the box itself is at 0.
+  const Vec2d la = to_local(o, a), lb = to_local(o, b);
+  double t0, t1;
+  if (!clip_to_box(la, lb, o.half_width + distance, o.half_height + distance, t0, t1)) return false;
+  if (clip_to_box(la, lb, o.half_width, o.half_height, t0, t1)) return true;
+  return segment_box_distance(la, lb, o.half_width, o.half_height) < distance;
+}
+
 double point_distance(Vec2d p, const Obstacle& o) {
   return point_distance(p, PreparedObstacle(o));
 }

@@ -102,7 +102,7 @@ class NearbyObstacles {
 bool segment_is_free(const Problem& problem, const std::vector<PreparedObstacle>& obstacles,
                      Vec2d a, Vec2d b, const std::vector<std::size_t>& candidates) {
   for (const std::size_t k : candidates)
-    if (segment_distance(a, b, obstacles[k]) < problem.robot_radius) return false;
+    if (segment_within(a, b, obstacles[k], problem.robot_radius)) return false;
   return bounds_clearance(problem, a) >= 0 && bounds_clearance(problem, b) >= 0;
 }
 

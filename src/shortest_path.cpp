@@ -434,7 +434,7 @@ class ShortestPathSolver {
   }
 
   bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
-    return segment_distance(a, b, obstacles_[k].prepared) < obstacles_[k].inflation - slack;
+    return segment_within(a, b, obstacles_[k].prepared, obstacles_[k].inflation - slack);
   }
   bool segment_enters(const SegmentProbe& s, std::size_t k, double slack) const {
     const PreparedObstacle& o = obstacles_[k].prepared;

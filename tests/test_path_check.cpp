@@ -103,6 +103,33 @@ TEST(PathCheck, GroupedPruningGivesTheSameMinimumAsBruteForce) {
 // path_is_clear() must give check_path()'s verdict (the endpoints aside) on paths that
 // pass close to obstacles and cut some: random zig-zags through 200 circles and 30
 // rotated rectangles, with and without a robot radius.
+// segment_within() skips the distance where it can; its verdicts are the distance's,
+// on segments that miss, graze (within the corner arcs) and cross the rectangles.
+TEST(PathCheck, SegmentWithinAgreesWithTheDistance) {
+  SplitMix64 rng(21);
+  const Obstacle shapes[] = {Obstacle::circle({0.5, 0.5}, 0.2),
+                             Obstacle::rectangle({0.5, 0.5}, {0.4, 0.1}, 30),
+                             Obstacle::rectangle({0.4, 0.6}, {0.2, 0.3}, -72),
+                             Obstacle::rectangle({0.5, 0.5}, {0.3, 0.3}, 0)};
+  int near = 0, far = 0;
+  for (const Obstacle& o : shapes) {
+    const PreparedObstacle po(o);
+    for (int k = 0; k < 2000; ++k) {
+      const Vec2d a{rng.uniform(-0.2, 1.2), rng.uniform(-0.2, 1.2)};
+      const Vec2d b{a.x + rng.uniform(-0.3, 0.3), a.y + rng.uniform(-0.3, 0.3)};
+      const double d = segment_distance(a, b, po);
+      for (const double within : {-0.05, 0.0, 0.02, 0.1, 0.3}) {
+        EXPECT_EQ(segment_within(a, b, po, within), d < within)
+            << "shape " << to_string(o.shape) << " k " << k << " distance " << d << " within "
+            << within;
+        (d < within ? near : far) += 1;
+      }
+    }
+  }
+  EXPECT_GT(near, 5000);
+  EXPECT_GT(far, 5000);
+}
+
 TEST(PathCheck, PathIsClearAgreesWithCheckPath) {
   RandomCirclesOptions o;
   o.count = 200;

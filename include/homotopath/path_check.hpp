@@ -37,6 +37,9 @@ double segment_distance(Vec2d a, Vec2d b, const Obstacle& obstacle);
 double point_distance(Vec2d p, const Obstacle& obstacle);
 
 double segment_distance(Vec2d a, Vec2d b, const PreparedObstacle& obstacle);
+/// segment_distance(a, b, obstacle) < distance, without working out the distance
+/// when the segment is far from a rectangle or meets it.
+bool segment_within(Vec2d a, Vec2d b, const PreparedObstacle& obstacle, double distance);
 double point_distance(Vec2d p, const PreparedObstacle& obstacle);
 
 struct PathCheck {
