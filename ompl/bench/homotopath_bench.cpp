@@ -1,8 +1,9 @@
 // homotopath-bench: EHPPM, Bug2 and OMPL's sampling planners on homotopath maps, in
 // OMPL's own harness (ompl::tools::Benchmark), as in Section VIII of the paper. Writes
 // OMPL's .log files (ompl_benchmark_statistics.py, Planner Arena), a markdown summary
-// per map and box plots of time and length per planner. EHPPM, Bug2 and the harness's
-// fastest OMPL planner are then timed again by direct calls (time_direct_calls()).
+// per map and box plots of time and length per planner. EHPPM, Bug2 and the OMPL
+// planners that stop at their first solution are then timed again by direct calls
+// (time_direct_calls()).
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -161,28 +162,20 @@ double median_usable_ms(const std::string& planner, const std::vector<Run>& runs
 // evaluates the condition (reading the process's memory use) and sleeps in 1 ms steps,
 // and solve() returns only after joining it, so a planner that takes more than the
 // thread's start-up pays up to 1 ms more than it planned. A program that calls
-// SimpleSetup::solve(seconds) pays none of it. So EHPPM, Bug2 and the fastest OMPL
-// planner of the harness run are also timed as that program would: the planner
-// cleared, then planner->solve(timedPlannerTerminationCondition(limit)), then for
-// a sampling planner the simplification, each path checked exactly.
+// SimpleSetup::solve(seconds) pays none of it. So EHPPM, Bug2 and every OMPL planner
+// that stops at its first solution (RRTstar and BITstar run to the limit) are also
+// timed as that program would: the planner cleared, then
+// planner->solve(timedPlannerTerminationCondition(limit)), then for a sampling planner
+// the simplification, each path checked exactly.
 void time_direct_calls(MapSummary& summary, const Options& opt, og::SimpleSetup& ss,
                        const homotopath::Problem& problem,
                        const std::map<std::string, ob::PlannerPtr>& planners,
                        const std::shared_ptr<ob::PathLengthOptimizationObjective>& objective,
                        int& check_failures) {
-  std::string fastest;
-  double fastest_ms = std::numeric_limits<double>::infinity();
-  for (const auto& [name, runs] : summary.runs) {
-    const double t = median_usable_ms(name, runs);
-    if (!is_ours(name) && !is_optimising(name) && t < fastest_ms) {
-      fastest_ms = t;
-      fastest = name;
-    }
-  }
   const ob::ProblemDefinitionPtr& pdef = ss.getProblemDefinition();
   objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   for (const auto& [name, planner] : planners) {
-    if (!is_ours(name) && name != fastest) continue;
+    if (is_optimising(name)) continue;
     std::vector<Run>& runs = summary.direct_runs[name];
     for (unsigned k = 0; k < opt.runs; ++k) {
       planner->clear();
@@ -465,11 +458,22 @@ std::string write_summary(const MapSummary& m, const Options& opt) {
       md << "| " << name << " | " << r.successes << "/" << r.runs << " | " << fmt(median(r.first))
          << " / " << fmt(worst(r.first)) << " | " << fmt(median(r.usable)) << " |\n";
     }
-    const auto e = m.direct_runs.find("EHPPM");
+    // The fastest OMPL planner by direct calls (median over its exactly checked paths,
+    // as in the harness's table).
+    std::string fastest_direct;
+    double fastest_direct_ms = std::numeric_limits<double>::infinity();
     for (const auto& [name, runs] : m.direct_runs) {
-      if (is_ours(name) || e == m.direct_runs.end()) continue;
-      const double speedup = median_usable_ms(name, runs) / median_usable_ms("EHPPM", e->second);
-      md << "\nDirect calls: EHPPM vs " << name << ": " << fmt(speedup) << "× "
+      const double t = median_usable_ms(name, runs);
+      if (!is_ours(name) && t < fastest_direct_ms) {
+        fastest_direct_ms = t;
+        fastest_direct = name;
+      }
+    }
+    const auto e = m.direct_runs.find("EHPPM");
+    if (e != m.direct_runs.end() && !fastest_direct.empty()) {
+      const double speedup = fastest_direct_ms / median_usable_ms("EHPPM", e->second);
+      md << "\nDirect calls: EHPPM vs fastest OMPL planner (" << fastest_direct << ", "
+         << fmt(fastest_direct_ms) << " ms): " << fmt(speedup) << "× "
          << (speedup > 1 ? "faster" : "slower or equal")
          << " (target > 1, aim 3): " << (speedup > 1 ? "met" : "NOT met") << ".\n";
     }
