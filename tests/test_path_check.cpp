@@ -24,13 +24,15 @@ double sampled_segment_distance(Vec2d a, Vec2d b, const Obstacle& o) {
   return best;
 }
 
+// A circle, two rotated rectangles and an axis-aligned square.
+const Obstacle kShapes[] = {Obstacle::circle({0.5, 0.5}, 0.2),
+                            Obstacle::rectangle({0.5, 0.5}, {0.4, 0.1}, 30),
+                            Obstacle::rectangle({0.4, 0.6}, {0.2, 0.3}, -72),
+                            Obstacle::rectangle({0.5, 0.5}, {0.3, 0.3}, 0)};
+
 TEST(PathCheck, SegmentDistancesMatchDenseSampling) {
   SplitMix64 rng(11);
-  const Obstacle shapes[] = {Obstacle::circle({0.5, 0.5}, 0.2),
-                             Obstacle::rectangle({0.5, 0.5}, {0.4, 0.1}, 30),
-                             Obstacle::rectangle({0.4, 0.6}, {0.2, 0.3}, -72),
-                             Obstacle::rectangle({0.5, 0.5}, {0.3, 0.3}, 0)};
-  for (const Obstacle& o : shapes) {
+  for (const Obstacle& o : kShapes) {
     for (int k = 0; k < 300; ++k) {
       const Vec2d a{rng.uniform(-0.2, 1.2), rng.uniform(-0.2, 1.2)};
       const Vec2d b{rng.uniform(-0.2, 1.2), rng.uniform(-0.2, 1.2)};
@@ -100,19 +102,12 @@ TEST(PathCheck, GroupedPruningGivesTheSameMinimumAsBruteForce) {
   EXPECT_DOUBLE_EQ(check_path(p, path).min_clearance, brute);
 }
 
-// path_is_clear() must give check_path()'s verdict (the endpoints aside) on paths that
-// pass close to obstacles and cut some: random zig-zags through 200 circles and 30
-// rotated rectangles, with and without a robot radius.
 // segment_within() skips the distance where it can; its verdicts are the distance's,
 // on segments that miss, graze (within the corner arcs) and cross the rectangles.
 TEST(PathCheck, SegmentWithinAgreesWithTheDistance) {
   SplitMix64 rng(21);
-  const Obstacle shapes[] = {Obstacle::circle({0.5, 0.5}, 0.2),
-                             Obstacle::rectangle({0.5, 0.5}, {0.4, 0.1}, 30),
-                             Obstacle::rectangle({0.4, 0.6}, {0.2, 0.3}, -72),
-                             Obstacle::rectangle({0.5, 0.5}, {0.3, 0.3}, 0)};
   int near = 0, far = 0;
-  for (const Obstacle& o : shapes) {
+  for (const Obstacle& o : kShapes) {
     const PreparedObstacle po(o);
     for (int k = 0; k < 2000; ++k) {
       const Vec2d a{rng.uniform(-0.2, 1.2), rng.uniform(-0.2, 1.2)};
@@ -130,6 +125,9 @@ TEST(PathCheck, SegmentWithinAgreesWithTheDistance) {
   EXPECT_GT(far, 5000);
 }
 
+// path_is_clear() must give check_path()'s verdict (the endpoints aside) on paths that
+// pass close to obstacles and cut some: random zig-zags through 200 circles and 30
+// rotated rectangles, with and without a robot radius.
 TEST(PathCheck, PathIsClearAgreesWithCheckPath) {
   RandomCirclesOptions o;
   o.count = 200;
