@@ -117,8 +117,14 @@ Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
   // nearly always that one: its root first, and a point already inside the margin's
   // super-ellipse has its root below it (g decreases) and needs no Newton solve.
   int first = 0;
-  for (int j = 1; j < kPoints; ++j)
-    if (outside(j, 0) > outside(first, 0)) first = j;
+  double farthest = outside(0, 0);
+  for (int j = 1; j < kPoints; ++j) {
+    const double g = outside(j, 0);
+    if (g > farthest) {
+      farthest = g;
+      first = j;
+    }
+  }
   double m = margin_through(p[first], q[first], A, B, eta);
   for (int j = 0; j < kPoints; ++j)
     if (j != first && outside(j, m) > 0) m = std::max(m, margin_through(p[j], q[j], A, B, eta));
