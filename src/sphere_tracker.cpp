@@ -354,7 +354,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     const Point3<T> start = system_->start_point();
     if (!workspace_.contains(x.x, x.y)) {
       s.status = TrackStatus::left_workspace;
-    } else if (system_->field().first_containing(x.x, x.y).inside) {
+    } else if (!sphere_stays_free() && system_->field().first_containing(x.x, x.y).inside) {
       s.status = TrackStatus::collision;
     } else if (s.steps > 2 && norm(x - start) < s.radius) {
       s.status = TrackStatus::closed_curve;

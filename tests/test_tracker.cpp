@@ -182,6 +182,50 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
   EXPECT_GT(largest[0], 12.0);
 }
 
+// Adaptive steps keep each sphere inside the free space, so the tracker skips the
+// collision test of the accepted point (SphereTracker::sphere_stays_free()): every
+// accepted point and every chord to it stays outside every model, here among circles
+// and eta = 8 super-ellipses close to the curve, on both sides.
+TEST(TrackerAdaptive, AcceptedChordsStayOutsideEveryModel) {
+  ObstacleStore<double> store(3, 3);
+  ObstacleField<double> f = store.field(8);
+  f.set_normalised_super_ellipses(true);
+  f.add_circle(0.3, 0.22, 0.07, 2e-3);
+  f.add_circle(0.55, 0.62, 0.06, -2e-3);
+  f.add_circle(0.82, 0.75, 0.05, 2e-3);
+  f.add_super_ellipse(0.15, 0.3, 0.12, 0.04, 0.4, -1e-3);
+  f.add_super_ellipse(0.45, 0.35, 0.1, 0.05, -0.7, 2e-3);
+  f.add_super_ellipse(0.7, 0.9, 0.15, 0.03, 0.2, -1e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  for (const double r_max : {0.05, 0.2}) {
+    TrackerOptions<double> o;
+    o.step_control = StepControl::adaptive;
+    o.r_max = r_max;
+    o.clearance_fraction = 0.9;
+    o.max_turn_deg = 15;
+    SphereTracker<double> t(sys, o);
+    Point3<double> last = t.state().point;
+    StepRecord<double> rec;
+    TrackStatus s = TrackStatus::tracking;
+    int accepted = 0;
+    while (s == TrackStatus::tracking) {
+      s = t.step(&rec);
+      if (!rec.accepted) continue;
+      const Point3<double> x = t.state().point;
+      for (int k = 1; k <= 16; ++k) {
+        const double u = k / 16.0;
+        EXPECT_FALSE(
+            f.first_containing(last.x + u * (x.x - last.x), last.y + u * (x.y - last.y)).inside)
+            << "r_max " << r_max << " step " << rec.step;
+      }
+      last = x;
+      ++accepted;
+    }
+    EXPECT_EQ(s, TrackStatus::success) << "r_max " << r_max;
+    EXPECT_GT(accepted, 10);
+  }
+}
+
 TEST(TrackerEndings, ReasonNamesAreDistinct) {
   const PlanReason all[] = {PlanReason::goal_reached,        PlanReason::corrector_failed,
                             PlanReason::max_steps,           PlanReason::left_workspace,

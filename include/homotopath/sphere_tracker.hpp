@@ -61,10 +61,12 @@ struct TrackerOptions {
   long max_steps = 100000;
   StepControl step_control = StepControl::paper;
   // Adaptive step control only:
-  T r_min = T(1e-7);              ///< smallest radius before step_size_too_small
-  T r_max = T(0.05);              ///< largest radius
-  T clearance_fraction = T(0.5);  ///< r <= this times the clearance of the last point
-  T growth = T(1.5);              ///< radius factor after an easy step (<= 2 Newton updates)
+  T r_min = T(1e-7);  ///< smallest radius before step_size_too_small
+  T r_max = T(0.05);  ///< largest radius
+  /// r <= this times the clearance of the last point; below 1 no accepted point can
+  /// lie in a model, and the tracker skips the collision test of each point.
+  T clearance_fraction = T(0.5);
+  T growth = T(1.5);  ///< radius factor after an easy step (<= 2 Newton updates)
   /// A corrected point whose chord turns from the last chord by more than this
   /// (degrees, in the x-y plane), or meets the curve's tangent at the point at more
   /// than half of it, is retried at half the radius, so that the path's polyline
@@ -198,6 +200,12 @@ class SphereTracker {
   // B lies in the sphere and the chord to it keeps to the turn limit (else the
   // radius shrinks to half the distance to B).
   bool may_finish_at_goal();
+  // Adaptive steps keep the sphere inside the free space (r <= clearance_fraction
+  // times a lower bound of the distance to every model, with the fraction < 1), so an
+  // accepted point cannot lie in a model and needs no collision test.
+  bool sphere_stays_free() const {
+    return options_.step_control == StepControl::adaptive && options_.clearance_fraction < T(1);
+  }
   bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx,
                               int& iterations) const;
   void finish_at_goal(StepRecord<T>& rec);
