@@ -297,7 +297,9 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     // The sphere must stay inside the free space, so that neither the accepted
     // point nor the chord to it can cross an obstacle.
     const T room = options_.clearance_fraction * system_->field().clearance(s.point.x, s.point.y);
-    if (room < s.radius) s.radius = room;
+    // A NaN clearance ends the trace below (the radius turns NaN) instead of leaving
+    // the radius unbounded.
+    if (!(room >= s.radius)) s.radius = room;
     if (!(s.radius >= options_.r_min)) {
       s.status = TrackStatus::step_size_too_small;
       rec.centre = s.centre;
