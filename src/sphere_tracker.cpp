@@ -88,6 +88,8 @@ SphereTracker<T>::SphereTracker(const HomotopySystem<T>& system, const TrackerOp
   radius_policy_.variable = options.variable_radius;
   const T pi = T(3.14159265358979323846);
   reversal_guard_.cos_angle = std::cos(options.reversal_angle_deg * pi / T(180));
+  cos_turn_ = std::cos(options.max_turn_deg * pi / T(180));
+  cos_half_turn_ = std::cos(options.max_turn_deg * pi / T(360));
   reset();
 }
 
@@ -152,10 +154,7 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
 template <class T>
 bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const {
   const TrackerState<T>& s = state_;
-  if (!(options_.max_turn_deg > T(0)) || options_.step_control != StepControl::adaptive ||
-      !(s.radius > T(8) * options_.r_min))
-    return false;
-  const T pi = T(3.14159265358979323846);
+  if (!turn_limit_applies(s.radius)) return false;
   const T bx = x.x - s.point.x, by = x.y - s.point.y;
   const T lb = std::sqrt(bx * bx + by * by);
   if (!(lb > T(0))) return false;
@@ -164,8 +163,7 @@ bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue
   // allows is refused before a short one has to turn sharply after it.
   const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
   const T lt = std::sqrt(t.x * t.x + t.y * t.y);
-  if (lt > T(0) && (bx * t.x + by * t.y) < std::cos(options_.max_turn_deg * pi / T(360)) * lb * lt)
-    return true;
+  if (lt > T(0) && (bx * t.x + by * t.y) < cos_half_turn_ * lb * lt) return true;
   return turns_from_last_chord(bx, by, lb);
 }
 
@@ -173,11 +171,10 @@ template <class T>
 bool SphereTracker<T>::turns_from_last_chord(T bx, T by, T lb) const {
   const TrackerState<T>& s = state_;
   if (!s.has_previous) return false;
-  const T pi = T(3.14159265358979323846);
   const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
   const T la = std::sqrt(ax * ax + ay * ay);
   if (!(la > T(0))) return false;
-  return (ax * bx + ay * by) < std::cos(options_.max_turn_deg * pi / T(180)) * la * lb;
+  return (ax * bx + ay * by) < cos_turn_ * la * lb;
 }
 
 template <class T>
@@ -189,9 +186,7 @@ bool SphereTracker<T>::may_finish_at_goal() {
   // The chord to B obeys the turn limit too: a sphere that holds B far off the
   // curve's last direction (the curve bends just before B) is shrunk to half the
   // distance, so the last chords follow the bend.
-  if (!(options_.max_turn_deg > T(0)) || options_.step_control != StepControl::adaptive ||
-      !(d > T(16) * options_.r_min))
-    return true;
+  if (!turn_limit_applies(T(0.5) * d)) return true;
   const T bx = goal.x - s.point.x, by = goal.y - s.point.y;
   const T lb = std::sqrt(bx * bx + by * by);
   if (!(lb > T(0)) || !turns_from_last_chord(bx, by, lb)) return true;

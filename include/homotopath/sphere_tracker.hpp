@@ -195,6 +195,12 @@ class SphereTracker {
  private:
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
                HomotopyValue<T>& value) const;
+  // The turn limit holds for spheres of this radius: set, adaptive steps, and the
+  // radius above 8 r_min.
+  bool turn_limit_applies(T radius) const {
+    return options_.max_turn_deg > T(0) && options_.step_control == StepControl::adaptive &&
+           radius > T(8) * options_.r_min;
+  }
   bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const;
   bool turns_from_last_chord(T bx, T by, T lb) const;
   // B lies in the sphere and the chord to it keeps to the turn limit (else the
@@ -218,6 +224,7 @@ class SphereTracker {
   NewtonCorrector<T> corrector_;
   RadiusPolicy<T> radius_policy_;
   ReversalGuard<T> reversal_guard_;
+  T cos_turn_ = T(1), cos_half_turn_ = T(1);  // of max_turn_deg and half of it
   TrackerState<T> state_;
   T orientation_ = T(1);  // the sg the tangent is computed with
 };
