@@ -90,15 +90,8 @@ struct ObstacleReach {
   Vec2d lo, hi;
   explicit ObstacleReach(const PreparedObstacle& o)
       : center(o.center), reach(o.circle ? o.radius : std::hypot(o.half_width, o.half_height)) {
-    Vec2d half{reach, reach};
-    if (!o.circle) {
-      const double c = std::fabs(o.cos_angle), s = std::fabs(o.sin_angle);
-      // A rounding margin: the box must hold the rectangle, not cut its corners.
-      half = Vec2d{c * o.half_width + s * o.half_height, s * o.half_width + c * o.half_height} *
-             (1 + 1e-12);
-    }
-    lo = center - half;
-    hi = center + half;
+    lo = center - o.extent;
+    hi = center + o.extent;
   }
   // Whether no point of the box is nearer to the obstacle than `distance` (squared
   // distances: this runs for every obstacle and group of segments).
@@ -194,15 +187,23 @@ long first_outside(const Problem& problem, const std::vector<Vec2d>& path) {
 
 PreparedObstacle::PreparedObstacle(const Obstacle& o)
     : circle(o.shape == ObstacleShape::circle), center(o.center), radius(o.radius) {
-  if (circle) return;
-  // Axis-aligned walls are common: no trigonometry for them (cos 0 and sin 0 are exact).
-  if (o.angle_deg != 0) {
-    const double psi = o.angle_deg * kPi / 180;
-    cos_angle = std::cos(psi);
-    sin_angle = std::sin(psi);
+  if (circle) {
+    extent = {radius, radius};
+    return;
   }
   half_width = o.size.x / 2;
   half_height = o.size.y / 2;
+  // Axis-aligned walls are common: no trigonometry for them (cos 0 and sin 0 are exact).
+  if (o.angle_deg == 0) {
+    extent = {half_width, half_height};
+    return;
+  }
+  const double psi = o.angle_deg * kPi / 180;
+  cos_angle = std::cos(psi);
+  sin_angle = std::sin(psi);
+  const double c = std::fabs(cos_angle), s = std::fabs(sin_angle);
+  // A rounding margin: the box must hold the rectangle, not cut its corners.
+  extent = Vec2d{c * half_width + s * half_height, s * half_width + c * half_height} * (1 + 1e-12);
 }
 
 std::vector<PreparedObstacle> prepare_obstacles(const std::vector<Obstacle>& obstacles) {
@@ -220,6 +221,12 @@ double segment_distance(Vec2d a, Vec2d b, const PreparedObstacle& o) {
 }
 
 bool segment_within(Vec2d a, Vec2d b, const PreparedObstacle& o, double distance) {
+  // A coordinate gap beyond `distance` between the segment's box and the shape's is a
+  // lower bound of the distance (most calls, from chords and routes, end here).
+  const double reach_x = o.extent.x + distance, reach_y = o.extent.y + distance;
+  if (std::min(a.x, b.x) - o.center.x > reach_x || o.center.x - std::max(a.x, b.x) > reach_x ||
+      std::min(a.y, b.y) - o.center.y > reach_y || o.center.y - std::max(a.y, b.y) > reach_y)
+    return false;
   if (o.circle || !(distance > 0)) return segment_distance(a, b, o) < distance;
   // Chebyshev distance <= Euclidean: a segment that misses the box grown by `distance`
   // on every side is no nearer than that; one that meets the box itself is at 0.

@@ -23,6 +23,9 @@ struct PreparedObstacle {
   double radius = 0;                    ///< circles
   double cos_angle = 1, sin_angle = 0;  ///< rectangles: the width's direction
   double half_width = 0, half_height = 0;
+  /// Half the sides of the axis-aligned box around `center` that holds the shape
+  /// (with a rounding margin for rotated rectangles).
+  Vec2d extent{};
 };
 
 /// The obstacles of a list, prepared.
