@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -27,7 +28,12 @@
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 #include "box_plot.hpp"
 #include "homotopath/io/map_file.hpp"
@@ -127,6 +133,42 @@ double median(const std::vector<double>& v) {
 }
 double worst(const std::vector<double>& v) {
   return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end());
+}
+
+// The CPUs this process may run on ("0" when pinned by `taskset -c 0`), and how many
+// the machine has.
+std::string allowed_cpus() {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return "unknown";
+  std::string list;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) list += (list.empty() ? "" : ",") + std::to_string(c);
+  return list + " (of " + std::to_string(std::thread::hardware_concurrency()) + ")";
+#else
+  return "unknown";
+#endif
+}
+
+// What the harness adds to a short solve: Benchmark times planner->solve(condition, 0.1),
+// which evaluates the condition in a thread that sleeps in 1 ms steps, and joins that
+// thread before it returns. Measured around a busy wait of busy_ms: the time beyond it.
+std::vector<double> condition_thread_overhead_ms(double busy_ms, int trials) {
+  std::vector<double> extra;
+  for (int k = 0; k < trials; ++k) {
+    const Clock::time_point begin = Clock::now();
+    {
+      const ob::PlannerTerminationCondition condition([] { return false; }, 0.1);
+      const Clock::time_point end = begin + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double, std::milli>(busy_ms));
+      while (Clock::now() < end) {
+      }
+    }
+    extra.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count() -
+                    busy_ms);
+  }
+  return extra;
 }
 
 std::string fmt(double v, int digits = 3) {
@@ -553,6 +595,23 @@ int main(int argc, char** argv) {
   int check_failures = 0;
   std::ostringstream all;
   all << "## homotopath-bench\n\n";
+  {
+    // Before any map: the machine as the runs below see it.
+    constexpr double kBusyMs = 0.1;
+    constexpr int kTrials = 200;
+    const std::vector<double> extra = condition_thread_overhead_ms(kBusyMs, kTrials);
+    all << "CPUs this process may run on: " << allowed_cpus()
+        << ". The harness's condition thread (`PlannerTerminationCondition(condition, 0.1)`, "
+           "as `Benchmark` has `Planner::solve` make it) adds to a "
+        << fmt(kBusyMs) << " ms solve: median " << fmt(median(extra)) << " ms, p90 "
+        << fmt(hb::quantile(extra, 0.9)) << " ms, worst " << fmt(worst(extra)) << " ms (" << kTrials
+        << " trials).";
+    // The allocator's settings shape what a planner pays for the memory the previous
+    // planner freed (docs/ompl-comparison.md, "The harness's own costs").
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    all << " GLIBC_TUNABLES: " << (tunables ? std::string("`") + tunables + "`" : "not set")
+        << ".\n\n";
+  }
   for (const std::string& map_path : opt.maps) {
     try {
       std::cerr << "homotopath-bench: " << map_path << "\n";
