@@ -646,10 +646,16 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   // the leg is cheaper than following it.
   to.r_min = 1e-4;
   to.clearance_fraction = 0.9;
+  // The chord rule: along walls chords of up to 1.8 times the clearance instead of 0.9
+  // (1.0 gained nothing, 1.8 no more than 1.4: docs/auto-mode.md, "Seventh pass").
+  to.chord_reach = 1.4;
   to.max_turn_deg = kMaxTurnDeg;
-  // A residual of 1e-6 puts a point within about 1e-6 leg lengths of the curve, far
-  // below what a path needs; 1e-9 cost 5-10 % more time in Newton updates.
-  to.tolerance = 1e-6;
+  // A point within 1e-4 leg lengths of the curve, and within 1 % of its sphere's
+  // radius so that chord directions stay true for the turn limit (1e-4 alone let the
+  // largest turn reach 61 degrees), is far closer than a path needs; against 1e-6,
+  // rooms 0.080 -> 0.074 ms with the chord rule (docs/auto-mode.md, "Seventh pass").
+  to.tolerance = 1e-4;
+  to.relative_tolerance = 1e-2;
   to.max_newton = 8;
   to.rotation_deg = params_.rotation_deg;
   to.reversal_angle_deg = params_.reversal_angle_deg;
@@ -668,7 +674,7 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   // The obstacles whose models do not hold them: each chord is checked against their
   // true shapes as it is accepted, so that a curve that cuts one stops there rather
   // than at B (paper-indoor-2: at chord 9 of 55). The others cannot be cut: the
-  // chords stay in spheres free of their models (the whole leg is checked anyway).
+  // chord rule keeps the chords off their models (the whole leg is checked anyway).
   std::vector<PreparedObstacle> unheld;
   for (const LegObstacle& o : obs)
     if (!o.holds_obstacle) unheld.emplace_back(problem_.obstacles[o.index]);

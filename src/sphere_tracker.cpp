@@ -26,6 +26,8 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
                                                const Point3<T>& guess) const {
   CorrectorResult<T> r;
   Point3<T> x = guess;
+  const T relative = relative_tolerance * radius;
+  const T tol = relative_tolerance > T(0) && relative < tolerance ? relative : tolerance;
   for (int j = 0;; ++j) {
     const HomotopyValue<T> v = system.evaluate(x);
     const Point3<T> s = x - centre;
@@ -38,7 +40,7 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
     r.residual = res;
     r.value = v;
     if (!std::isfinite(res)) return r;
-    if (res < tolerance) {
+    if (res < tol) {
       r.converged = true;
       return r;
     }
@@ -81,6 +83,7 @@ SphereTracker<T>::SphereTracker(const HomotopySystem<T>& system, const TrackerOp
                                 const Workspace<T>& workspace)
     : system_(&system), options_(options), workspace_(workspace) {
   corrector_.tolerance = options.tolerance;
+  corrector_.relative_tolerance = options.relative_tolerance;
   corrector_.max_iterations = options.max_newton;
   corrector_.scale_sphere = options.step_control == StepControl::adaptive;
   radius_policy_.r0 = options.r0;
@@ -118,6 +121,11 @@ void SphereTracker<T>::reset() {
     return;
   }
   state_.unit_tangent = t * (T(1) / len);
+  if (chord_rule()) {
+    state_.clearance = system_->field().clearance(a.x, a.y);
+    const Point3<T> b = system_->goal_point();
+    goal_clearance_ = system_->field().clearance(b.x, b.y);
+  }
 }
 
 template <class T>
@@ -133,8 +141,18 @@ Point3<T> SphereTracker<T>::back_normal() const {
 }
 
 template <class T>
+bool SphereTracker<T>::chord_stays_free(const Point3<T>& x, T& c2) const {
+  const TrackerState<T>& s = state_;
+  c2 = system_->field().clearance(x.x, x.y);
+  if (!(c2 > T(0))) return false;
+  const T dx = x.x - s.point.x, dy = x.y - s.point.y;
+  const T reach = options_.clearance_fraction * (s.clearance + c2);
+  return dx * dx + dy * dy < reach * reach;
+}
+
+template <class T>
 bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
-                               HomotopyValue<T>& value) const {
+                               HomotopyValue<T>& value, T& clearance) const {
   const CorrectorResult<T> c = corrector_.correct(*system_, state_.centre, state_.radius, guess);
   rec.newton_iterations += c.iterations;
   if (!c.converged) return false;
@@ -144,6 +162,10 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
   }
   if (turns_too_sharply(c.point, c.value)) {
     rec.too_sharp = true;
+    return false;
+  }
+  if (chord_rule() && !chord_stays_free(c.point, clearance)) {
+    rec.too_close = true;
     return false;
   }
   out = c.point;
@@ -183,6 +205,15 @@ bool SphereTracker<T>::may_finish_at_goal() {
   const Point3<T> goal = system_->goal_point();
   const T d = norm(goal - s.centre);
   if (!(d <= s.radius)) return false;
+  // Chord rule: the chord to B keeps off the models too.
+  if (chord_rule()) {
+    const T gx = goal.x - s.point.x, gy = goal.y - s.point.y;
+    const T reach = options_.clearance_fraction * (s.clearance + goal_clearance_);
+    if (!(gx * gx + gy * gy < reach * reach)) {
+      s.radius = T(0.5) * d;
+      return false;
+    }
+  }
   // The chord to B obeys the turn limit too: a sphere that holds B far off the
   // curve's last direction (the curve bends just before B) is shrunk to half the
   // distance, so the last chords follow the bend.
@@ -195,7 +226,8 @@ bool SphereTracker<T>::may_finish_at_goal() {
 }
 
 template <class T>
-void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v, int iterations) {
+void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance,
+                              int iterations) {
   TrackerState<T>& s = state_;
   const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
   const T len = norm(t);
@@ -220,6 +252,7 @@ void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v, int
   s.point = x;
   s.centre = centre;
   s.radius = r_new;
+  s.clearance = clearance;
   s.mu = t.lambda;
   if (!(len > T(0)) || !std::isfinite(len)) {
     s.status = TrackStatus::singular_point;
@@ -243,17 +276,20 @@ void SphereTracker<T>::finish_at_goal(StepRecord<T>& rec) {
 
 template <class T>
 bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
-                                              HomotopyValue<T>& vx, int& iterations) const {
+                                              HomotopyValue<T>& vx, T& clearance,
+                                              int& iterations) const {
   const TrackerState<T>& s = state_;
   const Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
   rec.predictor = predictor;  // of the radius tried last
   const int before = rec.newton_iterations;
-  const bool refused_before = rec.too_sharp;
-  rec.too_sharp = false;
-  bool ok = attempt(predictor, rec, x, vx);
-  const bool refused = rec.too_sharp;
-  rec.too_sharp = refused_before || refused;
-  // Too sharp a turn wants a smaller sphere, not a rotated predictor.
+  const bool sharp_before = rec.too_sharp, close_before = rec.too_close;
+  rec.too_sharp = rec.too_close = false;
+  bool ok = attempt(predictor, rec, x, vx, clearance);
+  const bool refused = rec.too_sharp || rec.too_close;
+  rec.too_sharp = rec.too_sharp || sharp_before;
+  rec.too_close = rec.too_close || close_before;
+  // Too sharp a turn, or a chord too near a model, wants a smaller sphere, not a
+  // rotated predictor.
   if (refused) {
     iterations = rec.newton_iterations - before;
     return false;
@@ -270,7 +306,7 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
     Point3<T> rotated{s.centre.x + ca * dx - sa * dy, s.centre.y + sa * dx + ca * dy, T(0)};
     rotated.lambda = system_->lambda_on_plane(rotated.x, rotated.y);
     ++rec.rotations;
-    ok = attempt(rotated, rec, x, vx);
+    ok = attempt(rotated, rec, x, vx, clearance);
   }
   iterations = rec.newton_iterations - before;
   return ok;
@@ -291,7 +327,9 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   if (adaptive) {
     // The sphere must stay inside the free space, so that neither the accepted
     // point nor the chord to it can cross an obstacle.
-    const T room = options_.clearance_fraction * system_->field().clearance(s.point.x, s.point.y);
+    const T room = chord_rule() ? options_.chord_reach * s.clearance
+                                : options_.clearance_fraction *
+                                      system_->field().clearance(s.point.x, s.point.y);
     // A NaN clearance ends the trace below (the radius turns NaN) instead of leaving
     // the radius unbounded.
     if (!(room >= s.radius)) s.radius = room;
@@ -315,8 +353,9 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   Point3<T> x{};
   HomotopyValue<T> vx{};  // H at x, from the corrector's last evaluation
+  T cx{};                 // chord rule: the clearance at x
   int iterations = 0;     // of the corrector run that succeeded, for the adaptive radius
-  bool ok = correct_with_rotations(rec, x, vx, iterations);
+  bool ok = correct_with_rotations(rec, x, vx, cx, iterations);
   // Adaptive: halve the radius and try again from the same point.
   while (!ok && adaptive) {
     s.radius *= T(0.5);
@@ -332,7 +371,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
       if (record) *record = rec;
       return s.status;
     }
-    ok = correct_with_rotations(rec, x, vx, iterations);
+    ok = correct_with_rotations(rec, x, vx, cx, iterations);
   }
   s.shrinks += rec.shrinks;
   s.newton_iterations += rec.newton_iterations;
@@ -346,12 +385,13 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   rec.point = x;
   rec.accepted = true;
-  accept(x, vx, iterations);
+  accept(x, vx, cx, iterations);
   if (s.status == TrackStatus::tracking) {
     const Point3<T> start = system_->start_point();
     if (!workspace_.contains(x.x, x.y)) {
       s.status = TrackStatus::left_workspace;
-    } else if (!sphere_stays_free() && system_->field().first_containing(x.x, x.y).inside) {
+    } else if (!sphere_stays_free() && !chord_rule() &&
+               system_->field().first_containing(x.x, x.y).inside) {
       s.status = TrackStatus::collision;
     } else if (s.steps > 2 && norm(x - start) < s.radius) {
       s.status = TrackStatus::closed_curve;

@@ -58,6 +58,40 @@ TEST(NewtonCorrector, ConvergesOnTheSphereAndTheCurve) {
   EXPECT_FALSE(n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03}).converged);
 }
 
+// The relative tolerance holds the residual below that fraction of a small radius,
+// and the absolute tolerance caps it on large ones.
+TEST(NewtonCorrector, RelativeToleranceScalesWithTheRadius) {
+  ObstacleStore<double> store(1, 0);
+  ObstacleField<double> f = store.field();
+  f.add_circle(0.5, 0.5, 0.1, 1e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  NewtonCorrector<double> strict;
+  strict.tolerance = 1e-13;
+  NewtonCorrector<double> n;
+  n.tolerance = 1e-4;
+  n.relative_tolerance = 1e-2;
+  for (const double radius : {1e-4, 1e-3, 0.05}) {
+    const Point3<double> guess{0.6 * radius, 0.6 * radius, 0.6 * radius};
+    const CorrectorResult<double> exact = strict.correct(sys, {0, 0, 0}, radius, guess);
+    ASSERT_TRUE(exact.converged) << radius;
+    // 2e-5 off the curve: within the absolute tolerance, not within 1 % of 1e-4.
+    const Point3<double> off = exact.point + Point3<double>{2e-5, -2e-5, 0};
+    const CorrectorResult<double> r = n.correct(sys, {0, 0, 0}, radius, off);
+    ASSERT_TRUE(r.converged) << radius;
+    EXPECT_LT(r.residual, std::min(1e-4, 1e-2 * radius)) << radius;
+    if (radius == 1e-4) {
+      EXPECT_GE(r.iterations, 1);
+      // Without it the corrector takes the point as it is.
+      n.relative_tolerance = 0;
+      const CorrectorResult<double> loose = n.correct(sys, {0, 0, 0}, radius, off);
+      n.relative_tolerance = 1e-2;
+      ASSERT_TRUE(loose.converged);
+      EXPECT_EQ(loose.iterations, 0);
+      EXPECT_GT(loose.residual, 1e-6);
+    }
+  }
+}
+
 Problem one_circle() {
   Problem p;
   p.start = {0, 0};
@@ -186,6 +220,7 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
 // collision test of the accepted point (SphereTracker::sphere_stays_free()): every
 // accepted point and every chord to it stays outside every model, here among circles
 // and eta = 8 super-ellipses close to the curve, on both sides.
+// With the chord rule (TrackerOptions::chord_reach) instead of the sphere rule too.
 TEST(TrackerAdaptive, AcceptedChordsStayOutsideEveryModel) {
   ObstacleStore<double> store(3, 3);
   ObstacleField<double> f = store.field(8);
@@ -197,33 +232,79 @@ TEST(TrackerAdaptive, AcceptedChordsStayOutsideEveryModel) {
   f.add_super_ellipse(0.45, 0.35, 0.1, 0.05, -0.7, 2e-3);
   f.add_super_ellipse(0.7, 0.9, 0.15, 0.03, 0.2, -1e-3);
   const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
-  for (const double r_max : {0.05, 0.2}) {
+  for (const double r_max : {0.05, 0.2})
+    for (const double reach : {0.0, 1.4, 1.9}) {
+      TrackerOptions<double> o;
+      o.step_control = StepControl::adaptive;
+      o.r_max = r_max;
+      o.clearance_fraction = 0.9;
+      o.chord_reach = reach;
+      o.max_turn_deg = 15;
+      SphereTracker<double> t(sys, o);
+      Point3<double> last = t.state().point;
+      StepRecord<double> rec;
+      TrackStatus s = TrackStatus::tracking;
+      int accepted = 0;
+      while (s == TrackStatus::tracking) {
+        s = t.step(&rec);
+        if (!rec.accepted) continue;
+        const Point3<double> x = t.state().point;
+        for (int k = 1; k <= 16; ++k) {
+          const double u = k / 16.0;
+          EXPECT_FALSE(
+              f.first_containing(last.x + u * (x.x - last.x), last.y + u * (x.y - last.y)).inside)
+              << "r_max " << r_max << " reach " << reach << " step " << rec.step;
+        }
+        last = x;
+        ++accepted;
+      }
+      EXPECT_EQ(s, TrackStatus::success) << "r_max " << r_max << " reach " << reach;
+      EXPECT_GT(accepted, 10);
+    }
+}
+
+// Along a wall the chord rule takes chords longer than the sphere rule allows (up to
+// clearance_fraction (c1 + c2) instead of clearance_fraction c1), so fewer steps; a
+// sphere reaching further than that (chord_reach 3) has its points refused.
+TEST(TrackerAdaptive, ChordRuleReachesPastTheSphereAlongAWall) {
+  ObstacleStore<double> store(0, 1);
+  ObstacleField<double> f = store.field(8);
+  f.set_normalised_super_ellipses(true);
+  // A long thin wall just below the diagonal, parallel to it.
+  f.add_super_ellipse(0.52, 0.45, 0.45, 0.02, std::atan2(1.0, 1.0), 1e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  const double reaches[3] = {0.0, 1.4, 3.0};
+  long steps[3] = {0, 0, 0};
+  bool longer_than_sphere = false, refused_too_close = false;
+  for (int rule = 0; rule < 3; ++rule) {
     TrackerOptions<double> o;
     o.step_control = StepControl::adaptive;
-    o.r_max = r_max;
+    o.r_max = 0.2;
     o.clearance_fraction = 0.9;
+    o.chord_reach = reaches[rule];
     o.max_turn_deg = 15;
     SphereTracker<double> t(sys, o);
-    Point3<double> last = t.state().point;
     StepRecord<double> rec;
     TrackStatus s = TrackStatus::tracking;
-    int accepted = 0;
     while (s == TrackStatus::tracking) {
+      const Point3<double> from = t.state().point;
+      const double c1 = f.clearance(from.x, from.y);
       s = t.step(&rec);
+      if (rule == 0) continue;
+      if (rule == 2 && rec.too_close) refused_too_close = true;
       if (!rec.accepted) continue;
       const Point3<double> x = t.state().point;
-      for (int k = 1; k <= 16; ++k) {
-        const double u = k / 16.0;
-        EXPECT_FALSE(
-            f.first_containing(last.x + u * (x.x - last.x), last.y + u * (x.y - last.y)).inside)
-            << "r_max " << r_max << " step " << rec.step;
-      }
-      last = x;
-      ++accepted;
+      const double chord = std::hypot(x.x - from.x, x.y - from.y);
+      EXPECT_LT(chord, 0.9 * (c1 + f.clearance(x.x, x.y)) + 1e-12)
+          << "reach " << reaches[rule] << " step " << rec.step;
+      if (chord > 0.9 * c1 * 1.05) longer_than_sphere = true;
     }
-    EXPECT_EQ(s, TrackStatus::success) << "r_max " << r_max;
-    EXPECT_GT(accepted, 10);
+    EXPECT_EQ(s, TrackStatus::success) << "reach " << reaches[rule];
+    steps[rule] = t.state().steps;
   }
+  EXPECT_TRUE(longer_than_sphere);
+  EXPECT_TRUE(refused_too_close);
+  EXPECT_LT(steps[1], steps[0]);
 }
 
 TEST(TrackerEndings, ReasonNamesAreDistinct) {

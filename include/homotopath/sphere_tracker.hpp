@@ -38,7 +38,8 @@ enum class StepControl : std::uint8_t {
   /// corrector ends the trace.
   paper,
   /// Never jumps: the sphere around the last point stays inside the free space
-  /// (r <= clearance_fraction * clearance), the radius halves when the corrector
+  /// (r <= clearance_fraction * clearance; with chord_reach, the chord to the next
+  /// point does, see TrackerOptions::chord_reach), the radius halves when the corrector
   /// fails and grows when Newton converges fast; r < r_min ends the trace.
   adaptive,
 };
@@ -53,8 +54,12 @@ struct TrackerOptions {
   T delta = T(2);               ///< maximum growth factor Delta of eq. 37
   bool variable_radius = true;  ///< eq. 37 and eq. 38; false keeps r = r0
   T tolerance = T(1e-6);        ///< err of eq. 26 on ||HS||
-  int max_newton = 40;          ///< jmax of the corrector
-  T rotation_deg = T(45);       ///< theta of the reversal correction (eq. 34)
+  /// When > 0, err is at most this times the sphere radius: a point's error stays a
+  /// small fraction of its chord, so chord directions (the turn limit) stay true on
+  /// small spheres while large ones stop at `tolerance`.
+  T relative_tolerance = T(0);
+  int max_newton = 40;     ///< jmax of the corrector
+  T rotation_deg = T(45);  ///< theta of the reversal correction (eq. 34)
   /// Newton's point counts as a reversal when its sphere normal is within this
   /// angle of the normal at the previous point (eq. 28: "equal angles").
   T reversal_angle_deg = T(60);
@@ -66,6 +71,15 @@ struct TrackerOptions {
   /// r <= this times the clearance of the last point; below 1 no accepted point can
   /// lie in a model, and the tracker skips the collision test of each point.
   T clearance_fraction = T(0.5);
+  /// 0: off. Otherwise the chord rule replaces the sphere rule above: the radius is
+  /// held to chord_reach times the clearance c1 of the last point, and a corrected
+  /// point x is accepted only when its chord is shorter than clearance_fraction times
+  /// (c1 + c2), c2 the clearance of x (else the radius halves). The distance to the
+  /// models is 1-Lipschitz and the clearance a lower bound of it, so every point of
+  /// such a chord keeps at least (c1 + c2 - |chord|) / 2 > 0: the chord and x stay
+  /// outside every model while spheres may reach past c1 (along a wall, chords of
+  /// nearly 2 c1 instead of c1).
+  T chord_reach = T(0);
   T growth = T(1.5);  ///< radius factor after an easy step (<= 2 Newton updates)
   /// A corrected point whose chord turns from the last chord by more than this
   /// (degrees, in the x-y plane), or meets the curve's tangent at the point at more
@@ -107,6 +121,7 @@ struct CorrectorResult {
 template <class T>
 struct NewtonCorrector {
   T tolerance = T(1e-6);
+  T relative_tolerance = T(0);  ///< see TrackerOptions::relative_tolerance
   int max_iterations = 40;
   /// Divide S by 2r, so that its residual is a distance like H's and the
   /// tolerance means the same for every radius (the paper uses S as it is).
@@ -143,6 +158,7 @@ struct TrackerState {
   T radius{};                ///< radius of the next sphere (eq. 37)
   Point3<T> unit_tangent{};  ///< oriented unit tangent at `point`
   T mu{};                    ///< dlambda/drho of the unnormalised tangent at `point`
+  T clearance{};             ///< chord rule: the field's clearance() at `point`
   long steps = 0;
   long newton_iterations = 0;
   long reversals = 0;
@@ -162,9 +178,11 @@ struct StepRecord {
   int newton_iterations = 0;  ///< summed over the predictor and any rotations
   bool reversal = false;      ///< a reversal was detected in this step
   bool too_sharp = false;  ///< a point was refused in this step for turning more than max_turn_deg
-  int rotations = 0;       ///< rotated predictors tried in this step
-  int shrinks = 0;         ///< adaptive step control: radius halvings in this step
-  T mu{};                  ///< mu at the step's base point (the one the predictor used)
+  /// Chord rule: a point was refused in this step for a chord too near a model.
+  bool too_close = false;
+  int rotations = 0;  ///< rotated predictors tried in this step
+  int shrinks = 0;    ///< adaptive step control: radius halvings in this step
+  T mu{};             ///< mu at the step's base point (the one the predictor used)
   bool accepted = false;
 };
 
@@ -193,8 +211,8 @@ class SphereTracker {
   const HomotopySystem<T>& system() const { return *system_; }
 
  private:
-  bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
-               HomotopyValue<T>& value) const;
+  bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out, HomotopyValue<T>& value,
+               T& clearance) const;
   // The turn limit holds for spheres of this radius: set, adaptive steps, and the
   // radius above 8 r_min.
   bool turn_limit_applies(T radius) const {
@@ -212,11 +230,17 @@ class SphereTracker {
   bool sphere_stays_free() const {
     return options_.step_control == StepControl::adaptive && options_.clearance_fraction < T(1);
   }
-  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx,
+  bool chord_rule() const {
+    return options_.step_control == StepControl::adaptive && options_.chord_reach > T(0);
+  }
+  // Chord rule: the point x and the chord to it keep outside every model; c2 is the
+  // clearance at x.
+  bool chord_stays_free(const Point3<T>& x, T& c2) const;
+  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx, T& clearance,
                               int& iterations) const;
   void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
-  void accept(const Point3<T>& x, const HomotopyValue<T>& v, int iterations);
+  void accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance, int iterations);
 
   const HomotopySystem<T>* system_;
   TrackerOptions<T> options_;
@@ -226,7 +250,8 @@ class SphereTracker {
   ReversalGuard<T> reversal_guard_;
   T cos_turn_ = T(1), cos_half_turn_ = T(1);  // of max_turn_deg and half of it
   TrackerState<T> state_;
-  T orientation_ = T(1);  // the sg the tangent is computed with
+  T orientation_ = T(1);     // the sg the tangent is computed with
+  T goal_clearance_ = T(0);  // chord rule: the clearance at B
 };
 
 extern template struct NewtonCorrector<float>;
