@@ -50,6 +50,7 @@ add_library(homotopath
   src/suites.cpp
   src/auto_planner.cpp
   src/route_clearance.cpp
+  src/scratch_memory.cpp
   src/bug2.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC

@@ -33,11 +33,16 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "route_clearance.hpp"
+#include "scratch_paths.hpp"
 #include "super_ellipse_math.hpp"
 
 namespace homotopath {
 
 namespace {
+
+// A plan's working containers live in its scratch arena (scratch_memory.hpp).
+using detail::ScratchVector;
+using Polyline = ScratchVector<Vec2d>;
 
 constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
@@ -69,7 +74,7 @@ struct LegFrame {
 // so far is skipped (the answer is that of a scan of every segment).
 class NearestOnPolyline {
  public:
-  explicit NearestOnPolyline(const std::vector<Vec2d>& line) : line_(line) {
+  explicit NearestOnPolyline(const Polyline& line) : line_(line) {
     for (std::size_t i = 0; i + 1 < line.size(); i += kRun) {
       Vec2d lo = line[i], hi = line[i];
       for (std::size_t k = i + 1; k <= std::min(i + kRun, line.size() - 1); ++k) {
@@ -108,13 +113,13 @@ class NearestOnPolyline {
 
  private:
   static constexpr std::size_t kRun = 8;
-  const std::vector<Vec2d>& line_;
-  std::vector<std::pair<Vec2d, Vec2d>> runs_;  // bounding boxes (lo, hi)
+  const Polyline& line_;
+  ScratchVector<std::pair<Vec2d, Vec2d>> runs_;  // bounding boxes (lo, hi)
 };
 
 // The point at a fraction of the polyline's arc length, and the index of the
 // vertex before it.
-Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::size_t& before) {
+Vec2d point_at_fraction(const Polyline& line, double fraction, std::size_t& before) {
   double want = path_length(line) * fraction;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     const double l = norm(line[i + 1] - line[i]);
@@ -133,7 +138,7 @@ Vec2d point_at_fraction(const std::vector<Vec2d>& line, double fraction, std::si
 // The index of the polyline's inner vertex farthest from its chord (Douglas-Peucker's
 // split point) when that is more than a tenth of the chord from it and within the
 // middle 70 % of the polyline's length; else 0.
-std::size_t farthest_from_chord(const std::vector<Vec2d>& line) {
+std::size_t farthest_from_chord(const Polyline& line) {
   const Vec2d a = line.front(), ab = line.back() - a;
   const double chord = norm(ab);
   const double total = path_length(line);
@@ -226,7 +231,7 @@ struct LegObstacle {
 };
 
 // Gaussian elimination with partial pivoting; false when singular.
-bool solve_dense(std::vector<double>& m, std::vector<double>& rhs, std::size_t n) {
+bool solve_dense(ScratchVector<double>& m, ScratchVector<double>& rhs, std::size_t n) {
   for (std::size_t col = 0; col < n; ++col) {
     std::size_t piv = col;
     for (std::size_t r = col + 1; r < n; ++r)
@@ -264,21 +269,21 @@ constexpr Vec2d kLegStart{0, 0}, kLegGoal{1, 1};
 struct Leg {
   Vec2d a, b;  // world
   LegFrame frame;
-  std::vector<Vec2d> route;  // leg frame, kLegStart .. kLegGoal
+  Polyline route;  // leg frame, kLegStart .. kLegGoal
   double route_length = 0;
   double length_budget = 0;  // the longest curve traced
   long max_steps = 20000;    // the most tracking steps
-  std::vector<LegObstacle> obstacles;
+  ScratchVector<LegObstacle> obstacles;
   // Route samples at most 0.02 apart and their segments' directions (with rectangles).
-  std::vector<Vec2d> dense, dense_direction;
+  Polyline dense, dense_direction;
 
   Leg(Vec2d from, Vec2d to) : a(from), b(to), frame(from, to) {}
 };
 
 struct LegOutcome {
   TrackStatus status = TrackStatus::tracking;
-  std::vector<Vec2d> path;  // world units, a .. b
-  std::vector<double> lambda;
+  Polyline path;  // world units, a .. b
+  ScratchVector<double> lambda;
   PlanStats stats;
 };
 
@@ -328,13 +333,13 @@ class AutoPlanner {
   double model_protrusion() const;
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
   LegOutcome trace_leg(const Leg& leg, bool weak) const;
-  Leg make_leg(const std::vector<Vec2d>& route, double detour,
+  Leg make_leg(const Polyline& route, double detour,
                std::size_t most_obstacles = std::numeric_limits<std::size_t>::max()) const;
-  std::vector<double> choose_repulsions(const Leg& leg, bool weak) const;
-  void fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
-                      const std::vector<double>& gap, const std::vector<double>& sign,
-                      std::vector<char>& active, std::vector<double>& p) const;
-  LegOutcome track_leg(const Leg& leg, const std::vector<double>& p) const;
+  ScratchVector<double> choose_repulsions(const Leg& leg, bool weak) const;
+  void fit_repulsions(const Leg& leg, const Polyline& near, const ScratchVector<double>& gap,
+                      const ScratchVector<double>& sign, ScratchVector<char>& active,
+                      ScratchVector<double>& p) const;
+  LegOutcome track_leg(const Leg& leg, const ScratchVector<double>& p) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
   void smooth_join(LegOutcome& before, LegOutcome& after) const;
 
@@ -358,13 +363,12 @@ void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanSta
 // `detour`: the longest curve accepted, as a multiple of the route's length. A leg
 // found to have more than `most_obstacles` is returned as soon as that is known,
 // unfinished (it is to be split, not traced).
-Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
-                          std::size_t most_obstacles) const {
+Leg AutoPlanner::make_leg(const Polyline& route, double detour, std::size_t most_obstacles) const {
   Leg leg(route.front(), route.back());
   const LegFrame& frame = leg.frame;
   const int eta = params_.resolved_eta();
   // Route and models in the leg frame.
-  std::vector<Vec2d>& leg_route = leg.route;
+  Polyline& leg_route = leg.route;
   leg_route.reserve(route.size());
   for (const Vec2d& q : route) leg_route.push_back(frame.to_leg(q));
   leg.route_length = path_length(leg_route);
@@ -373,7 +377,7 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
   // hit nor matter much, and are left out of the leg's field (the leg is checked
   // against every obstacle anyway).
   leg.length_budget = detour * leg.route_length + 0.01;
-  std::vector<LegObstacle>& obs = leg.obstacles;
+  ScratchVector<LegObstacle>& obs = leg.obstacles;
   obs.reserve(result_.model.size());
   const bool contained = params_.rectangle_model == RectangleModel::contain;
   for (std::size_t i = 0; i < result_.model.size(); ++i) {
@@ -410,8 +414,8 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
   }
   // Route samples at most 0.02 apart, for the obstacles that are not circles:
   // for a wall, the route point nearest to its centre is not the one nearest to it.
-  std::vector<Vec2d>& dense = leg.dense;
-  std::vector<Vec2d>& dense_dir = leg.dense_direction;
+  Polyline& dense = leg.dense;
+  Polyline& dense_dir = leg.dense_direction;
   if (std::any_of(obs.begin(), obs.end(), [](const LegObstacle& o) { return !o.circle; })) {
     for (std::size_t i = 0; i + 1 < leg_route.size(); ++i) {
       const Vec2d u = leg_route[i], d = leg_route[i + 1] - u;
@@ -457,19 +461,19 @@ Leg AutoPlanner::make_leg(const std::vector<Vec2d>& route, double detour,
 
 // The repulsions of a leg's obstacles: signs from the side of the route each lies on,
 // magnitudes fitted so that the curve passes through the route (weak: all small).
-std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) const {
-  const std::vector<LegObstacle>& obs = leg.obstacles;
-  const std::vector<Vec2d>& leg_route = leg.route;
-  const std::vector<Vec2d>& dense = leg.dense;
-  const std::vector<Vec2d>& dense_dir = leg.dense_direction;
+ScratchVector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) const {
+  const ScratchVector<LegObstacle>& obs = leg.obstacles;
+  const Polyline& leg_route = leg.route;
+  const Polyline& dense = leg.dense;
+  const Polyline& dense_dir = leg.dense_direction;
   const double route_length = leg.route_length;
   const double m1 = params_.m1, m2 = params_.m2;
   const double kappa = (m1 - m2) / (1 + m1);
   // The route point next to each obstacle.
   const std::size_t n = obs.size();
-  std::vector<double> sign(n), p(n, 0), gap(n);
-  std::vector<Vec2d> near(n);
-  std::vector<char> active(n, 0);
+  ScratchVector<double> sign(n), p(n, 0), gap(n);
+  Polyline near(n);
+  ScratchVector<char> active(n, 0);
   std::size_t before_unused = 0;
   const NearestOnPolyline nearest_on_route(leg_route);
   for (std::size_t j = 0; j < n; ++j) {
@@ -531,14 +535,15 @@ std::vector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) co
 // Repulsions that put the curve through the route point `near` of each active
 // obstacle (README.md, "Auto mode", step 3; `gap`: its clearance there); the others
 // keep p.
-void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
-                                 const std::vector<double>& gap, const std::vector<double>& sign,
-                                 std::vector<char>& active, std::vector<double>& p) const {
-  const std::vector<LegObstacle>& obs = leg.obstacles;
+void AutoPlanner::fit_repulsions(const Leg& leg, const Polyline& near,
+                                 const ScratchVector<double>& gap,
+                                 const ScratchVector<double>& sign, ScratchVector<char>& active,
+                                 ScratchVector<double>& p) const {
+  const ScratchVector<LegObstacle>& obs = leg.obstacles;
   const std::size_t n = obs.size();
   const double m1 = params_.m1, m2 = params_.m2;
   const double kappa = (m1 - m2) / (1 + m1);
-  std::vector<double> inv_ob_a(n), inv_ob_b(n);
+  ScratchVector<double> inv_ob_a(n), inv_ob_b(n);
   for (std::size_t j = 0; j < n; ++j) {
     inv_ob_a[j] = 1 / obs[j].ob(kLegStart);
     inv_ob_b[j] = 1 / obs[j].ob(kLegGoal);
@@ -551,7 +556,7 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
   // The fit below costs O(k^3) in the k active obstacles: keep the nearest ones.
   constexpr std::size_t kMaxActive = 48;
   {
-    std::vector<std::pair<double, std::size_t>> by_gap;
+    ScratchVector<std::pair<double, std::size_t>> by_gap;
     for (std::size_t j = 0; j < n; ++j)
       if (active[j]) by_gap.push_back({gap[j], j});
     if (by_gap.size() > kMaxActive) {
@@ -562,20 +567,20 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
   // Repulsions that put the curve through the route point next to each active
   // obstacle: g(P_i) = 0 is linear in p (least squares, each equation scaled to
   // unit size); the inactive obstacles keep their weak repulsion.
-  std::vector<Vec2d> samples;
+  Polyline samples;
   for (std::size_t j = 0; j < n; ++j)
     if (active[j]) samples.push_back(near[j]);
   // phi of every obstacle at every sample, for all rounds of the fit.
-  std::vector<double> phi_at(samples.size() * n);
+  ScratchVector<double> phi_at(samples.size() * n);
   for (std::size_t s = 0; s < samples.size(); ++s)
     for (std::size_t j = 0; j < n; ++j) phi_at[s * n + j] = phi(j, samples[s]);
   for (int round = 0; round < 6 && !samples.empty(); ++round) {
-    std::vector<std::size_t> idx;
+    ScratchVector<std::size_t> idx;
     for (std::size_t j = 0; j < n; ++j)
       if (active[j]) idx.push_back(j);
     const std::size_t na = idx.size();
     if (na == 0) break;
-    std::vector<double> ata(na * na, 0), atb(na, 0), row(na);
+    ScratchVector<double> ata(na * na, 0), atb(na, 0), row(na);
     for (std::size_t s = 0; s < samples.size(); ++s) {
       const Vec2d q = samples[s];
       const double* phi_q = &phi_at[s * n];
@@ -620,8 +625,8 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const std::vector<Vec2d>& near,
 }
 
 // Traces the leg's homotopy curve with repulsions p.
-LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) const {
-  const std::vector<LegObstacle>& obs = leg.obstacles;
+LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p) const {
+  const ScratchVector<LegObstacle>& obs = leg.obstacles;
   const LegFrame& frame = leg.frame;
   const std::size_t n = obs.size();
   std::size_t circles = 0;
@@ -675,7 +680,7 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const std::vector<double>& p) 
   // true shapes as it is accepted, so that a curve that cuts one stops there rather
   // than at B (paper-indoor-2: at chord 9 of 55). The others cannot be cut: the
   // chord rule keeps the chords off their models (the whole leg is checked anyway).
-  std::vector<PreparedObstacle> unheld;
+  ScratchVector<PreparedObstacle> unheld;
   for (const LegObstacle& o : obs)
     if (!o.holds_obstacle) unheld.emplace_back(problem_.obstacles[o.index]);
   LegOutcome out;
@@ -809,8 +814,7 @@ void AutoPlanner::run() {
 
 // The point at arc length `along` from the start of a polyline (clamped to its length),
 // the index of the vertex before it and the unit direction of its segment.
-Vec2d point_along(const std::vector<Vec2d>& line, double along, std::size_t& before,
-                  Vec2d& direction) {
+Vec2d point_along(const Polyline& line, double along, std::size_t& before, Vec2d& direction) {
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     const Vec2d d = line[i + 1] - line[i];
     const double l = norm(d);
@@ -834,7 +838,7 @@ Vec2d point_along(const std::vector<Vec2d>& line, double along, std::size_t& bef
 // first leg's lambda ends at 1 and the second's begins at 0.
 void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
   constexpr int kBlendTries = 6;
-  std::vector<Vec2d> reversed(before.path.rbegin(), before.path.rend());
+  Polyline reversed(before.path.rbegin(), before.path.rend());
   const double before_length = path_length(before.path);
   double arm = 0.25 * std::min(before_length, path_length(after.path));
   if (!(arm > 0)) return;
@@ -855,7 +859,7 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
         std::acos(std::clamp(dot(arrive, ahead_direction), -1.0, 1.0)) * 180 / kPi;
     const int pieces =
         std::clamp(static_cast<int>(std::ceil(std::max(2 * arm / spacing, turn_deg / 5))), 4, 64);
-    std::vector<Vec2d> curve;
+    Polyline curve;
     curve.reserve(static_cast<std::size_t>(pieces) + 1);
     for (int k = 0; k <= pieces; ++k) {
       const double t = static_cast<double>(k) / pieces, u = 1 - t;
@@ -876,10 +880,10 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
       before.lambda.push_back(lambda_a + (1 - lambda_a) * static_cast<double>(k) / middle);
     }
     const std::size_t rest_size = curve.size() - middle + after.path.size() - ahead_index - 1;
-    std::vector<Vec2d> rest;
+    Polyline rest;
     rest.reserve(rest_size);
     rest.insert(rest.end(), curve.begin() + static_cast<long>(middle), curve.end());
-    std::vector<double> rest_lambda;
+    ScratchVector<double> rest_lambda;
     rest_lambda.reserve(rest_size);
     for (std::size_t k = middle; k < curve.size(); ++k)
       rest_lambda.push_back(lambda_b * static_cast<double>(k - middle) /
@@ -900,10 +904,11 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
 bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
   // Legs to trace, front first.
   struct Pending {
-    std::vector<Vec2d> route;
+    Polyline route;
     int depth = 0;
   };
-  std::vector<Pending> todo{{route, 0}};
+  ScratchVector<Pending> todo;
+  todo.push_back({Polyline(route.begin(), route.end()), 0});
   // The leg's two halves go first in line: split at route vertex `corner`, or when
   // that is 0 at the middle of the route (an intermediate target).
   const auto split = [&todo](const Pending& leg, std::size_t corner) {
@@ -924,7 +929,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     todo.push_back(std::move(second));
     todo.push_back(std::move(first));
   };
-  std::vector<LegOutcome> done;
+  ScratchVector<LegOutcome> done;
   constexpr int kMaxDepth = 8;
   while (!todo.empty()) {
     if (out_of_time()) {
@@ -984,8 +989,8 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     if (!splittable) {
       result_.reason = reason_for(o.status);
       result_.detail = what + ": a leg failed after " + std::to_string(leg.depth) + " splits";
-      result_.path = o.path;
-      result_.lambda = o.lambda;
+      result_.path.assign(o.path.begin(), o.path.end());
+      result_.lambda.assign(o.lambda.begin(), o.lambda.end());
       return false;
     }
     split(leg, 0);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "homotopath/problem.hpp"
+#include "scratch_memory.hpp"
 
 namespace homotopath {
 
@@ -37,7 +38,7 @@ class BoxGrid {
   BoxGrid() = default;
   // Square cells over `extent`, about `cells_per_item` of them per item and at most
   // `max_cells` per side; item k's box is boxes[k].
-  BoxGrid(const std::vector<AxisBox>& boxes, const AxisBox& extent, double cells_per_item,
+  BoxGrid(const detail::ScratchVector<AxisBox>& boxes, const AxisBox& extent, double cells_per_item,
           int max_cells)
       : origin_(extent.lo), last_visit_(boxes.size(), 0) {
     const double width = extent.hi.x - extent.lo.x, height = extent.hi.y - extent.lo.y;
@@ -55,7 +56,7 @@ class BoxGrid {
   }
 
   // The same grid with only the items k with keep[k] set.
-  void select(const BoxGrid& all, const std::vector<char>& keep) {
+  void select(const BoxGrid& all, const detail::ScratchVector<char>& keep) {
     origin_ = all.origin_;
     cell_size_ = all.cell_size_;
     columns_ = all.columns_;
@@ -167,9 +168,9 @@ class BoxGrid {
   Vec2d origin_{};
   double cell_size_ = 1;
   int columns_ = 1, rows_ = 1;
-  std::vector<CellRange> cells_of_;  // of each item's box
-  std::vector<std::uint32_t> cell_begin_, items_, fill_;
-  std::vector<std::uint32_t> last_visit_;
+  detail::ScratchVector<CellRange> cells_of_;  // of each item's box
+  detail::ScratchVector<std::uint32_t> cell_begin_, items_, fill_;
+  detail::ScratchVector<std::uint32_t> last_visit_;
   std::uint32_t visit_ = 0;
 };
 

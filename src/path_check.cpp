@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scratch_paths.hpp"
+
 namespace homotopath {
 
 namespace {
@@ -125,9 +127,12 @@ bool far_from_box(const Obstacle& o, const std::pair<Vec2d, Vec2d>& box, double 
 // them by the path's box alone.
 constexpr std::size_t kGroup = 8;
 
-std::vector<std::pair<Vec2d, Vec2d>> group_boxes(const std::vector<Vec2d>& path) {
+using BoxList = detail::ScratchVector<std::pair<Vec2d, Vec2d>>;
+
+template <class Path>
+BoxList group_boxes(const Path& path) {
   const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
-  std::vector<std::pair<Vec2d, Vec2d>> groups;
+  BoxList groups;
   groups.reserve((segments + kGroup - 1) / kGroup + 1);
   Vec2d path_lo = path.front(), path_hi = path.front();
   for (std::size_t g = 0; g < segments; g += kGroup) {
@@ -147,9 +152,8 @@ std::vector<std::pair<Vec2d, Vec2d>> group_boxes(const std::vector<Vec2d>& path)
 
 // Calls visit(i, d) with segment i's distance d to the obstacle for the segments of the
 // groups not ruled out by `at_least(box)`; stops when visit returns false.
-template <class AtLeast, class Visit>
-bool visit_segments(const std::vector<Vec2d>& path,
-                    const std::vector<std::pair<Vec2d, Vec2d>>& groups, const PreparedObstacle& po,
+template <class Path, class AtLeast, class Visit>
+bool visit_segments(const Path& path, const BoxList& groups, const PreparedObstacle& po,
                     AtLeast&& at_least, Visit&& visit) {
   if (at_least(groups.back())) return true;
   const std::size_t segments = path.size() > 1 ? path.size() - 1 : 1;
@@ -165,14 +169,16 @@ bool visit_segments(const std::vector<Vec2d>& path,
 }
 
 // The first vertex that is not finite, or -1.
-long first_non_finite(const std::vector<Vec2d>& path) {
+template <class Path>
+long first_non_finite(const Path& path) {
   for (std::size_t i = 0; i < path.size(); ++i)
     if (!std::isfinite(path[i].x) || !std::isfinite(path[i].y)) return static_cast<long>(i);
   return -1;
 }
 
 // The first vertex outside the bounds, or -1.
-long first_outside(const Problem& problem, const std::vector<Vec2d>& path) {
+template <class Path>
+long first_outside(const Problem& problem, const Path& path) {
   if (!problem.bounds) return -1;
   const Bounds& b = *problem.bounds;
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -245,10 +251,13 @@ double segment_distance(Vec2d a, Vec2d b, const Obstacle& o) {
   return segment_distance(a, b, PreparedObstacle(o));
 }
 
-bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
+namespace {
+
+template <class Path>
+bool path_is_clear_of(const Problem& problem, const Path& path) {
   if (path.empty() || first_non_finite(path) >= 0 || first_outside(problem, path) >= 0)
     return false;
-  const std::vector<std::pair<Vec2d, Vec2d>> groups = group_boxes(path);
+  const BoxList groups = group_boxes(path);
   const double r = problem.robot_radius;
   for (const Obstacle& o : problem.obstacles) {
     if (far_from_box(o, groups.back(), r)) continue;
@@ -263,10 +272,26 @@ bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
   return true;
 }
 
-double path_length(const std::vector<Vec2d>& path) {
+template <class Path>
+double length_of(const Path& path) {
   double s = 0;
   for (std::size_t i = 1; i < path.size(); ++i) s += norm(path[i] - path[i - 1]);
   return s;
+}
+
+}  // namespace
+
+bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
+  return path_is_clear_of(problem, path);
+}
+bool path_is_clear(const Problem& problem, const detail::ScratchVector<Vec2d>& path) {
+  return path_is_clear_of(problem, path);
+}
+double path_length(const std::vector<Vec2d>& path) {
+  return length_of(path);
+}
+double path_length(const detail::ScratchVector<Vec2d>& path) {
+  return length_of(path);
 }
 
 PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
@@ -291,7 +316,7 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
 
   // An obstacle that no box comes nearer to than the best clearance so far cannot
   // change the minimum: the result is exact.
-  const std::vector<std::pair<Vec2d, Vec2d>> groups = group_boxes(path);
+  const BoxList groups = group_boxes(path);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
     if (far_from_box(problem.obstacles[k], groups.back(), best)) continue;

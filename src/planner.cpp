@@ -8,6 +8,7 @@
 #include "auto_planner.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
+#include "scratch_memory.hpp"
 
 namespace homotopath {
 
@@ -212,6 +213,8 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
   validate(problem, k);
   const auto t_begin = std::chrono::steady_clock::now();
+  // The plan's working memory (scratch_memory.hpp); what it returns is std::vector.
+  const detail::ScratchScope scratch;
 
   PlanResult result;
   result.parameters = k;

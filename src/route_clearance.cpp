@@ -12,6 +12,9 @@ namespace homotopath {
 
 namespace {
 
+// The obstacles prepared once per call, in the plan's scratch arena (scratch_memory.hpp).
+using Prepared = detail::ScratchVector<PreparedObstacle>;
+
 double bounds_clearance(const Problem& problem, Vec2d p) {
   if (!problem.bounds) return std::numeric_limits<double>::infinity();
   const Bounds& b = *problem.bounds;
@@ -19,8 +22,8 @@ double bounds_clearance(const Problem& problem, Vec2d p) {
 }
 
 // The clearance at p among a few obstacles (indices) and the bounds.
-double clearance_among(const Problem& problem, const std::vector<PreparedObstacle>& obstacles,
-                       const std::vector<std::size_t>& near, Vec2d p) {
+double clearance_among(const Problem& problem, const Prepared& obstacles,
+                       const detail::ScratchVector<std::size_t>& near, Vec2d p) {
   double c = bounds_clearance(problem, p);
   for (const std::size_t k : near)
     c = std::min(c, point_distance(p, obstacles[k]) - problem.robot_radius);
@@ -35,7 +38,7 @@ double reach(const Obstacle& o) {
 // The grid of the obstacles by the boxes of their holding circles, about one cell per
 // obstacle.
 BoxGrid holding_circle_grid(const Problem& problem) {
-  std::vector<AxisBox> boxes;
+  detail::ScratchVector<AxisBox> boxes;
   AxisBox extent;
   for (const Obstacle& o : problem.obstacles) {
     const double r = reach(o);
@@ -56,14 +59,14 @@ class NearbyObstacles {
       : problem_(problem), bins_(bins), radius_(radius), slack_(slack) {}
 
   // A superset of the obstacles within `radius` of the robot at p.
-  const std::vector<std::size_t>& around(Vec2d p) {
+  const detail::ScratchVector<std::size_t>& around(Vec2d p) {
     if (!scanned_ || norm(p - anchor_) > slack_) rescan(p);
     return list_;
   }
   // Those that may come within `radius` of the robot on the segment a..b: for a
   // segment longer than the slack, those whose holding circles' boxes meet its box
   // widened by radius + robot radius.
-  const std::vector<std::size_t>& along(Vec2d a, Vec2d b) {
+  const detail::ScratchVector<std::size_t>& along(Vec2d a, Vec2d b) {
     if (norm(b - a) > slack_) {
       const double pad = radius_ + problem_.robot_radius;
       segment_list_.clear();
@@ -96,11 +99,11 @@ class NearbyObstacles {
   const double radius_, slack_;
   Vec2d anchor_{};
   bool scanned_ = false;
-  std::vector<std::size_t> list_, segment_list_;
+  detail::ScratchVector<std::size_t> list_, segment_list_;
 };
 
-bool segment_is_free(const Problem& problem, const std::vector<PreparedObstacle>& obstacles,
-                     Vec2d a, Vec2d b, const std::vector<std::size_t>& candidates) {
+bool segment_is_free(const Problem& problem, const Prepared& obstacles, Vec2d a, Vec2d b,
+                     const detail::ScratchVector<std::size_t>& candidates) {
   for (const std::size_t k : candidates)
     if (segment_within(a, b, obstacles[k], problem.robot_radius)) return false;
   return bounds_clearance(problem, a) >= 0 && bounds_clearance(problem, b) >= 0;
@@ -123,10 +126,10 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
   // nearest one below `target`.
   BoxGrid bins = holding_circle_grid(problem);
   NearbyObstacles nearby(problem, bins, 3 * target, target);
-  const std::vector<PreparedObstacle> prepared = prepare_obstacles(problem.obstacles);
+  const Prepared prepared(problem.obstacles.begin(), problem.obstacles.end());
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     Vec2d v = out[i];
-    const std::vector<std::size_t>& near = nearby.around(v);
+    const detail::ScratchVector<std::size_t>& near = nearby.around(v);
     double c = clearance_among(problem, prepared, near, v);
     // Up the clearance's gradient (forward differences), with halving steps.
     const double h = 1e-4 * target;

@@ -12,10 +12,15 @@
 
 #include "box_grid.hpp"
 #include "homotopath/path_check.hpp"
+#include "scratch_memory.hpp"
 
 namespace homotopath {
 
 namespace {
+
+// Working containers in the plan's scratch arena when a plan runs (scratch_memory.hpp);
+// the search's big arrays (SearchArrays) are pooled on their own.
+using detail::ScratchVector;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
@@ -130,10 +135,10 @@ struct Disc {
   Vec2d outward{};  // corner points: the diagonal direction away from the rectangle
   bool fully_blocked = false;
   // [begin, begin + span) angle ranges of the circle inside other obstacles.
-  std::vector<std::pair<double, double>> blocked;
+  ScratchVector<std::pair<double, double>> blocked;
   // The active obstacles that reach into the circle: a tangent segment from it is
   // most often blocked by one of them, tested first.
-  std::vector<std::uint32_t> neighbours;
+  ScratchVector<std::uint32_t> neighbours;
   // The same ranges shrunk by an angular slack, as end directions (none for a range
   // narrower than twice the slack): a tangent point inside one is a dead end, both
   // its arcs crossing the range, and is not made. One outside them all may still lie
@@ -142,7 +147,7 @@ struct Disc {
     Vec2d first, last;
     bool wide;  // more than half a turn
   };
-  std::vector<Sector> deep_blocked;
+  ScratchVector<Sector> deep_blocked;
   std::size_t ranges_indexed = 0;      // of `blocked`, those deep_blocked has seen
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
   // The graph persists across rounds. Common tangents with discs [0, paired_upto)
@@ -188,7 +193,7 @@ struct Edge {
 };
 
 void add_line_crossings(Vec2d center, double radius, Vec2d point, Vec2d direction,
-                        std::vector<double>& angles) {
+                        ScratchVector<double>& angles) {
   const Vec2d w = point - center;
   const double half_b = dot(w, direction);
   const double discriminant = half_b * half_b - (dot(w, w) - radius * radius);
@@ -199,7 +204,7 @@ void add_line_crossings(Vec2d center, double radius, Vec2d point, Vec2d directio
 }
 
 void add_circle_crossings(Vec2d center, double radius, Vec2d other_center, double other_radius,
-                          std::vector<double>& angles) {
+                          ScratchVector<double>& angles) {
   const Vec2d offset = other_center - center;
   const double d = norm(offset);
   if (!(d > 0) || d > radius + other_radius || d < std::fabs(radius - other_radius)) return;
@@ -367,8 +372,8 @@ class ShortestPathSolver {
  private:
   static constexpr std::uint32_t kStart = 0, kGoal = 1;
 
-  static std::vector<InflatedObstacle> inflate(const Problem& problem, double inflation) {
-    std::vector<InflatedObstacle> inflated;
+  static ScratchVector<InflatedObstacle> inflate(const Problem& problem, double inflation) {
+    ScratchVector<InflatedObstacle> inflated;
     inflated.reserve(problem.obstacles.size());
     for (const Obstacle& o : problem.obstacles) {
       InflatedObstacle io;
@@ -390,14 +395,15 @@ class ShortestPathSolver {
   }
 
   // The obstacles' boxes, padded: the grid lists an obstacle in the cells of its box.
-  static std::vector<Box> padded_boxes(const std::vector<InflatedObstacle>& obstacles, double pad) {
-    std::vector<Box> boxes;
+  static ScratchVector<Box> padded_boxes(const ScratchVector<InflatedObstacle>& obstacles,
+                                         double pad) {
+    ScratchVector<Box> boxes;
     boxes.reserve(obstacles.size());
     for (const InflatedObstacle& o : obstacles) boxes.push_back(o.box.padded(pad));
     return boxes;
   }
 
-  static Box map_extent(const Problem& problem, const std::vector<InflatedObstacle>& obstacles) {
+  static Box map_extent(const Problem& problem, const ScratchVector<InflatedObstacle>& obstacles) {
     Box extent;
     extent.include(problem.start);
     extent.include(problem.goal);
@@ -409,7 +415,7 @@ class ShortestPathSolver {
     return extent;
   }
 
-  static double map_size(const Problem& problem, const std::vector<InflatedObstacle>& obstacles) {
+  static double map_size(const Problem& problem, const ScratchVector<InflatedObstacle>& obstacles) {
     const Box e = map_extent(problem, obstacles);
     return std::max(e.hi.x - e.lo.x, e.hi.y - e.lo.y);
   }
@@ -474,7 +480,7 @@ class ShortestPathSolver {
 
   // Activates the inactive obstacles the segment enters; true if there was one.
   bool activate_blockers_of_segment(Vec2d a, Vec2d b) {
-    std::vector<std::uint32_t> found;
+    ScratchVector<std::uint32_t> found;
     const SegmentProbe probe(a, b);
     grid_.any_along_segment(a, b, [&](std::uint32_t k) {
       if (!active_[k] && segment_enters(probe, k, tolerance_)) found.push_back(k);
@@ -520,9 +526,9 @@ class ShortestPathSolver {
   }
 
   // The inactive obstacles whose inflated shapes overlap obstacle k's (cluster_near_).
-  const std::vector<std::uint32_t>& inactive_overlapping(std::uint32_t k) {
+  const ScratchVector<std::uint32_t>& inactive_overlapping(std::uint32_t k) {
     const InflatedObstacle& ok = obstacles_[k];
-    std::vector<std::uint32_t>& near = cluster_near_;
+    ScratchVector<std::uint32_t>& near = cluster_near_;
     near.clear();
     grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
       if (!active_[j] && inflated_overlap(k, j)) near.push_back(j);
@@ -548,7 +554,7 @@ class ShortestPathSolver {
   void activate_with_cluster(std::uint32_t first) {
     if (active_[first]) return;
     mark_active(first);
-    std::vector<std::uint32_t>& stack = cluster_stack_;
+    ScratchVector<std::uint32_t>& stack = cluster_stack_;
     stack.assign(1, first);
     while (!stack.empty()) {
       const std::uint32_t k = stack.back();
@@ -611,7 +617,7 @@ class ShortestPathSolver {
   void block_by_new_obstacles(std::size_t d) {
     Disc& disc = discs_[d];
     if (disc.fully_blocked) return;
-    std::vector<std::uint32_t>& near = cluster_near_;
+    ScratchVector<std::uint32_t>& near = cluster_near_;
     near.clear();
     for_each_near(
         disc,
@@ -642,8 +648,8 @@ class ShortestPathSolver {
   }
 
   // The edges of the path found, start to goal.
-  std::vector<std::uint32_t> route_edges() const {
-    std::vector<std::uint32_t> route;
+  ScratchVector<std::uint32_t> route_edges() const {
+    ScratchVector<std::uint32_t> route;
     for (std::uint32_t s = state_of(kGoal, -1); s != state_of(kStart, -1); s = via_state_[s])
       route.push_back(via_edge_[s]);
     std::reverse(route.begin(), route.end());
@@ -654,7 +660,7 @@ class ShortestPathSolver {
   // arcs); true if there was one.
   bool activate_blockers_of_route() {
     bool found = false;
-    std::vector<std::pair<double, double>> ranges;
+    ScratchVector<std::pair<double, double>> ranges;
     for (const std::uint32_t index : route_edges()) {
       const Edge& e = edges_[index];
       if (e.disc < 0) {
@@ -663,7 +669,7 @@ class ShortestPathSolver {
       }
       const Disc& disc = discs_[static_cast<std::size_t>(e.disc)];
       const double begin = nodes_[e.from].angle, span = e.length / disc.radius;
-      std::vector<std::uint32_t> blockers;
+      ScratchVector<std::uint32_t> blockers;
       for_each_near(disc, [&](std::uint32_t k) {
         if (active_[k]) return;
         ranges.clear();
@@ -679,7 +685,7 @@ class ShortestPathSolver {
   // The discs of the obstacles new in this round.
   void build_discs() {
     const std::size_t first = discs_.size();
-    std::vector<std::uint32_t>& added = cluster_stack_;
+    ScratchVector<std::uint32_t>& added = cluster_stack_;
     added.assign(activation_order_.begin() + static_cast<long>(activated_upto_[rounds_ - 1]),
                  activation_order_.end());
     std::sort(added.begin(), added.end());
@@ -777,12 +783,12 @@ class ShortestPathSolver {
   // The disc's circle inside the inflated obstacle k: cut the circle where it crosses
   // k's boundary and test the middle of every piece. True when all of it is inside.
   bool add_blocked_ranges(const Disc& disc, std::size_t k,
-                          std::vector<std::pair<double, double>>& ranges) {
+                          ScratchVector<std::pair<double, double>>& ranges) {
     const Obstacle& o = *obstacles_[k].shape;
     const double inflation = obstacles_[k].inflation;
     if (point_distance(disc.center, obstacles_[k].prepared) >= disc.radius + inflation - tolerance_)
       return false;
-    std::vector<double>& cuts = cuts_;
+    ScratchVector<double>& cuts = cuts_;
     cuts.clear();
     if (o.shape == ObstacleShape::circle) {
       add_circle_crossings(disc.center, disc.radius, o.center, o.radius + inflation, cuts);
@@ -980,7 +986,7 @@ class ShortestPathSolver {
   // Whether the arc [begin, begin + span) overlaps one of the ranges by more than the
   // tolerance.
   bool arc_overlaps(const Disc& disc, double begin, double span,
-                    const std::vector<std::pair<double, double>>& ranges) const {
+                    const ScratchVector<std::pair<double, double>>& ranges) const {
     const double slack = tolerance_ / disc.radius;
     for (const auto& [blocked_begin, blocked_span] : ranges)
       for (const double shift : {-kTwoPi, 0.0, kTwoPi}) {
@@ -1051,7 +1057,7 @@ class ShortestPathSolver {
       merged_.resize(order.size());
       std::merge(order.begin(), order.begin() + static_cast<long>(old_size),
                  order.begin() + static_cast<long>(old_size), order.end(), merged_.begin());
-      order.swap(merged_);
+      order.assign(merged_.begin(), merged_.end());
     }
     if (disc.radius == 0) return;
     if (order.size() < 2) {
@@ -1160,8 +1166,9 @@ class ShortestPathSolver {
         expand(static_cast<std::size_t>(disc));
       const Node& node = nodes_[n];
       if (node.hub >= 0) {
-        std::vector<std::uint32_t>& segments = incident_;
-        segments = hub_segments_[static_cast<std::size_t>(node.hub)];
+        ScratchVector<std::uint32_t>& segments = incident_;
+        const std::vector<std::uint32_t>& hub = hub_segments_[static_cast<std::size_t>(node.hub)];
+        segments.assign(hub.begin(), hub.end());
         for (const std::uint32_t index : segments) relax_segment(s, n, index);
         continue;
       }
@@ -1204,14 +1211,14 @@ class ShortestPathSolver {
   // pieces is tangent to that circle, so none enters the inflated obstacle. More pieces
   // when the polygon's bulge clips a neighbouring obstacle or leaves the bounds.
   void append_arc(const Disc& disc, double begin, double turn, Vec2d end,
-                  std::vector<Vec2d>& polyline) {
+                  ScratchVector<Vec2d>& polyline) {
     const Vec2d arc_start = polyline.back();
     const double per_radian =
         static_cast<double>(std::max<std::size_t>(1, options_.arc_points_per_radian));
     std::size_t pieces = static_cast<std::size_t>(
         std::ceil(std::fabs(turn) * std::max(per_radian, 1 / kMaxPieceAngle)));
     pieces = std::max<std::size_t>(pieces, 1);
-    std::vector<Vec2d>& polygon = polygon_;
+    ScratchVector<Vec2d>& polygon = polygon_;
     for (int attempt = 0; attempt <= kMaxArcRefinements; ++attempt, pieces *= 2) {
       const double piece = turn / static_cast<double>(pieces);
       const double corner_radius = (disc.radius + margin_) / std::cos(piece / 2);
@@ -1233,9 +1240,9 @@ class ShortestPathSolver {
   }
 
   void trace_back(ShortestPath& result) {
-    const std::vector<std::uint32_t> route = route_edges();
-    result.vertices = {problem_.start};
-    result.polyline = {problem_.start};
+    const ScratchVector<std::uint32_t> route = route_edges();
+    // Built in scratch memory, then copied out once.
+    ScratchVector<Vec2d> vertices{problem_.start}, polyline{problem_.start};
     std::uint32_t at = kStart;
     for (const std::uint32_t index : route) {
       const Edge& e = edges_[index];
@@ -1246,30 +1253,32 @@ class ShortestPathSolver {
         const Disc& disc = discs_[static_cast<std::size_t>(e.disc)];
         const double span = e.length / disc.radius;
         if (forward)
-          append_arc(disc, nodes_[e.from].angle, span, end, result.polyline);
+          append_arc(disc, nodes_[e.from].angle, span, end, polyline);
         else
-          append_arc(disc, nodes_[e.to].angle, -span, end, result.polyline);
+          append_arc(disc, nodes_[e.to].angle, -span, end, polyline);
       }
       const Vec2d exact = nodes_[next].position;
-      const Vec2d last = result.vertices.back();
-      if (exact.x != last.x || exact.y != last.y) result.vertices.push_back(exact);
-      const Vec2d drawn = result.polyline.back();
-      if (end.x != drawn.x || end.y != drawn.y) result.polyline.push_back(end);
+      const Vec2d last = vertices.back();
+      if (exact.x != last.x || exact.y != last.y) vertices.push_back(exact);
+      const Vec2d drawn = polyline.back();
+      if (end.x != drawn.x || end.y != drawn.y) polyline.push_back(end);
       at = next;
     }
+    result.vertices.assign(vertices.begin(), vertices.end());
+    result.polyline.assign(polyline.begin(), polyline.end());
   }
 
   const Problem& problem_;
   const ShortestPathOptions& options_;
   const double inflation_;
-  const std::vector<InflatedObstacle> obstacles_;
+  const ScratchVector<InflatedObstacle> obstacles_;
   const double tolerance_;
   const double margin_;
   // About two cells per obstacle: few obstacles per cell, short walks along segments.
   static constexpr int kMaxGridCells = 1024;  // per side
   BoxGrid grid_;                              // every obstacle
   BoxGrid active_grid_;                       // the active ones, from the start of each round
-  std::vector<Disc> discs_;
+  ScratchVector<Disc> discs_;
   SearchArrays& arrays_;
   std::vector<Node>& nodes_;
   std::vector<Edge>& edges_;
@@ -1278,21 +1287,21 @@ class ShortestPathSolver {
   std::vector<std::uint32_t>& via_state_;
   std::vector<char>& settled_;
   std::vector<OpenEntry>& open_;
-  std::vector<std::uint32_t> incident_;
+  ScratchVector<std::uint32_t> incident_;
   std::vector<std::vector<std::uint32_t>>& on_disc_;  // tangent nodes of each disc
   // Each disc's live tangent nodes, ccw from its arc's beginning: (angle along, node).
   std::vector<std::vector<std::pair<double, std::uint32_t>>>& disc_order_;
-  std::vector<std::pair<double, std::uint32_t>> merged_;
+  ScratchVector<std::pair<double, std::uint32_t>> merged_;
   std::vector<std::vector<std::uint32_t>>& hub_segments_;  // segments of each hub
   std::size_t hubs_ = 0;
-  std::vector<double> cuts_;
-  std::vector<Vec2d> polygon_;  // append_arc()'s
-  std::vector<char> active_;
-  std::vector<std::uint32_t> round_of_;          // of each active obstacle: when it joined
-  std::vector<std::uint32_t> activation_order_;  // active obstacles, by round
-  std::vector<std::size_t> activated_upto_;      // per round: active obstacles up to it
+  ScratchVector<double> cuts_;
+  ScratchVector<Vec2d> polygon_;  // append_arc()'s
+  ScratchVector<char> active_;
+  ScratchVector<std::uint32_t> round_of_;          // of each active obstacle: when it joined
+  ScratchVector<std::uint32_t> activation_order_;  // active obstacles, by round
+  ScratchVector<std::size_t> activated_upto_;      // per round: active obstacles up to it
   std::size_t rounds_ = 0;
-  std::vector<std::uint32_t> cluster_stack_, cluster_near_, cluster_members_;
+  ScratchVector<std::uint32_t> cluster_stack_, cluster_near_, cluster_members_;
   std::size_t segments_checked_ = 0;
 };
 

@@ -136,6 +136,23 @@ TEST(OmplAdapter, EhppmSolvesAndFillsPlannerData) {
   EXPECT_EQ(data.numEdges(), path.size() - 1);
   EXPECT_EQ(data.numStartVertices(), 1u);
   EXPECT_EQ(data.numGoalVertices(), 1u);
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    const Vec2d q = homotopath::ompl::to_point(data.getVertex(i).getState());
+    EXPECT_EQ(q.x, path[i].x) << i;
+    EXPECT_EQ(q.y, path[i].y) << i;
+  }
+  // The data are the planner's own states: simplifying the solution path in place (as
+  // OMPL's benchmark does) leaves them as planned.
+  ss->simplifySolution();
+  ASSERT_LT(ss->getSolutionPath().getStateCount(), path.size());
+  ob::PlannerData after(ss->getSpaceInformation());
+  planner->getPlannerData(after);
+  EXPECT_EQ(after.numVertices(), path.size());
+  // clear() drops them with the result.
+  planner->clear();
+  ob::PlannerData cleared(ss->getSpaceInformation());
+  planner->getPlannerData(cleared);
+  EXPECT_EQ(cleared.numVertices(), 0u);
 }
 
 TEST(OmplAdapter, EhppmReportsInfeasibleWhenNoPathExists) {

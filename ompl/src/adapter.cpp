@@ -78,20 +78,32 @@ ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
   return found ? ob::PlannerStatus::UNKNOWN : ob::PlannerStatus::INVALID_GOAL;
 }
 
+// The path owns its states: each is allocated once (PathGeometric::append would copy
+// it), as the solve's time includes them.
 void store_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
-                    const std::string& name, const std::vector<Vec2d>& polyline,
-                    std::vector<ob::State*>& states) {
+                    const std::string& name, const std::vector<Vec2d>& polyline) {
   auto path = std::make_shared<og::PathGeometric>(si);
+  std::vector<ob::State*>& states = path->getStates();
+  states.reserve(polyline.size());
   for (const Vec2d& p : polyline) {
     ob::State* s = si->allocState();
     set_point(s, p);
     states.push_back(s);
-    path->append(s);
   }
   pdef->addSolutionPath(path, false, 0.0, name);
 }
 
-void fill_planner_data(ob::PlannerData& data, const std::vector<ob::State*>& states) {
+// getPlannerData()'s vertices: the planner's own copies of the path's states (OMPL may
+// simplify the solution path in place), made when first asked for, not in solve().
+void fill_planner_data(ob::PlannerData& data, const ob::SpaceInformationPtr& si,
+                       const std::vector<Vec2d>& polyline, std::vector<ob::State*>& states) {
+  if (states.empty()) {
+    states.reserve(polyline.size());
+    for (const Vec2d& p : polyline) {
+      states.push_back(si->allocState());
+      set_point(states.back(), p);
+    }
+  }
   for (std::size_t i = 0; i < states.size(); ++i) {
     const ob::PlannerDataVertex v(states[i]);
     if (i == 0)
@@ -260,7 +272,7 @@ std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem) {
 // ---- EHPPM -----------------------------------------------------------------------
 
 EHPPM::EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters parameters)
-    : ob::Planner(si, "EHPPM"), world_(std::move(world)), parameters_(parameters) {
+    : ob::Planner(si, "EHPPM"), query_(std::move(world)), parameters_(parameters) {
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
   specs_.multithreaded = false;
@@ -304,7 +316,7 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   free_path_states();
   result_ = PlanResult{};
-  Problem query = world_;
+  Problem& query = query_;  // the world with this query's start and goal
   const ob::PlannerStatus::StatusType query_status =
       read_query(si_, pdef_, query.start, query.goal);
   if (query_status != ob::PlannerStatus::UNKNOWN) return query_status;
@@ -333,7 +345,7 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    store_solution(si_, pdef_, getName(), result_.path, path_states_);
+    store_solution(si_, pdef_, getName(), result_.path);
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   log_inform(getName() + ": no path: " + to_string(result_.reason) + " (" + result_.detail + ")");
@@ -344,13 +356,13 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
 
 void EHPPM::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  fill_planner_data(data, path_states_);
+  if (result_.success) fill_planner_data(data, si_, result_.path, path_states_);
 }
 
 // ---- Bug2 ------------------------------------------------------------------------
 
 Bug2Planner::Bug2Planner(const ob::SpaceInformationPtr& si, Problem world, Bug2Options options)
-    : ob::Planner(si, "Bug2"), world_(std::move(world)), options_(options) {
+    : ob::Planner(si, "Bug2"), query_(std::move(world)), options_(options) {
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
   declareParam<bool>("obstacle_on_left", this, &Bug2Planner::setObstacleOnLeft,
@@ -382,7 +394,7 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
   require_plane(si_, "Bug2");
   free_path_states();
   result_ = Bug2Result{};
-  Problem query = world_;
+  Problem& query = query_;  // the world with this query's start and goal
   const ob::PlannerStatus::StatusType query_status =
       read_query(si_, pdef_, query.start, query.goal);
   if (query_status != ob::PlannerStatus::UNKNOWN) return query_status;
@@ -396,7 +408,7 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    store_solution(si_, pdef_, getName(), result_.path, path_states_);
+    store_solution(si_, pdef_, getName(), result_.path);
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   log_inform(getName() + ": no path: " + to_string(result_.status) + " (" + result_.detail + ")");
@@ -410,7 +422,7 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
 
 void Bug2Planner::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  fill_planner_data(data, path_states_);
+  if (result_.success) fill_planner_data(data, si_, result_.path, path_states_);
 }
 
 }  // namespace homotopath::ompl

@@ -128,11 +128,14 @@ class EHPPM : public ob::Planner {
 
  private:
   void free_path_states();
-  Problem world_;
+  // The world's obstacles, with the start and goal of the last query: copied once, not
+  // in every solve().
+  Problem query_;
   PlannerParameters parameters_;
   double time_limit_s_ = 10;
   PlanResult result_;
-  std::vector<ob::State*> path_states_;  // the last solution, for getPlannerData
+  // The last solution's states for getPlannerData, made when it is first called.
+  mutable std::vector<ob::State*> path_states_;
 };
 
 /// Bug2 (homotopath::bug2) as an OMPL planner, on the same terms as EHPPM. Status:
@@ -160,10 +163,10 @@ class Bug2Planner : public ob::Planner {
 
  private:
   void free_path_states();
-  Problem world_;
+  Problem query_;  // as EHPPM's
   Bug2Options options_;
   Bug2Result result_;
-  std::vector<ob::State*> path_states_;
+  mutable std::vector<ob::State*> path_states_;
 };
 
 }  // namespace homotopath::ompl

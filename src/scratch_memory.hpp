@@ -1,0 +1,107 @@
+// Internal: the memory a plan works in. Each plan() takes a ScratchArena from a small
+// process-wide pool (ScratchScope) and its working containers (ScratchVector) allocate
+// by bumping a pointer in it; at the end of the plan the arena is reset and handed back,
+// so the next plan, on any thread, works in the same few hundred kilobytes again.
+//
+// Why: a plan makes hundreds of short-lived allocations. Through malloc they land
+// wherever the heap has room. On a new thread whose malloc arena another thread left
+// fragmented (OMPL's benchmark runs every solve on a new thread, after planners that
+// grew and freed trees of a million nodes), they scatter over tens of megabytes, and a
+// plan ran 35-50 % slower than on a fresh heap (docs/auto-mode.md, "Seventh pass on
+// speed"). In one reused block they stay in cache.
+//
+// Outside a ScratchScope a ScratchVector allocates with operator new, so the code that
+// uses them also runs, unchanged, when nothing set up an arena. A ScratchVector must not
+// outlive the scope it was filled in, nor move to another thread: the public result
+// types use std::vector, so whatever leaves a plan is copied out of the arena.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <vector>
+
+namespace homotopath::detail {
+
+/// Bump allocation in chunks that are kept when the arena is reset.
+class ScratchArena {
+ public:
+  ScratchArena() = default;
+  ScratchArena(const ScratchArena&) = delete;
+  ScratchArena& operator=(const ScratchArena&) = delete;
+
+  void* allocate(std::size_t bytes, std::size_t alignment);
+  /// Frees the last allocation for reuse when `p` is it (a vector's growth then reuses
+  /// its own old block's room); any other block waits for reset().
+  void deallocate(void* p, std::size_t bytes);
+  bool owns(const void* p) const;
+  /// Everything allocated is free again. Chunks beyond kKeptBytes are released.
+  void reset();
+
+  /// The first chunk's size, and how much the arena keeps between plans.
+  static constexpr std::size_t kFirstChunk = std::size_t(256) << 10;
+  static constexpr std::size_t kKeptBytes = std::size_t(4) << 20;
+
+ private:
+  struct Chunk {
+    std::unique_ptr<unsigned char[]> data;
+    std::size_t size = 0;
+  };
+  std::vector<Chunk> chunks_;
+  std::size_t current_ = 0;  // the chunk being filled
+  std::size_t used_ = 0;     // bytes used in it
+  unsigned char* last_ = nullptr;  // the last allocation, for deallocate()
+};
+
+/// The arena of the calling thread's innermost ScratchScope, or nullptr.
+ScratchArena* current_scratch_arena();
+
+/// Lends a pooled arena to the calling thread for the scope's lifetime (nested scopes
+/// get arenas of their own).
+class ScratchScope {
+ public:
+  ScratchScope();
+  ~ScratchScope();
+  ScratchScope(const ScratchScope&) = delete;
+  ScratchScope& operator=(const ScratchScope&) = delete;
+
+ private:
+  std::unique_ptr<ScratchArena> arena_;
+  ScratchArena* previous_;
+};
+
+/// Allocates in the current thread's scratch arena, else with operator new. Stateless:
+/// any two compare equal.
+template <class T>
+struct ScratchAllocator {
+  using value_type = T;
+  ScratchAllocator() = default;
+  template <class U>
+  ScratchAllocator(const ScratchAllocator<U>&) {}
+
+  T* allocate(std::size_t n) {
+    if (ScratchArena* arena = current_scratch_arena())
+      return static_cast<T*>(arena->allocate(n * sizeof(T), alignof(T)));
+    return static_cast<T*>(::operator new(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) {
+    ScratchArena* arena = current_scratch_arena();
+    if (arena && arena->owns(p))
+      arena->deallocate(p, n * sizeof(T));
+    else
+      ::operator delete(p);
+  }
+  template <class U>
+  bool operator==(const ScratchAllocator<U>&) const {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const ScratchAllocator<U>&) const {
+    return false;
+  }
+};
+
+template <class T>
+using ScratchVector = std::vector<T, ScratchAllocator<T>>;
+
+}  // namespace homotopath::detail
