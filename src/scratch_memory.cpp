@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <mutex>
+
+#include "object_pool.hpp"
 
 namespace homotopath::detail {
 
@@ -10,31 +11,8 @@ namespace {
 
 thread_local ScratchArena* t_current_arena = nullptr;
 
-// Arenas between plans: as many as plans ran at once lately, at most kPooled.
-class ScratchArenaPool {
- public:
-  std::unique_ptr<ScratchArena> take() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!free_.empty()) {
-        std::unique_ptr<ScratchArena> a = std::move(free_.back());
-        free_.pop_back();
-        return a;
-      }
-    }
-    return std::make_unique<ScratchArena>();
-  }
-  void give_back(std::unique_ptr<ScratchArena> arena) {
-    arena->reset();
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (free_.size() < kPooled) free_.push_back(std::move(arena));
-  }
-
- private:
-  static constexpr std::size_t kPooled = 4;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<ScratchArena>> free_;
-};
+// Arenas between plans (object_pool.hpp): up to 4 kept, for plans that run at once.
+using ScratchArenaPool = ObjectPool<ScratchArena, 4>;
 
 ScratchArenaPool& arena_pool() {
   static ScratchArenaPool pool;
@@ -111,7 +89,11 @@ ScratchScope::ScratchScope() : arena_(arena_pool().take()), previous_(t_current_
 
 ScratchScope::~ScratchScope() {
   t_current_arena = previous_;
-  arena_pool().give_back(std::move(arena_));
+  try {
+    arena_->reset();
+    arena_pool().give_back(std::move(arena_));
+  } catch (...) {  // no memory or no lock: the arena is freed instead of kept
+  }
 }
 
 }  // namespace homotopath::detail

@@ -48,8 +48,8 @@ class ScratchArena {
     std::size_t size = 0;
   };
   std::vector<Chunk> chunks_;
-  std::size_t current_ = 0;  // the chunk being filled
-  std::size_t used_ = 0;     // bytes used in it
+  std::size_t current_ = 0;        // the chunk being filled
+  std::size_t used_ = 0;           // bytes used in it
   unsigned char* last_ = nullptr;  // the last allocation, for deallocate()
 };
 

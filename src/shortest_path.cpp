@@ -12,6 +12,7 @@
 
 #include "box_grid.hpp"
 #include "homotopath/path_check.hpp"
+#include "object_pool.hpp"
 #include "scratch_memory.hpp"
 
 namespace homotopath {
@@ -252,33 +253,9 @@ struct SearchArrays {
   }
 };
 
-// A few sets of arrays for the whole process, lent to one search at a time. A pool and
-// not a thread_local, so that callers who plan each query on a new thread (OMPL's
-// benchmark does) reuse the memory too.
-class SearchArraysPool {
- public:
-  std::unique_ptr<SearchArrays> take() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      if (!free_.empty()) {
-        std::unique_ptr<SearchArrays> arrays = std::move(free_.back());
-        free_.pop_back();
-        return arrays;
-      }
-    }
-    return std::make_unique<SearchArrays>();
-  }
-  void give_back(std::unique_ptr<SearchArrays> arrays) {
-    arrays->release_if_large();
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (free_.size() < kKept) free_.push_back(std::move(arrays));
-  }
-
- private:
-  static constexpr std::size_t kKept = 4;  // sets kept for searches that run at once
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<SearchArrays>> free_;
-};
+// The search arrays of the whole process (object_pool.hpp): up to 4 sets kept, for
+// searches that run at once.
+using SearchArraysPool = detail::ObjectPool<SearchArrays, 4>;
 
 SearchArraysPool& search_arrays_pool() {
   static SearchArraysPool pool;
@@ -291,6 +268,7 @@ class SearchArraysLease {
   SearchArraysLease() : arrays_(search_arrays_pool().take()) { arrays_->clear(); }
   ~SearchArraysLease() {
     try {
+      arrays_->release_if_large();
       search_arrays_pool().give_back(std::move(arrays_));
     } catch (...) {  // no memory or no lock: the arrays are freed instead of kept
     }

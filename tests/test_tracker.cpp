@@ -38,11 +38,24 @@ TEST(ReversalGuard, DetectsThePointBehind) {
   EXPECT_FALSE(g.is_reversal(c, {0, 0.01, 0}, back));  // 90 degrees off: not behind
 }
 
+// One circle at (0.5, 0.5), r = 0.1, p = 1e-3, between A = (0, 0) and B = (1, 1).
+struct OneCircleSystem {
+  OneCircleSystem() = default;
+  OneCircleSystem(const OneCircleSystem&) = delete;
+  OneCircleSystem& operator=(const OneCircleSystem&) = delete;
+  static ObstacleField<double> with_circle(ObstacleStore<double>& store) {
+    ObstacleField<double> f = store.field();
+    f.add_circle(0.5, 0.5, 0.1, 1e-3);
+    return f;
+  }
+  ObstacleStore<double> store{1, 0};
+  ObstacleField<double> field = with_circle(store);
+  HomotopySystem<double> sys{field, {0, 0}, {1, 1}, 4, 1};
+};
+
 TEST(NewtonCorrector, ConvergesOnTheSphereAndTheCurve) {
-  ObstacleStore<double> store(1, 0);
-  ObstacleField<double> f = store.field();
-  f.add_circle(0.5, 0.5, 0.1, 1e-3);
-  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  const OneCircleSystem one;
+  const HomotopySystem<double>& sys = one.sys;
   NewtonCorrector<double> n;
   n.tolerance = 1e-12;
   const CorrectorResult<double> r = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
@@ -61,10 +74,8 @@ TEST(NewtonCorrector, ConvergesOnTheSphereAndTheCurve) {
 // The relative tolerance holds the residual below that fraction of a small radius,
 // and the absolute tolerance caps it on large ones.
 TEST(NewtonCorrector, RelativeToleranceScalesWithTheRadius) {
-  ObstacleStore<double> store(1, 0);
-  ObstacleField<double> f = store.field();
-  f.add_circle(0.5, 0.5, 0.1, 1e-3);
-  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  const OneCircleSystem one;
+  const HomotopySystem<double>& sys = one.sys;
   NewtonCorrector<double> strict;
   strict.tolerance = 1e-13;
   NewtonCorrector<double> n;
