@@ -325,8 +325,9 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   rec.mu = s.mu;
   const bool adaptive = options_.step_control == StepControl::adaptive;
   if (adaptive) {
-    // The sphere must stay inside the free space, so that neither the accepted
-    // point nor the chord to it can cross an obstacle.
+    // The sphere (or with the chord rule, the chord to the next point) must stay inside
+    // the free space, so that neither the accepted point nor the chord to it can cross
+    // an obstacle.
     const T room = chord_rule() ? options_.chord_reach * s.clearance
                                 : options_.clearance_fraction *
                                       system_->field().clearance(s.point.x, s.point.y);
@@ -390,8 +391,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     const Point3<T> start = system_->start_point();
     if (!workspace_.contains(x.x, x.y)) {
       s.status = TrackStatus::left_workspace;
-    } else if (!sphere_stays_free() && !chord_rule() &&
-               system_->field().first_containing(x.x, x.y).inside) {
+    } else if (!chords_stay_free() && system_->field().first_containing(x.x, x.y).inside) {
       s.status = TrackStatus::collision;
     } else if (s.steps > 2 && norm(x - start) < s.radius) {
       s.status = TrackStatus::closed_curve;

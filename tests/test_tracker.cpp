@@ -227,8 +227,8 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
   EXPECT_GT(largest[0], 12.0);
 }
 
-// Adaptive steps keep each sphere inside the free space, so the tracker skips the
-// collision test of the accepted point (SphereTracker::sphere_stays_free()): every
+// Adaptive steps keep each chord inside the free space, so the tracker skips the
+// collision test of the accepted point (SphereTracker::chords_stay_free()): every
 // accepted point and every chord to it stays outside every model, here among circles
 // and eta = 8 super-ellipses close to the curve, on both sides.
 // With the chord rule (TrackerOptions::chord_reach) instead of the sphere rule too.

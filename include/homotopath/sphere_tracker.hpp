@@ -76,9 +76,10 @@ struct TrackerOptions {
   /// point x is accepted only when its chord is shorter than clearance_fraction times
   /// (c1 + c2), c2 the clearance of x (else the radius halves). The distance to the
   /// models is 1-Lipschitz and the clearance a lower bound of it, so every point of
-  /// such a chord keeps at least (c1 + c2 - |chord|) / 2 > 0: the chord and x stay
-  /// outside every model while spheres may reach past c1 (along a wall, chords of
-  /// nearly 2 c1 instead of c1).
+  /// such a chord keeps at least (c1 + c2 - |chord|) / 2 > 0 (with clearance_fraction
+  /// <= 1; below 1 the tracker skips the collision test, as with the sphere rule): the
+  /// chord and x stay outside every model while spheres may reach past c1 (along a
+  /// wall, chords of nearly 2 c1 instead of c1).
   T chord_reach = T(0);
   T growth = T(1.5);  ///< radius factor after an easy step (<= 2 Newton updates)
   /// A corrected point whose chord turns from the last chord by more than this
@@ -224,10 +225,11 @@ class SphereTracker {
   // B lies in the sphere and the chord to it keeps to the turn limit (else the
   // radius shrinks to half the distance to B).
   bool may_finish_at_goal();
-  // Adaptive steps keep the sphere inside the free space (r <= clearance_fraction
-  // times a lower bound of the distance to every model, with the fraction < 1), so an
-  // accepted point cannot lie in a model and needs no collision test.
-  bool sphere_stays_free() const {
+  // Adaptive steps keep each chord inside the free space (the sphere rule: r <=
+  // clearance_fraction times a lower bound of the distance to every model; or the chord
+  // rule), and with the fraction < 1 an accepted point cannot lie in a model and needs
+  // no collision test.
+  bool chords_stay_free() const {
     return options_.step_control == StepControl::adaptive && options_.clearance_fraction < T(1);
   }
   bool chord_rule() const {
