@@ -171,13 +171,18 @@ struct LegObstacle {
   double ob(Vec2d p) const {
     const double dx = p.x - c.x, dy = p.y - c.y;
     if (circle) return dx * dx + dy * dy - radius * radius;
-    const double u = (dx * cos_psi + dy * sin_psi) / alpha;
-    const double v = (-dx * sin_psi + dy * cos_psi) / beta;
-    // The normalised super-ellipse R = S^(1/eta) - 1, as the leg's field uses it.
+    // The rational super-ellipse R = (S - 1) / B, as the leg's field uses it.
+    return RationalSuperEllipse<double>((dx * cos_psi + dy * sin_psi) / alpha,
+                                        (-dx * sin_psi + dy * cos_psi) / beta, eta)
+        .value();
+  }
+  // N^2 for a super-ellipse, N = S^(1/(2 eta)) its norm of p (1 on the boundary).
+  double norm_squared(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
     double u_odd, u_even, v_odd, v_even;
-    odd_even_powers(u, eta, u_odd, u_even);
-    odd_even_powers(v, eta, v_odd, v_even);
-    return nth_root(u_even + v_even, eta) - 1;
+    odd_even_powers((dx * cos_psi + dy * sin_psi) / alpha, eta, u_odd, u_even);
+    odd_even_powers((-dx * sin_psi + dy * cos_psi) / beta, eta, v_odd, v_even);
+    return nth_root(u_even + v_even, eta);
   }
   // The point of the bounding box (super-ellipse) or circle nearest to p.
   Vec2d nearest_point(Vec2d p) const {
@@ -205,9 +210,9 @@ struct LegObstacle {
     return std::max(std::fabs(dx * cos_psi + dy * sin_psi) - alpha,
                     std::fabs(-dx * sin_psi + dy * cos_psi) - beta);
   }
-  // A lower bound of ob() + 1 for super-ellipses: the squared larger normalised
-  // coordinate (the super-ellipse's norm is at least the largest coordinate).
-  double ob_plus_one_bound(Vec2d p) const {
+  // A lower bound of norm_squared(): the squared larger normalised coordinate (the
+  // super-ellipse's norm is at least the largest coordinate).
+  double norm_squared_bound(Vec2d p) const {
     const double dx = p.x - c.x, dy = p.y - c.y;
     const double u = std::fabs(dx * cos_psi + dy * sin_psi) / alpha;
     const double v = std::fabs(-dx * sin_psi + dy * cos_psi) / beta;
@@ -221,12 +226,11 @@ struct LegObstacle {
     const double u = std::fabs(dx * cos_psi + dy * sin_psi) - alpha;
     const double v = std::fabs(-dx * sin_psi + dy * cos_psi) - beta;
     // The box distance, or where it is too small (inside the box, near a rounded
-    // corner) the distance R = S^(1/eta) - 1 implies for a circle of the smaller
-    // semi-axis.
-    const double r = ob(p);
-    if (r <= 0) return std::max(u, v);
+    // corner) the distance the norm N implies for a circle of the smaller semi-axis.
+    const double n2 = norm_squared(p);
+    if (n2 <= 1) return std::max(u, v);
     const double box = std::hypot(std::max(u, 0.0), std::max(v, 0.0));
-    return std::max(box, std::min(alpha, beta) * (std::sqrt(1 + r) - 1));
+    return std::max(box, std::min(alpha, beta) * (std::sqrt(n2) - 1));
   }
 };
 
@@ -433,21 +437,21 @@ Leg AutoPlanner::make_leg(const Polyline& route, double detour, std::size_t most
     // rectangle).
     for (LegObstacle& o : obs) {
       if (o.circle) continue;
-      // ob + 1 = N^2 with N the super-ellipse's norm of the point: scaling the
-      // semi-axes by s divides N by s.
-      // Starting from the sample of the smallest bound, the bound skips nearly all others.
+      // N, the super-ellipse's norm of the point: scaling the semi-axes by s divides N
+      // by s. Starting from the sample of the smallest bound, the bound skips nearly all
+      // others.
       std::size_t first = 0;
       double least_bound = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < dense.size(); ++k) {
-        const double b = o.ob_plus_one_bound(dense[k]);
+        const double b = o.norm_squared_bound(dense[k]);
         if (b < least_bound) {
           least_bound = b;
           first = k;
         }
       }
-      double smallest = o.ob(dense[first]) + 1;
+      double smallest = o.norm_squared(dense[first]);
       for (const Vec2d& q : dense)
-        if (o.ob_plus_one_bound(q) < smallest) smallest = std::min(smallest, o.ob(q) + 1);
+        if (o.norm_squared_bound(q) < smallest) smallest = std::min(smallest, o.norm_squared(q));
       const double norm_min = std::sqrt(std::max(smallest, 0.0));
       if (norm_min > kModelRouteMargin) continue;
       const double s = norm_min / kModelRouteMargin;
@@ -635,7 +639,7 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   // Build the leg's field and trace.
   ObstacleStore<double> store(circles, n - circles);
   ObstacleField<double> field = store.field(eta);
-  field.set_normalised_super_ellipses(true);
+  field.set_rational_super_ellipses(true);
   for (std::size_t j = 0; j < n; ++j) {
     if (obs[j].circle)
       field.add_circle(obs[j].c.x, obs[j].c.y, obs[j].radius, p[j]);
@@ -662,6 +666,11 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   to.tolerance = 1e-4;
   to.relative_tolerance = 1e-2;
   to.max_newton = 8;
+  // Give up on a corrector run that stops contracting, and on an iterate whose chord
+  // already turns half as much again as the limit allows: on rooms 24 % fewer Newton
+  // updates with the same paths' quality (docs/auto-mode.md, "Eighth pass").
+  to.newton_contraction = 0.5;
+  to.early_turn_factor = 1.5;
   to.rotation_deg = params_.rotation_deg;
   to.reversal_angle_deg = params_.reversal_angle_deg;
   to.max_steps = params_.max_steps;

@@ -11,13 +11,12 @@ namespace {
 
 // p_i / R_i and the gradient of that term for super-ellipses [begin, begin + n)
 // (eq. 6 with u = dx cos + dy sin, v = -dx sin + dy cos, S = (u/alpha)^(2 eta) +
-// (v/beta)^(2 eta)): R = S - 1, or with Normalised the form R = S^(1/eta) - 1, the same
-// super-ellipse R = 0 but growing like a squared distance far away, as a circle's C
-// does, instead of like distance^(2 eta). Eta > 0 fixes eta at compile time so that
-// the loop vectorises and the powers and roots unroll (auto mode's eta = 8: with
-// clearance()'s, plans in rooms 0.274 -> 0.264 ms, corridors 1.50 -> 1.44 ms); the
+// (v/beta)^(2 eta)): R = S - 1, or with Rational the form R = (S - 1) / B of
+// RationalSuperEllipse, the same super-ellipse R = 0 but growing like a squared
+// distance far away, as a circle's C does, instead of like distance^(2 eta). Eta > 0
+// fixes eta at compile time so that the loop vectorises and the powers unroll; the
 // operations and so the results are those of the run-time loop (Eta == 0).
-template <class T, int Eta, bool Normalised>
+template <class T, int Eta, bool Rational>
 inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n,
                                 int eta, T x, T y, T* __restrict term, T* __restrict gx,
                                 T* __restrict gy) {
@@ -36,26 +35,27 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
     const T dy = y - ey[i];
     const T su = (dx * ec[i] + dy * es[i]) * ea[i];
     const T sv = (-dx * es[i] + dy * ec[i]) * eb[i];
-    T u_odd, u_even, v_odd, v_even;
-    odd_even_powers(su, k_eta, u_odd, u_even);
-    odd_even_powers(sv, k_eta, v_odd, v_even);
-    const T sum = u_even + v_even;
-    // 1 / R, and dR/dS times 2 eta (dS/du = 2 eta u^(2 eta - 1) / alpha).
-    T inv, factor;
-    if constexpr (Normalised) {
-      // dR/dS = (1/eta) S^(1/eta - 1).
-      const T root = nth_root(sum, k_eta);
-      inv = T(1) / (root - T(1));
-      factor = sum > T(0) ? T(2) * root / sum : T(0);
+    // The term t = p / R and g dR/du, g dR/dv with g = dt/dR (as products, so that eq. 6's
+    // branch rounds as it always did).
+    T t, g, dr_du, dr_dv;
+    if constexpr (Rational) {
+      const RationalSuperEllipse<T> r(su, sv, k_eta);
+      const T inv = T(1) / r.numerator;
+      t = ep[i] * r.denominator * inv;
+      g = -ep[i] * inv * inv;  // d(p / R)/da = g ga
+      dr_du = r.ga * ea[i];
+      dr_dv = r.gb * eb[i];
     } else {
-      inv = T(1) / (sum - T(1));
-      factor = two_eta;
+      T u_odd, u_even, v_odd, v_even;
+      odd_even_powers(su, k_eta, u_odd, u_even);
+      odd_even_powers(sv, k_eta, v_odd, v_even);
+      const T inv = T(1) / (u_even + v_even - T(1));
+      t = ep[i] * inv;
+      g = -t * inv;
+      // dR/du = 2 eta u^(2 eta - 1) / alpha.
+      dr_du = two_eta * u_odd * ea[i];
+      dr_dv = two_eta * v_odd * eb[i];
     }
-    const T t = ep[i] * inv;
-    // dR/du, dR/dv, then the chain rule through the rotation.
-    const T dr_du = factor * u_odd * ea[i];
-    const T dr_dv = factor * v_odd * eb[i];
-    const T g = -t * inv;
     term[i] = t;
     gx[i] = g * (dr_du * ec[i] - dr_dv * es[i]);
     gy[i] = g * (dr_du * es[i] + dr_dv * ec[i]);
@@ -136,7 +136,7 @@ FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
     T term[kChunk], gx[kChunk], gy[kChunk];
     for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
       const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
-      if (normalised_) {
+      if (rational_) {
         switch (eta_) {
           case 4:
             super_ellipse_terms<T, 4, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
@@ -183,8 +183,15 @@ T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
 
 template <class T>
 T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
-  const ScaledPowers<T> q(ellipses_, i, eta_, x, y);
-  if (normalised_) return nth_root(q.u_even + q.v_even, eta_) - T(1);
+  const SuperEllipseBuffer<T>& e = ellipses_;
+  if (rational_) {
+    const T dx = x - e.cx[i];
+    const T dy = y - e.cy[i];
+    return RationalSuperEllipse<T>((dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i],
+                                   (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i], eta_)
+        .value();
+  }
+  const ScaledPowers<T> q(e, i, eta_, x, y);
   return q.u_even + q.v_even - T(1);
 }
 

@@ -1,6 +1,7 @@
 #include "homotopath/sphere_tracker.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace homotopath {
 
@@ -20,14 +21,20 @@ const char* to_string(TrackStatus status) {
   return "unknown";
 }
 
-template <class T>
-CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
-                                               const Point3<T>& centre, T radius,
-                                               const Point3<T>& guess) const {
+namespace {
+
+template <class T, class StopEarly>
+CorrectorResult<T> newton_correct(const NewtonCorrector<T>& nc, const HomotopySystem<T>& system,
+                                  const Point3<T>& centre, T radius, const Point3<T>& guess,
+                                  StopEarly&& stop_early) {
+  const T relative_tolerance = nc.relative_tolerance, tolerance = nc.tolerance;
+  const int max_iterations = nc.max_iterations;
+  const bool scale_sphere = nc.scale_sphere;
   CorrectorResult<T> r;
   Point3<T> x = guess;
   const T relative = relative_tolerance * radius;
   const T tol = relative_tolerance > T(0) && relative < tolerance ? relative : tolerance;
+  T previous_res = std::numeric_limits<T>::infinity();
   for (int j = 0;; ++j) {
     const HomotopyValue<T> v = system.evaluate(x);
     const Point3<T> s = x - centre;
@@ -45,6 +52,14 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
       return r;
     }
     if (j == max_iterations) return r;
+    // An update that shrank the residual by less than `contraction` is not converging
+    // as Newton does near its root: give up now instead of after max_iterations.
+    if (nc.contraction > T(0) && j >= 1 && res > nc.contraction * previous_res) return r;
+    previous_res = res;
+    if (j >= 1 && stop_early(x, v, res)) {
+      r.stopped_early = true;
+      return r;
+    }
     // Rows a, b, c of the 3x3 Jacobian of HS; its inverse has columns
     // (b x c, c x a, a x b) / det.
     const Point3<T>& a = v.dh1;
@@ -57,6 +72,16 @@ CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
     const Point3<T> step = (bc * v.h1 + cross(c, a) * v.h2 + cross(a, b) * sphere) * (T(1) / det);
     x = x - step;
   }
+}
+
+}  // namespace
+
+template <class T>
+CorrectorResult<T> NewtonCorrector<T>::correct(const HomotopySystem<T>& system,
+                                               const Point3<T>& centre, T radius,
+                                               const Point3<T>& guess) const {
+  return newton_correct(*this, system, centre, radius, guess,
+                        [](const Point3<T>&, const HomotopyValue<T>&, T) { return false; });
 }
 
 template <class T>
@@ -93,12 +118,17 @@ SphereTracker<T>::SphereTracker(const HomotopySystem<T>& system, const TrackerOp
   reversal_guard_.cos_angle = std::cos(options.reversal_angle_deg * pi / T(180));
   cos_turn_ = std::cos(options.max_turn_deg * pi / T(180));
   cos_half_turn_ = std::cos(options.max_turn_deg * pi / T(360));
+  corrector_.contraction = options.newton_contraction;
+  const T early = options.early_turn_factor * options.max_turn_deg;
+  cos_turn_early_ = std::cos(early * pi / T(180));
+  cos_half_turn_early_ = std::cos(early * pi / T(360));
   reset();
 }
 
 template <class T>
 void SphereTracker<T>::reset() {
   state_ = TrackerState<T>{};
+  has_refused_point_ = false;
   const Point3<T> a = system_->start_point();
   state_.point = a;
   state_.centre = a;
@@ -152,29 +182,42 @@ bool SphereTracker<T>::chord_stays_free(const Point3<T>& x, T& c2) const {
 
 template <class T>
 bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out,
-                               HomotopyValue<T>& value, T& clearance) const {
-  const CorrectorResult<T> c = corrector_.correct(*system_, state_.centre, state_.radius, guess);
+                               HomotopyValue<T>& value, T& clearance) {
+  // An iterate already near the curve (within kEarlyTurnResidual of the radius) whose
+  // chord turns by early_turn_factor times the limit will be refused once it converges.
+  constexpr T kEarlyTurnResidual = T(0.3);
+  const bool early_turns = options_.early_turn_factor > T(0);
+  const CorrectorResult<T> c = newton_correct(
+      corrector_, *system_, state_.centre, state_.radius, guess,
+      [this, early_turns](const Point3<T>& x, const HomotopyValue<T>& v, T residual) {
+        return early_turns && residual < kEarlyTurnResidual * state_.radius &&
+               turns_too_sharply(x, v, cos_turn_early_, cos_half_turn_early_);
+      });
   rec.newton_iterations += c.iterations;
+  // A point refused for its turn or its chord lies on (or, stopped early, near) the curve
+  // one radius away: the retry at half the radius aims between it and the tangent.
+  const auto refuse = [&](bool& flag) {
+    flag = true;
+    refused_point_ = c.point;
+    has_refused_point_ = true;
+    return false;
+  };
+  if (c.stopped_early) return refuse(rec.too_sharp);
   if (!c.converged) return false;
   if (reversal_guard_.is_reversal(state_.centre, c.point, back_normal())) {
     rec.reversal = true;
     return false;
   }
-  if (turns_too_sharply(c.point, c.value)) {
-    rec.too_sharp = true;
-    return false;
-  }
-  if (chord_rule() && !chord_stays_free(c.point, clearance)) {
-    rec.too_close = true;
-    return false;
-  }
+  if (turns_too_sharply(c.point, c.value, cos_turn_, cos_half_turn_)) return refuse(rec.too_sharp);
+  if (chord_rule() && !chord_stays_free(c.point, clearance)) return refuse(rec.too_close);
   out = c.point;
   value = c.value;
   return true;
 }
 
 template <class T>
-bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const {
+bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v, T cos_turn,
+                                         T cos_half_turn) const {
   const TrackerState<T>& s = state_;
   if (!turn_limit_applies(s.radius)) return false;
   const T bx = x.x - s.point.x, by = x.y - s.point.y;
@@ -185,18 +228,18 @@ bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue
   // allows is refused before a short one has to turn sharply after it.
   const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
   const T lt = std::sqrt(t.x * t.x + t.y * t.y);
-  if (lt > T(0) && (bx * t.x + by * t.y) < cos_half_turn_ * lb * lt) return true;
-  return turns_from_last_chord(bx, by, lb);
+  if (lt > T(0) && (bx * t.x + by * t.y) < cos_half_turn * lb * lt) return true;
+  return turns_from_last_chord(bx, by, lb, cos_turn);
 }
 
 template <class T>
-bool SphereTracker<T>::turns_from_last_chord(T bx, T by, T lb) const {
+bool SphereTracker<T>::turns_from_last_chord(T bx, T by, T lb, T cos_turn) const {
   const TrackerState<T>& s = state_;
   if (!s.has_previous) return false;
   const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
   const T la = std::sqrt(ax * ax + ay * ay);
   if (!(la > T(0))) return false;
-  return (ax * bx + ay * by) < cos_turn_ * la * lb;
+  return (ax * bx + ay * by) < cos_turn * la * lb;
 }
 
 template <class T>
@@ -220,7 +263,7 @@ bool SphereTracker<T>::may_finish_at_goal() {
   if (!turn_limit_applies(T(0.5) * d)) return true;
   const T bx = goal.x - s.point.x, by = goal.y - s.point.y;
   const T lb = std::sqrt(bx * bx + by * by);
-  if (!(lb > T(0)) || !turns_from_last_chord(bx, by, lb)) return true;
+  if (!(lb > T(0)) || !turns_from_last_chord(bx, by, lb, cos_turn_)) return true;
   s.radius = T(0.5) * d;
   return false;
 }
@@ -276,10 +319,23 @@ void SphereTracker<T>::finish_at_goal(StepRecord<T>& rec) {
 
 template <class T>
 bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
-                                              HomotopyValue<T>& vx, T& clearance,
-                                              int& iterations) const {
+                                              HomotopyValue<T>& vx, T& clearance, int& iterations) {
   const TrackerState<T>& s = state_;
-  const Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
+  Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
+  if (has_refused_point_) {
+    // The retry after a refusal, at half the radius: on an arc the point half as far
+    // lies at half the angle between the tangent and the refused point's chord, so the
+    // predictor takes the mean of the two directions instead of the tangent (rooms:
+    // 8 % fewer Newton updates; docs/auto-mode.md, "Eighth pass").
+    const Point3<T> d = refused_point_ - s.centre;
+    const T ld = norm(d);
+    if (ld > T(0)) {
+      const Point3<T> bent = s.unit_tangent + d * (T(1) / ld);
+      const T lb = norm(bent);
+      if (lb > T(0)) predictor = s.centre + bent * (s.radius / lb);
+    }
+    has_refused_point_ = false;
+  }
   rec.predictor = predictor;  // of the radius tried last
   const int before = rec.newton_iterations;
   const bool sharp_before = rec.too_sharp, close_before = rec.too_close;
@@ -320,6 +376,7 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   if (s.steps >= options_.max_steps) return s.status = TrackStatus::max_steps;
   ++s.steps;
 
+  has_refused_point_ = false;
   StepRecord<T> rec;
   rec.step = s.steps;
   rec.mu = s.mu;

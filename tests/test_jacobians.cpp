@@ -65,26 +65,49 @@ TEST_P(RotatedRectangleJacobian, SuperEllipseFieldGradient) {
 
 INSTANTIATE_TEST_SUITE_P(Eta, RotatedRectangleJacobian, ::testing::Values(1, 2, 3, 4));
 
-class NormalisedSuperEllipseJacobian : public ::testing::TestWithParam<int> {};
+class RationalSuperEllipseJacobian : public ::testing::TestWithParam<int> {};
 
-TEST_P(NormalisedSuperEllipseJacobian, GradientAndShape) {
-  // Auto mode's R = S^(1/eta) - 1: same zero set as eq. 6, circle-like growth.
+TEST_P(RationalSuperEllipseJacobian, GradientValueAndShape) {
+  // Auto mode's R = (S - 1) / (a^(2 eta - 2) + b^(2 eta - 2) + eta - 1), a = u/alpha,
+  // b = v/beta: same zero set as eq. 6, circle-like growth.
+  const double eta = GetParam();
   ObstacleStore<double> store(0, 2);
   ObstacleField<double> f = store.field(GetParam());
-  f.set_normalised_super_ellipses(true);
-  f.add_super_ellipse(0.3, 0.3, 0.15, 0.05, 30 * kPi / 180, 1.0);
+  f.set_rational_super_ellipses(true);
+  const double psi = 30 * kPi / 180;
+  f.add_super_ellipse(0.3, 0.3, 0.15, 0.05, psi, 1.0);
   f.add_super_ellipse(0.7, 0.6, 0.1, 0.2, -65 * kPi / 180, -0.5);
   at_free_points(f, 200, [&](double x, double y) { expect_gradient_matches(f, x, y); });
-  // On the boundary of eq. 6 the normalised function vanishes too.
-  const double psi = 30 * kPi / 180, t = 0.7, eta = GetParam();
+  // The value, from the formula.
+  auto rational = [&](double x, double y) {
+    const double a = ((x - 0.3) * std::cos(psi) + (y - 0.3) * std::sin(psi)) / 0.15;
+    const double b = (-(x - 0.3) * std::sin(psi) + (y - 0.3) * std::cos(psi)) / 0.05;
+    return (std::pow(a, 2 * eta) + std::pow(b, 2 * eta) - 1) /
+           (std::pow(a, 2 * eta - 2) + std::pow(b, 2 * eta - 2) + eta - 1);
+  };
+  for (const auto& [x, y] : {std::pair{0.52, 0.41}, {0.31, 0.36}, {0.05, 0.9}})
+    EXPECT_NEAR(f.super_ellipse_function(0, x, y), rational(x, y),
+                1e-12 * std::max(1.0, std::fabs(rational(x, y))));
+  // On the boundary of eq. 6 it vanishes too.
+  const double t = 0.7;
   const double u = 0.15 * std::copysign(std::pow(std::abs(std::cos(t)), 1 / eta), std::cos(t));
   const double v = 0.05 * std::copysign(std::pow(std::abs(std::sin(t)), 1 / eta), std::sin(t));
   const double x = 0.3 + u * std::cos(psi) - v * std::sin(psi);
   const double y = 0.3 + u * std::sin(psi) + v * std::cos(psi);
   EXPECT_NEAR(f.super_ellipse_function(0, x, y), 0, 1e-12);
+  // Far away it grows like a squared distance (eq. 6's S - 1 grows like distance^(2 eta)):
+  // twice as far along the long axis, four times the value.
+  const double far = 40 * 0.15, far_x = 0.3 + far * std::cos(psi),
+               far_y = 0.3 + far * std::sin(psi);
+  const double twice_x = 0.3 + 2 * far * std::cos(psi), twice_y = 0.3 + 2 * far * std::sin(psi);
+  if (GetParam() > 1) {
+    EXPECT_NEAR(
+        f.super_ellipse_function(0, twice_x, twice_y) / f.super_ellipse_function(0, far_x, far_y),
+        4.0, 0.01);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Eta, NormalisedSuperEllipseJacobian, ::testing::Values(1, 2, 4, 8));
+INSTANTIATE_TEST_SUITE_P(Eta, RationalSuperEllipseJacobian, ::testing::Values(1, 2, 4, 8));
 
 TEST(Jacobian, SuperEllipseMatchesEquation6) {
   // R = (u/alpha)^(2 eta) + (v/beta)^(2 eta) - 1, u and v in the rotated frame.

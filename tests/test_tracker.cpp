@@ -103,6 +103,31 @@ TEST(NewtonCorrector, RelativeToleranceScalesWithTheRadius) {
   }
 }
 
+// A run that stops contracting is given up at once: with an unreachable tolerance
+// Newton stalls at the rounding floor, and with contraction 0.5 the corrector stops
+// there instead of using all its updates; on a reachable one it converges as before.
+TEST(NewtonCorrector, ContractionGivesUpOnAStalledRun) {
+  const OneCircleSystem one;
+  const HomotopySystem<double>& sys = one.sys;
+  NewtonCorrector<double> n;
+  n.tolerance = 1e-300;
+  const CorrectorResult<double> plain = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  n.contraction = 0.5;
+  const CorrectorResult<double> stopped = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  EXPECT_FALSE(plain.converged);
+  EXPECT_FALSE(stopped.converged);
+  EXPECT_EQ(plain.iterations, n.max_iterations);
+  EXPECT_LT(stopped.iterations, 10);
+  n.tolerance = 1e-12;
+  const CorrectorResult<double> reached = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  n.contraction = 0;
+  const CorrectorResult<double> reference = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  ASSERT_TRUE(reached.converged);
+  EXPECT_EQ(reached.iterations, reference.iterations);
+  EXPECT_EQ(reached.point.x, reference.point.x);
+  EXPECT_EQ(reached.point.y, reference.point.y);
+}
+
 Problem one_circle() {
   Problem p;
   p.start = {0, 0};
@@ -227,6 +252,44 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
   EXPECT_GT(largest[0], 12.0);
 }
 
+// Refusing an iterate whose chord already turns far beyond the limit, before Newton
+// converges, saves corrector updates and keeps the limit: every accepted chord still
+// turns at most max_turn_deg.
+TEST(TrackerTurnLimit, EarlyRefusalSavesNewtonUpdates) {
+  // Walls (eta = 8, auto mode's form) around which the curve bends sharply.
+  ObstacleStore<double> store(1, 3);
+  ObstacleField<double> f = store.field(8);
+  f.set_rational_super_ellipses(true);
+  f.add_circle(0.55, 0.62, 0.06, -2e-3);
+  f.add_super_ellipse(0.15, 0.3, 0.12, 0.04, 0.4, -1e-3);
+  f.add_super_ellipse(0.45, 0.35, 0.1, 0.05, -0.7, 2e-3);
+  f.add_super_ellipse(0.7, 0.9, 0.15, 0.03, 0.2, -1e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  long updates[2] = {0, 0};
+  for (const int early : {0, 1}) {
+    TrackerOptions<double> o;
+    o.step_control = StepControl::adaptive;
+    o.r_max = 0.2;
+    o.max_turn_deg = 12;
+    o.tolerance = 1e-4;
+    o.relative_tolerance = 1e-2;
+    o.early_turn_factor = early ? 1.5 : 0.0;
+    SphereTracker<double> t(sys, o);
+    std::vector<Point3<double>> points{t.state().point};
+    StepRecord<double> rec;
+    TrackStatus s = TrackStatus::tracking;
+    while (s == TrackStatus::tracking) {
+      s = t.step(&rec);
+      if (rec.accepted && s == TrackStatus::tracking) points.push_back(t.state().point);
+    }
+    ASSERT_EQ(s, TrackStatus::success) << early;
+    for (std::size_t i = 1; i + 1 < points.size(); ++i)
+      EXPECT_LE(turn_deg(points[i - 1], points[i], points[i + 1]), 12 + 1e-9) << early;
+    updates[early] = t.state().newton_iterations;
+  }
+  EXPECT_LT(updates[1], updates[0]);
+}
+
 // Adaptive steps keep each chord inside the free space, so the tracker skips the
 // collision test of the accepted point (SphereTracker::chords_stay_free()): every
 // accepted point and every chord to it stays outside every model, here among circles
@@ -235,7 +298,7 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
 TEST(TrackerAdaptive, AcceptedChordsStayOutsideEveryModel) {
   ObstacleStore<double> store(3, 3);
   ObstacleField<double> f = store.field(8);
-  f.set_normalised_super_ellipses(true);
+  f.set_rational_super_ellipses(true);
   f.add_circle(0.3, 0.22, 0.07, 2e-3);
   f.add_circle(0.55, 0.62, 0.06, -2e-3);
   f.add_circle(0.82, 0.75, 0.05, 2e-3);
@@ -280,7 +343,7 @@ TEST(TrackerAdaptive, AcceptedChordsStayOutsideEveryModel) {
 TEST(TrackerAdaptive, ChordRuleReachesPastTheSphereAlongAWall) {
   ObstacleStore<double> store(0, 1);
   ObstacleField<double> f = store.field(8);
-  f.set_normalised_super_ellipses(true);
+  f.set_rational_super_ellipses(true);
   // A long thin wall just below the diagonal, parallel to it.
   f.add_super_ellipse(0.52, 0.45, 0.45, 0.02, std::atan2(1.0, 1.0), 1e-3);
   const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);

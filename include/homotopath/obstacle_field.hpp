@@ -68,11 +68,12 @@ class ObstacleField {
   std::size_t size() const { return circle_count_ + ellipse_count_; }
   int eta() const { return eta_; }
 
-  /// Use R = S^(1/eta) - 1 for the super-ellipses instead of eq. 6's R = S - 1
-  /// (S = (u/alpha)^(2 eta) + (v/beta)^(2 eta)): the same shape, but a field that
-  /// falls off like a circle's, not like distance^(-2 eta). Auto mode uses it.
-  void set_normalised_super_ellipses(bool on) { normalised_ = on; }
-  bool normalised_super_ellipses() const { return normalised_; }
+  /// Use R = (S - 1) / ((u/alpha)^(2 eta - 2) + (v/beta)^(2 eta - 2) + eta - 1) for
+  /// the super-ellipses instead of eq. 6's R = S - 1 (S = (u/alpha)^(2 eta) +
+  /// (v/beta)^(2 eta)): the same shape, but a field that falls off like a circle's, not
+  /// like distance^(-2 eta), for one division per obstacle. Auto mode uses it.
+  void set_rational_super_ellipses(bool on) { rational_ = on; }
+  bool rational_super_ellipses() const { return rational_; }
 
   /// W(x, y) and its gradient (eqs. 4-6). Cost is linear in the number of obstacles.
   FieldValue<T> evaluate(T x, T y) const;
@@ -103,7 +104,7 @@ class ObstacleField {
   std::size_t circle_count_ = 0;
   std::size_t ellipse_count_ = 0;
   int eta_ = 2;
-  bool normalised_ = false;
+  bool rational_ = false;
 };
 
 extern template class ObstacleField<float>;

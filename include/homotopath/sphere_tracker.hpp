@@ -88,6 +88,14 @@ struct TrackerOptions {
   /// follows the curve's bends (0: no limit). The radius does not go below 8 r_min
   /// for it. The last chord, to B, is held to the same limit against the chord before.
   T max_turn_deg = T(0);
+  /// The corrector gives up (not converged) when a Newton update shrinks the residual
+  /// by less than this factor, instead of after max_newton updates: near its root Newton
+  /// shrinks it far more (0: off).
+  T newton_contraction = T(0);
+  /// With max_turn_deg: a Newton iterate within 0.3 r of the curve whose chord turns by
+  /// more than this times max_turn_deg (or meets the tangent at more than half that) is
+  /// refused before Newton converges, as the converged point would be (0: off).
+  T early_turn_factor = T(0);
 };
 
 /// The box the accepted points must stay in (normalised coordinates).
@@ -115,7 +123,8 @@ struct CorrectorResult {
   int iterations = 0;  ///< Newton updates performed
   T residual{};        ///< ||HS|| at `point`
   bool converged = false;
-  HomotopyValue<T> value{};  ///< H and its Jacobian at `point` (saves the caller an evaluation)
+  bool stopped_early = false;  ///< the caller's early test refused an iterate (not converged)
+  HomotopyValue<T> value{};    ///< H and its Jacobian at `point` (saves the caller an evaluation)
 };
 
 /// Newton-Raphson on HS = (H1, H2, S) (eqs. 25, 26).
@@ -124,6 +133,7 @@ struct NewtonCorrector {
   T tolerance = T(1e-6);
   T relative_tolerance = T(0);  ///< see TrackerOptions::relative_tolerance
   int max_iterations = 40;
+  T contraction = T(0);  ///< see TrackerOptions::newton_contraction
   /// Divide S by 2r, so that its residual is a distance like H's and the
   /// tolerance means the same for every radius (the paper uses S as it is).
   bool scale_sphere = false;
@@ -174,8 +184,10 @@ struct StepRecord {
   long step = 0;
   Point3<T> centre{};
   T radius{};
-  Point3<T> predictor{};  ///< the Euler predictor (before any rotation) at the last radius tried
-  Point3<T> point{};      ///< the accepted point (meaningful when `accepted`)
+  /// The predictor (before any rotation) at the last radius tried: the Euler predictor, or
+  /// after a refused point, one bent towards that point.
+  Point3<T> predictor{};
+  Point3<T> point{};          ///< the accepted point (meaningful when `accepted`)
   int newton_iterations = 0;  ///< summed over the predictor and any rotations
   bool reversal = false;      ///< a reversal was detected in this step
   bool too_sharp = false;  ///< a point was refused in this step for turning more than max_turn_deg
@@ -213,15 +225,16 @@ class SphereTracker {
 
  private:
   bool attempt(const Point3<T>& guess, StepRecord<T>& rec, Point3<T>& out, HomotopyValue<T>& value,
-               T& clearance) const;
+               T& clearance);
   // The turn limit holds for spheres of this radius: set, adaptive steps, and the
   // radius above 8 r_min.
   bool turn_limit_applies(T radius) const {
     return options_.max_turn_deg > T(0) && options_.step_control == StepControl::adaptive &&
            radius > T(8) * options_.r_min;
   }
-  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v) const;
-  bool turns_from_last_chord(T bx, T by, T lb) const;
+  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v, T cos_turn,
+                         T cos_half_turn) const;
+  bool turns_from_last_chord(T bx, T by, T lb, T cos_turn) const;
   // B lies in the sphere and the chord to it keeps to the turn limit (else the
   // radius shrinks to half the distance to B).
   bool may_finish_at_goal();
@@ -239,7 +252,7 @@ class SphereTracker {
   // clearance at x.
   bool chord_stays_free(const Point3<T>& x, T& c2) const;
   bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx, T& clearance,
-                              int& iterations) const;
+                              int& iterations);
   void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
   void accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance, int iterations);
@@ -250,10 +263,13 @@ class SphereTracker {
   NewtonCorrector<T> corrector_;
   RadiusPolicy<T> radius_policy_;
   ReversalGuard<T> reversal_guard_;
-  T cos_turn_ = T(1), cos_half_turn_ = T(1);  // of max_turn_deg and half of it
+  T cos_turn_ = T(1), cos_half_turn_ = T(1);              // of max_turn_deg and half of it
+  T cos_turn_early_ = T(1), cos_half_turn_early_ = T(1);  // of early_turn_factor times them
   TrackerState<T> state_;
-  T orientation_ = T(1);     // the sg the tangent is computed with
-  T goal_clearance_ = T(0);  // chord rule: the clearance at B
+  T orientation_ = T(1);       // the sg the tangent is computed with
+  T goal_clearance_ = T(0);    // chord rule: the clearance at B
+  Point3<T> refused_point_{};  // the last point refused for its turn or chord, in this step
+  bool has_refused_point_ = false;
 };
 
 extern template struct NewtonCorrector<float>;
