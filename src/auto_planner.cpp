@@ -203,21 +203,33 @@ struct LegObstacle {
     const double v = std::max(std::fabs(-dx * sin_psi + dy * cos_psi) - beta, 0.0);
     return std::hypot(u, v);
   }
-  // A lower bound of gap() for super-ellipses, cheap: the larger of the distances
-  // beyond the box's two slabs (negative inside them).
-  double slab_gap(Vec2d p) const {
-    const double dx = p.x - c.x, dy = p.y - c.y;
-    return std::max(std::fabs(dx * cos_psi + dy * sin_psi) - alpha,
-                    std::fabs(-dx * sin_psi + dy * cos_psi) - beta);
+  // A lower bound of gap() for super-ellipses at each point, cheap: the larger of the
+  // distances beyond the box's two slabs (negative inside them). Vectorises.
+  void slab_gaps(const Polyline& points, ScratchVector<double>& out) const {
+    const Vec2d* __restrict q = points.data();
+    double* __restrict g = out.data();
+    const double cx = c.x, cy = c.y, cs = cos_psi, sn = sin_psi, a = alpha, be = beta;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double dx = q[k].x - cx, dy = q[k].y - cy;
+      const double u = std::fabs(dx * cs + dy * sn) - a;
+      const double v = std::fabs(-dx * sn + dy * cs) - be;
+      g[k] = u < v ? v : u;  // std::max(u, v)
+    }
   }
-  // A lower bound of norm_squared(): the squared larger normalised coordinate (the
-  // super-ellipse's norm is at least the largest coordinate).
-  double norm_squared_bound(Vec2d p) const {
-    const double dx = p.x - c.x, dy = p.y - c.y;
-    const double u = std::fabs(dx * cos_psi + dy * sin_psi) / alpha;
-    const double v = std::fabs(-dx * sin_psi + dy * cos_psi) / beta;
-    const double m = std::max(u, v);
-    return m * m;
+  // A lower bound of norm_squared() at each point: the squared larger normalised
+  // coordinate (the super-ellipse's norm is at least the largest coordinate). A loop
+  // without branches over all the points, which vectorises.
+  void norm_squared_bounds(const Polyline& points, ScratchVector<double>& out) const {
+    const Vec2d* __restrict q = points.data();
+    double* __restrict b = out.data();
+    const double cx = c.x, cy = c.y, cs = cos_psi, sn = sin_psi, a = alpha, be = beta;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double dx = q[k].x - cx, dy = q[k].y - cy;
+      const double u = std::fabs(dx * cs + dy * sn) / a;
+      const double v = std::fabs(-dx * sn + dy * cs) / be;
+      const double m = u < v ? v : u;  // std::max(u, v)
+      b[k] = m * m;
+    }
   }
   // Distance-like clearance (lower bound for circles, box distance for super-ellipses).
   double gap(Vec2d p) const {
@@ -435,23 +447,18 @@ Leg AutoPlanner::make_leg(const Polyline& route, double detour, std::size_t most
     // curve, so the leg shrinks it (both semi-axes by one factor) until every route
     // sample lies outside it by kModelRouteMargin (the exact check still sees the
     // rectangle).
+    ScratchVector<double> bound(dense.size());
     for (LegObstacle& o : obs) {
       if (o.circle) continue;
       // N, the super-ellipse's norm of the point: scaling the semi-axes by s divides N
       // by s. Starting from the sample of the smallest bound, the bound skips nearly all
       // others.
-      std::size_t first = 0;
-      double least_bound = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < dense.size(); ++k) {
-        const double b = o.norm_squared_bound(dense[k]);
-        if (b < least_bound) {
-          least_bound = b;
-          first = k;
-        }
-      }
+      o.norm_squared_bounds(dense, bound);
+      const std::size_t first =
+          static_cast<std::size_t>(std::min_element(bound.begin(), bound.end()) - bound.begin());
       double smallest = o.norm_squared(dense[first]);
-      for (const Vec2d& q : dense)
-        if (o.norm_squared_bound(q) < smallest) smallest = std::min(smallest, o.norm_squared(q));
+      for (std::size_t k = 0; k < dense.size(); ++k)
+        if (bound[k] < smallest) smallest = std::min(smallest, o.norm_squared(dense[k]));
       const double norm_min = std::sqrt(std::max(smallest, 0.0));
       if (norm_min > kModelRouteMargin) continue;
       const double s = norm_min / kModelRouteMargin;
@@ -480,6 +487,7 @@ ScratchVector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) 
   ScratchVector<char> active(n, 0);
   std::size_t before_unused = 0;
   const NearestOnPolyline nearest_on_route(leg_route);
+  ScratchVector<double> slab(dense.size());
   for (std::size_t j = 0; j < n; ++j) {
     double dx = 1, dy = 1;
     Vec2d target = obs[j].c;  // the point of the obstacle the route passes
@@ -490,19 +498,13 @@ ScratchVector<double> AutoPlanner::choose_repulsions(const Leg& leg, bool weak) 
       dy = direction.y;
     } else {
       // The first sample of the smallest gap. Starting from the one of the smallest
-      // slab gap, gap() >= slab_gap() skips nearly all others.
-      std::size_t nearest = 0;
-      double least_slab = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < dense.size(); ++k) {
-        const double sg = obs[j].slab_gap(dense[k]);
-        if (sg < least_slab) {
-          least_slab = sg;
-          nearest = k;
-        }
-      }
+      // slab gap, gap() >= the slab gap skips nearly all others.
+      obs[j].slab_gaps(dense, slab);
+      std::size_t nearest =
+          static_cast<std::size_t>(std::min_element(slab.begin(), slab.end()) - slab.begin());
       double best = obs[j].gap(dense[nearest]);
       for (std::size_t k = 0; k < dense.size(); ++k) {
-        if (k == nearest || obs[j].slab_gap(dense[k]) > best) continue;
+        if (k == nearest || slab[k] > best) continue;
         const double g = obs[j].gap(dense[k]);
         if (g < best || (g == best && k < nearest)) {
           best = g;

@@ -252,25 +252,42 @@ template <class T>
 template <int Eta>
 T ObstacleField<T>::super_ellipse_clearance(T x, T y, T best) const {
   const int eta = Eta > 0 ? Eta : eta_;
-  const SuperEllipseBuffer<T>& e = ellipses_;
-  for (std::size_t i = 0; i < ellipse_count_; ++i) {
-    const T dx = x - e.cx[i];
-    const T dy = y - e.cy[i];
-    const T u = std::fabs(dx * e.cos_psi[i] + dy * e.sin_psi[i]) - T(1) / e.inv_alpha[i];
-    const T v = std::fabs(-dx * e.sin_psi[i] + dy * e.cos_psi[i]) - T(1) / e.inv_beta[i];
+  const T* __restrict ex = ellipses_.cx;
+  const T* __restrict ey = ellipses_.cy;
+  const T* __restrict ec = ellipses_.cos_psi;
+  const T* __restrict es = ellipses_.sin_psi;
+  const T* __restrict ea = ellipses_.inv_alpha;
+  const T* __restrict eb = ellipses_.inv_beta;
+  const std::size_t n = ellipse_count_;
+  // Both bounds of every super-ellipse, then the smallest: the loop has no branch, and
+  // the reduction is declared, so it vectorises.
+  T best_d = best;
+#pragma omp simd reduction(min : best_d)
+  for (std::size_t i = 0; i < n; ++i) {
+    const T dx = x - ex[i];
+    const T dy = y - ey[i];
+    const T ru = dx * ec[i] + dy * es[i];
+    const T rv = -dx * es[i] + dy * ec[i];
+    const T a = T(1) / ea[i], b = T(1) / eb[i];
+    // The distance to the bounding box: outside it, the Euclidean one; inside, the
+    // larger (negative) gap to its sides.
+    const T u = std::fabs(ru) - a;
+    const T v = std::fabs(rv) - b;
     const T out_u = u > T(0) ? u : T(0), out_v = v > T(0) ? v : T(0);
-    T d = (u > T(0) || v > T(0)) ? std::sqrt(out_u * out_u + out_v * out_v) : (u > v ? u : v);
+    const T outside = std::sqrt(out_u * out_u + out_v * out_v);
+    T d = (u > T(0) || v > T(0)) ? outside : (u > v ? u : v);
     // Inside the box the distance to the super-ellipse itself is still positive:
     // N = S^(1/(2 eta)) is a 2eta-norm of (u/alpha, v/beta), 1/min(alpha, beta)-
     // Lipschitz, and N = 1 on the boundary, so the distance is >= (N - 1) min(alpha, beta).
-    const ScaledPowers<T> q(e, i, eta, x, y);
-    const T n = nth_root(q.u_even + q.v_even, 2 * eta);
-    const T a = T(1) / e.inv_alpha[i], b = T(1) / e.inv_beta[i];
-    const T lipschitz_bound = (n - T(1)) * (a < b ? a : b);
-    if (lipschitz_bound > d) d = lipschitz_bound;
-    best = d < best ? d : best;
+    T u_odd, u_even, v_odd, v_even;
+    odd_even_powers(ru * ea[i], eta, u_odd, u_even);
+    odd_even_powers(rv * eb[i], eta, v_odd, v_even);
+    const T norm = nth_root(u_even + v_even, 2 * eta);
+    const T lipschitz_bound = (norm - T(1)) * (a < b ? a : b);
+    d = lipschitz_bound > d ? lipschitz_bound : d;
+    best_d = d < best_d ? d : best_d;
   }
-  return best;
+  return best_d;
 }
 
 template class ObstacleField<float>;
