@@ -203,33 +203,34 @@ struct LegObstacle {
     const double v = std::max(std::fabs(-dx * sin_psi + dy * cos_psi) - beta, 0.0);
     return std::hypot(u, v);
   }
-  // A lower bound of gap() for super-ellipses at each point, cheap: the larger of the
-  // distances beyond the box's two slabs (negative inside them). Vectorises.
-  void slab_gaps(const Polyline& points, ScratchVector<double>& out) const {
+  // f(|u|, |v|) at each point, u and v its coordinates in the obstacle's frame: a loop
+  // without branches over all the points, which vectorises.
+  template <class F>
+  void at_points(const Polyline& points, ScratchVector<double>& out, F f) const {
     const Vec2d* __restrict q = points.data();
-    double* __restrict g = out.data();
-    const double cx = c.x, cy = c.y, cs = cos_psi, sn = sin_psi, a = alpha, be = beta;
+    double* __restrict o = out.data();
+    const double cx = c.x, cy = c.y, cs = cos_psi, sn = sin_psi;
     for (std::size_t k = 0; k < points.size(); ++k) {
       const double dx = q[k].x - cx, dy = q[k].y - cy;
-      const double u = std::fabs(dx * cs + dy * sn) - a;
-      const double v = std::fabs(-dx * sn + dy * cs) - be;
-      g[k] = u < v ? v : u;  // std::max(u, v)
+      o[k] = f(std::fabs(dx * cs + dy * sn), std::fabs(-dx * sn + dy * cs));
     }
   }
+  // A lower bound of gap() for super-ellipses at each point, cheap: the larger of the
+  // distances beyond the box's two slabs (negative inside them).
+  void slab_gaps(const Polyline& points, ScratchVector<double>& out) const {
+    at_points(points, out, [a = alpha, b = beta](double u, double v) {
+      const double gu = u - a, gv = v - b;
+      return gu < gv ? gv : gu;  // std::max(gu, gv)
+    });
+  }
   // A lower bound of norm_squared() at each point: the squared larger normalised
-  // coordinate (the super-ellipse's norm is at least the largest coordinate). A loop
-  // without branches over all the points, which vectorises.
+  // coordinate (the super-ellipse's norm is at least the largest coordinate).
   void norm_squared_bounds(const Polyline& points, ScratchVector<double>& out) const {
-    const Vec2d* __restrict q = points.data();
-    double* __restrict b = out.data();
-    const double cx = c.x, cy = c.y, cs = cos_psi, sn = sin_psi, a = alpha, be = beta;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      const double dx = q[k].x - cx, dy = q[k].y - cy;
-      const double u = std::fabs(dx * cs + dy * sn) / a;
-      const double v = std::fabs(-dx * sn + dy * cs) / be;
-      const double m = u < v ? v : u;  // std::max(u, v)
-      b[k] = m * m;
-    }
+    at_points(points, out, [a = alpha, b = beta](double u, double v) {
+      const double su = u / a, sv = v / b;
+      const double m = su < sv ? sv : su;  // std::max(su, sv)
+      return m * m;
+    });
   }
   // Distance-like clearance (lower bound for circles, box distance for super-ellipses).
   double gap(Vec2d p) const {

@@ -108,20 +108,22 @@ TEST(NewtonCorrector, RelativeToleranceScalesWithTheRadius) {
 // there instead of using all its updates; on a reachable one it converges as before.
 TEST(NewtonCorrector, ContractionGivesUpOnAStalledRun) {
   const OneCircleSystem one;
-  const HomotopySystem<double>& sys = one.sys;
+  const auto correct = [&one](const NewtonCorrector<double>& n) {
+    return n.correct(one.sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  };
   NewtonCorrector<double> n;
   n.tolerance = 1e-300;
-  const CorrectorResult<double> plain = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  const CorrectorResult<double> plain = correct(n);
   n.contraction = 0.5;
-  const CorrectorResult<double> stopped = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  const CorrectorResult<double> stopped = correct(n);
   EXPECT_FALSE(plain.converged);
   EXPECT_FALSE(stopped.converged);
   EXPECT_EQ(plain.iterations, n.max_iterations);
   EXPECT_LT(stopped.iterations, 10);
   n.tolerance = 1e-12;
-  const CorrectorResult<double> reached = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  const CorrectorResult<double> reached = correct(n);
   n.contraction = 0;
-  const CorrectorResult<double> reference = n.correct(sys, {0, 0, 0}, 0.05, {0.03, 0.03, 0.03});
+  const CorrectorResult<double> reference = correct(n);
   ASSERT_TRUE(reached.converged);
   EXPECT_EQ(reached.iterations, reference.iterations);
   EXPECT_EQ(reached.point.x, reference.point.x);
