@@ -216,6 +216,24 @@ double turn_deg(const Point3<double>& a, const Point3<double>& b, const Point3<d
   return std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180 / 3.14159265358979323846;
 }
 
+// Steps the tracker to its end: the accepted points from A on (B not included), the
+// status, and whether a point was refused for turning too sharply.
+struct TracedPoints {
+  std::vector<Point3<double>> points;
+  TrackStatus status = TrackStatus::tracking;
+  bool refused_sharp = false;
+};
+TracedPoints trace_points(SphereTracker<double>& t) {
+  TracedPoints out{{t.state().point}};
+  StepRecord<double> rec;
+  while (out.status == TrackStatus::tracking) {
+    out.status = t.step(&rec);
+    out.refused_sharp |= rec.too_sharp;
+    if (rec.accepted && out.status == TrackStatus::tracking) out.points.push_back(t.state().point);
+  }
+  return out;
+}
+
 // Adaptive control with max_turn_deg: no accepted chord turns from the one before by
 // more than the limit (the step into the goal excepted: it is not a traced chord).
 // Without the limit the same curve, at the same largest radius, turns more.
@@ -233,21 +251,14 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
     o.r_max = 0.2;
     o.max_turn_deg = limit;
     SphereTracker<double> t(sys, o);
-    std::vector<Point3<double>> points{t.state().point};
-    StepRecord<double> rec;
-    TrackStatus s = TrackStatus::tracking;
-    bool refused = false;
-    while (s == TrackStatus::tracking) {
-      s = t.step(&rec);
-      refused |= rec.too_sharp;
-      if (rec.accepted && s == TrackStatus::tracking) points.push_back(t.state().point);
-    }
-    ASSERT_EQ(s, TrackStatus::success);
+    const TracedPoints traced = trace_points(t);
+    const std::vector<Point3<double>>& points = traced.points;
+    ASSERT_EQ(traced.status, TrackStatus::success);
     for (std::size_t i = 1; i + 1 < points.size(); ++i)
       largest[limit > 0] =
           std::max(largest[limit > 0], turn_deg(points[i - 1], points[i], points[i + 1]));
     if (limit > 0) {
-      EXPECT_TRUE(refused);
+      EXPECT_TRUE(traced.refused_sharp);
       EXPECT_LE(largest[1], limit + 1e-9);
     }
   }
@@ -277,14 +288,9 @@ TEST(TrackerTurnLimit, EarlyRefusalSavesNewtonUpdates) {
     o.relative_tolerance = 1e-2;
     o.early_turn_factor = early ? 1.5 : 0.0;
     SphereTracker<double> t(sys, o);
-    std::vector<Point3<double>> points{t.state().point};
-    StepRecord<double> rec;
-    TrackStatus s = TrackStatus::tracking;
-    while (s == TrackStatus::tracking) {
-      s = t.step(&rec);
-      if (rec.accepted && s == TrackStatus::tracking) points.push_back(t.state().point);
-    }
-    ASSERT_EQ(s, TrackStatus::success) << early;
+    const TracedPoints traced = trace_points(t);
+    const std::vector<Point3<double>>& points = traced.points;
+    ASSERT_EQ(traced.status, TrackStatus::success) << early;
     for (std::size_t i = 1; i + 1 < points.size(); ++i)
       EXPECT_LE(turn_deg(points[i - 1], points[i], points[i + 1]), 12 + 1e-9) << early;
     updates[early] = t.state().newton_iterations;
