@@ -670,8 +670,9 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   to.relative_tolerance = 1e-2;
   to.max_newton = 8;
   // Give up on a corrector run that stops contracting, and on an iterate whose chord
-  // already turns half as much again as the limit allows: on rooms 24 % fewer Newton
-  // updates with the same paths' quality (docs/auto-mode.md, "Eighth pass").
+  // already turns half as much again as the limit allows: with the tracker's bent retry,
+  // the rooms' Newton updates 10278 -> 7797 (on the root-form model) with the same paths'
+  // quality (docs/auto-mode.md, "Eighth pass").
   to.newton_contraction = 0.5;
   to.early_turn_factor = 1.5;
   to.rotation_deg = params_.rotation_deg;
