@@ -169,20 +169,26 @@ struct LegObstacle {
   double cos_psi = 1, sin_psi = 0;  // of psi: these run for every route sample
   int eta = 2;
   double ob(Vec2d p) const {
-    const double dx = p.x - c.x, dy = p.y - c.y;
-    if (circle) return dx * dx + dy * dy - radius * radius;
+    if (circle) {
+      const double dx = p.x - c.x, dy = p.y - c.y;
+      return dx * dx + dy * dy - radius * radius;
+    }
     // The rational super-ellipse R = (S - 1) / B, as the leg's field uses it.
-    return RationalSuperEllipse<double>((dx * cos_psi + dy * sin_psi) / alpha,
-                                        (-dx * sin_psi + dy * cos_psi) / beta, eta)
-        .value();
+    const Vec2d s = scaled(p);
+    return RationalSuperEllipse<double>(s.x, s.y, eta).value();
   }
   // N^2 for a super-ellipse, N = S^(1/(2 eta)) its norm of p (1 on the boundary).
   double norm_squared(Vec2d p) const {
-    const double dx = p.x - c.x, dy = p.y - c.y;
+    const Vec2d s = scaled(p);
     double u_odd, u_even, v_odd, v_even;
-    odd_even_powers((dx * cos_psi + dy * sin_psi) / alpha, eta, u_odd, u_even);
-    odd_even_powers((-dx * sin_psi + dy * cos_psi) / beta, eta, v_odd, v_even);
+    odd_even_powers(s.x, eta, u_odd, u_even);
+    odd_even_powers(s.y, eta, v_odd, v_even);
     return nth_root(u_even + v_even, eta);
+  }
+  // p in the super-ellipse's frame over its semi-axes: eq. 6's (u/alpha, v/beta).
+  Vec2d scaled(Vec2d p) const {
+    const double dx = p.x - c.x, dy = p.y - c.y;
+    return {(dx * cos_psi + dy * sin_psi) / alpha, (-dx * sin_psi + dy * cos_psi) / beta};
   }
   // The point of the bounding box (super-ellipse) or circle nearest to p.
   Vec2d nearest_point(Vec2d p) const {

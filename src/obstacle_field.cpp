@@ -62,16 +62,15 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
   }
 }
 
-// Powers of the scaled rotated coordinates of super-ellipse i at (x, y):
-// (u/alpha)^(2 eta - 1), (u/alpha)^(2 eta) and the same for v (eq. 6).
+// The scaled rotated coordinates u/alpha and v/beta of super-ellipse i at (x, y) (eq. 6).
 template <class T>
-struct ScaledPowers {
-  T u_odd, u_even, v_odd, v_even;
-  ScaledPowers(const SuperEllipseBuffer<T>& e, std::size_t i, int eta, T x, T y) {
+struct ScaledCoordinates {
+  T a, b;
+  ScaledCoordinates(const SuperEllipseBuffer<T>& e, std::size_t i, T x, T y) {
     const T dx = x - e.cx[i];
     const T dy = y - e.cy[i];
-    odd_even_powers((dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i], eta, u_odd, u_even);
-    odd_even_powers((-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i], eta, v_odd, v_even);
+    a = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
+    b = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
   }
 };
 
@@ -183,16 +182,12 @@ T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
 
 template <class T>
 T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
-  const SuperEllipseBuffer<T>& e = ellipses_;
-  if (rational_) {
-    const T dx = x - e.cx[i];
-    const T dy = y - e.cy[i];
-    return RationalSuperEllipse<T>((dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i],
-                                   (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i], eta_)
-        .value();
-  }
-  const ScaledPowers<T> q(e, i, eta_, x, y);
-  return q.u_even + q.v_even - T(1);
+  const ScaledCoordinates<T> q(ellipses_, i, x, y);
+  if (rational_) return RationalSuperEllipse<T>(q.a, q.b, eta_).value();
+  T u_odd, u_even, v_odd, v_even;
+  odd_even_powers(q.a, eta_, u_odd, u_even);
+  odd_even_powers(q.b, eta_, v_odd, v_even);
+  return u_even + v_even - T(1);
 }
 
 template <class T>
