@@ -81,9 +81,10 @@ using Box = AxisBox;
 
 // A rectangle's frame: its centre, unit axes along width and height, half sizes.
 struct RectangleFrame {
-  Vec2d center, axis_u, axis_v;
-  double half_width, half_height;
+  Vec2d center{}, axis_u{1, 0}, axis_v{0, 1};
+  double half_width = 0, half_height = 0;
 
+  RectangleFrame() = default;
   explicit RectangleFrame(const Obstacle& o)
       : center(o.center),
         axis_u(unit_at(o.angle_deg * kPi / 180)),
@@ -119,6 +120,7 @@ struct InflatedObstacle {
   PreparedObstacle prepared;  // the true shape, for the distance queries
   double inflation = 0;       // robot radius + extra clearance
   Box box;                    // of the inflated shape
+  RectangleFrame frame;       // rectangles: made once (a sine and a cosine), used often
 };
 
 // A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
@@ -361,9 +363,9 @@ class ShortestPathSolver {
         const double r = o.radius + inflation;
         io.box = {{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}};
       } else {
-        const RectangleFrame f(o);
+        io.frame = RectangleFrame(o);
         for (int su = -1; su <= 1; su += 2)
-          for (int sv = -1; sv <= 1; sv += 2) io.box.include(f.corner(su, sv));
+          for (int sv = -1; sv <= 1; sv += 2) io.box.include(io.frame.corner(su, sv));
         io.box = io.box.padded(inflation);
       }
       inflated.push_back(io);
@@ -551,14 +553,14 @@ class ShortestPathSolver {
     const Obstacle& sa = *a.shape;
     const Obstacle& sb = *b.shape;
     if (sa.shape == ObstacleShape::circle)
-      return point_distance(sa.center, sb) < sa.radius + a.inflation + b.inflation;
+      return point_distance(sa.center, b.prepared) < sa.radius + a.inflation + b.inflation;
     if (sb.shape == ObstacleShape::circle)
-      return point_distance(sb.center, sa) < sb.radius + a.inflation + b.inflation;
-    const RectangleFrame fa(sa), fb(sb);
+      return point_distance(sb.center, a.prepared) < sb.radius + a.inflation + b.inflation;
+    const RectangleFrame &fa = a.frame, &fb = b.frame;
     for (int su = -1; su <= 1; su += 2)
       for (int sv = -1; sv <= 1; sv += 2)
-        if (point_distance(fa.corner(su, sv), sb) < a.inflation + b.inflation ||
-            point_distance(fb.corner(su, sv), sa) < a.inflation + b.inflation)
+        if (point_distance(fa.corner(su, sv), b.prepared) < a.inflation + b.inflation ||
+            point_distance(fb.corner(su, sv), a.prepared) < a.inflation + b.inflation)
           return true;
     return segment_enters(fa.corner(1, 1), fa.corner(-1, -1), j, -a.inflation) ||
            segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -a.inflation);
@@ -676,7 +678,7 @@ class ShortestPathSolver {
         discs_.push_back(d);
         continue;
       }
-      const RectangleFrame f(o);
+      const RectangleFrame& f = obstacles_[k].frame;
       const double frame_angle = o.angle_deg * kPi / 180;
       // Corners ccw from (+u, +v); each one's outer quarter starts a quarter turn later.
       const int signs[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
@@ -770,7 +772,7 @@ class ShortestPathSolver {
     if (o.shape == ObstacleShape::circle) {
       add_circle_crossings(disc.center, disc.radius, o.center, o.radius + inflation, cuts);
     } else {
-      const RectangleFrame f(o);
+      const RectangleFrame& f = obstacles_[k].frame;
       const double side_u = f.half_width + inflation, side_v = f.half_height + inflation;
       for (int s = -1; s <= 1; s += 2) {
         add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_u * (s * side_u))),

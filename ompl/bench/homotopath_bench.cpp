@@ -50,8 +50,13 @@ namespace ot = ::ompl::tools;
 namespace hb = homotopath::bench;
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kAllPlanners = {"EHPPM", "Bug2",    "RRT", "RRTConnect", "RRTstar",
-                                               "PRM",   "KPIECE1", "EST", "BITstar"};
+// The harness runs the planners in this order, all runs of one before the next. The
+// planners timed to their first solution come first, back to back (for a small map a few
+// seconds in all), and RRTstar and BITstar, which use the whole time limit, last: on this
+// virtual machine the speed drifts by tens of percent over minutes, and a planner whose
+// runs came after RRTstar's 20 x 10 s could meet another phase of it than EHPPM's did.
+const std::vector<std::string> kAllPlanners = {"EHPPM", "Bug2",    "RRT",     "RRTConnect", "PRM",
+                                               "EST",   "KPIECE1", "RRTstar", "BITstar"};
 // One hard map of each generated suite (the regressions of tests/test_suites.cpp).
 constexpr const char* kSuiteSamples[] = {"suite:paper-random-099", "suite:dense-overlap-000",
                                          "suite:rooms-002", "suite:corridors-010",
@@ -102,7 +107,8 @@ void usage() {
          "                        [--ehppm-map-settings]\n"
          "  --runs N          runs per planner and map (default 100, as the paper)\n"
          "  --time-limit S    seconds per run (default 10); RRTstar and BITstar use all of it\n"
-         "  --planners LIST   from EHPPM,Bug2,RRT,RRTConnect,RRTstar,PRM,KPIECE1,EST,BITstar\n"
+         "  --planners LIST   from EHPPM,Bug2,RRT,RRTConnect,PRM,EST,KPIECE1,RRTstar,BITstar\n"
+         "                    (run in the order given)\n"
          "  --maps LIST       map files, or suite:NAME-NNN for a generated suite map (default:\n"
          "                    the paper's indoor maps, the 200-circle map, indoor-room and\n"
          "                    corridor from maps/, and one hard map of each suite)\n"
