@@ -312,8 +312,14 @@ struct LegOutcome {
 
 class AutoPlanner {
  public:
-  AutoPlanner(const Problem& p, const PlannerParameters& k, const PlanOptions& o, PlanResult& r)
-      : problem_(p), params_(k), options_(o), result_(r), begin_(Clock::now()) {
+  AutoPlanner(const Problem& p, const PlannerParameters& k, const PlanOptions& o, double protrusion,
+              PlanResult& r)
+      : problem_(p),
+        params_(k),
+        options_(o),
+        model_protrusion_(protrusion),
+        result_(r),
+        begin_(Clock::now()) {
     if (o.time_limit_s > 0)
       deadline_ = begin_ + std::chrono::duration_cast<Clock::duration>(
                                std::chrono::duration<double>(o.time_limit_s));
@@ -353,7 +359,6 @@ class AutoPlanner {
   static constexpr long kStepsBeforeFallback = 400;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
-  double model_protrusion() const;
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
   LegOutcome trace_leg(const Leg& leg, bool weak) const;
   Leg make_leg(const Polyline& route, double detour,
@@ -369,6 +374,7 @@ class AutoPlanner {
   const Problem& problem_;
   const PlannerParameters& params_;
   const PlanOptions& options_;
+  const double model_protrusion_;
   PlanResult& result_;
   Clock::time_point begin_, deadline_;
 };
@@ -758,39 +764,6 @@ LegOutcome AutoPlanner::trace_leg(const Leg& leg, bool weak) const {
   return track_leg(leg, choose_repulsions(leg, weak));
 }
 
-// The largest distance by which a rectangle's model sticks out of the inflated
-// rectangle (from 64 boundary points), over all rectangles; 0 without any.
-double AutoPlanner::model_protrusion() const {
-  // The 64 boundary points of the unit super-ellipse (for one eta at a time: every
-  // rectangle of a plan has the same). The model and the rectangle are both symmetric
-  // about the rectangle's axes, so the 17 points of one quadrant (k = 0..16) give the
-  // same largest distance as all 64 (up to rounding).
-  constexpr int kPoints = 64, kQuadrant = kPoints / 4 + 1;
-  double unit_u[kQuadrant], unit_v[kQuadrant];
-  int table_eta = 0;
-  double most = 0;
-  for (std::size_t i = 0; i < result_.model.size(); ++i) {
-    const ModelObstacle& m = result_.model[i];
-    if (m.shape != ObstacleShape::rectangle) continue;
-    if (m.eta != table_eta) {
-      table_eta = m.eta;
-      for (int k = 0; k < kQuadrant; ++k) {
-        const double t = 2 * kPi * k / kPoints, c = std::cos(t), sn = std::sin(t);
-        unit_u[k] = std::copysign(std::pow(std::fabs(c), 1.0 / m.eta), c);
-        unit_v[k] = std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
-      }
-    }
-    const PreparedObstacle rectangle(problem_.obstacles[i]);
-    const double psi = m.angle_deg * kPi / 180, cos_psi = std::cos(psi), sin_psi = std::sin(psi);
-    for (int k = 0; k < kQuadrant; ++k) {
-      const double u = m.alpha * unit_u[k], v = m.beta * unit_v[k];
-      const Vec2d q{m.center.x + u * cos_psi - v * sin_psi, m.center.y + u * sin_psi + v * cos_psi};
-      most = std::max(most, point_distance(q, rectangle) - problem_.robot_radius);
-    }
-  }
-  return most;
-}
-
 void AutoPlanner::run() {
   // The exact shortest path decides whether a path exists at all.
   const ShortestPath exact = shortest_path(problem_);
@@ -804,7 +777,7 @@ void AutoPlanner::run() {
   // out of the inflated rectangles, most at the corners of thin walls: 1.5 times
   // the largest protrusion.
   const double c0 = params_.clearance / result_.normalisation.scale;  // world units
-  const double floor = 1.5 * model_protrusion();
+  const double floor = 1.5 * model_protrusion_;
   const double room = std::max(c0, floor);
   if (trace_route(widen_route(problem_, exact.polyline, room), "exact route, widened")) return;
   if (result_.reason == PlanReason::time_limit) return;
@@ -1037,9 +1010,41 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
 }  // namespace
 
 void plan_auto(const Problem& problem, const PlannerParameters& parameters,
-               const PlanOptions& options, PlanResult& result) {
-  AutoPlanner planner(problem, parameters, options, result);
+               const PlanOptions& options, double protrusion, PlanResult& result) {
+  AutoPlanner planner(problem, parameters, options, protrusion, result);
   planner.run();
+}
+
+// From 64 boundary points of each model.
+double model_protrusion(const Problem& problem, const std::vector<ModelObstacle>& model) {
+  // The 64 boundary points of the unit super-ellipse (for one eta at a time: every
+  // rectangle of a plan has the same). The model and the rectangle are both symmetric
+  // about the rectangle's axes, so the 17 points of one quadrant (k = 0..16) give the
+  // same largest distance as all 64 (up to rounding).
+  constexpr int kPoints = 64, kQuadrant = kPoints / 4 + 1;
+  double unit_u[kQuadrant], unit_v[kQuadrant];
+  int table_eta = 0;
+  double most = 0;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const ModelObstacle& m = model[i];
+    if (m.shape != ObstacleShape::rectangle) continue;
+    if (m.eta != table_eta) {
+      table_eta = m.eta;
+      for (int k = 0; k < kQuadrant; ++k) {
+        const double t = 2 * kPi * k / kPoints, c = std::cos(t), sn = std::sin(t);
+        unit_u[k] = std::copysign(std::pow(std::fabs(c), 1.0 / m.eta), c);
+        unit_v[k] = std::copysign(std::pow(std::fabs(sn), 1.0 / m.eta), sn);
+      }
+    }
+    const PreparedObstacle rectangle(problem.obstacles[i]);
+    const double psi = m.angle_deg * kPi / 180, cos_psi = std::cos(psi), sin_psi = std::sin(psi);
+    for (int k = 0; k < kQuadrant; ++k) {
+      const double u = m.alpha * unit_u[k], v = m.beta * unit_v[k];
+      const Vec2d q{m.center.x + u * cos_psi - v * sin_psi, m.center.y + u * sin_psi + v * cos_psi};
+      most = std::max(most, point_distance(q, rectangle) - problem.robot_radius);
+    }
+  }
+  return most;
 }
 
 }  // namespace homotopath

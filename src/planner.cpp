@@ -9,6 +9,7 @@
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "scratch_memory.hpp"
+#include "validation.hpp"
 
 namespace homotopath {
 
@@ -210,8 +211,13 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
-  validate(problem, k);
+namespace {
+
+// A plan of a validated problem with its obstacle models (`protrusion`: auto mode's
+// model_protrusion(); negative to compute it here).
+PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
+                          const PlanOptions& options, std::vector<ModelObstacle> model,
+                          double protrusion) {
   const auto t_begin = std::chrono::steady_clock::now();
   // The plan's working memory (scratch_memory.hpp); what it returns is std::vector.
   const detail::ScratchScope scratch;
@@ -220,12 +226,13 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   result.parameters = k;
   result.parameters.eta = k.resolved_eta();
   result.normalisation = normalisation_for(problem);
-  result.model = obstacle_models(problem, k);
+  result.model = std::move(model);
   const Normalisation& nz = result.normalisation;
   if (k.mode == PlannerMode::automatic) {
     // Auto mode shrinks a model for the legs whose route it blocks, so a start or
     // goal inside a model (but free of the obstacle) is no obstacle there.
-    plan_auto(problem, k, options, result);
+    if (protrusion < 0) protrusion = model_protrusion(problem, result.model);
+    plan_auto(problem, k, options, protrusion, result);
     verify(problem, result.reason == PlanReason::goal_reached, result);
     result.stats.time_ms = elapsed_ms(t_begin);
     return result;
@@ -331,6 +338,30 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   verify(problem, status == TrackStatus::success, result);
   result.stats.time_ms = elapsed_ms(t_begin);
   return result;
+}
+
+}  // namespace
+
+PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
+  validate(problem, k);
+  return plan_validated(problem, k, options, obstacle_models(problem, k), -1);
+}
+
+PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
+    : world_(std::move(world)), parameters_(parameters) {
+  detail::validate_map(world_, parameters_);
+  model_ = obstacle_models(world_, parameters_);
+  obstacles_ = prepare_obstacles(world_.obstacles);
+  if (parameters_.mode == PlannerMode::automatic)
+    model_protrusion_ = model_protrusion(world_, model_);
+}
+
+PlanResult PreparedWorld::plan(Vec2d start, Vec2d goal, const PlanOptions& options) const {
+  Problem query = world_;
+  query.start = start;
+  query.goal = goal;
+  detail::validate_query(query, parameters_, &obstacles_);
+  return plan_validated(query, parameters_, options, model_, model_protrusion_);
 }
 
 }  // namespace homotopath

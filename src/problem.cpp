@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "homotopath/path_check.hpp"
+#include "validation.hpp"
 
 namespace homotopath {
 
@@ -48,14 +49,19 @@ auto obstacle_field(std::size_t i, const char* part) {
   return [i, part] { return "obstacles[" + std::to_string(i) + "]." + part; };
 }
 
-void check_point_free(const Problem& p, Vec2d q, const std::string& field) {
+// `obstacles`: the problem's, prepared (a rotated rectangle's sine and cosine), or
+// nullptr to prepare each one here.
+void check_point_free(const Problem& p, Vec2d q, const std::string& field,
+                      const std::vector<PreparedObstacle>* obstacles) {
   if (p.bounds) {
     const Bounds& b = *p.bounds;
     if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y)
       throw InvalidInput(field, "lies outside the bounds");
   }
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
-    const double d = point_distance(q, p.obstacles[i]) - p.robot_radius;
+    const double d =
+        (obstacles ? point_distance(q, (*obstacles)[i]) : point_distance(q, p.obstacles[i])) -
+        p.robot_radius;
     if (d < 0)
       throw InvalidInput(field, "lies inside obstacle " + std::to_string(i) +
                                     " inflated by the robot radius (clearance " +
@@ -66,8 +72,13 @@ void check_point_free(const Problem& p, Vec2d q, const std::string& field) {
 }  // namespace
 
 void validate(const Problem& p, const PlannerParameters& k) {
-  require_finite(p.start, "start");
-  require_finite(p.goal, "goal");
+  detail::validate_map(p, k);
+  detail::validate_query(p, k, nullptr);
+}
+
+namespace detail {
+
+void validate_map(const Problem& p, const PlannerParameters& k) {
   require_finite(p.robot_radius, "robot_radius");
   if (p.robot_radius < 0) throw InvalidInput("robot_radius", "must be >= 0");
   if (p.bounds) {
@@ -88,21 +99,10 @@ void validate(const Problem& p, const PlannerParameters& k) {
     }
     if (o.repulsion) require_finite(*o.repulsion, obstacle_field(i, "repulsion"));
   }
-  if (p.start.x == p.goal.x && p.start.y == p.goal.y)
-    throw InvalidInput("goal", "equals the start");
-  check_point_free(p, p.start, "start");
-  check_point_free(p, p.goal, "goal");
-
   require_finite(k.m1, "planner.m1");
   require_finite(k.m2, "planner.m2");
   if (k.m1 == k.m2)
     throw InvalidInput("planner.m2", "must differ from m1 (the lines must cross only at the goal)");
-  // eq. 30 divides by b + m1 (a - x0) - y0: the start must not lie on L1.
-  const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
-  if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
-                             (std::fabs(p.goal.x - p.start.x) + std::fabs(p.goal.y - p.start.y))))
-    throw InvalidInput("planner.m1",
-                       "puts the start on the line L1 through the goal (eq. 30 undefined)");
   require_positive(k.r0, "planner.r0");
   require_finite(k.delta, "planner.delta");
   if (k.delta < 1)
@@ -123,5 +123,23 @@ void validate(const Problem& p, const PlannerParameters& k) {
   require_finite(k.workspace_margin, "planner.workspace_margin");
   if (k.workspace_margin < 0) throw InvalidInput("planner.workspace_margin", "must be >= 0");
 }
+
+void validate_query(const Problem& p, const PlannerParameters& k,
+                    const std::vector<PreparedObstacle>* obstacles) {
+  require_finite(p.start, "start");
+  require_finite(p.goal, "goal");
+  if (p.start.x == p.goal.x && p.start.y == p.goal.y)
+    throw InvalidInput("goal", "equals the start");
+  check_point_free(p, p.start, "start", obstacles);
+  check_point_free(p, p.goal, "goal", obstacles);
+  // eq. 30 divides by b + m1 (a - x0) - y0: the start must not lie on L1.
+  const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
+  if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
+                             (std::fabs(p.goal.x - p.start.x) + std::fabs(p.goal.y - p.start.y))))
+    throw InvalidInput("planner.m1",
+                       "puts the start on the line L1 through the goal (eq. 30 undefined)");
+}
+
+}  // namespace detail
 
 }  // namespace homotopath

@@ -201,6 +201,65 @@ TEST(OmplAdapter, EhppmStopsWhenTheConditionTurnsTrue) {
   }
 }
 
+void expect_same_result(const PlanResult& a, const PlanResult& b) {
+  EXPECT_EQ(a.reason, b.reason);
+  EXPECT_EQ(a.stats.steps, b.stats.steps);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x) << i;
+    EXPECT_EQ(a.path[i].y, b.path[i].y) << i;
+  }
+}
+
+// The planner prepares its map once (PreparedWorld); a parameter set afterwards, through
+// OMPL's parameter set or parameters(), is used by the next solve().
+TEST(OmplAdapter, EhppmPlansWithParametersChangedAfterSetup) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
+  ss->setPlanner(planner);
+  ss->setup();
+  const auto solve_and_check = [&](const PlannerParameters& expected) {
+    planner->clear();
+    ss->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(5.0)),
+              ob::PlannerStatus::EXACT_SOLUTION)
+        << planner->last_result().detail;
+    const PlanResult& r = planner->last_result();
+    EXPECT_EQ(r.parameters.eta, expected.resolved_eta());
+    expect_same_result(r, plan(map.problem, expected));
+  };
+  PlannerParameters expected;  // auto mode, eta 8
+  solve_and_check(expected);
+  EXPECT_TRUE(planner->params().setParam("eta", "4"));
+  expected.eta = 4;
+  solve_and_check(expected);
+  planner->parameters().clearance = 0.02;
+  expected.clearance = 0.02;
+  solve_and_check(expected);
+  EXPECT_TRUE(planner->params().setParam("paper_mode", "1"));
+  expected.mode = PlannerMode::paper;
+  const PlanResult paper = plan(map.problem, expected);
+  planner->clear();
+  EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(5.0)) ==
+                ob::PlannerStatus::EXACT_SOLUTION,
+            paper.success);
+  EXPECT_EQ(planner->last_result().parameters.mode, PlannerMode::paper);
+  expect_same_result(planner->last_result(), paper);
+}
+
+// A map the planner cannot accept: setup() leaves it to solve(), which says ABORT.
+TEST(OmplAdapter, EhppmReportsAnInvalidMapFromSolve) {
+  io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  map.problem.obstacles[2].center.x = std::nan("");
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
+  ss->setPlanner(planner);
+  EXPECT_NO_THROW(ss->setup());
+  EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::ABORT);
+  EXPECT_FALSE(ss->getProblemDefinition()->hasSolution());
+}
+
 TEST(OmplAdapter, Bug2PlannerSolvesAndReportsTrapped) {
   const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
   auto ss = homotopath::ompl::make_simple_setup(map.problem);

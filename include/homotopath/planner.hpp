@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "homotopath/path_check.hpp"
 #include "homotopath/problem.hpp"
 #include "homotopath/sphere_tracker.hpp"
 
@@ -108,5 +109,32 @@ std::vector<ModelObstacle> obstacle_models(const Problem& problem,
 /// other outcome is a PlanResult. A success has passed check_path().
 PlanResult plan(const Problem& problem, const PlannerParameters& parameters = {},
                 const PlanOptions& options = {});
+
+/// A map prepared for many plans: a robot that replans on a fixed map, or OMPL's
+/// repeated solve() calls. The map and the parameters are checked, and the obstacle
+/// models built, once; each plan() then takes a start and a goal and returns what
+/// homotopath::plan() returns for the map with them (the same path, bit for bit).
+class PreparedWorld {
+ public:
+  /// Throws InvalidInput for an invalid map or parameters. The world's start and goal
+  /// are not used.
+  explicit PreparedWorld(Problem world, const PlannerParameters& parameters = {});
+
+  /// Throws InvalidInput for an invalid start or goal, as plan() does. Const: several
+  /// threads may plan on one PreparedWorld at once.
+  PlanResult plan(Vec2d start, Vec2d goal, const PlanOptions& options = {}) const;
+
+  const Problem& world() const { return world_; }
+  const PlannerParameters& parameters() const { return parameters_; }
+  /// The obstacle models every plan uses (PlanResult::model).
+  const std::vector<ModelObstacle>& model() const { return model_; }
+
+ private:
+  Problem world_;
+  PlannerParameters parameters_;
+  std::vector<ModelObstacle> model_;
+  std::vector<PreparedObstacle> obstacles_;
+  double model_protrusion_ = 0;  // auto mode's route floor (auto_planner.hpp)
+};
 
 }  // namespace homotopath

@@ -304,6 +304,11 @@ void EHPPM::free_path_states() {
 void EHPPM::setup() {
   require_plane(si_, "EHPPM");
   ob::Planner::setup();
+  // An invalid map is reported by solve(), which tries again.
+  try {
+    if (!prepared_) prepared_.emplace(query_, parameters_);
+  } catch (const InvalidInput&) {
+  }
 }
 
 void EHPPM::clear() {
@@ -332,7 +337,8 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     if (++steps % kStepsPerCheck == 0 && ptc()) throw TerminationRequested{};
   };
   try {
-    result_ = plan(query, parameters_, options);
+    if (!prepared_) prepared_.emplace(query, parameters_);
+    result_ = prepared_->plan(query.start, query.goal, options);
   } catch (const TerminationRequested&) {
     result_.reason = PlanReason::time_limit;
     result_.detail = "the termination condition stopped the plan";

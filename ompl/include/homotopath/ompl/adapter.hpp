@@ -11,6 +11,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "homotopath/bug2.hpp"
@@ -75,9 +76,10 @@ ob::ProjectionEvaluatorPtr plane_projection(const ob::StateSpacePtr& space);
 /// exact validity checker and motion validator, start and goal (a GoalState).
 std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem);
 
-/// EHPPM (homotopath::plan) as an OMPL planner. The obstacles come from `world`; start
-/// and goal from the problem definition (the first valid start; a GoalState, or one
-/// sample of a sampleable goal region).
+/// EHPPM as an OMPL planner. The obstacles come from `world`, checked and modelled once
+/// (homotopath::PreparedWorld, in setup() or the first solve()); start and goal from the
+/// problem definition (the first valid start; a GoalState, or one sample of a sampleable
+/// goal region).
 ///
 /// Termination: OMPL's condition cannot tell its remaining time, so plan() gets the
 /// budget of the parameter "time_limit" (seconds; set it to your solve time), and the
@@ -98,40 +100,53 @@ class EHPPM : public ob::Planner {
 
   const PlanResult& last_result() const { return result_; }
   bool infeasible() const { return result_.reason == PlanReason::no_path_exists; }
-  PlannerParameters& parameters() { return parameters_; }
+  /// The parameters, to change: the prepared map is made again at the next solve().
+  PlannerParameters& parameters() {
+    prepared_.reset();
+    return parameters_;
+  }
 
   // Parameter accessors (declared with declareParam, so ParamSet and benchmarks see them).
   void setPaperMode(bool paper) {
-    parameters_.mode = paper ? PlannerMode::paper : PlannerMode::automatic;
+    set_parameter(parameters_.mode, paper ? PlannerMode::paper : PlannerMode::automatic);
   }
   bool getPaperMode() const { return parameters_.mode == PlannerMode::paper; }
   void setTimeLimit(double seconds) { time_limit_s_ = seconds; }
   double getTimeLimit() const { return time_limit_s_; }
-  void setM1(double v) { parameters_.m1 = v; }
+  void setM1(double v) { set_parameter(parameters_.m1, v); }
   double getM1() const { return parameters_.m1; }
-  void setM2(double v) { parameters_.m2 = v; }
+  void setM2(double v) { set_parameter(parameters_.m2, v); }
   double getM2() const { return parameters_.m2; }
-  void setR0(double v) { parameters_.r0 = v; }
+  void setR0(double v) { set_parameter(parameters_.r0, v); }
   double getR0() const { return parameters_.r0; }
-  void setDelta(double v) { parameters_.delta = v; }
+  void setDelta(double v) { set_parameter(parameters_.delta, v); }
   double getDelta() const { return parameters_.delta; }
-  void setTolerance(double v) { parameters_.tolerance = v; }
+  void setTolerance(double v) { set_parameter(parameters_.tolerance, v); }
   double getTolerance() const { return parameters_.tolerance; }
-  void setMaxNewton(int v) { parameters_.max_newton = v; }
+  void setMaxNewton(int v) { set_parameter(parameters_.max_newton, v); }
   int getMaxNewton() const { return parameters_.max_newton; }
-  void setEta(int v) { parameters_.eta = v; }
+  void setEta(int v) { set_parameter(parameters_.eta, v); }
   int getEta() const { return parameters_.eta; }
-  void setClearance(double v) { parameters_.clearance = v; }
+  void setClearance(double v) { set_parameter(parameters_.clearance, v); }
   double getClearance() const { return parameters_.clearance; }
-  void setMaxSteps(long v) { parameters_.max_steps = v; }
+  void setMaxSteps(long v) { set_parameter(parameters_.max_steps, v); }
   long getMaxSteps() const { return parameters_.max_steps; }
 
  private:
   void free_path_states();
+  template <class T>
+  void set_parameter(T& field, T value) {
+    field = value;
+    prepared_.reset();
+  }
   // The world's obstacles, with the start and goal of the last query: copied once, not
   // in every solve().
   Problem query_;
   PlannerParameters parameters_;
+  // The map checked and its obstacle models built for parameters_ (homotopath::
+  // PreparedWorld), in setup() or the first solve(), as OMPL's other planners get their
+  // world through a validity checker made beforehand; empty after a parameter changed.
+  std::optional<PreparedWorld> prepared_;
   double time_limit_s_ = 10;
   PlanResult result_;
   // The last solution's states for getPlannerData, made when it is first called.
