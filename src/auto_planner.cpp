@@ -659,7 +659,8 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
     if (obs[j].circle)
       field.add_circle(obs[j].c.x, obs[j].c.y, obs[j].radius, p[j]);
     else
-      field.add_super_ellipse(obs[j].c.x, obs[j].c.y, obs[j].alpha, obs[j].beta, obs[j].psi, p[j]);
+      field.add_super_ellipse(obs[j].c.x, obs[j].c.y, obs[j].alpha, obs[j].beta, obs[j].cos_psi,
+                              obs[j].sin_psi, p[j]);
   }
   const HomotopySystem<double> system(field, kLegStart, kLegGoal, params_.m1, params_.m2);
   TrackerOptions<double> to;

@@ -93,12 +93,18 @@ bool ObstacleField<T>::add_circle(T cx, T cy, T radius, T repulsion) {
 
 template <class T>
 bool ObstacleField<T>::add_super_ellipse(T cx, T cy, T alpha, T beta, T psi, T repulsion) {
+  return add_super_ellipse(cx, cy, alpha, beta, T(std::cos(psi)), T(std::sin(psi)), repulsion);
+}
+
+template <class T>
+bool ObstacleField<T>::add_super_ellipse(T cx, T cy, T alpha, T beta, T cos_psi, T sin_psi,
+                                         T repulsion) {
   if (ellipse_count_ >= ellipses_.capacity) return false;
   const std::size_t i = ellipse_count_++;
   ellipses_.cx[i] = cx;
   ellipses_.cy[i] = cy;
-  ellipses_.cos_psi[i] = std::cos(psi);
-  ellipses_.sin_psi[i] = std::sin(psi);
+  ellipses_.cos_psi[i] = cos_psi;
+  ellipses_.sin_psi[i] = sin_psi;
   ellipses_.inv_alpha[i] = T(1) / alpha;
   ellipses_.inv_beta[i] = T(1) / beta;
   ellipses_.repulsion[i] = repulsion;

@@ -61,6 +61,9 @@ class ObstacleField {
   bool add_circle(T cx, T cy, T radius, T repulsion);
   /// Appends a super-ellipse with semi-axes alpha, beta rotated by psi (radians).
   bool add_super_ellipse(T cx, T cy, T alpha, T beta, T psi, T repulsion);
+  /// The same with psi given by its cosine and sine (a caller that has them saves the
+  /// trigonometry).
+  bool add_super_ellipse(T cx, T cy, T alpha, T beta, T cos_psi, T sin_psi, T repulsion);
   void clear() { circle_count_ = ellipse_count_ = 0; }
 
   std::size_t circle_count() const { return circle_count_; }
