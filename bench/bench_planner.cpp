@@ -1,12 +1,15 @@
 // Whole-plan benchmarks: homotopath::plan() including the exact path check, on the
 // worked example (Section VII-A), on every maps/*.json found at run time, on random
-// circles 10, 20, ..., 200 with fixed and variable radius (Fig. 24a), and auto mode on a
-// 200-circle suite map planned on the calling thread and on a new thread.
+// circles 10, 20, ..., 200 with fixed and variable radius (Fig. 24a), auto mode on a
+// 200-circle suite map planned on the calling thread and on a new thread, and auto mode
+// on the OMPL comparison's maps, back to back and in rotation.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -84,9 +87,72 @@ void BM_AutoCrowded(benchmark::State& state) {
 }
 BENCHMARK(BM_AutoCrowded)->ArgName("fresh_thread")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// Auto mode on the maps of the OMPL comparison (docs/ompl-comparison.md), each map's plan
+// timed back to back (rotated:0) or after untimed plans of the other maps (rotated:1):
+// a deterministic plan repeated runs on predictors that have learnt it, a single query
+// (OMPL's harness, a robot that replans now and then) on ones that have not; the ratio
+// of the two is the cost of that. prepared:1 plans through a PreparedWorld, as the OMPL
+// adapter does.
+struct NamedProblem {
+  std::string name;
+  hp::Problem problem;
+};
+
+void register_comparison_benchmarks(const std::vector<NamedProblem>& maps) {
+  auto worlds = std::make_shared<std::vector<hp::PreparedWorld>>();
+  for (const NamedProblem& m : maps) worlds->emplace_back(m.problem);
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    const std::string name = "BM_ComparisonMap/" + maps[i].name;
+    benchmark::RegisterBenchmark(
+        name.c_str(),
+        [maps, worlds, i](benchmark::State& state) {
+          const bool rotated = state.range(0) != 0, prepared = state.range(1) != 0;
+          const auto plan_map = [&](std::size_t k) {
+            const hp::Problem& p = maps[k].problem;
+            return prepared ? (*worlds)[k].plan(p.start, p.goal) : hp::plan(p);
+          };
+          hp::PlanResult r;
+          for (auto _ : state) {
+            if (rotated) {
+              state.PauseTiming();
+              for (std::size_t k = 0; k < maps.size(); ++k)
+                if (k != i) benchmark::DoNotOptimize(plan_map(k).path.data());
+              state.ResumeTiming();
+            }
+            r = plan_map(i);
+            benchmark::DoNotOptimize(r.path.data());
+            benchmark::ClobberMemory();
+          }
+          state.counters["success"] = r.success ? 1 : 0;
+          state.counters["steps"] = static_cast<double>(r.stats.steps);
+        })
+        ->ArgNames({"rotated", "prepared"})
+        ->ArgsProduct({{0, 1}, {0, 1}})
+        ->Unit(benchmark::kMicrosecond);
+  }
+}
+
+std::vector<NamedProblem> comparison_suite_maps() {
+  std::vector<NamedProblem> maps;
+  for (const auto& [suite, index] :
+       std::vector<std::pair<std::string, std::size_t>>{{"rooms", 2},
+                                                        {"corridors", 10},
+                                                        {"paper-random", 99},
+                                                        {"dense-overlap", 0},
+                                                        {"mixed", 29}}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s-%03zu", suite.c_str(), index);
+    maps.push_back({name, hp::suite_map(suite, index).problem});
+  }
+  return maps;
+}
+
 #if HOMOTOPATH_BENCH_MAPS
-// One benchmark per maps/*.json, with the parameters the file sets.
-void register_map_benchmarks() {
+// One benchmark per maps/*.json, with the parameters the file sets; the comparison's
+// maps among them join the suite samples in BM_ComparisonMap.
+void register_map_benchmarks(std::vector<NamedProblem>& comparison) {
+  static const char* const kComparisonFiles[] = {"paper-indoor-1", "paper-indoor-2",
+                                                 "random-circles-200", "indoor-room", "corridor"};
   const char* env = std::getenv("HOMOTOPATH_MAPS_DIR");
   const std::filesystem::path dir = env && *env ? env : HOMOTOPATH_MAPS_DIR;
   std::error_code ec;
@@ -99,6 +165,8 @@ void register_map_benchmarks() {
     try {
       const hp::io::MapFile map = hp::io::read_map_file(f.string());
       const std::string name = "BM_Map/" + f.stem().string();
+      for (const char* c : kComparisonFiles)
+        if (f.stem() == c) comparison.push_back({f.stem().string(), map.problem});
       benchmark::RegisterBenchmark(name.c_str(), [map](benchmark::State& state) {
         run_plans(state, map.problem, map.parameters);
       })->Unit(benchmark::kMicrosecond);
@@ -114,9 +182,12 @@ void register_map_benchmarks() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  std::vector<NamedProblem> comparison;
 #if HOMOTOPATH_BENCH_MAPS
-  register_map_benchmarks();
+  register_map_benchmarks(comparison);
 #endif
+  for (NamedProblem& m : comparison_suite_maps()) comparison.push_back(std::move(m));
+  register_comparison_benchmarks(comparison);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
