@@ -1,2 +1,4 @@
 add_executable(example_plan_room plan_room.cpp)
 target_link_libraries(example_plan_room PRIVATE homotopath::homotopath homotopath_warnings)
+add_executable(example_replan_room replan_room.cpp)
+target_link_libraries(example_replan_room PRIVATE homotopath::homotopath homotopath_warnings)

@@ -38,3 +38,11 @@ target_compile_definitions(homotopath_tests PRIVATE
   $<$<TARGET_EXISTS:homotopath_ompl>:HOMOTOPATH_HAVE_OMPL=1>)
 # Internal parts with tests of their own (tests/test_route_clearance.cpp).
 target_include_directories(homotopath_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The examples run as tests: each exits 0 only when its plans succeeded.
+foreach(example example_plan_room example_replan_room)
+  if(TARGET ${example})
+    add_test(NAME ${example} COMMAND ${example})
+    set_tests_properties(${example} PROPERTIES LABELS example)
+  endif()
+endforeach()
