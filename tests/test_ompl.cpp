@@ -248,6 +248,45 @@ TEST(OmplAdapter, EhppmPlansWithParametersChangedAfterSetup) {
   expect_same_result(planner->last_result(), paper);
 }
 
+// Once the problem's solutions are cleared (as OMPL's harness does before every run), the
+// next solution reuses the last path and its states; a path someone still holds is
+// left as it was.
+TEST(OmplAdapter, EhppmReusesItsLastSolutionPathOnlyWhenNoOneHoldsIt) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
+  ss->setPlanner(planner);
+  ss->setup();
+  const ob::ProblemDefinitionPtr& pdef = ss->getProblemDefinition();
+  const auto solve = [&] {
+    planner->clear();
+    return planner->solve(ob::timedPlannerTerminationCondition(5.0));
+  };
+  ASSERT_EQ(solve(), ob::PlannerStatus::EXACT_SOLUTION);
+  const ob::Path* first = pdef->getSolutionPath().get();
+  // Simplified in place, as the harness's post-run step does: fewer states.
+  ss->simplifySolution();
+  pdef->clearSolutionPaths();
+  ASSERT_EQ(solve(), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(pdef->getSolutionPath().get(), first);
+  const std::vector<Vec2d> path = homotopath::ompl::to_polyline(ss->getSolutionPath());
+  ASSERT_EQ(path.size(), planner->last_result().path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_EQ(path[i].x, planner->last_result().path[i].x) << i;
+    EXPECT_EQ(path[i].y, planner->last_result().path[i].y) << i;
+  }
+  // A caller holds the solution: the next solve makes a new path.
+  const ob::PathPtr held = pdef->getSolutionPath();
+  const std::vector<Vec2d> held_points =
+      homotopath::ompl::to_polyline(*held->as<og::PathGeometric>());
+  pdef->clearSolutionPaths();
+  ASSERT_EQ(solve(), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NE(pdef->getSolutionPath().get(), held.get());
+  const std::vector<Vec2d> after = homotopath::ompl::to_polyline(*held->as<og::PathGeometric>());
+  ASSERT_EQ(after.size(), held_points.size());
+  for (std::size_t i = 0; i < after.size(); ++i) EXPECT_EQ(after[i].x, held_points[i].x) << i;
+}
+
 // A map the planner cannot accept: setup() leaves it to solve(), which says ABORT.
 TEST(OmplAdapter, EhppmReportsAnInvalidMapFromSolve) {
   io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));

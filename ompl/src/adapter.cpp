@@ -78,19 +78,25 @@ ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
   return found ? ob::PlannerStatus::UNKNOWN : ob::PlannerStatus::INVALID_GOAL;
 }
 
-// The path owns its states: each is allocated once (PathGeometric::append would copy
-// it), as the solve's time includes them.
+// The solution path, in `kept` (the planner's last one when nothing else holds it any
+// more: OMPL's harness clears the problem's solutions before every run). Its states are
+// reused and only the missing ones allocated (two allocations each, and on a new
+// thread's fragmented malloc arena, after other planners' trees, storing 73 new states
+// took 32 us against 4 on a fresh heap: a scratch program; docs/ompl-comparison.md).
+// A path that a caller still holds is left alone and a new one made.
 void store_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
-                    const std::string& name, const std::vector<Vec2d>& polyline) {
-  auto path = std::make_shared<og::PathGeometric>(si);
-  std::vector<ob::State*>& states = path->getStates();
-  states.reserve(polyline.size());
-  for (const Vec2d& p : polyline) {
-    ob::State* s = si->allocState();
-    set_point(s, p);
-    states.push_back(s);
+                    const std::string& name, const std::vector<Vec2d>& polyline,
+                    std::shared_ptr<og::PathGeometric>& kept) {
+  if (!kept || kept.use_count() > 1) kept = std::make_shared<og::PathGeometric>(si);
+  std::vector<ob::State*>& states = kept->getStates();
+  while (states.size() > polyline.size()) {
+    si->freeState(states.back());
+    states.pop_back();
   }
-  pdef->addSolutionPath(path, false, 0.0, name);
+  states.reserve(polyline.size());
+  while (states.size() < polyline.size()) states.push_back(si->allocState());
+  for (std::size_t i = 0; i < polyline.size(); ++i) set_point(states[i], polyline[i]);
+  pdef->addSolutionPath(kept, false, 0.0, name);
 }
 
 // getPlannerData()'s vertices: the planner's own copies of the path's states (OMPL may
@@ -351,7 +357,7 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    store_solution(si_, pdef_, getName(), result_.path);
+    store_solution(si_, pdef_, getName(), result_.path, solution_);
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   log_inform(getName() + ": no path: " + to_string(result_.reason) + " (" + result_.detail + ")");
@@ -414,7 +420,7 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    store_solution(si_, pdef_, getName(), result_.path);
+    store_solution(si_, pdef_, getName(), result_.path, solution_);
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   log_inform(getName() + ": no path: " + to_string(result_.status) + " (" + result_.detail + ")");

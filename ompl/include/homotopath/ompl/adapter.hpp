@@ -151,6 +151,9 @@ class EHPPM : public ob::Planner {
   PlanResult result_;
   // The last solution's states for getPlannerData, made when it is first called.
   mutable std::vector<ob::State*> path_states_;
+  // The last solution path, its states reused by the next solve() when no one else
+  // holds it (adapter.cpp, store_solution()).
+  std::shared_ptr<og::PathGeometric> solution_;
 };
 
 /// Bug2 (homotopath::bug2) as an OMPL planner, on the same terms as EHPPM. Status:
@@ -182,6 +185,7 @@ class Bug2Planner : public ob::Planner {
   Bug2Options options_;
   Bug2Result result_;
   mutable std::vector<ob::State*> path_states_;
+  std::shared_ptr<og::PathGeometric> solution_;  // as EHPPM's
 };
 
 }  // namespace homotopath::ompl
