@@ -170,13 +170,24 @@ TEST(OmplAdapter, EhppmReportsInfeasibleWhenNoPathExists) {
 #endif
 }
 
+// A SimpleSetup on a shipped map with EHPPM (auto mode) as its planner, set up.
+struct EhppmOnMap {
+  io::MapFile map;
+  std::shared_ptr<og::SimpleSetup> ss;
+  std::shared_ptr<homotopath::ompl::EHPPM> planner;
+
+  explicit EhppmOnMap(const char* name)
+      : map(io::read_map_file(map_path(name))),
+        ss(homotopath::ompl::make_simple_setup(map.problem)),
+        planner(std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem)) {
+    ss->setPlanner(planner);
+    ss->setup();
+  }
+};
+
 TEST(OmplAdapter, EhppmHonoursAnExpiredTerminationCondition) {
-  const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
-  auto ss = homotopath::ompl::make_simple_setup(map.problem);
-  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
-  ss->setPlanner(planner);
-  ss->setup();
-  const ob::PlannerStatus status = planner->solve(ob::plannerAlwaysTerminatingCondition());
+  EhppmOnMap t("paper-indoor-1");
+  const ob::PlannerStatus status = t.planner->solve(ob::plannerAlwaysTerminatingCondition());
   EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
 }
 
@@ -214,11 +225,10 @@ void expect_same_result(const PlanResult& a, const PlanResult& b) {
 // The planner prepares its map once (PreparedWorld); a parameter set afterwards, through
 // OMPL's parameter set or parameters(), is used by the next solve().
 TEST(OmplAdapter, EhppmPlansWithParametersChangedAfterSetup) {
-  const io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
-  auto ss = homotopath::ompl::make_simple_setup(map.problem);
-  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
-  ss->setPlanner(planner);
-  ss->setup();
+  EhppmOnMap t("paper-indoor-2");
+  const io::MapFile& map = t.map;
+  auto& ss = t.ss;
+  auto& planner = t.planner;
   const auto solve_and_check = [&](const PlannerParameters& expected) {
     planner->clear();
     ss->getProblemDefinition()->clearSolutionPaths();
@@ -252,11 +262,9 @@ TEST(OmplAdapter, EhppmPlansWithParametersChangedAfterSetup) {
 // next solution reuses the last path and its states; a path someone still holds is
 // left as it was.
 TEST(OmplAdapter, EhppmReusesItsLastSolutionPathOnlyWhenNoOneHoldsIt) {
-  const io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
-  auto ss = homotopath::ompl::make_simple_setup(map.problem);
-  auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), map.problem);
-  ss->setPlanner(planner);
-  ss->setup();
+  EhppmOnMap t("paper-indoor-2");
+  auto& ss = t.ss;
+  auto& planner = t.planner;
   const ob::ProblemDefinitionPtr& pdef = ss->getProblemDefinition();
   const auto solve = [&] {
     planner->clear();
