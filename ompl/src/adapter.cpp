@@ -82,7 +82,7 @@ ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
 // more: OMPL's harness clears the problem's solutions before every run). Its states are
 // reused and only the missing ones allocated (two allocations each, and on a new
 // thread's fragmented malloc arena, after other planners' trees, storing 73 new states
-// took 32 us against 4 on a fresh heap: a scratch program; docs/ompl-comparison.md).
+// took 32 us against 4 on a fresh heap: docs/auto-mode.md, "Ninth pass").
 // A path that a caller still holds is left alone and a new one made.
 void store_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                     const std::string& name, const std::vector<Vec2d>& polyline,
