@@ -165,8 +165,10 @@ struct LegObstacle {
   bool holds_obstacle = true;
   std::size_t index = 0;  // in Problem::obstacles
   Vec2d c{};
-  double radius = 0, alpha = 0, beta = 0, psi = 0;
-  double cos_psi = 1, sin_psi = 0;  // of psi: these run for every route sample
+  double radius = 0, alpha = 0, beta = 0;
+  // The super-ellipse's rotation in the leg frame (its angle plus the frame's), as a
+  // cosine and sine: these run for every route sample.
+  double cos_psi = 1, sin_psi = 0;
   int eta = 2;
   double ob(Vec2d p) const {
     if (circle) {
@@ -432,9 +434,9 @@ Leg AutoPlanner::make_leg(const Polyline& route, double detour, std::size_t most
       if (norm(o.c - kLegStart) + norm(o.c - kLegGoal) - 2 * std::hypot(o.alpha, o.beta) >
           leg.length_budget)
         continue;
-      o.psi = m.angle_deg * kPi / 180 + frame.phi;
-      o.cos_psi = std::cos(o.psi);
-      o.sin_psi = std::sin(o.psi);
+      const double psi = m.angle_deg * kPi / 180 + frame.phi;
+      o.cos_psi = std::cos(psi);
+      o.sin_psi = std::sin(psi);
       o.eta = eta;
       if (o.box_distance(kLegStart) + o.box_distance(kLegGoal) > leg.length_budget) continue;
       obs.push_back(o);

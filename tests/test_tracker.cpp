@@ -216,6 +216,15 @@ double turn_deg(const Point3<double>& a, const Point3<double>& b, const Point3<d
   return std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180 / 3.14159265358979323846;
 }
 
+// Adaptive step control with a largest radius of 0.2 (auto mode's) and a turn limit.
+TrackerOptions<double> adaptive_turn_limited(double max_turn_deg) {
+  TrackerOptions<double> o;
+  o.step_control = StepControl::adaptive;
+  o.r_max = 0.2;
+  o.max_turn_deg = max_turn_deg;
+  return o;
+}
+
 // Steps the tracker to its end: the accepted points from A on (B not included), the
 // status, and whether a point was refused for turning too sharply.
 struct TracedPoints {
@@ -246,10 +255,7 @@ TEST(TrackerTurnLimit, ChordsTurnNoMoreThanTheLimit) {
   const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
   double largest[2] = {0, 0};
   for (const double limit : {0.0, 12.0}) {
-    TrackerOptions<double> o;
-    o.step_control = StepControl::adaptive;
-    o.r_max = 0.2;
-    o.max_turn_deg = limit;
+    const TrackerOptions<double> o = adaptive_turn_limited(limit);
     SphereTracker<double> t(sys, o);
     const TracedPoints traced = trace_points(t);
     const std::vector<Point3<double>>& points = traced.points;
@@ -280,10 +286,7 @@ TEST(TrackerTurnLimit, EarlyRefusalSavesNewtonUpdates) {
   const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
   long updates[2] = {0, 0};
   for (const int early : {0, 1}) {
-    TrackerOptions<double> o;
-    o.step_control = StepControl::adaptive;
-    o.r_max = 0.2;
-    o.max_turn_deg = 12;
+    TrackerOptions<double> o = adaptive_turn_limited(12);
     o.tolerance = 1e-4;
     o.relative_tolerance = 1e-2;
     o.early_turn_factor = early ? 1.5 : 0.0;
@@ -359,12 +362,9 @@ TEST(TrackerAdaptive, ChordRuleReachesPastTheSphereAlongAWall) {
   long steps[3] = {0, 0, 0};
   bool longer_than_sphere = false, refused_too_close = false;
   for (int rule = 0; rule < 3; ++rule) {
-    TrackerOptions<double> o;
-    o.step_control = StepControl::adaptive;
-    o.r_max = 0.2;
+    TrackerOptions<double> o = adaptive_turn_limited(15);
     o.clearance_fraction = 0.9;
     o.chord_reach = reaches[rule];
-    o.max_turn_deg = 15;
     SphereTracker<double> t(sys, o);
     StepRecord<double> rec;
     TrackStatus s = TrackStatus::tracking;
