@@ -359,6 +359,11 @@ class AutoPlanner {
   // along an obstacle at a tiny radius costs more than the fallback (paper-random-099:
   // a straight leg of 1362 steps; docs/auto-mode.md, "Fourth pass on speed", item 6).
   static constexpr long kStepsBeforeFallback = 400;
+  // A leg whose route is this many times as long as its chord is split before it is
+  // traced, as it would be after failing: over the 1280 suite and held-out maps such
+  // legs reached their target in 28 of 757 attempts, and their failures took a tenth
+  // of all tracking steps (docs/auto-mode.md, "Tenth pass", item 1).
+  static constexpr double kMostRouteDetour = 1.5;
 
   bool out_of_time() const { return Clock::now() > deadline_; }
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
@@ -956,6 +961,11 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
         split(leg, corner);
         continue;
       }
+    }
+    if (splittable &&
+        path_length(leg.route) > kMostRouteDetour * norm(leg.route.back() - leg.route.front())) {
+      split(leg, 0);
+      continue;
     }
     Leg model = make_leg(leg.route, detour,
                          splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "homotopath/generators.hpp"
 #include "homotopath/path_check.hpp"
@@ -119,6 +120,21 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
     }
     EXPECT_EQ(joins, r.legs - 1) << m.name;
   }
+}
+
+// A leg whose route is more than 1.5 times as long as its chord is split before it is
+// traced. On corridors-010 the route's first half at depth 1 is 1.55 times its chord;
+// traced, its curve hit a wall after 13 steps and the leg was split anyway, so the
+// first attempt was "leg 0 depth 1" (collision) before the rule.
+TEST(AutoMode, LegOfARouteFarLongerThanItsChordIsSplitUntraced) {
+  const SuiteMap m = suite_map("corridors", 10);
+  const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
+  ASSERT_TRUE(r.success) << r.detail;
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_NE(r.attempts.front().what.find("leg 0 depth 2"), std::string::npos)
+      << r.attempts.front().what;
+  for (const PlanAttempt& a : r.attempts)
+    EXPECT_EQ(a.what.find("depth 1"), std::string::npos) << a.what;
 }
 
 // The tracker's turn limit (15 degrees in auto mode) holds along the whole path: before
