@@ -292,7 +292,10 @@ TEST(OmplAdapter, EhppmReusesItsLastSolutionPathOnlyWhenNoOneHoldsIt) {
   EXPECT_NE(pdef->getSolutionPath().get(), held.get());
   const std::vector<Vec2d> after = homotopath::ompl::to_polyline(*held->as<og::PathGeometric>());
   ASSERT_EQ(after.size(), held_points.size());
-  for (std::size_t i = 0; i < after.size(); ++i) EXPECT_EQ(after[i].x, held_points[i].x) << i;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    EXPECT_EQ(after[i].x, held_points[i].x) << i;
+    EXPECT_EQ(after[i].y, held_points[i].y) << i;
+  }
 }
 
 // A map the planner cannot accept: setup() leaves it to solve(), which says ABORT.
