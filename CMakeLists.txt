@@ -51,7 +51,9 @@ add_library(homotopath
   src/auto_planner.cpp
   src/route_clearance.cpp
   src/scratch_memory.cpp
-  src/bug2.cpp)
+  src/bug2.cpp
+  src/map_frame.cpp
+  src/barrier.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "homotopath/barrier.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
@@ -777,7 +778,13 @@ void AutoPlanner::run() {
   const ShortestPath exact = shortest_path(problem_);
   if (!exact.exists) {
     result_.reason = PlanReason::no_path_exists;
-    result_.detail = "the free space does not connect start and goal";
+    result_.barrier = find_barrier(problem_);
+    result_.detail = result_.barrier.empty()
+                         ? "the free space does not connect start and goal (the shortest path "
+                           "search found none, but no barrier of overlapping obstacles was found)"
+                         : "the free space does not connect start and goal: " +
+                               std::to_string(result_.barrier.size()) +
+                               " overlapping shapes wall one off from the other (barrier)";
     return;
   }
   // Its polyline hugs the obstacles; the legs want room, c0 where the free space

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "map_frame.hpp"
 #include "scratch_paths.hpp"
 
 namespace homotopath {
@@ -266,7 +268,7 @@ bool path_is_clear_of(const Problem& problem, const Path& path) {
     const bool clear = visit_segments(
         path, groups, po,
         [&](const std::pair<Vec2d, Vec2d>& box) { return reach.box_at_least(box, r); },
-        [&](std::size_t, double d) { return !(d < r); });
+        [&](std::size_t, double d) { return d >= r; });  // NaN is no clearance
     if (!clear) return false;
   }
   return true;
@@ -279,10 +281,48 @@ double length_of(const Path& path) {
   return s;
 }
 
+// The first vertex beyond the supported range (map_frame.hpp), or -1.
+long first_out_of_range(const std::vector<Vec2d>& path) {
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (!(std::fabs(path[i].x) <= detail::kLargestMagnitude &&
+          std::fabs(path[i].y) <= detail::kLargestMagnitude))
+      return static_cast<long>(i);
+  return -1;
+}
+
+// The box of a problem (map, start and goal) and a path of finite vertices.
+detail::FrameBox box_with_path(const Problem& problem, const std::vector<Vec2d>& path) {
+  detail::FrameBox box = detail::map_box(problem);
+  box.include(problem.start);
+  box.include(problem.goal);
+  for (const Vec2d& v : path) box.include(v);
+  return box;
+}
+
+// Whether the map's smallest length is at least kSmallestRelativeLength of the box of
+// the map and the path: the frame then resolves every distance that decides the check.
+bool resolvable(const Problem& problem, const detail::FrameBox& box) {
+  return box.empty() ||
+         detail::smallest_length(problem) >=
+             detail::kSmallestRelativeLength * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+}
+
+// A clearance for a message, in few digits.
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
 }  // namespace
 
 bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
-  return path_is_clear_of(problem, path);
+  if (first_non_finite(path) >= 0 || first_out_of_range(path) >= 0) return false;
+  const detail::FrameBox box = box_with_path(problem, path);
+  if (!resolvable(problem, box)) return false;
+  const detail::MapFrame frame = detail::frame_for(box);
+  if (frame.identity) return path_is_clear_of(problem, path);
+  return path_is_clear_of(detail::to_frame(problem, frame), detail::to_frame(path, frame));
 }
 bool path_is_clear(const Problem& problem, const detail::ScratchVector<Vec2d>& path) {
   return path_is_clear_of(problem, path);
@@ -294,8 +334,12 @@ double path_length(const detail::ScratchVector<Vec2d>& path) {
   return length_of(path);
 }
 
-PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
-                     double endpoint_tolerance) {
+namespace {
+
+// check_path() of a problem and path in their frame; `endpoint_tolerance` in the frame's
+// units, `length_to_world` for the clearance in the message.
+PathCheck check_path_in_frame(const Problem& problem, const std::vector<Vec2d>& path,
+                              double endpoint_tolerance, double length_to_world) {
   PathCheck c;
   c.min_clearance = std::numeric_limits<double>::infinity();
   if (path.empty()) {
@@ -335,7 +379,7 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
         });
   }
   c.min_clearance = best - problem.robot_radius;
-  c.collision_free = !(c.min_clearance < 0);
+  c.collision_free = c.min_clearance >= 0;  // NaN is no clearance
 
   if (!c.starts_at_start) {
     c.message = "the path does not begin at the start";
@@ -344,11 +388,43 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
   } else if (!c.collision_free) {
     c.message = "segment " + std::to_string(c.closest_segment) + " cuts obstacle " +
                 std::to_string(c.closest_obstacle) + " (clearance " +
-                std::to_string(c.min_clearance) + ")";
+                short_number(c.min_clearance * length_to_world) + ")";
   } else if (!c.inside_bounds) {
     c.message = "vertex " + std::to_string(outside_vertex) + " lies outside the bounds";
   }
   c.ok = c.starts_at_start && c.ends_at_goal && c.collision_free && c.inside_bounds;
+  return c;
+}
+
+}  // namespace
+
+PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
+                     double endpoint_tolerance) {
+  const long far_vertex = first_non_finite(path) >= 0 ? -1 : first_out_of_range(path);
+  if (far_vertex >= 0) {
+    PathCheck c;
+    c.message = "vertex " + std::to_string(far_vertex) +
+                " lies beyond the supported range of +-1e300 (not checked)";
+    return c;
+  }
+  const detail::FrameBox box =
+      first_non_finite(path) >= 0 ? detail::FrameBox{} : box_with_path(problem, path);
+  if (!resolvable(problem, box)) {
+    PathCheck c;
+    c.message =
+        "the path reaches so far from the map that its smallest obstacle is below "
+        "1e-150 of their size (not checked)";
+    return c;
+  }
+  const detail::MapFrame frame = detail::frame_for(box);
+  // The endpoints of a path on a map smaller than 1 must be within 1e-9 of its size.
+  if (!box.empty())
+    endpoint_tolerance =
+        std::min(endpoint_tolerance, 1e-9 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y));
+  if (frame.identity) return check_path_in_frame(problem, path, endpoint_tolerance, 1);
+  PathCheck c = check_path_in_frame(detail::to_frame(problem, frame), detail::to_frame(path, frame),
+                                    endpoint_tolerance * frame.scale, 1 / frame.scale);
+  c.min_clearance /= frame.scale;
   return c;
 }
 

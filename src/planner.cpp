@@ -8,6 +8,7 @@
 #include "auto_planner.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
+#include "map_frame.hpp"
 #include "scratch_memory.hpp"
 #include "validation.hpp"
 
@@ -187,13 +188,36 @@ std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParame
 
 namespace {
 
+// A result traced in `frame` (map_frame.hpp) in world units: the path, whose ends are
+// the world's start and goal exactly, the models and the normalisation.
+void to_world(PlanResult& result, const Problem& world, const detail::MapFrame& frame) {
+  if (frame.identity) return;
+  for (Vec2d& v : result.path) v = frame.to_world(v);
+  if (!result.path.empty()) result.path.front() = world.start;
+  if (result.reason == PlanReason::goal_reached) result.path.back() = world.goal;
+  for (ModelObstacle& m : result.model) {
+    m.center = frame.to_world(m.center);
+    m.radius /= frame.scale;
+    m.alpha /= frame.scale;
+    m.beta /= frame.scale;
+  }
+  for (BarrierLink& l : result.barrier) l.witness = frame.to_world(l.witness);
+  // normalised = ((world - offset) scale - n.offset) n.scale
+  Normalisation& n = result.normalisation;
+  n.offset = {frame.offset.x + n.offset.x / frame.scale, frame.offset.y + n.offset.y / frame.scale};
+  n.scale *= frame.scale;
+}
+
 // The exact check of the traced path, its length and clearance: success only
 // when the curve reached the goal and the path passes.
-void verify(const Problem& problem, bool reached_goal, PlanResult& result) {
+void verify(const Problem& problem, bool reached_goal, PlanResult& result,
+            const detail::MapFrame& frame) {
   if (result.path.empty()) return;
   const PathCheck check = check_path(problem, result.path);
   result.min_clearance = check.min_clearance;
-  result.length = path_length(result.path);
+  // In the frame the squares of a long path's segments cannot overflow.
+  result.length = frame.identity ? path_length(result.path)
+                                 : path_length(detail::to_frame(result.path, frame)) / frame.scale;
   if (!reached_goal) return;
   if (check.ok) {
     result.success = true;
@@ -217,7 +241,7 @@ namespace {
 // model_protrusion(); negative to compute it here).
 PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
                           const PlanOptions& options, std::vector<ModelObstacle> model,
-                          double protrusion) {
+                          double protrusion, const Problem& world, const detail::MapFrame& frame) {
   const auto t_begin = std::chrono::steady_clock::now();
   // The plan's working memory (scratch_memory.hpp); what it returns is std::vector.
   const detail::ScratchScope scratch;
@@ -233,7 +257,8 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
     // goal inside a model (but free of the obstacle) is no obstacle there.
     if (protrusion < 0) protrusion = model_protrusion(problem, result.model);
     plan_auto(problem, k, options, protrusion, result);
-    verify(problem, result.reason == PlanReason::goal_reached, result);
+    to_world(result, world, frame);
+    verify(world, result.reason == PlanReason::goal_reached, result, frame);
     result.stats.time_ms = elapsed_ms(t_begin);
     return result;
   }
@@ -335,7 +360,8 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
   if (!result.path.empty()) result.path.front() = problem.start;
   if (status == TrackStatus::success) result.path.back() = problem.goal;
 
-  verify(problem, status == TrackStatus::success, result);
+  to_world(result, world, frame);
+  verify(world, status == TrackStatus::success, result, frame);
   result.stats.time_ms = elapsed_ms(t_begin);
   return result;
 }
@@ -343,25 +369,54 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
 }  // namespace
 
 PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
-  validate(problem, k);
-  return plan_validated(problem, k, options, obstacle_models(problem, k), -1);
+  detail::validate_map(problem, k);
+  detail::validate_query_values(problem, detail::smallest_length(problem),
+                                detail::thinnest_obstacle(problem));
+  const detail::MapFrame frame = detail::frame_for(problem);
+  if (frame.identity) {
+    detail::validate_query(problem, k, nullptr);
+    return plan_validated(problem, k, options, obstacle_models(problem, k), -1, problem, frame);
+  }
+  const Problem framed = detail::to_frame(problem, frame);
+  detail::validate_query(framed, k, nullptr, 1 / frame.scale);
+  return plan_validated(framed, k, options, obstacle_models(framed, k), -1, problem, frame);
 }
 
 PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
     : world_(std::move(world)), parameters_(parameters) {
   detail::validate_map(world_, parameters_);
-  model_ = obstacle_models(world_, parameters_);
-  obstacles_ = prepare_obstacles(world_.obstacles);
+  map_box_ = detail::map_box(world_);
+  smallest_length_ = detail::smallest_length(world_);
+  thinnest_obstacle_ = detail::thinnest_obstacle(world_);
+  frame_ = detail::frame_for(map_box_);
+  framed_world_ = detail::to_frame(world_, frame_);
+  model_ = obstacle_models(framed_world_, parameters_);
+  world_model_ = frame_.identity ? model_ : obstacle_models(world_, parameters_);
+  obstacles_ = prepare_obstacles(framed_world_.obstacles);
   if (parameters_.mode == PlannerMode::automatic)
-    model_protrusion_ = model_protrusion(world_, model_);
+    model_protrusion_ = model_protrusion(framed_world_, model_);
 }
 
 PlanResult PreparedWorld::plan(Vec2d start, Vec2d goal, const PlanOptions& options) const {
   Problem query = world_;
   query.start = start;
   query.goal = goal;
-  detail::validate_query(query, parameters_, &obstacles_);
-  return plan_validated(query, parameters_, options, model_, model_protrusion_);
+  detail::validate_query_values(query, smallest_length_, thinnest_obstacle_);
+  detail::FrameBox box = map_box_;
+  box.include(start);
+  box.include(goal);
+  const detail::MapFrame frame = detail::frame_for(box);
+  // A query that reaches beyond the map's frame is planned as plan() plans it.
+  if (!(frame == frame_)) return homotopath::plan(query, parameters_, options);
+  if (frame.identity) {
+    detail::validate_query(query, parameters_, &obstacles_);
+    return plan_validated(query, parameters_, options, model_, model_protrusion_, query, frame);
+  }
+  Problem framed = framed_world_;
+  framed.start = frame.to_frame(start);
+  framed.goal = frame.to_frame(goal);
+  detail::validate_query(framed, parameters_, &obstacles_, 1 / frame.scale);
+  return plan_validated(framed, parameters_, options, model_, model_protrusion_, query, frame);
 }
 
 }  // namespace homotopath

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "homotopath/path_check.hpp"
+#include "map_frame.hpp"
 #include "validation.hpp"
 
 namespace homotopath {
@@ -52,7 +53,7 @@ auto obstacle_field(std::size_t i, const char* part) {
 // `obstacles`: the problem's, prepared (a rotated rectangle's sine and cosine), or
 // nullptr to prepare each one here.
 void check_point_free(const Problem& p, Vec2d q, const std::string& field,
-                      const std::vector<PreparedObstacle>* obstacles) {
+                      const std::vector<PreparedObstacle>* obstacles, double length_to_world) {
   if (p.bounds) {
     const Bounds& b = *p.bounds;
     if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y)
@@ -65,7 +66,7 @@ void check_point_free(const Problem& p, Vec2d q, const std::string& field,
     if (d < 0)
       throw InvalidInput(field, "lies inside obstacle " + std::to_string(i) +
                                     " inflated by the robot radius (clearance " +
-                                    std::to_string(d) + ")");
+                                    std::to_string(d * length_to_world) + ")");
   }
 }
 
@@ -73,7 +74,9 @@ void check_point_free(const Problem& p, Vec2d q, const std::string& field,
 
 void validate(const Problem& p, const PlannerParameters& k) {
   detail::validate_map(p, k);
-  detail::validate_query(p, k, nullptr);
+  detail::validate_query_values(p, detail::smallest_length(p), detail::thinnest_obstacle(p));
+  const detail::MapFrame frame = detail::frame_for(p);
+  detail::validate_query(detail::to_frame(p, frame), k, nullptr, 1 / frame.scale);
 }
 
 namespace detail {
@@ -99,10 +102,15 @@ void validate_map(const Problem& p, const PlannerParameters& k) {
     }
     if (o.repulsion) require_finite(*o.repulsion, obstacle_field(i, "repulsion"));
   }
+  require_supported_range(p);
   require_finite(k.m1, "planner.m1");
   require_finite(k.m2, "planner.m2");
   if (k.m1 == k.m2)
     throw InvalidInput("planner.m2", "must differ from m1 (the lines must cross only at the goal)");
+  // Auto mode's legs run from (0, 0) to (1, 1), where the line L1 of slope -m1
+  // through the goal meets the diagonal at lambda = (y + m1 x) / (1 + m1).
+  if (k.mode == PlannerMode::automatic && k.m1 == -1)
+    throw InvalidInput("planner.m1", "must not be -1 in auto mode (each leg divides by 1 + m1)");
   require_positive(k.r0, "planner.r0");
   require_finite(k.delta, "planner.delta");
   if (k.delta < 1)
@@ -124,15 +132,23 @@ void validate_map(const Problem& p, const PlannerParameters& k) {
   if (k.workspace_margin < 0) throw InvalidInput("planner.workspace_margin", "must be >= 0");
 }
 
-void validate_query(const Problem& p, const PlannerParameters& k,
-                    const std::vector<PreparedObstacle>* obstacles) {
+void validate_query_values(const Problem& p, double map_smallest_length,
+                           double map_thinnest_obstacle) {
   require_finite(p.start, "start");
   require_finite(p.goal, "goal");
   if (p.start.x == p.goal.x && p.start.y == p.goal.y)
     throw InvalidInput("goal", "equals the start");
-  check_point_free(p, p.start, "start", obstacles);
-  check_point_free(p, p.goal, "goal", obstacles);
-  // eq. 30 divides by b + m1 (a - x0) - y0: the start must not lie on L1.
+  require_supported_query(p, map_smallest_length, map_thinnest_obstacle);
+}
+
+void validate_query(const Problem& p, const PlannerParameters& k,
+                    const std::vector<PreparedObstacle>* obstacles, double length_to_world) {
+  check_point_free(p, p.start, "start", obstacles, length_to_world);
+  check_point_free(p, p.goal, "goal", obstacles, length_to_world);
+  // Paper mode only: eq. 30 divides by b + m1 (a - x0) - y0, so the start must not lie
+  // on L1. Auto mode traces every leg in its own frame, from (0, 0) to (1, 1), where
+  // the denominator is 2 whatever the query's direction.
+  if (k.mode != PlannerMode::paper) return;
   const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
   if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
                              (std::fabs(p.goal.x - p.start.x) + std::fabs(p.goal.y - p.start.y))))

@@ -13,10 +13,16 @@ namespace homotopath::detail {
 /// obstacles and parameters.
 void validate_map(const Problem& problem, const PlannerParameters& parameters);
 
-/// The start and goal: finite, distinct, free of the inflated obstacles and inside the
-/// bounds, and the start off the line L1 (eq. 30). `obstacles`: the problem's, prepared,
-/// or nullptr.
+/// The start and goal as given: finite, distinct, and within the supported range
+/// (map_frame.hpp; the map's smallest_length() and thinnest_obstacle()).
+void validate_query_values(const Problem& problem, double map_smallest_length,
+                           double map_thinnest_obstacle);
+
+/// The start and goal of a problem in its frame (map_frame.hpp): free of the inflated
+/// obstacles and inside the bounds, and in paper mode the start off the line L1
+/// (eq. 30). `obstacles`: the problem's, prepared, or nullptr. `length_to_world` turns
+/// the frame's lengths into the world's, for the messages.
 void validate_query(const Problem& problem, const PlannerParameters& parameters,
-                    const std::vector<PreparedObstacle>* obstacles);
+                    const std::vector<PreparedObstacle>* obstacles, double length_to_world = 1);
 
 }  // namespace homotopath::detail

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "homotopath/barrier.hpp"
+#include "homotopath/map_frame.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/problem.hpp"
 #include "homotopath/sphere_tracker.hpp"
@@ -82,7 +84,10 @@ struct PlanResult {
   Normalisation normalisation;
   std::vector<ModelObstacle> model;
   std::vector<PlanAttempt> attempts;  ///< auto mode: every leg traced and why each ended
-  long legs = 1;                      ///< homotopy curves joined into the path
+  /// With no_path_exists: the obstacles and sides of the bounds that wall the start off
+  /// from the goal (barrier.hpp), in world units.
+  Barrier barrier;
+  long legs = 1;  ///< homotopy curves joined into the path
 };
 
 struct PlanOptions {
@@ -127,12 +132,18 @@ class PreparedWorld {
   const Problem& world() const { return world_; }
   const PlannerParameters& parameters() const { return parameters_; }
   /// The obstacle models every plan uses (PlanResult::model).
-  const std::vector<ModelObstacle>& model() const { return model_; }
+  const std::vector<ModelObstacle>& model() const { return world_model_; }
 
  private:
   Problem world_;
   PlannerParameters parameters_;
+  // The map in the frame every plan computes in (src/map_frame.hpp), and its models.
+  detail::FrameBox map_box_;
+  double smallest_length_ = 0, thinnest_obstacle_ = 0;
+  detail::MapFrame frame_;
+  Problem framed_world_;
   std::vector<ModelObstacle> model_;
+  std::vector<ModelObstacle> world_model_;
   std::vector<PreparedObstacle> obstacles_;
   double model_protrusion_ = 0;  // auto mode's route floor (auto_planner.hpp)
 };

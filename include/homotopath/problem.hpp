@@ -119,7 +119,8 @@ class InvalidInput : public std::invalid_argument {
 /// Throws InvalidInput for a problem or parameters the planner cannot accept:
 /// non-finite numbers, radius or size <= 0, start == goal, start or goal inside an
 /// inflated obstacle or outside the bounds, bounds with min >= max, m1 == m2,
-/// r0 <= 0, max_newton < 1, and the other parameter ranges.
+/// r0 <= 0, max_newton < 1, the other parameter ranges, and in paper mode a start on
+/// the line L1 through the goal (eq. 30).
 void validate(const Problem& problem, const PlannerParameters& parameters);
 
 const char* to_string(ObstacleShape shape);

@@ -1,0 +1,378 @@
+#include "homotopath/barrier.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <unordered_map>
+
+namespace homotopath {
+
+const char* to_string(BoundsSide side) {
+  switch (side) {
+    case BoundsSide::none: return "none";
+    case BoundsSide::left: return "left";
+    case BoundsSide::bottom: return "bottom";
+    case BoundsSide::right: return "right";
+    case BoundsSide::top: return "top";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// An inflated obstacle as a core (a point, or a rectangle's four corners
+// counter-clockwise) grown by `grow`: a circle is its centre grown by radius + robot
+// radius, a rectangle its rectangle grown by the robot radius.
+struct Shape {
+  bool point = true;
+  Vec2d center{};
+  std::array<Vec2d, 4> corner{};
+  double grow = 0;
+  Vec2d lo{}, hi{};  // bounding box of the inflated shape
+};
+
+Shape shape_of(const Obstacle& o, double robot_radius) {
+  Shape s;
+  s.center = o.center;
+  if (o.shape == ObstacleShape::circle) {
+    s.grow = o.radius + robot_radius;
+    s.lo = {o.center.x - s.grow, o.center.y - s.grow};
+    s.hi = {o.center.x + s.grow, o.center.y + s.grow};
+    return s;
+  }
+  s.point = false;
+  s.grow = robot_radius;
+  const double psi = o.angle_deg * kPi / 180, c = std::cos(psi), n = std::sin(psi);
+  const double hw = o.size.x / 2, hh = o.size.y / 2;
+  const double u[4] = {hw, -hw, -hw, hw}, v[4] = {-hh, -hh, hh, hh};
+  // (hw, -hh), (hw, hh), (-hw, hh), (-hw, -hh) counter-clockwise
+  const double uu[4] = {u[0], u[3], u[1], u[2]}, vv[4] = {v[0], v[3], v[2], v[1]};
+  s.lo = s.hi = o.center;
+  for (int k = 0; k < 4; ++k) {
+    s.corner[k] = {o.center.x + c * uu[k] - n * vv[k], o.center.y + n * uu[k] + c * vv[k]};
+    s.lo = {std::min(s.lo.x, s.corner[k].x), std::min(s.lo.y, s.corner[k].y)};
+    s.hi = {std::max(s.hi.x, s.corner[k].x), std::max(s.hi.y, s.corner[k].y)};
+  }
+  s.lo = {s.lo.x - s.grow, s.lo.y - s.grow};
+  s.hi = {s.hi.x + s.grow, s.hi.y + s.grow};
+  return s;
+}
+
+double orient(Vec2d a, Vec2d b, Vec2d p) {
+  return cross(b - a, p - a);
+}
+
+Vec2d closest_on_segment(Vec2d p, Vec2d a, Vec2d b) {
+  const Vec2d ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return a + ab * t;
+}
+
+bool inside_quad(const std::array<Vec2d, 4>& q, Vec2d p) {
+  for (int k = 0; k < 4; ++k)
+    if (orient(q[k], q[(k + 1) % 4], p) < 0) return false;
+  return true;
+}
+
+// The closest point of a shape's core to p.
+Vec2d closest_in_core(const Shape& s, Vec2d p) {
+  if (s.point) return s.center;
+  if (inside_quad(s.corner, p)) return p;
+  Vec2d best = s.corner[0];
+  double best_d = norm(p - best);
+  for (int k = 0; k < 4; ++k) {
+    const Vec2d q = closest_on_segment(p, s.corner[k], s.corner[(k + 1) % 4]);
+    const double d = norm(p - q);
+    if (d < best_d) {
+      best_d = d;
+      best = q;
+    }
+  }
+  return best;
+}
+
+// The convex polygon common to two cores' rectangles (Sutherland-Hodgman).
+std::vector<Vec2d> clip(const std::array<Vec2d, 4>& a, const std::array<Vec2d, 4>& b) {
+  std::vector<Vec2d> poly(a.begin(), a.end());
+  for (int k = 0; k < 4 && !poly.empty(); ++k) {
+    const Vec2d e0 = b[k], e1 = b[(k + 1) % 4];
+    std::vector<Vec2d> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec2d p = poly[i], q = poly[(i + 1) % poly.size()];
+      const double dp = orient(e0, e1, p), dq = orient(e0, e1, q);
+      if (dp >= 0) out.push_back(p);
+      if ((dp >= 0) != (dq >= 0)) out.push_back(p + (q - p) * (dp / (dp - dq)));
+    }
+    poly = std::move(out);
+  }
+  return poly;
+}
+
+// The closest points of two cores (a in s, b in t); `overlap` when the cores share a
+// point, and then a and b are one such point.
+void closest_cores(const Shape& s, const Shape& t, Vec2d& a, Vec2d& b) {
+  if (s.point && t.point) {
+    a = s.center;
+    b = t.center;
+  } else if (s.point) {
+    a = s.center;
+    b = closest_in_core(t, a);
+  } else if (t.point) {
+    b = t.center;
+    a = closest_in_core(s, b);
+  } else {
+    const std::vector<Vec2d> common = clip(s.corner, t.corner);
+    if (!common.empty()) {
+      Vec2d m{0, 0};
+      for (const Vec2d& p : common) m = m + p;
+      a = b = m * (1.0 / static_cast<double>(common.size()));
+      return;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      const Vec2d qa = closest_in_core(t, s.corner[k]);
+      if (norm(qa - s.corner[k]) < best) {
+        best = norm(qa - s.corner[k]);
+        a = s.corner[k];
+        b = qa;
+      }
+      const Vec2d qb = closest_in_core(s, t.corner[k]);
+      if (norm(qb - t.corner[k]) < best) {
+        best = norm(qb - t.corner[k]);
+        a = qb;
+        b = t.corner[k];
+      }
+    }
+  }
+}
+
+// A point strictly inside both inflated shapes, or false when they do not overlap.
+bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
+  Vec2d a, b;
+  closest_cores(s, t, a, b);
+  const double d = norm(b - a);
+  if (!(d < s.grow + t.grow) && !(d == 0 && s.grow + t.grow == 0)) return false;
+  if (s.grow > 0 && t.grow > 0) {
+    // Within grow of each core, strictly: d s.grow / (s.grow + t.grow) < s.grow.
+    w = a + (b - a) * (s.grow / (s.grow + t.grow));
+    return true;
+  }
+  if (s.grow == 0 && t.grow == 0) {
+    // Two bare rectangles: the common polygon must have an interior; its vertices'
+    // mean lies in it.
+    const std::vector<Vec2d> common = clip(s.corner, t.corner);
+    double area = 0;
+    for (std::size_t i = 0; i < common.size(); ++i)
+      area += cross(common[i], common[(i + 1) % common.size()]);
+    if (!(area > 0)) return false;
+    Vec2d m{0, 0};
+    for (const Vec2d& p : common) m = m + p;
+    w = m * (1.0 / static_cast<double>(common.size()));
+    return inside_quad(s.corner, w) && inside_quad(t.corner, w);
+  }
+  // One bare rectangle (grow 0) and a grown core: from the rectangle's closest point
+  // towards its centre, staying within the other's grow.
+  const bool s_bare = s.grow == 0;
+  const Shape& bare = s_bare ? s : t;
+  const Vec2d on_bare = s_bare ? a : b;
+  const double room = (s_bare ? t.grow : s.grow) - d;
+  const double to_center = norm(bare.center - on_bare);
+  const double step = to_center > 0 ? std::min(0.5, 0.5 * room / to_center) : 0;
+  w = on_bare + (bare.center - on_bare) * step;
+  return true;
+}
+
+// A point strictly inside the shape and strictly beyond the side of the bounds.
+bool side_witness(const Shape& s, const Bounds& bounds, BoundsSide side, Vec2d& w) {
+  // The shape's extreme point towards the side, and how far beyond the side it is.
+  Vec2d dir;
+  double limit;
+  switch (side) {
+    case BoundsSide::left: dir = {-1, 0}, limit = -bounds.min.x; break;
+    case BoundsSide::bottom: dir = {0, -1}, limit = -bounds.min.y; break;
+    case BoundsSide::right: dir = {1, 0}, limit = bounds.max.x; break;
+    default: dir = {0, 1}, limit = bounds.max.y; break;
+  }
+  Vec2d extreme = s.center;
+  if (!s.point)
+    for (const Vec2d& c : s.corner)
+      if (dot(c, dir) > dot(extreme, dir)) extreme = c;
+  extreme = extreme + dir * s.grow;
+  const double beyond = dot(extreme, dir) - limit;
+  if (!(beyond > 0)) return false;
+  const double center_beyond = dot(s.center, dir) - limit;
+  if (center_beyond > 0) {
+    w = s.center;
+    return true;
+  }
+  // Half way from the extreme point to the side, towards the centre: inside, beyond.
+  const double t = 0.5 * beyond / (beyond - center_beyond);
+  w = extreme + (s.center - extreme) * t;
+  return dot(w, dir) > limit;
+}
+
+// Whether the piece [p, q] crosses the segment [s, g]: p and q on different sides of
+// the line (a point on the line counts as the left side, the same for every piece, so
+// that a closed curve's count is its crossing number's parity).
+int crossings(Vec2d p, Vec2d q, Vec2d s, Vec2d g) {
+  const bool lp = orient(s, g, p) >= 0, lq = orient(s, g, q) >= 0;
+  if (lp == lq) return 0;
+  const Vec2d d = q - p, e = g - s;
+  const double den = cross(e, d);
+  if (den == 0) return 0;
+  const double u = cross(p - s, d) / den;  // along s -> g
+  return u >= 0 && u <= 1 ? 1 : 0;
+}
+
+struct Edge {
+  int to;
+  int parity;
+  Vec2d witness;
+};
+
+}  // namespace
+
+Barrier find_barrier(const Problem& problem) {
+  const std::size_t n = problem.obstacles.size();
+  std::vector<Shape> shapes;
+  shapes.reserve(n);
+  for (const Obstacle& o : problem.obstacles) shapes.push_back(shape_of(o, problem.robot_radius));
+  // Nodes: the obstacles, then the four sides of the bounds.
+  const int sides = problem.bounds ? 4 : 0;
+  const int nodes = static_cast<int>(n) + sides;
+  std::vector<std::vector<Edge>> adjacent(static_cast<std::size_t>(nodes));
+  const Vec2d s = problem.start, g = problem.goal;
+  const auto add_edge = [&](int u, int v, int parity, Vec2d w) {
+    adjacent[static_cast<std::size_t>(u)].push_back({v, parity, w});
+    adjacent[static_cast<std::size_t>(v)].push_back({u, parity, w});
+  };
+
+  // Candidate pairs from a uniform grid of the shapes' boxes.
+  if (n > 1) {
+    Vec2d lo = shapes[0].lo, hi = shapes[0].hi;
+    double mean = 0;
+    for (const Shape& sh : shapes) {
+      lo = {std::min(lo.x, sh.lo.x), std::min(lo.y, sh.lo.y)};
+      hi = {std::max(hi.x, sh.hi.x), std::max(hi.y, sh.hi.y)};
+      mean += std::max(sh.hi.x - sh.lo.x, sh.hi.y - sh.lo.y);
+    }
+    mean /= static_cast<double>(n);
+    const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+    // Cells of about twice the mean box, at most 2048 a side.
+    const double cell = std::max({2 * mean, extent / 2048, 1e-300});
+    const auto index = [&](double v, double origin) {
+      return static_cast<std::int64_t>(std::floor((v - origin) / cell));
+    };
+    std::unordered_map<std::int64_t, std::vector<int>> grid;
+    const std::int64_t columns = index(hi.x, lo.x) + 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Shape& sh = shapes[i];
+      for (std::int64_t cy = index(sh.lo.y, lo.y); cy <= index(sh.hi.y, lo.y); ++cy)
+        for (std::int64_t cx = index(sh.lo.x, lo.x); cx <= index(sh.hi.x, lo.x); ++cx)
+          grid[cy * columns + cx].push_back(static_cast<int>(i));
+    }
+    for (const auto& [key, members] : grid) {
+      const std::int64_t cx = key % columns, cy = key / columns;
+      for (std::size_t x = 0; x < members.size(); ++x)
+        for (std::size_t y = x + 1; y < members.size(); ++y) {
+          const Shape &a = shapes[static_cast<std::size_t>(members[x])],
+                      &b = shapes[static_cast<std::size_t>(members[y])];
+          if (a.lo.x > b.hi.x || b.lo.x > a.hi.x || a.lo.y > b.hi.y || b.lo.y > a.hi.y) continue;
+          // Each pair once: in the cell of its boxes' common lower corner.
+          if (index(std::max(a.lo.x, b.lo.x), lo.x) != cx ||
+              index(std::max(a.lo.y, b.lo.y), lo.y) != cy)
+            continue;
+          Vec2d w;
+          if (!overlap_witness(a, b, w)) continue;
+          add_edge(members[x], members[y],
+                   (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2, w);
+        }
+    }
+  }
+  if (problem.bounds) {
+    const Bounds& b = *problem.bounds;
+    const BoundsSide order[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
+                                 BoundsSide::top};
+    // Adjacent sides meet round the corner, outside the bounds: no crossing.
+    const Vec2d corners[4] = {b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}};
+    for (int k = 0; k < 4; ++k)
+      add_edge(static_cast<int>(n) + k, static_cast<int>(n) + (k + 1) % 4, 0, corners[k]);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 4; ++k) {
+        Vec2d w;
+        if (side_witness(shapes[i], b, order[k], w))
+          add_edge(static_cast<int>(i), static_cast<int>(n) + k,
+                   crossings(shapes[i].center, w, s, g), w);
+      }
+  }
+
+  // A spanning forest with each node's parity from its root; an edge that closes an
+  // odd cycle is a barrier: the two tree paths to their common ancestor and the edge.
+  std::vector<int> parity(static_cast<std::size_t>(nodes), -1), parent(parity.size(), -1),
+      depth(parity.size(), 0);
+  std::vector<Vec2d> parent_witness(parity.size());
+  for (int root = 0; root < nodes; ++root) {
+    if (parity[static_cast<std::size_t>(root)] >= 0) continue;
+    parity[static_cast<std::size_t>(root)] = 0;
+    std::deque<int> queue{root};
+    while (!queue.empty()) {
+      const int u = queue.front();
+      queue.pop_front();
+      for (const Edge& e : adjacent[static_cast<std::size_t>(u)]) {
+        const std::size_t v = static_cast<std::size_t>(e.to);
+        const int pv = parity[static_cast<std::size_t>(u)] ^ e.parity;
+        if (parity[v] < 0) {
+          parity[v] = pv;
+          parent[v] = u;
+          parent_witness[v] = e.witness;
+          depth[v] = depth[static_cast<std::size_t>(u)] + 1;
+          queue.push_back(e.to);
+          continue;
+        }
+        if (parity[v] == pv) continue;
+        // Odd: u .. ancestor .. v, then the edge (v, u).
+        std::vector<int> from_u{u}, from_v{e.to};
+        std::vector<Vec2d> up_u, up_v;
+        int a = u, b = e.to;
+        while (a != b) {
+          if (depth[static_cast<std::size_t>(a)] >= depth[static_cast<std::size_t>(b)]) {
+            up_u.push_back(parent_witness[static_cast<std::size_t>(a)]);
+            a = parent[static_cast<std::size_t>(a)];
+            from_u.push_back(a);
+          } else {
+            up_v.push_back(parent_witness[static_cast<std::size_t>(b)]);
+            b = parent[static_cast<std::size_t>(b)];
+            from_v.push_back(b);
+          }
+        }
+        // Cycle: u -> ... -> ancestor -> ... -> v -> u; witness i joins links i, i+1.
+        Barrier barrier;
+        const auto link = [&](int node, Vec2d w) {
+          BarrierLink l;
+          if (node < static_cast<int>(n)) {
+            l.obstacle = node;
+          } else {
+            const BoundsSide order[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
+                                         BoundsSide::top};
+            l.side = order[node - static_cast<int>(n)];
+          }
+          l.witness = w;
+          barrier.push_back(l);
+        };
+        for (std::size_t i = 0; i + 1 < from_u.size(); ++i) link(from_u[i], up_u[i]);
+        // The ancestor, then down to v: from_v reversed.
+        for (std::size_t i = from_v.size(); i-- > 1;) link(from_v[i], up_v[i - 1]);
+        link(e.to, e.witness);
+        return barrier;
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace homotopath
