@@ -146,8 +146,8 @@ void validate_query(const Problem& p, const PlannerParameters& k,
   check_point_free(p, p.start, "start", obstacles, length_to_world);
   check_point_free(p, p.goal, "goal", obstacles, length_to_world);
   // Paper mode only: eq. 30 divides by b + m1 (a - x0) - y0, so the start must not lie
-  // on L1. Auto mode traces every leg in its own frame, from (0, 0) to (1, 1), where
-  // the denominator is 2 whatever the query's direction.
+  // on L1. Auto mode traces every leg in its own frame, from (0, 0) to (1, 1), where the
+  // denominator is 1 + m1 whatever the query's direction (validate_map refuses -1).
   if (k.mode != PlannerMode::paper) return;
   const double den = p.goal.y + k.m1 * (p.goal.x - p.start.x) - p.start.y;
   if (!(std::fabs(den) > 1e-12 * (1 + std::fabs(k.m1)) *
