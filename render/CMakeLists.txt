@@ -1,4 +1,10 @@
-# Pictures need cairo; without it the CLI builds without --png/--svg.
+# Pictures need cairo; without it (or with HOMOTOPATH_WITH_CAIRO=OFF) the CLI builds
+# without --png/--svg.
+option(HOMOTOPATH_WITH_CAIRO "Build pictures with cairo when it is found" ON)
+if(NOT HOMOTOPATH_WITH_CAIRO)
+  message(STATUS "homotopath: HOMOTOPATH_WITH_CAIRO=OFF, pictures disabled")
+  return()
+endif()
 find_package(PkgConfig)
 if(PKG_CONFIG_FOUND)
   pkg_check_modules(CAIRO IMPORTED_TARGET cairo)

@@ -4,7 +4,9 @@
 #   1. unit, CLI and shipped-map tests, and the find_package consumer (Release);
 #   2. the same unit tests under AddressSanitizer and UndefinedBehaviorSanitizer;
 #   3. a short libFuzzer run on the map parser (clang);
-#   4. a smoke run of the benchmarks and a clang-format check.
+#   4. the CLI and unit tests of a build without cairo;
+#   5. a smoke run of every benchmark (success counters checked) and a clang-format check.
+# It fails when the OMPL or firmware tests did not run (scripts/check-required-tests.py).
 # Options: --long-fuzz SECONDS  fuzz for longer than the default 20 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +29,16 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON -DHOMOTOPA
 cmake --build build -j"$jobs"
 mkdir -p out
 build/bin/homotopath plan maps/indoor-room.json -o out/indoor-room.result.json --png out/indoor-room.png
-(cd build && ctest --output-on-failure -j"$jobs")
+(cd build && ctest --output-on-failure -j"$jobs" --output-junit ctest-junit.xml)
+# The OMPL and firmware tests must have run: a missing dependency fails CI, not a skip.
+scripts/check-required-tests.py build/ctest-junit.xml ompl embedded
+
+echo "== build without cairo (no pictures), CLI and unit tests"
+cmake -S . -B build-nocairo -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON \
+  -DHOMOTOPATH_WITH_CAIRO=OFF -DHOMOTOPATH_BUILD_BENCH=OFF -DHOMOTOPATH_BUILD_EMBEDDED_TESTS=OFF \
+  -DHOMOTOPATH_BUILD_EXAMPLES=OFF
+cmake --build build-nocairo -j"$jobs" --target homotopath_cli homotopath_tests
+(cd build-nocairo && ctest --output-on-failure -j"$jobs" -R '^Cli\.')
 
 echo "== sanitizers (address, undefined)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMOTOPATH_WERROR=ON \
@@ -44,8 +55,8 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
 cmake --build build-fuzz -j"$jobs" --target fuzz_map_parser
 (cd build-fuzz && ctest --output-on-failure -L fuzz)
 
-echo "== benchmark smoke run"
-build/bin/homotopath_bench --benchmark_min_time=0.01 --benchmark_filter='WorkedExample' >/dev/null
+echo "== benchmark smoke run (every benchmark, minimal time, success counters checked)"
+scripts/check-bench-smoke.py build/bin/homotopath_bench
 
 echo "== clang-format"
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
