@@ -343,6 +343,200 @@ TEST(OmplAdapter, SamplingPlannersSeeTheSameExactWorld) {
   EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
 }
 
+// ---- the SpaceInformation is the world ---------------------------------------------
+
+// An OMPL user's own world, known only to their validity checker: a disc of radius 0.2
+// at (0.5, 0.5) in the unit square (OMPL's default, sampling motion validator).
+class DiscChecker : public ob::StateValidityChecker {
+ public:
+  explicit DiscChecker(const ob::SpaceInformationPtr& si) : ob::StateValidityChecker(si) {}
+  bool isValid(const ob::State* state) const override {
+    const Vec2d p = homotopath::ompl::to_point(state);
+    return si_->satisfiesBounds(state) && std::hypot(p.x - 0.5, p.y - 0.5) > 0.2;
+  }
+};
+
+// A SimpleSetup over the unit square with the user's DiscChecker, from (0.1, 0.1) to
+// (0.9, 0.9): the straight line crosses the disc.
+std::shared_ptr<og::SimpleSetup> user_disc_setup() {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 1.0);
+  auto ss = std::make_shared<og::SimpleSetup>(space);
+  ss->setStateValidityChecker(std::make_shared<DiscChecker>(ss->getSpaceInformation()));
+  ob::ScopedState<> start(space), goal(space);
+  start[0] = start[1] = 0.1;
+  goal[0] = goal[1] = 0.9;
+  ss->setStartAndGoalStates(start, goal);
+  return ss;
+}
+
+// The world the user hands the planner: the bounds only, their obstacles being in the
+// checker.
+Problem bounds_only_world() {
+  Problem p;
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  return p;
+}
+
+TEST(OmplAdapter, EhppmNeverReportsAPathTheUsersCheckerRejects) {
+  auto ss = user_disc_setup();
+  auto planner =
+      std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), bounds_only_world());
+  ss->setPlanner(planner);
+  const ob::PlannerStatus status = ss->solve(1.0);
+  EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NE(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+  EXPECT_FALSE(ss->getProblemDefinition()->hasSolution());
+  EXPECT_FALSE(planner->last_result().success);
+}
+
+TEST(OmplAdapter, Bug2NeverReportsAPathTheUsersCheckerRejects) {
+  auto ss = user_disc_setup();
+  auto planner = std::make_shared<homotopath::ompl::Bug2Planner>(ss->getSpaceInformation(),
+                                                                 bounds_only_world());
+  ss->setPlanner(planner);
+  const ob::PlannerStatus status = ss->solve(1.0);
+  EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NE(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+  EXPECT_FALSE(ss->getProblemDefinition()->hasSolution());
+  EXPECT_FALSE(planner->last_result().success);
+}
+
+// What the planners say of the rejected path: the state or segment, the reason.
+TEST(OmplAdapter, PlannersNameWhereTheSpaceInformationRejectedThePath) {
+  auto ss = user_disc_setup();
+  auto ehppm =
+      std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), bounds_only_world());
+  ss->setPlanner(ehppm);
+  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::ABORT);
+  const homotopath::ompl::SpaceInformationCheck& c = ehppm->last_check();
+  EXPECT_FALSE(c.valid);
+  EXPECT_TRUE(c.state >= 0 || c.segment >= 0);
+  EXPECT_FALSE(c.message.empty());
+  EXPECT_EQ(ehppm->last_result().reason, PlanReason::collision);
+  EXPECT_NE(ehppm->last_result().detail.find(c.message), std::string::npos);
+  EXPECT_GE(ehppm->last_result().path.size(), 2u);  // the rejected path, for inspection
+  ob::PlannerData data(ss->getSpaceInformation());
+  ehppm->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), 0u);
+
+  auto bug = std::make_shared<homotopath::ompl::Bug2Planner>(ss->getSpaceInformation(),
+                                                             bounds_only_world());
+  ss->setPlanner(bug);
+  ss->getProblemDefinition()->clearSolutionPaths();
+  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(bug->last_result().status, Bug2Status::check_failed);
+  // Bug2 in free space goes straight: the one segment crosses the disc.
+  EXPECT_EQ(bug->last_check().segment, 0);
+  EXPECT_EQ(bug->last_check().state, -1);
+}
+
+// Given the world that the user's checker knows, both planners find a path that the
+// SpaceInformation accepts.
+TEST(OmplAdapter, PlannersSolveTheUsersWorldWhenGivenItsObstacles) {
+  Problem world = bounds_only_world();
+  world.obstacles = {Obstacle::circle({0.5, 0.5}, 0.2)};
+  auto ss = user_disc_setup();
+  ss->setPlanner(std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), world));
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(ss->getSolutionPath().check());
+  ss->clear();
+  ss->setPlanner(std::make_shared<homotopath::ompl::Bug2Planner>(ss->getSpaceInformation(), world));
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(ss->getSolutionPath().check());
+}
+
+TEST(OmplAdapter, CheckWithSpaceInformationNamesTheFirstFailure) {
+  auto ss = user_disc_setup();
+  ss->setup();
+  const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
+  const auto path_of = [&si](std::initializer_list<Vec2d> points) {
+    og::PathGeometric path(si);
+    ob::ScopedState<> s(si);
+    for (const Vec2d& p : points) {
+      s[0] = p.x;
+      s[1] = p.y;
+      path.append(s.get());
+    }
+    return path;
+  };
+  using homotopath::ompl::check_with_space_information;
+  const auto around =
+      check_with_space_information(si, path_of({{0.1, 0.1}, {0.9, 0.1}, {0.9, 0.9}}));
+  EXPECT_TRUE(around.valid) << around.message;
+  EXPECT_EQ(around.state, -1);
+  EXPECT_EQ(around.segment, -1);
+  const auto inside =
+      check_with_space_information(si, path_of({{0.1, 0.1}, {0.5, 0.5}, {0.9, 0.9}}));
+  EXPECT_FALSE(inside.valid);
+  EXPECT_EQ(inside.state, 1);
+  EXPECT_EQ(inside.segment, -1);
+  EXPECT_NE(inside.message.find("state 1"), std::string::npos) << inside.message;
+  const auto across =
+      check_with_space_information(si, path_of({{0.1, 0.1}, {0.1, 0.9}, {0.9, 0.1}}));
+  EXPECT_FALSE(across.valid);
+  EXPECT_EQ(across.state, -1);
+  EXPECT_EQ(across.segment, 1);
+  EXPECT_NE(across.message.find("segment 1"), std::string::npos) << across.message;
+  const auto outside = check_with_space_information(si, path_of({{0.1, 0.1}, {1.5, 0.1}}));
+  EXPECT_FALSE(outside.valid);
+  EXPECT_EQ(outside.state, 1);
+  EXPECT_NE(outside.message.find("bounds"), std::string::npos) << outside.message;
+  EXPECT_FALSE(check_with_space_information(si, og::PathGeometric(si)).valid);
+}
+
+// Without obstacles of its own, a planner takes the world of the adapter's own checker;
+// without bounds, the state space's.
+TEST(OmplAdapter, PlannersTakeTheWorldFromTheExactValidityChecker) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-1"));
+  auto ss = homotopath::ompl::make_simple_setup(map.problem);
+  auto ehppm = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation());
+  ss->setPlanner(ehppm);
+  ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << ehppm->last_result().detail;
+  EXPECT_EQ(ehppm->world().obstacles.size(), map.problem.obstacles.size());
+  EXPECT_EQ(ehppm->world().robot_radius, map.problem.robot_radius);
+  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+  EXPECT_TRUE(ss->getSolutionPath().check());
+
+  ss->clear();
+  auto bug = std::make_shared<homotopath::ompl::Bug2Planner>(ss->getSpaceInformation());
+  ss->setPlanner(bug);
+  ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << bug->last_result().detail;
+  EXPECT_EQ(bug->world().obstacles.size(), map.problem.obstacles.size());
+  EXPECT_TRUE(ss->getSolutionPath().check());
+
+  // A new checker brings its world to the next solve. With the old world's motion
+  // validator left in place, the path through the walls that only the new world lacks
+  // is rejected; with the new world's, it is the solution.
+  Problem one = map.problem;
+  one.obstacles.resize(1);
+  const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
+  ss->setStateValidityChecker(std::make_shared<homotopath::ompl::ExactValidityChecker>(si, one));
+  ss->setPlanner(ehppm);
+  ss->clear();
+  EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(ehppm->world().obstacles.size(), 1u);
+  EXPECT_GE(ehppm->last_check().segment, 0);
+  si->setMotionValidator(std::make_shared<homotopath::ompl::ExactMotionValidator>(si, one));
+  ss->clear();
+  ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << ehppm->last_result().detail;
+  EXPECT_TRUE(ss->getSolutionPath().check());
+
+  // A world without bounds gets the state space's.
+  Problem unbounded;
+  unbounded.obstacles = {Obstacle::circle({0.5, 0.5}, 0.2)};
+  auto user = user_disc_setup();
+  auto planner = std::make_shared<homotopath::ompl::EHPPM>(user->getSpaceInformation(), unbounded);
+  user->setPlanner(planner);
+  user->setup();
+  ASSERT_TRUE(planner->world().bounds.has_value());
+  EXPECT_EQ(planner->world().bounds->min.x, 0);
+  EXPECT_EQ(planner->world().bounds->min.y, 0);
+  EXPECT_EQ(planner->world().bounds->max.x, 1);
+  EXPECT_EQ(planner->world().bounds->max.y, 1);
+  EXPECT_EQ(planner->world().obstacles.size(), 1u);
+}
+
 #endif  // HOMOTOPATH_HAVE_OMPL
 
 }  // namespace

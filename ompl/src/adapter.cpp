@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -17,6 +18,9 @@
 namespace {
 void log_inform(const std::string& text) {
   OMPL_INFORM("%s", text.c_str());
+}
+void log_warn(const std::string& text) {
+  OMPL_WARN("%s", text.c_str());
 }
 void log_error(const std::string& text) {
   OMPL_ERROR("%s", text.c_str());
@@ -78,15 +82,14 @@ ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
   return found ? ob::PlannerStatus::UNKNOWN : ob::PlannerStatus::INVALID_GOAL;
 }
 
-// The solution path, in `kept` (the planner's last one when nothing else holds it any
-// more: OMPL's harness clears the problem's solutions before every run). Its states are
-// reused and only the missing ones allocated (two allocations each, and on a new
-// thread's fragmented malloc arena, after other planners' trees, storing 73 new states
-// took 32 us against 4 on a fresh heap: docs/auto-mode.md, "Ninth pass").
+// The planned path as OMPL states, in `kept` (the planner's last one when nothing else
+// holds it any more: OMPL's harness clears the problem's solutions before every run). Its
+// states are reused and only the missing ones allocated (two allocations each, and on a
+// new thread's fragmented malloc arena, after other planners' trees, storing 73 new
+// states took 32 us against 4 on a fresh heap: docs/auto-mode.md, "Ninth pass").
 // A path that a caller still holds is left alone and a new one made.
-void store_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
-                    const std::string& name, const std::vector<Vec2d>& polyline,
-                    std::shared_ptr<og::PathGeometric>& kept) {
+void fill_path(const ob::SpaceInformationPtr& si, const std::vector<Vec2d>& polyline,
+               std::shared_ptr<og::PathGeometric>& kept) {
   if (!kept || kept.use_count() > 1) kept = std::make_shared<og::PathGeometric>(si);
   std::vector<ob::State*>& states = kept->getStates();
   while (states.size() > polyline.size()) {
@@ -96,7 +99,40 @@ void store_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
   states.reserve(polyline.size());
   while (states.size() < polyline.size()) states.push_back(si->allocState());
   for (std::size_t i = 0; i < polyline.size(); ++i) set_point(states[i], polyline[i]);
+}
+
+// The planned path as the problem's solution when the SpaceInformation accepts it:
+// the planners plan in a Problem, which may not be the world the user's checker knows.
+bool offer_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                    const std::string& name, const std::vector<Vec2d>& polyline,
+                    std::shared_ptr<og::PathGeometric>& kept, SpaceInformationCheck& check) {
+  fill_path(si, polyline, kept);
+  check = check_with_space_information(si, *kept);
+  if (!check.valid) {
+    log_error(name + ": the SpaceInformation rejects the path planned in the given world (" +
+              check.message + "); not reported as a solution");
+    return false;
+  }
   pdef->addSolutionPath(kept, false, 0.0, name);
+  return true;
+}
+
+std::string point_text(Vec2d p) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.9g, %.9g)", p.x, p.y);
+  return text;
+}
+
+// The warning of a plan in free space that the user's own checker will judge.
+void warn_if_free_space(const std::string& name, const Problem& world,
+                        const ob::StateValidityChecker* checker) {
+  if (!world.obstacles.empty() || dynamic_cast<const ExactValidityChecker*>(checker) ||
+      dynamic_cast<const ob::AllValidStateValidityChecker*>(checker))
+    return;
+  log_warn(name +
+           ": no obstacles given and the validity checker is not homotopath's "
+           "ExactValidityChecker: planning in free space, and a path the checker rejects is "
+           "not reported as a solution. Give the planner the obstacles as a Problem.");
 }
 
 // getPlannerData()'s vertices: the planner's own copies of the path's states (OMPL may
@@ -163,6 +199,59 @@ std::vector<Vec2d> to_polyline(const og::PathGeometric& path) {
   out.reserve(path.getStateCount());
   for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(to_point(path.getState(i)));
   return out;
+}
+
+SpaceInformationCheck check_with_space_information(const ob::SpaceInformationPtr& si,
+                                                   const og::PathGeometric& path) {
+  SpaceInformationCheck c;
+  const std::size_t n = path.getStateCount();
+  if (n == 0) {
+    c.message = "the path has no states";
+    return c;
+  }
+  // State i, then the segment that ends there: the first failure along the path.
+  for (std::size_t i = 0; i < n; ++i) {
+    const ob::State* s = path.getState(i);
+    const bool inside = si->satisfiesBounds(s);
+    if (!inside || !si->isValid(s)) {
+      c.state = static_cast<long>(i);
+      c.message =
+          "state " + std::to_string(i) + " " + point_text(to_point(s)) +
+          (inside ? " is invalid (validity checker)" : " is outside the state space's bounds");
+      return c;
+    }
+    if (i > 0 && !si->checkMotion(path.getState(i - 1), s)) {
+      c.segment = static_cast<long>(i - 1);
+      c.message = "segment " + std::to_string(i - 1) + " from " +
+                  point_text(to_point(path.getState(i - 1))) + " to " + point_text(to_point(s)) +
+                  " is invalid (motion validator)";
+      return c;
+    }
+  }
+  c.valid = true;
+  return c;
+}
+
+Problem planning_world(const Problem& given, const ob::SpaceInformationPtr& si) {
+  Problem world = given;
+  if (given.obstacles.empty()) {
+    const auto* exact =
+        dynamic_cast<const ExactValidityChecker*>(si->getStateValidityChecker().get());
+    if (exact) {
+      world.obstacles = exact->problem().obstacles;
+      world.robot_radius = exact->problem().robot_radius;
+      if (!world.bounds) world.bounds = exact->problem().bounds;
+    }
+  }
+  if (!world.bounds) {
+    // The state space's bounds are the world's: a state outside them is never valid.
+    const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
+    if (space && space->getDimension() == 2) {
+      const ob::RealVectorBounds& b = space->getBounds();
+      world.bounds = Bounds{{b.low[0], b.low[1]}, {b.high[0], b.high[1]}};
+    }
+  }
+  return world;
 }
 
 Bounds planning_bounds(const Problem& problem) {
@@ -277,8 +366,11 @@ std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem) {
 
 // ---- EHPPM -----------------------------------------------------------------------
 
+EHPPM::EHPPM(const ob::SpaceInformationPtr& si, PlannerParameters parameters)
+    : EHPPM(si, Problem{}, parameters) {}
+
 EHPPM::EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters parameters)
-    : ob::Planner(si, "EHPPM"), query_(std::move(world)), parameters_(parameters) {
+    : ob::Planner(si, "EHPPM"), given_(std::move(world)), parameters_(parameters) {
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
   specs_.multithreaded = false;
@@ -307,9 +399,20 @@ void EHPPM::free_path_states() {
   free_states(si_, path_states_);
 }
 
+void EHPPM::update_world() {
+  const ob::StateValidityCheckerPtr& checker = si_->getStateValidityChecker();
+  if (world_made_ && checker == world_checker_) return;
+  query_ = planning_world(given_, si_);
+  world_checker_ = checker;
+  world_made_ = true;
+  prepared_.reset();
+  warn_if_free_space(getName(), query_, checker.get());
+}
+
 void EHPPM::setup() {
   require_plane(si_, "EHPPM");
   ob::Planner::setup();
+  update_world();
   // An invalid map is reported by solve(), which tries again.
   try {
     if (!prepared_) prepared_.emplace(query_, parameters_);
@@ -321,12 +424,16 @@ void EHPPM::clear() {
   ob::Planner::clear();
   free_path_states();
   result_ = PlanResult{};
+  check_ = SpaceInformationCheck{};
 }
 
 ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
+  require_plane(si_, "EHPPM");
+  update_world();
   free_path_states();
   result_ = PlanResult{};
+  check_ = SpaceInformationCheck{};
   Problem& query = query_;  // the world with this query's start and goal
   const ob::PlannerStatus::StatusType query_status =
       read_query(si_, pdef_, query.start, query.goal);
@@ -357,8 +464,12 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    store_solution(si_, pdef_, getName(), result_.path, solution_);
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    if (offer_solution(si_, pdef_, getName(), result_.path, solution_, check_))
+      return ob::PlannerStatus::EXACT_SOLUTION;
+    result_.success = false;
+    result_.reason = PlanReason::collision;
+    result_.detail = "the SpaceInformation rejects the path: " + check_.message;
+    return ob::PlannerStatus::ABORT;
   }
   log_inform(getName() + ": no path: " + to_string(result_.reason) + " (" + result_.detail + ")");
   if (result_.reason == PlanReason::no_path_exists) return kInfeasibleStatus;
@@ -373,8 +484,11 @@ void EHPPM::getPlannerData(ob::PlannerData& data) const {
 
 // ---- Bug2 ------------------------------------------------------------------------
 
+Bug2Planner::Bug2Planner(const ob::SpaceInformationPtr& si, Bug2Options options)
+    : Bug2Planner(si, Problem{}, options) {}
+
 Bug2Planner::Bug2Planner(const ob::SpaceInformationPtr& si, Problem world, Bug2Options options)
-    : ob::Planner(si, "Bug2"), query_(std::move(world)), options_(options) {
+    : ob::Planner(si, "Bug2"), given_(std::move(world)), options_(options) {
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
   declareParam<bool>("obstacle_on_left", this, &Bug2Planner::setObstacleOnLeft,
@@ -399,13 +513,31 @@ void Bug2Planner::clear() {
   ob::Planner::clear();
   free_path_states();
   result_ = Bug2Result{};
+  check_ = SpaceInformationCheck{};
+}
+
+void Bug2Planner::update_world() {
+  const ob::StateValidityCheckerPtr& checker = si_->getStateValidityChecker();
+  if (world_made_ && checker == world_checker_) return;
+  query_ = planning_world(given_, si_);
+  world_checker_ = checker;
+  world_made_ = true;
+  warn_if_free_space(getName(), query_, checker.get());
+}
+
+void Bug2Planner::setup() {
+  require_plane(si_, "Bug2");
+  ob::Planner::setup();
+  update_world();
 }
 
 ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   require_plane(si_, "Bug2");
+  update_world();
   free_path_states();
   result_ = Bug2Result{};
+  check_ = SpaceInformationCheck{};
   Problem& query = query_;  // the world with this query's start and goal
   const ob::PlannerStatus::StatusType query_status =
       read_query(si_, pdef_, query.start, query.goal);
@@ -420,8 +552,12 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    store_solution(si_, pdef_, getName(), result_.path, solution_);
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    if (offer_solution(si_, pdef_, getName(), result_.path, solution_, check_))
+      return ob::PlannerStatus::EXACT_SOLUTION;
+    result_.success = false;
+    result_.status = Bug2Status::check_failed;
+    result_.detail = "the SpaceInformation rejects the path: " + check_.message;
+    return ob::PlannerStatus::ABORT;
   }
   log_inform(getName() + ": no path: " + to_string(result_.status) + " (" + result_.detail + ")");
   switch (result_.status) {

@@ -1,6 +1,13 @@
 // homotopath inside OMPL: the exact world of a homotopath Problem as OMPL's state
 // validity checker and motion validator, and EHPPM and Bug2 as ompl::base::Planner
 // subclasses for 2-D RealVectorStateSpace problems.
+//
+// The SpaceInformation is the world. EHPPM and Bug2 plan in a homotopath Problem (the
+// obstacles as shapes, which the homotopy needs), but a path is reported as a solution
+// only when the SpaceInformation accepts it: every state inside the state space's bounds
+// and valid by si->isValid(), every segment valid by si->checkMotion(), the conditions of
+// PathGeometric::check(). A world that does not describe the user's checker therefore
+// costs a failed query, never a path through the user's obstacles.
 #pragma once
 
 #include <ompl/base/MotionValidator.h>
@@ -12,6 +19,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "homotopath/bug2.hpp"
@@ -42,6 +50,8 @@ class ExactValidityChecker : public ob::StateValidityChecker {
   bool isValid(const ob::State* state) const override;
   /// Distance to the nearest true shape minus the robot radius (negative inside).
   double clearance(const ob::State* state) const override;
+  /// The world checked: obstacles, robot radius, bounds (start and goal as given).
+  const Problem& problem() const { return problem_; }
 
  private:
   Problem problem_;
@@ -76,21 +86,52 @@ ob::ProjectionEvaluatorPtr plane_projection(const ob::StateSpacePtr& space);
 /// exact validity checker and motion validator, start and goal (a GoalState).
 std::shared_ptr<og::SimpleSetup> make_simple_setup(const Problem& problem);
 
-/// EHPPM as an OMPL planner. The obstacles come from `world`, checked and modelled once
-/// (homotopath::PreparedWorld, in setup() or the first solve()); start and goal from the
-/// problem definition (the first valid start; a GoalState, or one sample of a sampleable
-/// goal region).
+/// What the SpaceInformation says of a path: the first state it rejects (outside the
+/// state space's bounds or not si->isValid()) or the first segment si->checkMotion()
+/// rejects, walking from the start. valid is PathGeometric::check()'s verdict, with the
+/// bounds of every state checked as well.
+struct SpaceInformationCheck {
+  bool valid = false;
+  long state = -1;      ///< index of the rejected state, -1 when every state passed
+  long segment = -1;    ///< index i of the rejected segment [i, i + 1], -1 when none was
+  std::string message;  ///< names the state or segment and its end points
+};
+SpaceInformationCheck check_with_space_information(const ob::SpaceInformationPtr& si,
+                                                   const og::PathGeometric& path);
+
+/// The world a planner plans in, for the SpaceInformation `si`: `given`, with
+///  - the obstacles, robot radius and (when `given` has none) bounds of si's validity
+///    checker when that is an ExactValidityChecker and `given` has no obstacles;
+///  - otherwise, when `given` has no bounds, the state space's bounds (a 2-D
+///    RealVectorStateSpace, checked by the planners).
+/// Start and goal are left as given: the planners read them from the problem definition.
+Problem planning_world(const Problem& given, const ob::SpaceInformationPtr& si);
+
+/// EHPPM as an OMPL planner. The obstacles come from planning_world(world, si): `world`,
+/// or, when it has none, si's ExactValidityChecker; checked and modelled once
+/// (homotopath::PreparedWorld, in setup() or the first solve()). Start and goal come from
+/// the problem definition (the first valid start; a GoalState, or one sample of a
+/// sampleable goal region). With a validity checker of the user's own and no obstacles
+/// given, EHPPM plans in free space and setup() warns: the paths it finds are then
+/// reported only where the user's checker accepts them.
 ///
 /// Termination: OMPL's condition cannot tell its remaining time, so plan() gets the
 /// budget of the parameter "time_limit" (seconds; set it to your solve time), and the
 /// condition itself is checked before planning and every 8 tracking steps (in auto mode
-/// counted over all its legs, failed ones included). Status: EXACT_SOLUTION
-/// for a path that passed check_path(); INFEASIBLE (OMPL >= 1.6; ABORT before, with infeasible()
-/// true) when the exact reference proves that no path exists; TIMEOUT when the budget or the
-/// termination condition ended the plan; ABORT for any other failure (see last_result()).
+/// counted over all its legs, failed ones included). Status: EXACT_SOLUTION for a path
+/// that passed check_path() in the planning world and check_with_space_information();
+/// INFEASIBLE (OMPL >= 1.6; ABORT before, with infeasible() true) when the exact reference
+/// proves that no path exists in the planning world; TIMEOUT when the budget or the
+/// termination condition ended the plan; ABORT for any other failure (see last_result()),
+/// among them a path that the SpaceInformation rejects (last_check() says where; the
+/// result's reason is then PlanReason::collision, its path the rejected one). ABORT
+/// rather than TIMEOUT, because more time would plan the same path again, and rather than
+/// APPROXIMATE_SOLUTION, which OMPL gives for valid paths that stop short of the goal.
 class EHPPM : public ob::Planner {
  public:
   EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters parameters = {});
+  /// The world from si's validity checker (an ExactValidityChecker; see planning_world).
+  explicit EHPPM(const ob::SpaceInformationPtr& si, PlannerParameters parameters = {});
   ~EHPPM() override;
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override;
@@ -99,6 +140,12 @@ class EHPPM : public ob::Planner {
   void getPlannerData(ob::PlannerData& data) const override;
 
   const PlanResult& last_result() const { return result_; }
+  /// The SpaceInformation's verdict on the last path planned (valid false and no state
+  /// or segment named when no path was planned).
+  const SpaceInformationCheck& last_check() const { return check_; }
+  /// The world planned in (planning_world() of the given one), as of the last setup()
+  /// or solve(); start and goal those of the last query.
+  const Problem& world() const { return query_; }
   bool infeasible() const { return result_.reason == PlanReason::no_path_exists; }
   /// The parameters, to change: the prepared map is made again at the next solve().
   PlannerParameters& parameters() {
@@ -134,14 +181,20 @@ class EHPPM : public ob::Planner {
 
  private:
   void free_path_states();
+  // query_ = planning_world(given_, si_) when si_'s validity checker changed since the
+  // last call (a new checker may bring a new world), and the warning of a free-space plan.
+  void update_world();
   template <class T>
   void set_parameter(T& field, T value) {
     field = value;
     prepared_.reset();
   }
-  // The world's obstacles, with the start and goal of the last query: copied once, not
-  // in every solve().
+  Problem given_;  // the world as the constructor got it
+  // The planning world, with the start and goal of the last query: made in setup() or
+  // the first solve() for a validity checker, not in every solve().
   Problem query_;
+  ob::StateValidityCheckerPtr world_checker_;  // the one query_ was made for
+  bool world_made_ = false;
   PlannerParameters parameters_;
   // The map checked and its obstacle models built for parameters_ (homotopath::
   // PreparedWorld), in setup() or the first solve(), as OMPL's other planners get their
@@ -149,6 +202,7 @@ class EHPPM : public ob::Planner {
   std::optional<PreparedWorld> prepared_;
   double time_limit_s_ = 10;
   PlanResult result_;
+  SpaceInformationCheck check_;
   // The last solution's states for getPlannerData, made when it is first called.
   mutable std::vector<ob::State*> path_states_;
   // The last solution path, its states reused by the next solve() when no one else
@@ -156,19 +210,28 @@ class EHPPM : public ob::Planner {
   std::shared_ptr<og::PathGeometric> solution_;
 };
 
-/// Bug2 (homotopath::bug2) as an OMPL planner, on the same terms as EHPPM. Status:
+/// Bug2 (homotopath::bug2) as an OMPL planner, on the same terms as EHPPM (the world
+/// from planning_world(), the SpaceInformation's check before EXACT_SOLUTION). Status:
 /// EXACT_SOLUTION; INFEASIBLE (ABORT before OMPL 1.6) when trapped; TIMEOUT for the
-/// time or step budget or the termination condition; ABORT for a failed exact check.
+/// time or step budget or the termination condition; ABORT for a failed exact check,
+/// and for a path the SpaceInformation rejects (the result's status is then
+/// Bug2Status::check_failed, last_check() says where).
 class Bug2Planner : public ob::Planner {
  public:
   Bug2Planner(const ob::SpaceInformationPtr& si, Problem world, Bug2Options options = {});
+  /// The world from si's validity checker, as EHPPM's.
+  explicit Bug2Planner(const ob::SpaceInformationPtr& si, Bug2Options options = {});
   ~Bug2Planner() override;
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override;
   void clear() override;
+  void setup() override;
   void getPlannerData(ob::PlannerData& data) const override;
 
   const Bug2Result& last_result() const { return result_; }
+  const SpaceInformationCheck& last_check() const { return check_; }
+  /// The world planned in, as of the last setup() or solve().
+  const Problem& world() const { return query_; }
 
   void setObstacleOnLeft(bool v) { options_.obstacle_on_left = v; }
   bool getObstacleOnLeft() const { return options_.obstacle_on_left; }
@@ -181,9 +244,14 @@ class Bug2Planner : public ob::Planner {
 
  private:
   void free_path_states();
-  Problem query_;  // as EHPPM's
+  void update_world();  // as EHPPM's
+  Problem given_;       // as EHPPM's
+  Problem query_;
+  ob::StateValidityCheckerPtr world_checker_;
+  bool world_made_ = false;
   Bug2Options options_;
   Bug2Result result_;
+  SpaceInformationCheck check_;
   mutable std::vector<ob::State*> path_states_;
   std::shared_ptr<og::PathGeometric> solution_;  // as EHPPM's
 };
