@@ -537,6 +537,93 @@ TEST(OmplAdapter, PlannersTakeTheWorldFromTheExactValidityChecker) {
   EXPECT_EQ(planner->world().obstacles.size(), 1u);
 }
 
+// make_simple_setup() with the planner's own Problem: the validators are the planning
+// world's exact checks, so the plan's check_path() is their verdict (same_world), and
+// OMPL's own check agrees on every shipped map.
+class EhppmOnShippedMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EhppmOnShippedMap, SameWorldPathsPassPathGeometricCheck) {
+  EhppmOnMap t(GetParam());
+  ASSERT_EQ(t.planner->solve(ob::timedPlannerTerminationCondition(5.0)),
+            ob::PlannerStatus::EXACT_SOLUTION)
+      << t.planner->last_result().detail;
+  EXPECT_TRUE(t.planner->last_check().same_world);
+  EXPECT_TRUE(t.planner->last_check().valid);
+  EXPECT_TRUE(t.ss->getSolutionPath().check());
+  // The walk through the validators, which same_world skipped, agrees.
+  EXPECT_TRUE(homotopath::ompl::check_with_space_information(t.ss->getSpaceInformation(),
+                                                             t.ss->getSolutionPath())
+                  .valid);
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, EhppmOnShippedMap,
+                         ::testing::Values("paper-indoor-1", "paper-indoor-2", "indoor-room",
+                                           "corridor", "paper-three-circles",
+                                           "random-circles-200"));
+
+// Anything short of both exact validators over the planning world's shapes and within
+// the state space's bounds is walked state by state and segment by segment.
+TEST(OmplAdapter, TheSpaceInformationIsWalkedUnlessItsValidatorsAreThePlanningWorld) {
+  const io::MapFile map = io::read_map_file(map_path("paper-indoor-2"));
+  const auto solve_with = [&](const std::shared_ptr<og::SimpleSetup>& ss, const Problem& world) {
+    auto planner = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), world);
+    ss->setPlanner(planner);
+    const ob::PlannerStatus status = ss->solve(5.0);
+    return std::make_pair(status, planner->last_check());
+  };
+  {  // the exact checker over the same world, OMPL's sampling motion validator
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    const Bounds b = homotopath::ompl::planning_bounds(map.problem);
+    space->setBounds(b.min.x, b.max.x);  // a square map
+    ASSERT_EQ(b.min.x, b.min.y);
+    ASSERT_EQ(b.max.x, b.max.y);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker(std::make_shared<homotopath::ompl::ExactValidityChecker>(
+        ss->getSpaceInformation(), map.problem));
+    ss->setStartAndGoalStates(
+        [&] {
+          ob::ScopedState<> s(space);
+          s[0] = map.problem.start.x;
+          s[1] = map.problem.start.y;
+          return s;
+        }(),
+        [&] {
+          ob::ScopedState<> s(space);
+          s[0] = map.problem.goal.x;
+          s[1] = map.problem.goal.y;
+          return s;
+        }());
+    const auto [status, check] = solve_with(ss, map.problem);
+    EXPECT_FALSE(check.same_world);
+    EXPECT_EQ(status == ob::PlannerStatus::EXACT_SOLUTION, check.valid) << check.message;
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+      EXPECT_TRUE(ss->getSolutionPath().check());
+    }
+  }
+  {  // the planner's world one obstacle smaller than the validators'
+    Problem fewer = map.problem;
+    fewer.obstacles.pop_back();
+    const auto [status, check] =
+        solve_with(homotopath::ompl::make_simple_setup(map.problem), fewer);
+    EXPECT_FALSE(check.same_world);
+    EXPECT_EQ(status == ob::PlannerStatus::EXACT_SOLUTION, check.valid) << check.message;
+  }
+  {  // the planner's bounds wider than the state space's
+    Problem wider = map.problem;
+    wider.bounds->max.x += 1;
+    const auto [status, check] =
+        solve_with(homotopath::ompl::make_simple_setup(map.problem), wider);
+    EXPECT_FALSE(check.same_world);
+    EXPECT_EQ(status == ob::PlannerStatus::EXACT_SOLUTION, check.valid) << check.message;
+  }
+  {  // the same world: no second walk
+    const auto [status, check] =
+        solve_with(homotopath::ompl::make_simple_setup(map.problem), map.problem);
+    EXPECT_TRUE(check.same_world);
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+  }
+}
+
 #endif  // HOMOTOPATH_HAVE_OMPL
 
 }  // namespace

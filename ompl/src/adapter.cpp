@@ -103,11 +103,19 @@ void fill_path(const ob::SpaceInformationPtr& si, const std::vector<Vec2d>& poly
 
 // The planned path as the problem's solution when the SpaceInformation accepts it:
 // the planners plan in a Problem, which may not be the world the user's checker knows.
+// `world` is the one the path passed check_path() in.
 bool offer_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
-                    const std::string& name, const std::vector<Vec2d>& polyline,
-                    std::shared_ptr<og::PathGeometric>& kept, SpaceInformationCheck& check) {
+                    const std::string& name, const Problem& world,
+                    const std::vector<Vec2d>& polyline, std::shared_ptr<og::PathGeometric>& kept,
+                    SpaceInformationCheck& check) {
   fill_path(si, polyline, kept);
-  check = check_with_space_information(si, *kept);
+  if (uses_planning_world(si, world)) {
+    check = SpaceInformationCheck{};
+    check.valid = check.same_world = true;
+    check.message = "the validators are the planning world's exact checks, which it passed";
+  } else {
+    check = check_with_space_information(si, *kept);
+  }
   if (!check.valid) {
     log_error(name + ": the SpaceInformation rejects the path planned in the given world (" +
               check.message + "); not reported as a solution");
@@ -230,6 +238,36 @@ SpaceInformationCheck check_with_space_information(const ob::SpaceInformationPtr
   }
   c.valid = true;
   return c;
+}
+
+namespace {
+bool same_shapes(const Problem& a, const Problem& b) {
+  if (a.robot_radius != b.robot_radius || a.obstacles.size() != b.obstacles.size()) return false;
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    const Obstacle &p = a.obstacles[i], &q = b.obstacles[i];
+    if (p.shape != q.shape || p.center.x != q.center.x || p.center.y != q.center.y) return false;
+    const bool same_size =
+        p.shape == ObstacleShape::circle
+            ? p.radius == q.radius
+            : p.size.x == q.size.x && p.size.y == q.size.y && p.angle_deg == q.angle_deg;
+    if (!same_size) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool uses_planning_world(const ob::SpaceInformationPtr& si, const Problem& world) {
+  const auto* checker =
+      dynamic_cast<const ExactValidityChecker*>(si->getStateValidityChecker().get());
+  const auto* motion = dynamic_cast<const ExactMotionValidator*>(si->getMotionValidator().get());
+  const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
+  if (!checker || !motion || !space || space->getDimension() != 2 || !world.bounds) return false;
+  // Both validators take their bounds from the state space, check_path() from the world.
+  const ob::RealVectorBounds& b = space->getBounds();
+  const Bounds& w = *world.bounds;
+  if (w.min.x < b.low[0] || w.min.y < b.low[1] || w.max.x > b.high[0] || w.max.y > b.high[1])
+    return false;
+  return same_shapes(checker->problem(), world) && same_shapes(motion->problem(), world);
 }
 
 Problem planning_world(const Problem& given, const ob::SpaceInformationPtr& si) {
@@ -464,7 +502,7 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    if (offer_solution(si_, pdef_, getName(), result_.path, solution_, check_))
+    if (offer_solution(si_, pdef_, getName(), query, result_.path, solution_, check_))
       return ob::PlannerStatus::EXACT_SOLUTION;
     result_.success = false;
     result_.reason = PlanReason::collision;
@@ -552,7 +590,7 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    if (offer_solution(si_, pdef_, getName(), result_.path, solution_, check_))
+    if (offer_solution(si_, pdef_, getName(), query, result_.path, solution_, check_))
       return ob::PlannerStatus::EXACT_SOLUTION;
     result_.success = false;
     result_.status = Bug2Status::check_failed;

@@ -69,6 +69,8 @@ class ExactMotionValidator : public ob::MotionValidator {
   /// valid segment is valid), to 1e-9 of the segment.
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override;
+  /// The world checked, as ExactValidityChecker::problem().
+  const Problem& problem() const { return problem_; }
 
  private:
   bool free_segment(Vec2d a, Vec2d b) const;
@@ -95,9 +97,19 @@ struct SpaceInformationCheck {
   long state = -1;      ///< index of the rejected state, -1 when every state passed
   long segment = -1;    ///< index i of the rejected segment [i, i + 1], -1 when none was
   std::string message;  ///< names the state or segment and its end points
+  /// The planners: the SpaceInformation's validators are the exact checks of the
+  /// planning world (uses_planning_world()), so check_path(), which the plan passed, was
+  /// their verdict and the states and segments were not walked again.
+  bool same_world = false;
 };
 SpaceInformationCheck check_with_space_information(const ob::SpaceInformationPtr& si,
                                                    const og::PathGeometric& path);
+
+/// True when si's validity checker is an ExactValidityChecker and its motion validator an
+/// ExactMotionValidator, both over the obstacles and robot radius of `world`, and
+/// world.bounds lie inside the state space's bounds: then the SpaceInformation accepts
+/// exactly the paths that pass check_path(world, ...) (apart from start and goal).
+bool uses_planning_world(const ob::SpaceInformationPtr& si, const Problem& world);
 
 /// The world a planner plans in, for the SpaceInformation `si`: `given`, with
 ///  - the obstacles, robot radius and (when `given` has none) bounds of si's validity
@@ -127,6 +139,10 @@ Problem planning_world(const Problem& given, const ob::SpaceInformationPtr& si);
 /// result's reason is then PlanReason::collision, its path the rejected one). ABORT
 /// rather than TIMEOUT, because more time would plan the same path again, and rather than
 /// APPROXIMATE_SOLUTION, which OMPL gives for valid paths that stop short of the goal.
+/// The SpaceInformation's check walks every state and segment unless
+/// uses_planning_world() holds (make_simple_setup() with the same Problem), where it is
+/// the check_path() the plan passed: walking the path again through the validators would
+/// add 25% (corridor) to 70% (random-circles-200) to a solve.
 class EHPPM : public ob::Planner {
  public:
   EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters parameters = {});
