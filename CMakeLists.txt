@@ -96,6 +96,13 @@ install(TARGETS ${HOMOTOPATH_EXPORT_TARGETS} EXPORT homotopathTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT homotopathTargets NAMESPACE homotopath::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)
+# The OMPL adapter, the component "ompl" (ompl/CMakeLists.txt), when OMPL was found.
+if(HOMOTOPATH_OMPL_EXPORTED)
+  install(EXPORT homotopathOmplTargets NAMESPACE homotopath:: FILE homotopath-omplTargets.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)
+else()
+  set(HOMOTOPATH_OMPL_EXPORTED 0)
+endif()
 configure_package_config_file(cmake/homotopathConfig.cmake.in
   ${PROJECT_BINARY_DIR}/homotopathConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)

@@ -17,14 +17,37 @@ foreach(lib IN LISTS OMPL_LIBRARIES)
   endif()
 endforeach()
 
+# OMPL as a usage requirement. OMPL 1.5 gives variables, not targets, and their absolute
+# paths are this machine's: they stay out of the export, and homotopathConfig.cmake adds
+# the OMPL that the consumer finds to the installed homotopath::ompl.
+add_library(homotopath_ompl_dependency INTERFACE)
+if(TARGET ompl::ompl)
+  target_link_libraries(homotopath_ompl_dependency INTERFACE ompl::ompl)
+else()
+  # SYSTEM: OMPL, Boost and Eigen headers are not ours to keep warning-free.
+  target_include_directories(homotopath_ompl_dependency SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(homotopath_ompl_dependency INTERFACE ${HOMOTOPATH_OMPL_LIBRARIES})
+endif()
+
 add_library(homotopath_ompl src/adapter.cpp)
 add_library(homotopath::ompl ALIAS homotopath_ompl)
 target_include_directories(homotopath_ompl PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# SYSTEM: OMPL, Boost and Eigen headers are not ours to keep warning-free.
-target_include_directories(homotopath_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(homotopath_ompl PUBLIC homotopath ${HOMOTOPATH_OMPL_LIBRARIES}
-                      PRIVATE homotopath_warnings)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(homotopath_ompl
+  PUBLIC homotopath $<BUILD_INTERFACE:homotopath_ompl_dependency>
+  PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
+set_target_properties(homotopath_ompl PROPERTIES EXPORT_NAME ompl POSITION_INDEPENDENT_CODE ON)
+
+# Installed as the component "ompl" of find_package(homotopath): its own export set, so
+# that the core's consumers need no OMPL (top-level CMakeLists.txt installs the export).
+install(DIRECTORY include/homotopath DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS homotopath_ompl EXPORT homotopathOmplTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(HOMOTOPATH_OMPL_EXPORTED 1 PARENT_SCOPE)
+set(HOMOTOPATH_OMPL_BUILT_VERSION ${OMPL_VERSION} PARENT_SCOPE)
 
 # The comparison tool needs the map files (homotopath::io) and cairo for the box plots.
 find_package(PkgConfig)

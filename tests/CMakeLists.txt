@@ -27,6 +27,20 @@ add_test(NAME cmake_export
     -DCOMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(cmake_export PROPERTIES LABELS export TIMEOUT 600)
+# find_package(homotopath COMPONENTS ompl) from an installed tree, and an OMPL user's
+# program with its own validity checker (tests/cmake_export_ompl), when ompl/ can build
+# the adapter.
+find_package(ompl QUIET)
+if(OMPL_FOUND)
+  add_test(NAME cmake_export_ompl
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export_ompl
+      -DCOMPILER=${CMAKE_CXX_COMPILER}
+      -DOMPL_CONFIG_DIR=${ompl_DIR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export_ompl/run.cmake)
+  set_tests_properties(cmake_export_ompl PROPERTIES LABELS "ompl;export" TIMEOUT 900)
+endif()
 if(TARGET homotopath_cli)
   add_dependencies(homotopath_tests homotopath_cli)  # the CLI tests run the real binary
 endif()
