@@ -521,6 +521,7 @@ TEST(OmplAdapter, PlannersTakeTheWorldFromTheExactValidityChecker) {
   ss->clear();
   ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << ehppm->last_result().detail;
   EXPECT_TRUE(ss->getSolutionPath().check());
+  EXPECT_TRUE(ehppm->last_check().same_world);
 
   // A world without bounds gets the state space's.
   Problem unbounded;
@@ -616,11 +617,20 @@ TEST(OmplAdapter, TheSpaceInformationIsWalkedUnlessItsValidatorsAreThePlanningWo
     EXPECT_FALSE(check.same_world);
     EXPECT_EQ(status == ob::PlannerStatus::EXACT_SOLUTION, check.valid) << check.message;
   }
-  {  // the same world: no second walk
-    const auto [status, check] =
-        solve_with(homotopath::ompl::make_simple_setup(map.problem), map.problem);
+  {  // the same world: no second walk, until the state space shrinks below the world
+    auto ss = homotopath::ompl::make_simple_setup(map.problem);
+    const auto [status, check] = solve_with(ss, map.problem);
     EXPECT_TRUE(check.same_world);
     EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    auto* space = ss->getStateSpace()->as<ob::RealVectorStateSpace>();
+    ob::RealVectorBounds smaller = space->getBounds();
+    smaller.high[0] -= 0.01;
+    space->setBounds(smaller);
+    ss->clear();
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto* planner = ss->getPlanner()->as<homotopath::ompl::EHPPM>();
+    EXPECT_FALSE(planner->last_check().same_world);
+    EXPECT_TRUE(planner->last_check().valid);
   }
 }
 

@@ -103,13 +103,12 @@ void fill_path(const ob::SpaceInformationPtr& si, const std::vector<Vec2d>& poly
 
 // The planned path as the problem's solution when the SpaceInformation accepts it:
 // the planners plan in a Problem, which may not be the world the user's checker knows.
-// `world` is the one the path passed check_path() in.
+// `same_world`: uses_planning_world() for the world the path passed check_path() in.
 bool offer_solution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
-                    const std::string& name, const Problem& world,
-                    const std::vector<Vec2d>& polyline, std::shared_ptr<og::PathGeometric>& kept,
-                    SpaceInformationCheck& check) {
+                    const std::string& name, bool same_world, const std::vector<Vec2d>& polyline,
+                    std::shared_ptr<og::PathGeometric>& kept, SpaceInformationCheck& check) {
   fill_path(si, polyline, kept);
-  if (uses_planning_world(si, world)) {
+  if (same_world) {
     check = SpaceInformationCheck{};
     check.valid = check.same_world = true;
     check.message = "the validators are the planning world's exact checks, which it passed";
@@ -269,6 +268,27 @@ bool uses_planning_world(const ob::SpaceInformationPtr& si, const Problem& world
     return false;
   return same_shapes(checker->problem(), world) && same_shapes(motion->problem(), world);
 }
+
+namespace detail {
+bool SameWorldCache::operator()(const ob::SpaceInformationPtr& si, const Problem& world) {
+  const ob::StateValidityCheckerPtr& checker = si->getStateValidityChecker();
+  const ob::MotionValidatorPtr& motion = si->getMotionValidator();
+  std::array<double, 4> bounds{};
+  if (const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
+      space && space->getDimension() == 2) {
+    const ob::RealVectorBounds& b = space->getBounds();
+    bounds = {b.low[0], b.low[1], b.high[0], b.high[1]};
+  }
+  if (!known_ || checker != checker_ || motion != motion_ || bounds != bounds_) {
+    checker_ = checker;
+    motion_ = motion;
+    bounds_ = bounds;
+    same_ = uses_planning_world(si, world);
+    known_ = true;
+  }
+  return same_;
+}
+}  // namespace detail
 
 Problem planning_world(const Problem& given, const ob::SpaceInformationPtr& si) {
   Problem world = given;
@@ -444,6 +464,7 @@ void EHPPM::update_world() {
   world_checker_ = checker;
   world_made_ = true;
   prepared_.reset();
+  same_world_.reset();
   warn_if_free_space(getName(), query_, checker.get());
 }
 
@@ -502,7 +523,8 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    if (offer_solution(si_, pdef_, getName(), query, result_.path, solution_, check_))
+    if (offer_solution(si_, pdef_, getName(), same_world_(si_, query), result_.path, solution_,
+                       check_))
       return ob::PlannerStatus::EXACT_SOLUTION;
     result_.success = false;
     result_.reason = PlanReason::collision;
@@ -560,6 +582,7 @@ void Bug2Planner::update_world() {
   query_ = planning_world(given_, si_);
   world_checker_ = checker;
   world_made_ = true;
+  same_world_.reset();
   warn_if_free_space(getName(), query_, checker.get());
 }
 
@@ -590,7 +613,8 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
     return ob::PlannerStatus::ABORT;
   }
   if (result_.success) {
-    if (offer_solution(si_, pdef_, getName(), query, result_.path, solution_, check_))
+    if (offer_solution(si_, pdef_, getName(), same_world_(si_, query), result_.path, solution_,
+                       check_))
       return ob::PlannerStatus::EXACT_SOLUTION;
     result_.success = false;
     result_.status = Bug2Status::check_failed;

@@ -17,6 +17,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,6 +111,24 @@ SpaceInformationCheck check_with_space_information(const ob::SpaceInformationPtr
 /// world.bounds lie inside the state space's bounds: then the SpaceInformation accepts
 /// exactly the paths that pass check_path(world, ...) (apart from start and goal).
 bool uses_planning_world(const ob::SpaceInformationPtr& si, const Problem& world);
+
+namespace detail {
+/// uses_planning_world() for a planner's world, worked out again only when the
+/// SpaceInformation's validators or state space bounds change, or reset() says the world
+/// did (the validators' worlds are fixed when they are made).
+class SameWorldCache {
+ public:
+  bool operator()(const ob::SpaceInformationPtr& si, const Problem& world);
+  void reset() { known_ = false; }
+
+ private:
+  ob::StateValidityCheckerPtr checker_;
+  ob::MotionValidatorPtr motion_;
+  std::array<double, 4> bounds_{};
+  bool known_ = false;
+  bool same_ = false;
+};
+}  // namespace detail
 
 /// The world a planner plans in, for the SpaceInformation `si`: `given`, with
 ///  - the obstacles, robot radius and (when `given` has none) bounds of si's validity
@@ -219,6 +238,7 @@ class EHPPM : public ob::Planner {
   double time_limit_s_ = 10;
   PlanResult result_;
   SpaceInformationCheck check_;
+  detail::SameWorldCache same_world_;
   // The last solution's states for getPlannerData, made when it is first called.
   mutable std::vector<ob::State*> path_states_;
   // The last solution path, its states reused by the next solve() when no one else
@@ -268,6 +288,7 @@ class Bug2Planner : public ob::Planner {
   Bug2Options options_;
   Bug2Result result_;
   SpaceInformationCheck check_;
+  detail::SameWorldCache same_world_;
   mutable std::vector<ob::State*> path_states_;
   std::shared_ptr<og::PathGeometric> solution_;  // as EHPPM's
 };
