@@ -634,6 +634,32 @@ TEST(OmplAdapter, TheSpaceInformationIsWalkedUnlessItsValidatorsAreThePlanningWo
   }
 }
 
+// No path in the planning world proves nothing about a SpaceInformation with another
+// world: INFEASIBLE (OMPL >= 1.6) only when the validators are the planning world's.
+// With OMPL 1.5 both statuses are ABORT, and this test cannot tell them apart.
+TEST(OmplAdapter, InfeasibleOnlyForTheSpaceInformationsOwnWorld) {
+  const Problem enclosed = enclosed_goal();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 1.0);
+  auto ss = std::make_shared<og::SimpleSetup>(space);
+  ss->setStateValidityChecker([](const ob::State*) { return true; });  // no obstacles
+  ob::ScopedState<> start(space), goal(space);
+  start[0] = enclosed.start.x;
+  start[1] = enclosed.start.y;
+  goal[0] = enclosed.goal.x;
+  goal[1] = enclosed.goal.y;
+  ss->setStartAndGoalStates(start, goal);
+  auto ehppm = std::make_shared<homotopath::ompl::EHPPM>(ss->getSpaceInformation(), enclosed);
+  ss->setPlanner(ehppm);
+  EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::ABORT);
+  EXPECT_TRUE(ehppm->infeasible());
+  auto bug = std::make_shared<homotopath::ompl::Bug2Planner>(ss->getSpaceInformation(), enclosed);
+  ss->setPlanner(bug);
+  ss->clear();
+  EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(bug->last_result().status, Bug2Status::trapped);
+}
+
 #endif  // HOMOTOPATH_HAVE_OMPL
 
 }  // namespace

@@ -532,7 +532,9 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
     return ob::PlannerStatus::ABORT;
   }
   log_inform(getName() + ": no path: " + to_string(result_.reason) + " (" + result_.detail + ")");
-  if (result_.reason == PlanReason::no_path_exists) return kInfeasibleStatus;
+  // Proved for the planning world; the SpaceInformation's, when it is that world.
+  if (result_.reason == PlanReason::no_path_exists)
+    return same_world_(si_, query) ? kInfeasibleStatus : ob::PlannerStatus::ABORT;
   if (result_.reason == PlanReason::time_limit || ptc()) return ob::PlannerStatus::TIMEOUT;
   return ob::PlannerStatus::ABORT;
 }
@@ -623,7 +625,8 @@ ob::PlannerStatus Bug2Planner::solve(const ob::PlannerTerminationCondition& ptc)
   }
   log_inform(getName() + ": no path: " + to_string(result_.status) + " (" + result_.detail + ")");
   switch (result_.status) {
-    case Bug2Status::trapped: return kInfeasibleStatus;
+    case Bug2Status::trapped:
+      return same_world_(si_, query) ? kInfeasibleStatus : ob::PlannerStatus::ABORT;
     case Bug2Status::time_limit:
     case Bug2Status::step_limit: return ob::PlannerStatus::TIMEOUT;
     default: return ob::PlannerStatus::ABORT;

@@ -7,7 +7,9 @@
 // only when the SpaceInformation accepts it: every state inside the state space's bounds
 // and valid by si->isValid(), every segment valid by si->checkMotion(), the conditions of
 // PathGeometric::check(). A world that does not describe the user's checker therefore
-// costs a failed query, never a path through the user's obstacles.
+// costs a failed query, never a path through the user's obstacles. (Where the
+// validators are the adapter's exact checks of the planning world itself, the
+// check_path() that the plan passed is their verdict: uses_planning_world().)
 #pragma once
 
 #include <ompl/base/MotionValidator.h>
@@ -152,16 +154,16 @@ Problem planning_world(const Problem& given, const ob::SpaceInformationPtr& si);
 /// counted over all its legs, failed ones included). Status: EXACT_SOLUTION for a path
 /// that passed check_path() in the planning world and check_with_space_information();
 /// INFEASIBLE (OMPL >= 1.6; ABORT before, with infeasible() true) when the exact reference
-/// proves that no path exists in the planning world; TIMEOUT when the budget or the
-/// termination condition ended the plan; ABORT for any other failure (see last_result()),
-/// among them a path that the SpaceInformation rejects (last_check() says where; the
-/// result's reason is then PlanReason::collision, its path the rejected one). ABORT
-/// rather than TIMEOUT, because more time would plan the same path again, and rather than
-/// APPROXIMATE_SOLUTION, which OMPL gives for valid paths that stop short of the goal.
-/// The SpaceInformation's check walks every state and segment unless
-/// uses_planning_world() holds (make_simple_setup() with the same Problem), where it is
-/// the check_path() the plan passed: walking the path again through the validators would
-/// add 25% (corridor) to 70% (random-circles-200) to a solve.
+/// proves that no path exists in the planning world and that world is the
+/// SpaceInformation's (uses_planning_world(); otherwise ABORT, infeasible() true); TIMEOUT when the
+/// budget or the termination condition ended the plan; ABORT for any other failure (see
+/// last_result()), among them a path that the SpaceInformation rejects (last_check() says where;
+/// the result's reason is then PlanReason::collision, its path the rejected one). ABORT rather than
+/// TIMEOUT, because more time would plan the same path again, and rather than APPROXIMATE_SOLUTION,
+/// which OMPL gives for valid paths that stop short of the goal. The SpaceInformation's check walks
+/// every state and segment unless uses_planning_world() holds (make_simple_setup() with the same
+/// Problem), where it is the check_path() the plan passed: walking the path again through the
+/// validators would add 25% (corridor) to 70% (random-circles-200) to a solve.
 class EHPPM : public ob::Planner {
  public:
   EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters parameters = {});
@@ -248,7 +250,8 @@ class EHPPM : public ob::Planner {
 
 /// Bug2 (homotopath::bug2) as an OMPL planner, on the same terms as EHPPM (the world
 /// from planning_world(), the SpaceInformation's check before EXACT_SOLUTION). Status:
-/// EXACT_SOLUTION; INFEASIBLE (ABORT before OMPL 1.6) when trapped; TIMEOUT for the
+/// EXACT_SOLUTION; INFEASIBLE (ABORT before OMPL 1.6) when trapped in the
+/// SpaceInformation's own world (uses_planning_world(); otherwise ABORT); TIMEOUT for the
 /// time or step budget or the termination condition; ABORT for a failed exact check,
 /// and for a path the SpaceInformation rejects (the result's status is then
 /// Bug2Status::check_failed, last_check() says where).
