@@ -1,6 +1,7 @@
 # Installs homotopath with the OMPL adapter into a scratch prefix, builds and runs the
 # consumer program against it, then checks how find_package(homotopath) reports the
-# component ompl when it is missing: not installed, OMPL not found, or unknown.
+# component ompl when it is missing: not installed, OMPL not found, another OMPL
+# release, or no such component.
 file(REMOVE_RECURSE ${BUILD_DIR})
 function(run)
   execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc)
