@@ -4,6 +4,14 @@
 find_package(ompl QUIET)
 if(NOT OMPL_FOUND)
   message(STATUS "homotopath: OMPL not found, the OMPL adapter and homotopath-bench are skipped")
+  if(HOMOTOPATH_BUILD_TESTS)
+    # A record that the adapter's tests did not run: ctest reports it as skipped, and
+    # CI (scripts/check-required-tests.py) fails on it.
+    add_test(NAME ompl_adapter_not_built
+      COMMAND ${CMAKE_COMMAND} -E echo "HOMOTOPATH_OMPL_SKIP: OMPL not found (libompl-dev)")
+    set_tests_properties(ompl_adapter_not_built PROPERTIES LABELS ompl
+      SKIP_REGULAR_EXPRESSION HOMOTOPATH_OMPL_SKIP)
+  endif()
   return()
 endif()
 message(STATUS "homotopath: OMPL ${OMPL_VERSION} found, building homotopath_ompl")

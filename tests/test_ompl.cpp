@@ -660,6 +660,12 @@ TEST(OmplAdapter, InfeasibleOnlyForTheSpaceInformationsOwnWorld) {
   EXPECT_EQ(bug->last_result().status, Bug2Status::trapped);
 }
 
+#else
+
+TEST(OmplAdapter, NotBuilt) {
+  GTEST_SKIP() << "built without OMPL (libompl-dev): the adapter's tests did not run";
+}
+
 #endif  // HOMOTOPATH_HAVE_OMPL
 
 }  // namespace
