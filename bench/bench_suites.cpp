@@ -25,6 +25,7 @@
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
+#include "progress.hpp"
 
 namespace hp = homotopath;
 
@@ -583,11 +584,14 @@ int main(int argc, char** argv) {
   std::vector<Outcome> outcomes;
   std::vector<std::string> configuration_of;
   const auto run_begin = Clock::now();
+  hp::bench::ProgressBar progress(configurations.size() * maps.size(), "maps");
   for (const Configuration& c : configurations) {
     for (const hp::SuiteMap& m : maps) {
       outcomes.push_back(run_one(m, c, args.time_limit_s, args.repeat));
+      progress.advance();
       configuration_of.push_back(c.label);
       const Outcome& o = outcomes.back();
+      if (args.verbose || !o.defects.empty()) progress.clear();
       if (args.verbose)
         std::cerr << c.label << " " << o.name << ": " << (o.solvable ? "solvable" : "unsolvable")
                   << ", " << o.reason << (o.verified ? " verified" : "") << ", ratio "
@@ -597,6 +601,7 @@ int main(int argc, char** argv) {
         std::cerr << "!!! DEFECT " << c.label << " " << o.name << ": " << d << "\n";
     }
   }
+  progress.clear();
   const double total_s = ms_since(run_begin) / 1000;
 
   // Rows: per suite for a single configuration, per configuration when comparing.

@@ -70,6 +70,7 @@ add_executable(homotopath_ompl_bench bench/homotopath_bench.cpp bench/box_plot.c
 set_target_properties(homotopath_ompl_bench PROPERTIES OUTPUT_NAME homotopath-bench)
 target_link_libraries(homotopath_ompl_bench PRIVATE homotopath_ompl homotopath::io
                       PkgConfig::HOMOTOPATH_OMPL_CAIRO homotopath_warnings)
+target_include_directories(homotopath_ompl_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(homotopath_ompl_bench PRIVATE
   HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 

@@ -41,6 +41,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
+#include "progress.hpp"
 
 namespace {
 
@@ -219,7 +220,7 @@ void time_direct_calls(MapSummary& summary, const Options& opt, og::SimpleSetup&
                        const homotopath::Problem& problem,
                        const std::map<std::string, ob::PlannerPtr>& planners,
                        const std::shared_ptr<ob::PathLengthOptimizationObjective>& objective,
-                       int& check_failures) {
+                       int& check_failures, homotopath::bench::ProgressBar& progress) {
   const ob::ProblemDefinitionPtr& pdef = ss.getProblemDefinition();
   objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   for (const auto& [name, planner] : planners) {
@@ -249,10 +250,12 @@ void time_direct_calls(MapSummary& summary, const Options& opt, og::SimpleSetup&
         run.checked_ok = raw_ok && simple_ok;
         if (!run.checked_ok) {
           ++check_failures;
+          progress.clear();
           std::cerr << "EXACT CHECK FAILED: " << summary.name << " " << name << " (direct call)\n";
         }
       }
       runs.push_back(run);
+      progress.advance();
     }
   }
 }
@@ -275,7 +278,8 @@ homotopath::io::MapFile load_map(const std::string& map, std::string& name) {
   return {m.problem, {}};  // default planner settings
 }
 
-MapSummary run_map(const std::string& map_path, const Options& opt, int& check_failures) {
+MapSummary run_map(const std::string& map_path, const Options& opt, int& check_failures,
+                   homotopath::bench::ProgressBar& progress) {
   MapSummary summary;
   const homotopath::io::MapFile map = load_map(map_path, summary.name);
   const homotopath::Problem& problem = map.problem;
@@ -384,6 +388,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
       if (!run.checked_ok) {
         run.check_message = raw.ok ? "simplified: " + simple.message : "raw: " + raw.message;
         ++check_failures;
+        progress.clear();
         std::cerr << "EXACT CHECK FAILED: " << summary.name << " " << name << ": "
                   << run.check_message << "\n";
       }
@@ -401,6 +406,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
           std::to_string(run.first_s + (is_ours(name) ? 0 : run.simplify_s));
     }
     summary.runs[name].push_back(run);
+    progress.advance();
   });
 
   ot::Benchmark::Request request(opt.time_limit_s, 4096.0, opt.runs);
@@ -410,7 +416,7 @@ MapSummary run_map(const std::string& map_path, const Options& opt, int& check_f
   benchmark.addExperimentParameter("optimum length", "REAL", std::to_string(summary.optimum));
   benchmark.benchmark(request);
   benchmark.saveResultsToFile((opt.output + "/" + summary.name + ".log").c_str());
-  time_direct_calls(summary, opt, *ss, problem, planners, objective, check_failures);
+  time_direct_calls(summary, opt, *ss, problem, planners, objective, check_failures, progress);
   return summary;
 }
 
@@ -618,10 +624,15 @@ int main(int argc, char** argv) {
     all << " GLIBC_TUNABLES: " << (tunables ? std::string("`") + tunables + "`" : "not set")
         << ".\n\n";
   }
+  std::size_t direct_planners = 0;
+  for (const std::string& name : opt.planners) direct_planners += !is_optimising(name);
+  homotopath::bench::ProgressBar progress(
+      opt.maps.size() * (opt.planners.size() + direct_planners) * opt.runs, "runs");
   for (const std::string& map_path : opt.maps) {
     try {
+      progress.clear();
       std::cerr << "homotopath-bench: " << map_path << "\n";
-      const MapSummary m = run_map(map_path, opt, check_failures);
+      const MapSummary m = run_map(map_path, opt, check_failures, progress);
       const std::string md = write_summary(m, opt);
       std::ofstream(opt.output + "/" + m.name + ".md") << md;
       all << md;
