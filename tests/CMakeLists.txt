@@ -6,8 +6,19 @@ file(GLOB HOMOTOPATH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 if(NOT HOMOTOPATH_BUILD_CLI)
   list(FILTER HOMOTOPATH_TEST_SOURCES EXCLUDE REGEX "test_cli\\.cpp$")  # it runs the CLI
 endif()
+# The independent path verifier (tests/independent/): written from the definitions,
+# it uses the core's headers for the data types only and links nothing of the core,
+# so that the tests' "no false success" assertions do not echo check_path().
+add_library(homotopath_independent_check STATIC independent/independent_check.cpp)
+target_include_directories(homotopath_independent_check
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/independent ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(homotopath_independent_check PRIVATE homotopath_warnings)
+list(APPEND HOMOTOPATH_TEST_SOURCES
+     ${CMAKE_CURRENT_SOURCE_DIR}/independent/test_independent_check.cpp)
+
 add_executable(homotopath_tests ${HOMOTOPATH_TEST_SOURCES})
 target_link_libraries(homotopath_tests PRIVATE homotopath::homotopath homotopath::io
+                      homotopath_independent_check
                       GTest::gtest GTest::gtest_main homotopath_warnings)
 if(TARGET homotopath::render)
   target_link_libraries(homotopath_tests PRIVATE homotopath::render)
