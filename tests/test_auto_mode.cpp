@@ -1,4 +1,5 @@
-// Auto mode: no hand-set parameters. Every success passes the exact check; an
+// Auto mode: no hand-set parameters. Every success passes the independent verifier
+// (tests/independent/); an
 // unsolvable map is reported as no_path_exists; the budget is honoured.
 #include <gtest/gtest.h>
 
@@ -7,10 +8,10 @@
 #include <string>
 
 #include "homotopath/generators.hpp"
-#include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
+#include "independent_assertions.hpp"
 
 namespace homotopath {
 namespace {
@@ -32,8 +33,7 @@ TEST_P(AutoModeRandomCircles, SolvesThePapersProtocol) {
   ASSERT_TRUE(optimum.exists);
   const PlanResult r = plan(p, PlannerParameters{}, generous());
   ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-  const PathCheck c = check_path(p, r.path);
-  EXPECT_TRUE(c.ok) << c.message;
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
   EXPECT_GE(r.length, optimum.length * (1 - 1e-9));
   EXPECT_LT(r.length, optimum.length * 1.5);
   EXPECT_GE(r.legs, 1);
@@ -66,6 +66,7 @@ TEST(AutoMode, StraightLineWhenNothingIsInTheWay) {
   p.obstacles = {Obstacle::circle({4, 6}, 1)};
   const PlanResult r = plan(p);
   ASSERT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
   EXPECT_NEAR(r.length, std::hypot(6.0, 1.0), 1e-3 * std::hypot(6.0, 1.0));
 }
 
@@ -82,7 +83,7 @@ TEST(AutoMode, RoomWithWallsAndRobotRadius) {
       Obstacle::rectangle({8, 10}, {12, 0.2})};
   const PlanResult r = plan(p, PlannerParameters{}, generous());
   ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-  EXPECT_TRUE(check_path(p, r.path).ok);
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
 TEST(AutoMode, TimeLimitIsHonoured) {
@@ -108,6 +109,7 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
     const SuiteMap m = suite_map(suite, index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
     ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    EXPECT_TRUE(independent::independently_valid(m.problem, r.path)) << m.name;
     ASSERT_GT(r.legs, 1) << m.name;
     long joins = 0;
     for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
@@ -130,6 +132,7 @@ TEST(AutoMode, LegOfARouteFarLongerThanItsChordIsSplitUntraced) {
   const SuiteMap m = suite_map("corridors", 10);
   const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
   ASSERT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(independent::independently_valid(m.problem, r.path));
   ASSERT_FALSE(r.attempts.empty());
   EXPECT_NE(r.attempts.front().what.find("leg 0 depth 2"), std::string::npos)
       << r.attempts.front().what;
@@ -146,6 +149,7 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
     const SuiteMap m = suite_map("rooms", index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
     ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    EXPECT_TRUE(independent::independently_valid(m.problem, r.path)) << m.name;
     for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
       const Vec2d u = r.path[k] - r.path[k - 1], v = r.path[k + 1] - r.path[k];
       if (!(norm(u) > 0) || !(norm(v) > 0)) continue;

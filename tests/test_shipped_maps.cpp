@@ -1,5 +1,6 @@
 // Every map shipped in maps/ plans in its own settings, and the reported path
-// passes the exact check against the true shapes.
+// passes the independent verifier (tests/independent/) against the true shapes, with
+// the clearance the planner reports.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,8 +10,8 @@
 #include <vector>
 
 #include "homotopath/io/map_file.hpp"
-#include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
+#include "independent_assertions.hpp"
 
 namespace homotopath {
 namespace {
@@ -36,19 +37,21 @@ TEST(ShippedMaps, TheIssueMapsArePresent) {
 
 class ShippedMap : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ShippedMap, PlansAndPassesTheExactCheck) {
+TEST_P(ShippedMap, PlansAndPassesTheIndependentCheck) {
   const io::MapFile map = io::read_map_file(GetParam());
   PlanOptions o;
   o.time_limit_s = 60;  // generous: sanitizer builds are slow
   const PlanResult r = plan(map.problem, map.parameters, o);
   ASSERT_TRUE(r.success) << GetParam() << ": " << to_string(r.reason) << ": " << r.detail;
-  const PathCheck c = check_path(map.problem, r.path);
-  EXPECT_TRUE(c.ok) << c.message;
+  EXPECT_TRUE(independent::independently_valid(map.problem, r.path));
   EXPECT_EQ(r.path.front().x, map.problem.start.x);
   EXPECT_EQ(r.path.front().y, map.problem.start.y);
   EXPECT_EQ(r.path.back().x, map.problem.goal.x);
   EXPECT_EQ(r.path.back().y, map.problem.goal.y);
-  EXPECT_DOUBLE_EQ(r.min_clearance, c.min_clearance);
+  // The reported clearance is the path's true one.
+  EXPECT_NEAR(r.min_clearance,
+              static_cast<double>(independent::independent_min_margin(map.problem, r.path)),
+              1e-12 * independent::problem_scale(map.problem));
   EXPECT_GE(r.min_clearance, 0);
 }
 

@@ -12,6 +12,7 @@
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
+#include "independent_assertions.hpp"
 
 namespace homotopath {
 namespace {
@@ -174,7 +175,9 @@ TEST(Suites, RoomsHaveFarApartEndpointsAndMixedShapes) {
     // Four outer walls, two to four inner wall pieces, then furniture.
     EXPECT_GE(p.obstacles.size(), 4u + 2u + 5u);
     for (const Vec2d q : {p.start, p.goal})
-      for (const Obstacle& o : p.obstacles) EXPECT_GE(point_distance(q, o), p.robot_radius);
+      for (const Obstacle& o : p.obstacles)
+        EXPECT_EQ(independent::segment_margin(q, q, o, p.robot_radius).verdict,
+                  independent::Verdict::clear);
   }
 }
 
@@ -198,7 +201,8 @@ TEST(Suites, MixedHasRectanglesAndCircles) {
   EXPECT_GT(circles, 300u);
 }
 
-// The reference decides every sampled map, and a path it finds passes the exact check.
+// The reference decides every sampled map, and a path it finds passes the independent
+// verifier.
 TEST(Suites, ReferenceDecidesASample) {
   for (const std::string& suite : suite_names()) {
     for (std::size_t i = 0; i < suite_size(suite); i += suite_size(suite) / 4) {
@@ -212,8 +216,7 @@ TEST(Suites, ReferenceDecidesASample) {
       const double straight =
           std::hypot(m.problem.goal.x - m.problem.start.x, m.problem.goal.y - m.problem.start.y);
       EXPECT_GE(r.length, straight * (1 - 1e-12));
-      const PathCheck c = check_path(m.problem, r.polyline);
-      EXPECT_TRUE(c.ok) << c.message;
+      EXPECT_TRUE(independent::independently_valid(m.problem, r.polyline));
     }
   }
 }
@@ -233,7 +236,8 @@ TEST(Suites, StructuredMapsAreSolvableOnASample) {
 // Plans map m with the default parameters and checks the answer against the reference:
 // no_path_exists when it has no path; otherwise, when the plan succeeds, a verified
 // path no shorter than the optimum (and at most `max_ratio` times it when > 0). A
-// failed plan on a solvable map is a test failure with `require_success`. Returns false
+// failed plan on a solvable map is a test failure with `require_success`. "Verified":
+// by the independent verifier (tests/independent/), not check_path(). Returns false
 // only for a solvable map that was not solved.
 bool check_answer(const SuiteMap& m, bool require_success, double max_ratio = 0) {
   SCOPED_TRACE(m.name + " (" + m.description + ")");
@@ -250,8 +254,7 @@ bool check_answer(const SuiteMap& m, bool require_success, double max_ratio = 0)
     EXPECT_FALSE(require_success) << to_string(r.reason) << ": " << r.detail;
     return false;
   }
-  const PathCheck c = check_path(m.problem, r.path);
-  EXPECT_TRUE(c.ok) << c.message;
+  EXPECT_TRUE(independent::independently_valid(m.problem, r.path));
   EXPECT_GE(path_length(r.path), reference.length * (1 - 1e-9));
   if (max_ratio > 0) {
     EXPECT_LE(path_length(r.path), reference.length * max_ratio);

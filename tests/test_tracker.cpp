@@ -10,6 +10,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/sphere_tracker.hpp"
+#include "independent_assertions.hpp"
 
 namespace homotopath {
 namespace {
@@ -179,7 +180,7 @@ TEST(TrackerEndings, StartInsideTheModelOnly) {
   // Auto mode shrinks the model for the leg that starts inside it.
   const PlanResult automatic = plan(p);
   EXPECT_TRUE(automatic.success) << to_string(automatic.reason) << ": " << automatic.detail;
-  EXPECT_TRUE(check_path(p, automatic.path).ok);
+  EXPECT_TRUE(independent::independently_valid(p, automatic.path));
 }
 
 TEST(TrackerEndings, StopEndsWithTimeLimit) {
