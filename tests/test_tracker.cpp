@@ -1,5 +1,6 @@
-// The tracker's parts and its honest endings: every status is reachable and
-// nothing runs past its budget.
+// The tracker's parts and its honest endings: every status and every plan reason is
+// produced by a test here (no_path_exists in test_auto_mode.cpp), and nothing runs past
+// its budget.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -388,6 +389,168 @@ TEST(TrackerAdaptive, ChordRuleReachesPastTheSphereAlongAWall) {
   EXPECT_TRUE(longer_than_sphere);
   EXPECT_TRUE(refused_too_close);
   EXPECT_LT(steps[1], steps[0]);
+}
+
+// Paper mode on the paper's bounds-free setting: A = (0, 0), B = (1, 1), bounds
+// [-0.5, 1.5]^2 (normalised: scale 0.5), m1 = 1, m2 = 4, one circle.
+PlanResult plan_one_circle(Vec2d centre, double radius, double repulsion, double r0,
+                           bool variable_radius) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.bounds = Bounds{{-0.5, -0.5}, {1.5, 1.5}};
+  p.obstacles = {Obstacle::circle(centre, radius, repulsion)};
+  PlannerParameters k = PlannerParameters::paper_mode();
+  k.m1 = 1;
+  k.m2 = 4;
+  k.r0 = r0;
+  k.variable_radius = variable_radius;
+  return plan(p, k);
+}
+
+// The signed angle the path sweeps around c (radians).
+double winding(const std::vector<Vec2d>& path, Vec2d c) {
+  double total = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2d u = path[i - 1] - c, v = path[i] - c;
+    total += std::atan2(cross(u, v), dot(u, v));
+  }
+  return total;
+}
+
+// A repelling circle just below and right of the start: the curve through A is an
+// isolated closed curve around it (Section VI), and the tracker comes back to A.
+TEST(TrackerEndings, ClosedCurve) {
+  const Vec2d centre{0.25, -0.05};
+  const PlanResult r = plan_one_circle(centre, 0.07, -0.1, 0.1, false);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.reason, PlanReason::closed_curve) << to_string(r.reason) << ": " << r.detail;
+  ASSERT_GE(r.path.size(), 4u);
+  // Back within one sphere radius (0.1 normalised, 0.2 world) of A, and the loop closed
+  // by that last chord goes round the circle once.
+  EXPECT_LT(std::hypot(r.path.back().x, r.path.back().y), 0.2);
+  std::vector<Vec2d> loop = r.path;
+  loop.push_back(loop.front());
+  EXPECT_NEAR(std::fabs(winding(loop, centre)), 2 * 3.14159265358979323846, 1e-9);
+}
+
+// Large steps (r0 = 0.1 normalised) across a circle on the diagonal: a corrected point
+// lands inside the model, which the tracker reports instead of accepting.
+TEST(TrackerEndings, CollisionOfAnAcceptedPoint) {
+  const Vec2d centre{0.45, 0.5};
+  const PlanResult r = plan_one_circle(centre, 0.1, 1e-4, 0.1, true);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.reason, PlanReason::collision) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_EQ(r.detail.find("exact check"), std::string::npos) << r.detail;  // the tracker's
+  // The last point is inside the true circle (the model is the circle: robot radius 0).
+  const Obstacle circle = Obstacle::circle(centre, 0.1);
+  EXPECT_EQ(independent::segment_margin(r.path.back(), r.path.back(), circle, 0).verdict,
+            independent::Verdict::collides);
+}
+
+// A sphere of r0 = 0.3 around A reaches past a circle next to it: Newton fails from the
+// predictor and from both rotated predictors (eqs. 29-36).
+TEST(TrackerEndings, CorrectorFailed) {
+  const PlanResult r = plan_one_circle({0.1, 0.1}, 0.08, 0.01, 0.3, true);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.reason, PlanReason::corrector_failed) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_EQ(r.stats.steps, 1);
+  EXPECT_EQ(r.stats.rotations, 2);
+}
+
+TEST(TrackerEndings, GoalInsideTheModelOnly) {
+  // The goal is free of the true rectangle but inside its containing super-ellipse.
+  Problem p;
+  p.start = {1, 1};
+  p.goal = {0.202, 0.5};
+  p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
+  EXPECT_EQ(independent::segment_margin(p.goal, p.goal, p.obstacles[0], 0).verdict,
+            independent::Verdict::clear);
+  const PlanResult r = plan(p, PlannerParameters::paper_mode());
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PlanReason::goal_inside_model) << to_string(r.reason) << ": " << r.detail;
+}
+
+// The tangent is the cross product of H's gradients: at a start on a circle's boundary
+// W is infinite, the tangent is not finite, and the trace ends before its first step.
+TEST(TrackerEndings, SingularPointWhereTheTangentIsNotFinite) {
+  ObstacleStore<double> store(1, 0);
+  ObstacleField<double> f = store.field();
+  f.add_circle(0.5, 0, 0.5, 1e-3);  // through A = (0, 0): C(A) = 0.25 - 0.25 = 0 exactly
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  SphereTracker<double> t(sys, TrackerOptions<double>{});
+  EXPECT_EQ(t.state().status, TrackStatus::singular_point);
+  StepRecord<double> rec;
+  EXPECT_EQ(t.step(&rec), TrackStatus::singular_point);
+  EXPECT_EQ(rec.step, 0);
+  EXPECT_EQ(reason_for(TrackStatus::singular_point), PlanReason::singular_point);
+}
+
+// A rank-deficient Jacobian: without obstacles and with equal slopes the two rows of
+// dH are equal (f1 = f2), so their cross product, the tangent, is exactly zero. (The
+// planner refuses m1 == m2; the tracker reports the rank drop.)
+TEST(TrackerEndings, SingularPointWhereTheJacobianLosesRank) {
+  ObstacleStore<double> store(0, 0);
+  ObstacleField<double> f = store.field();
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 2}, 3, 3);
+  const HomotopyValue<double> v = sys.evaluate(sys.start_point());
+  const Point3<double> t = EulerPredictor<double>::tangent(v, sys.sg());
+  EXPECT_EQ(norm(t), 0.0);
+  SphereTracker<double> tracker(sys, TrackerOptions<double>{});
+  EXPECT_EQ(tracker.step(), TrackStatus::singular_point);
+}
+
+// Adaptive steps keep the sphere within half the clearance: at a start 0.01 from a
+// circle that bound is 0.005, below an r_min of 0.01.
+TEST(TrackerEndings, StepSizeTooSmall) {
+  ObstacleStore<double> store(1, 0);
+  ObstacleField<double> f = store.field();
+  f.add_circle(0.06, 0, 0.05, 1e-3);
+  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
+  TrackerOptions<double> o;
+  o.step_control = StepControl::adaptive;
+  o.r_min = 0.01;
+  SphereTracker<double> t(sys, o);
+  StepRecord<double> rec;
+  EXPECT_EQ(t.step(&rec), TrackStatus::step_size_too_small);
+  EXPECT_LT(rec.radius, 0.01);
+  EXPECT_EQ(reason_for(TrackStatus::step_size_too_small), PlanReason::step_size_too_small);
+  // With r_min below the bound the same start is tracked.
+  o.r_min = 1e-4;
+  SphereTracker<double> small(sys, o);
+  EXPECT_EQ(small.step(), TrackStatus::tracking);
+}
+
+// The rejection branch of plan(): the tracker reaches the goal, the exact check of the
+// traced path fails, and the plan is no success. With rectangle_model = paper the model
+// of eq. 6 (alpha = w/2 + r, beta = h/2 + r, eta = 2) lies inside the rectangle's corners,
+// and the curve traced round it cuts one.
+TEST(TrackerEndings, ExactCheckRejectsAPathThroughAClippedCorner) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.obstacles = {Obstacle::rectangle({0.5, 0.5}, {0.2, 0.3}, 30, 0.3)};
+  PlannerParameters k = PlannerParameters::paper_mode();
+  k.rectangle_model = RectangleModel::paper;
+  const PlanResult r = plan(p, k);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.reason, PlanReason::collision) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_NE(r.detail.find("failed the exact check"), std::string::npos) << r.detail;
+  // The tracker reached the goal: the path ends exactly there, at lambda = 1.
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_EQ(r.path.back().x, 1.0);
+  EXPECT_EQ(r.path.back().y, 1.0);
+  EXPECT_EQ(r.lambda.back(), 1.0);
+  EXPECT_LT(r.min_clearance, 0);
+  // The independent verifier agrees: the traced path collides.
+  const independent::PathVerdict v = independent::verify_path(p, r.path);
+  EXPECT_EQ(v.obstacles, independent::Verdict::collides) << v.message;
+  EXPECT_NEAR(static_cast<double>(v.min_margin), r.min_clearance, 1e-12);
+  // With the containing model the same map is planned and the path is valid.
+  k.rectangle_model = RectangleModel::contain;
+  const PlanResult contained = plan(p, k);
+  ASSERT_TRUE(contained.success) << to_string(contained.reason) << ": " << contained.detail;
+  EXPECT_TRUE(independent::independently_valid(p, contained.path));
 }
 
 TEST(TrackerEndings, ReasonNamesAreDistinct) {
