@@ -7,6 +7,7 @@
 #include "homotopath/generators.hpp"
 #include "homotopath/homotopy_system.hpp"
 #include "homotopath/obstacle_store.hpp"
+#include "homotopath/sphere_tracker.hpp"
 
 namespace homotopath {
 namespace {
@@ -151,19 +152,62 @@ TEST(Jacobian, HomotopyJacobianMatchesFiniteDifferences) {
   });
 }
 
+// EulerPredictor::tangent against a numerical Jacobian of H (central differences):
+// J t = 0 (t spans the kernel of the 2x3 Jacobian, eqs. 18-23), its lambda component is
+// mu of eq. 20 with n = 2, -sg det(dH/d(x, y)), and the unit tangent the tracker uses
+// has length 1 and points along the curve: a corrected point one small sphere away
+// from A lies in its direction.
 TEST(Jacobian, TangentIsInTheKernel) {
   ObstacleStore<double> store(1, 1);
   ObstacleField<double> f = store.field(2);
   f.add_circle(0.4, 0.5, 0.1, 1e-3);
   f.add_super_ellipse(0.7, 0.3, 0.1, 0.05, 0.3, 1.0);
-  const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, 4, 1);
-  const HomotopyValue<double> v = sys.evaluate({0.2, 0.3, 0.25});
-  const Point3<double> cross_product = cross(v.dh1, v.dh2);
-  EXPECT_NEAR(dot(cross_product, v.dh1), 0, 1e-12);
-  EXPECT_NEAR(dot(cross_product, v.dh2), 0, 1e-12);
-  // mu of eq. 20 with n = 2: sg (-1)^3 det(dH/d(x, y)).
-  const double det = v.dh1.x * v.dh2.y - v.dh1.y * v.dh2.x;
-  EXPECT_NEAR(-sys.sg() * cross_product.lambda, sys.sg() * -1 * det, 1e-12);
+  for (const auto& [m1, m2] : {std::pair{4.0, 1.0}, std::pair{1.0, 4.0}}) {
+    const HomotopySystem<double> sys(f, {0, 0}, {1, 1}, m1, m2);
+    const double h = 1e-6;
+    int checked = 0;
+    at_free_points(f, 50, [&](double x, double y) {
+      const Point3<double> q{x, y, 0.25 + 0.5 * x};
+      const Point3<double> t = EulerPredictor<double>::tangent(sys.evaluate(q), sys.sg());
+      // Rows of the numerical Jacobian.
+      Point3<double> j1{}, j2{};
+      double* r1[3] = {&j1.x, &j1.y, &j1.lambda};
+      double* r2[3] = {&j2.x, &j2.y, &j2.lambda};
+      const Point3<double> e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+      for (int k = 0; k < 3; ++k) {
+        const HomotopyValue<double> p = sys.evaluate(q + e[k] * h);
+        const HomotopyValue<double> m = sys.evaluate(q - e[k] * h);
+        *r1[k] = (p.h1 - m.h1) / (2 * h);
+        *r2[k] = (p.h2 - m.h2) / (2 * h);
+      }
+      const double nt = norm(t);
+      ASSERT_GT(nt, 0);
+      EXPECT_NEAR(dot(j1, t), 0, 1e-7 * norm(j1) * nt) << "at (" << x << ", " << y << ")";
+      EXPECT_NEAR(dot(j2, t), 0, 1e-7 * norm(j2) * nt) << "at (" << x << ", " << y << ")";
+      const double det = j1.x * j2.y - j1.y * j2.x;
+      EXPECT_NEAR(t.lambda, -sys.sg() * det, 1e-6 * (1 + std::abs(det)));
+      ++checked;
+    });
+    EXPECT_EQ(checked, 50);
+
+    // The tracker's unit tangent at A, and the curve's direction there.
+    SphereTracker<double> tracker(sys, TrackerOptions<double>{});
+    const Point3<double> u = tracker.state().unit_tangent;
+    EXPECT_NEAR(norm(u), 1, 1e-15);
+    const Point3<double> ta =
+        EulerPredictor<double>::tangent(sys.evaluate(sys.start_point()), sys.sg());
+    EXPECT_NEAR(dot(u, ta), norm(ta), 1e-12 * norm(ta));  // same direction
+    const double radius = 1e-4;
+    const Point3<double> predicted = EulerPredictor<double>::predict(sys.start_point(), radius, u);
+    EXPECT_NEAR(norm(predicted - sys.start_point()), radius, 1e-18);
+    NewtonCorrector<double> newton;
+    newton.tolerance = 1e-14;
+    const CorrectorResult<double> c = newton.correct(sys, sys.start_point(), radius, predicted);
+    ASSERT_TRUE(c.converged);
+    const Point3<double> chord = (c.point - sys.start_point()) * (1 / radius);
+    // The chord's direction differs from the tangent by O(radius times the curvature).
+    EXPECT_GT(dot(chord, u), 1 - 1e-3) << "m1 " << m1 << " m2 " << m2;
+  }
 }
 
 TEST(Jacobian, FloatFieldAgreesWithDouble) {
