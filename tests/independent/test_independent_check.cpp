@@ -216,5 +216,49 @@ TEST(IndependentCheck, SegmentDistanceMatchesDenseSamplingOfAPointDistance) {
   EXPECT_GT(inside, 100);
 }
 
+// Culling skips only pairs that are certainly clear: with and without it the verdicts
+// are the same, on random walks among circles and rotated rectangles of mixed sizes,
+// and the culled run computes far fewer pairs.
+TEST(IndependentCheck, CullingKeepsTheVerdict) {
+  unsigned long long state = 99;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  Problem p;
+  for (int k = 0; k < 60; ++k)
+    p.obstacles.push_back(Obstacle::circle({uniform(0, 1), uniform(0, 1)}, uniform(0.002, 0.04)));
+  for (int k = 0; k < 30; ++k)
+    p.obstacles.push_back(Obstacle::rectangle({uniform(0, 1), uniform(0, 1)},
+                                              {uniform(0.002, 0.1), uniform(0.002, 0.02)},
+                                              uniform(-180, 180)));
+  VerifyOptions all;
+  all.cull = false;
+  int valid = 0, invalid = 0;
+  std::size_t culled_pairs = 0, all_pairs = 0;
+  for (const double radius : {0.0, 0.004})
+    for (int trial = 0; trial < 200; ++trial) {
+      p.robot_radius = radius;
+      std::vector<Vec2d> path{{uniform(0, 1), uniform(0, 1)}};
+      for (int i = 0; i < 1 + trial % 30; ++i)
+        path.push_back(
+            {path.back().x + uniform(-0.02, 0.02), path.back().y + uniform(-0.02, 0.02)});
+      p.start = path.front();
+      p.goal = path.back();
+      const PathVerdict culled = verify_path(p, path), full = verify_path(p, path, all);
+      EXPECT_EQ(culled.obstacles, full.obstacles) << "trial " << trial;
+      EXPECT_EQ(culled.valid(), full.valid()) << "trial " << trial;
+      if (full.obstacles != Verdict::clear) {
+        EXPECT_EQ(culled.min_margin, full.min_margin) << "trial " << trial;
+      }
+      (full.valid() ? valid : invalid) += 1;
+      culled_pairs += culled.pairs_checked;
+      all_pairs += full.pairs_checked;
+    }
+  EXPECT_GT(valid, 50);
+  EXPECT_GT(invalid, 50);
+  EXPECT_LT(culled_pairs * 5, all_pairs);
+}
+
 }  // namespace
 }  // namespace homotopath::independent
