@@ -160,5 +160,52 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
   }
 }
 
+// No false success at any scale: a map of one obstacle on the diagonal, scaled from
+// 1e-150 to 1e300, in both modes; where a plan succeeds its path passes the independent
+// verifier, which squares no world coordinate (check_path() passed a path through a
+// circle's centre at 1e153).
+TEST(AutoMode, NoFalseSuccessAtAnyScale) {
+  int successes = 0;
+  for (const double unit : {1e-150, 1e-20, 1.0, 1e20, 1e100, 1e153, 1e154, 1e160, 1e200, 1e300})
+    for (const bool rectangle : {false, true})
+      for (const bool paper : {false, true}) {
+        Problem p;
+        p.start = {0, 0};
+        p.goal = {10 * unit, 10 * unit};
+        p.obstacles.push_back(rectangle
+                                  ? Obstacle::rectangle({5 * unit, 5 * unit}, {unit, unit}, 30)
+                                  : Obstacle::circle({5 * unit, 5 * unit}, unit));
+        const PlanResult r =
+            plan(p, paper ? PlannerParameters::paper_mode() : PlannerParameters{}, generous());
+        if (!r.success) continue;
+        ++successes;
+        EXPECT_TRUE(independent::independently_valid(p, r.path))
+            << "scale " << unit << (rectangle ? " rectangle" : " circle")
+            << (paper ? " paper" : " auto");
+      }
+  EXPECT_GE(successes, 20);
+}
+
+// Auto mode's answer does not depend on the map's scale. It does not yet outside about
+// 1e-20 to 1e75: the one-circle map ends with step_size_too_small at 1e-150, 1e-100,
+// 1e80 and 1e100 and with max_steps at 1e154 and 1e200, and the one-rectangle map with
+// no_path_exists (a wrong answer) at 1e154 and 1e200. Enable this test with the fix.
+TEST(AutoMode, DISABLED_ScaleDoesNotChangeTheAnswer) {
+  for (const double unit : {1e-150, 1e-100, 1e-20, 1.0, 1e20, 1e80, 1e100, 1e154, 1e200})
+    for (const bool rectangle : {false, true}) {
+      Problem p;
+      p.start = {0, 0};
+      p.goal = {10 * unit, 10 * unit};
+      p.obstacles.push_back(rectangle ? Obstacle::rectangle({5 * unit, 5 * unit}, {unit, unit}, 30)
+                                      : Obstacle::circle({5 * unit, 5 * unit}, unit));
+      const PlanResult r = plan(p, PlannerParameters{}, generous());
+      EXPECT_TRUE(r.success) << "scale " << unit << (rectangle ? " rectangle: " : " circle: ")
+                             << to_string(r.reason);
+      if (r.success) {
+        EXPECT_TRUE(independent::independently_valid(p, r.path));
+      }
+    }
+}
+
 }  // namespace
 }  // namespace homotopath
