@@ -103,6 +103,7 @@ TEST(PaperClaims, WithoutObstaclesThePathIsTheStraightSegment) {
   p.goal = {0.9, 0.7};
   const PlanResult r = plan(p, PlannerParameters::paper_mode());
   ASSERT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
   for (const Vec2d& q : r.path) {
     // Distance to the line through start and goal.
     const double d = std::abs((q.x - 0.1) * 0.5 - (q.y - 0.2) * 0.8) / std::hypot(0.8, 0.5);

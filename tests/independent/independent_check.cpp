@@ -202,6 +202,7 @@ PathVerdict verify_path(const Problem& problem, const std::vector<Vec2d>& path,
     }
   }
   v.obstacles = Verdict::clear;
+  std::string obstacle_message;
   v.min_margin = std::numeric_limits<LD>::infinity();
   const std::size_t segments = path.size() == 1 ? 1 : path.size() - 1;
   for (std::size_t o = 0; o < problem.obstacles.size(); ++o) {
@@ -239,10 +240,11 @@ PathVerdict verify_path(const Problem& problem, const std::vector<Vec2d>& path,
         s << "segment " << i << " against obstacle " << o << ": " << to_string(m.verdict)
           << " (margin " << static_cast<double>(m.margin) << ", error bound "
           << static_cast<double>(m.error_bound) << ")";
-        v.message = v.message.empty() || v.message.rfind("segment ", 0) == 0 ? s.str() : v.message;
+        obstacle_message = s.str();
       }
     }
   }
+  fail(obstacle_message);  // the first pair of the worst verdict
   return v;
 }
 
