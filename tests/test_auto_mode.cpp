@@ -1,4 +1,5 @@
-// Auto mode: no hand-set parameters. Every success passes the exact check; an
+// Auto mode: no hand-set parameters. Every success passes the independent verifier
+// (tests/independent/); an
 // unsolvable map is reported as no_path_exists; the budget is honoured.
 #include <gtest/gtest.h>
 
@@ -7,10 +8,10 @@
 #include <string>
 
 #include "homotopath/generators.hpp"
-#include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
+#include "independent_assertions.hpp"
 
 namespace homotopath {
 namespace {
@@ -32,8 +33,7 @@ TEST_P(AutoModeRandomCircles, SolvesThePapersProtocol) {
   ASSERT_TRUE(optimum.exists);
   const PlanResult r = plan(p, PlannerParameters{}, generous());
   ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-  const PathCheck c = check_path(p, r.path);
-  EXPECT_TRUE(c.ok) << c.message;
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
   EXPECT_GE(r.length, optimum.length * (1 - 1e-9));
   EXPECT_LT(r.length, optimum.length * 1.5);
   EXPECT_GE(r.legs, 1);
@@ -66,6 +66,7 @@ TEST(AutoMode, StraightLineWhenNothingIsInTheWay) {
   p.obstacles = {Obstacle::circle({4, 6}, 1)};
   const PlanResult r = plan(p);
   ASSERT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
   EXPECT_NEAR(r.length, std::hypot(6.0, 1.0), 1e-3 * std::hypot(6.0, 1.0));
 }
 
@@ -82,7 +83,7 @@ TEST(AutoMode, RoomWithWallsAndRobotRadius) {
       Obstacle::rectangle({8, 10}, {12, 0.2})};
   const PlanResult r = plan(p, PlannerParameters{}, generous());
   ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-  EXPECT_TRUE(check_path(p, r.path).ok);
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
 TEST(AutoMode, TimeLimitIsHonoured) {
@@ -108,6 +109,7 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
     const SuiteMap m = suite_map(suite, index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
     ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    EXPECT_TRUE(independent::independently_valid(m.problem, r.path)) << m.name;
     ASSERT_GT(r.legs, 1) << m.name;
     long joins = 0;
     for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
@@ -130,6 +132,7 @@ TEST(AutoMode, LegOfARouteFarLongerThanItsChordIsSplitUntraced) {
   const SuiteMap m = suite_map("corridors", 10);
   const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
   ASSERT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(independent::independently_valid(m.problem, r.path));
   ASSERT_FALSE(r.attempts.empty());
   EXPECT_NE(r.attempts.front().what.find("leg 0 depth 2"), std::string::npos)
       << r.attempts.front().what;
@@ -146,6 +149,7 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
     const SuiteMap m = suite_map("rooms", index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
     ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    EXPECT_TRUE(independent::independently_valid(m.problem, r.path)) << m.name;
     for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
       const Vec2d u = r.path[k] - r.path[k - 1], v = r.path[k + 1] - r.path[k];
       if (!(norm(u) > 0) || !(norm(v) > 0)) continue;
@@ -154,6 +158,53 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
       EXPECT_LE(turn, 15.5) << m.name << " at path point " << k;
     }
   }
+}
+
+// No false success at any scale: a map of one obstacle on the diagonal, scaled from
+// 1e-150 to 1e300, in both modes; where a plan succeeds its path passes the independent
+// verifier, which squares no world coordinate (check_path() passed a path through a
+// circle's centre at 1e153).
+TEST(AutoMode, NoFalseSuccessAtAnyScale) {
+  int successes = 0;
+  for (const double unit : {1e-150, 1e-20, 1.0, 1e20, 1e100, 1e153, 1e154, 1e160, 1e200, 1e300})
+    for (const bool rectangle : {false, true})
+      for (const bool paper : {false, true}) {
+        Problem p;
+        p.start = {0, 0};
+        p.goal = {10 * unit, 10 * unit};
+        p.obstacles.push_back(rectangle
+                                  ? Obstacle::rectangle({5 * unit, 5 * unit}, {unit, unit}, 30)
+                                  : Obstacle::circle({5 * unit, 5 * unit}, unit));
+        const PlanResult r =
+            plan(p, paper ? PlannerParameters::paper_mode() : PlannerParameters{}, generous());
+        if (!r.success) continue;
+        ++successes;
+        EXPECT_TRUE(independent::independently_valid(p, r.path))
+            << "scale " << unit << (rectangle ? " rectangle" : " circle")
+            << (paper ? " paper" : " auto");
+      }
+  EXPECT_GE(successes, 20);
+}
+
+// Auto mode's answer does not depend on the map's scale. It does not yet outside about
+// 1e-20 to 1e75: the one-circle map ends with step_size_too_small at 1e-150, 1e-100,
+// 1e80 and 1e100 and with max_steps at 1e154 and 1e200, and the one-rectangle map with
+// no_path_exists (a wrong answer) at 1e154 and 1e200. Enable this test with the fix.
+TEST(AutoMode, DISABLED_ScaleDoesNotChangeTheAnswer) {
+  for (const double unit : {1e-150, 1e-100, 1e-20, 1.0, 1e20, 1e80, 1e100, 1e154, 1e200})
+    for (const bool rectangle : {false, true}) {
+      Problem p;
+      p.start = {0, 0};
+      p.goal = {10 * unit, 10 * unit};
+      p.obstacles.push_back(rectangle ? Obstacle::rectangle({5 * unit, 5 * unit}, {unit, unit}, 30)
+                                      : Obstacle::circle({5 * unit, 5 * unit}, unit));
+      const PlanResult r = plan(p, PlannerParameters{}, generous());
+      EXPECT_TRUE(r.success) << "scale " << unit << (rectangle ? " rectangle: " : " circle: ")
+                             << to_string(r.reason);
+      if (r.success) {
+        EXPECT_TRUE(independent::independently_valid(p, r.path));
+      }
+    }
 }
 
 }  // namespace
