@@ -161,12 +161,12 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
 }
 
 // No false success at any scale: a map of one obstacle on the diagonal, scaled from
-// 1e-150 to 1e300, in both modes; where a plan succeeds its path passes the independent
-// verifier, which squares no world coordinate (check_path() passed a path through a
-// circle's centre at 1e153).
+// 1e-150 to 1e299 (the map then reaches 1e300, the supported range), in both modes;
+// where a plan succeeds its path passes the independent verifier, which squares no
+// world coordinate.
 TEST(AutoMode, NoFalseSuccessAtAnyScale) {
   int successes = 0;
-  for (const double unit : {1e-150, 1e-20, 1.0, 1e20, 1e100, 1e153, 1e154, 1e160, 1e200, 1e300})
+  for (const double unit : {1e-150, 1e-20, 1.0, 1e20, 1e100, 1e153, 1e154, 1e160, 1e200, 1e299})
     for (const bool rectangle : {false, true})
       for (const bool paper : {false, true}) {
         Problem p;
@@ -186,11 +186,9 @@ TEST(AutoMode, NoFalseSuccessAtAnyScale) {
   EXPECT_GE(successes, 20);
 }
 
-// Auto mode's answer does not depend on the map's scale. It does not yet outside about
-// 1e-20 to 1e75: the one-circle map ends with step_size_too_small at 1e-150, 1e-100,
-// 1e80 and 1e100 and with max_steps at 1e154 and 1e200, and the one-rectangle map with
-// no_path_exists (a wrong answer) at 1e154 and 1e200. Enable this test with the fix.
-TEST(AutoMode, DISABLED_ScaleDoesNotChangeTheAnswer) {
+// Auto mode's answer does not depend on the map's scale: it plans in a frame where the
+// map is about 1 wide (src/map_frame.hpp).
+TEST(AutoMode, ScaleDoesNotChangeTheAnswer) {
   for (const double unit : {1e-150, 1e-100, 1e-20, 1.0, 1e20, 1e80, 1e100, 1e154, 1e200})
     for (const bool rectangle : {false, true}) {
       Problem p;

@@ -12,6 +12,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "independent_assertions.hpp"
 
 namespace homotopath {
 namespace {
@@ -81,7 +82,7 @@ void expect_answered(const Problem& q, const std::string& what, int& solvable) {
   if (exists) {
     EXPECT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
     if (r.success) {
-      EXPECT_TRUE(check_path(q, r.path).ok);
+      EXPECT_TRUE(independent::independently_valid(q, r.path));
     }
   } else {
     EXPECT_EQ(r.reason, PlanReason::no_path_exists);
@@ -91,7 +92,7 @@ void expect_answered(const Problem& q, const std::string& what, int& solvable) {
   if (exists) {
     EXPECT_TRUE(b.success) << to_string(b.status) << ": " << b.detail;
     if (b.success) {
-      EXPECT_TRUE(check_path(q, b.path).ok);
+      EXPECT_TRUE(independent::independently_valid(q, b.path));
     }
   } else {
     EXPECT_FALSE(b.success);
@@ -180,7 +181,7 @@ std::vector<Problem> invariance_queries() {
 
 std::string verdict(const Problem& q, const PlannerParameters& k) {
   const PlanResult r = plan(q, k);
-  if (r.success && !check_path(q, r.path).ok) return "false success";
+  if (r.success && !independent::verify_path(q, r.path).valid()) return "false success";
   return to_string(r.reason);
 }
 
@@ -229,7 +230,7 @@ TEST(EveryPosition, AMapThirtyMillionUnitsFromTheOriginIsPlanned) {
   p.obstacles = {Obstacle::circle({30000000.5, 30000000.5}, 0.1)};
   const PlanResult r = plan(p);
   EXPECT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-  EXPECT_TRUE(check_path(p, r.path).ok);
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
 // ---- the exact check at large coordinates ------------------------------------------
@@ -259,7 +260,7 @@ TEST(ExactCheckAtEveryScale, ThePaperModeCurveThroughACircleAt1e160IsNoSuccess) 
   // Auto mode goes round it.
   const PlanResult a = plan(p);
   EXPECT_TRUE(a.success) << to_string(a.reason) << ": " << a.detail;
-  EXPECT_TRUE(check_path(p, a.path).ok);
+  EXPECT_TRUE(independent::independently_valid(p, a.path));
   EXPECT_LT(a.length / 1.4142135623730951e160, 1.01);
 }
 
