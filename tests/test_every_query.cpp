@@ -3,7 +3,9 @@
 // how large it is, and the exact check must be exact (or refuse) at every scale.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "homotopath/suites.hpp"
 #include "independent_assertions.hpp"
 
 namespace homotopath {
@@ -107,7 +110,77 @@ TEST(EveryDirection, AutoModeAndBug2AnswerEveryDirectionFromZeroTo359Degrees) {
                       m.map.name + " at " + std::to_string(deg) + " deg", solvable);
     // The sweep is not vacuous: most directions have free ends and a path.
     EXPECT_GT(solvable, 250) << m.map.name;
+    std::cout << "[ sweep    ] " << m.map.name << ": 360 directions, " << solvable
+              << " with free ends and a path, each answered by auto mode and Bug2 as checked\n";
   }
+}
+
+// A held-out map seen another way: start and goal swapped, mirrored left to right or top
+// to bottom, or with the axes swapped (a rectangle's angle follows each).
+Problem seen(const Problem& p, int view) {
+  const Bounds box = p.bounds ? *p.bounds : Bounds{{0, 0}, {1, 1}};
+  const auto point = [&](Vec2d v) -> Vec2d {
+    switch (view) {
+      case 1: return {box.min.x + box.max.x - v.x, v.y};
+      case 2: return {v.x, box.min.y + box.max.y - v.y};
+      case 3: return {v.y, v.x};
+      default: return v;
+    }
+  };
+  Problem q = p;
+  if (view == 0) std::swap(q.start, q.goal);
+  q.start = point(q.start);
+  q.goal = point(q.goal);
+  if (p.bounds) {
+    const Vec2d a = point(p.bounds->min), b = point(p.bounds->max);
+    q.bounds =
+        Bounds{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+  }
+  for (Obstacle& o : q.obstacles) {
+    o.center = point(o.center);
+    if (view == 1 || view == 2) o.angle_deg = -o.angle_deg;
+    if (view == 3) o.angle_deg = 90 - o.angle_deg;
+  }
+  return q;
+}
+
+// The solvable views auto mode does not answer: mixed-036-v1 fails in every view (a gap
+// below 1 mm, docs/auto-mode.md), mixed-056-v1 only with start and goal swapped (its leg
+// fails with collision after 8 splits).
+const std::string kKnownFailures[] = {"mixed-036-v1 view 0", "mixed-036-v1 view 1",
+                                      "mixed-036-v1 view 2", "mixed-036-v1 view 3",
+                                      "mixed-056-v1 view 0"};
+
+TEST(EveryDirection, HeldOutMapsSwappedMirroredAndTransposedAreAnswered) {
+  int queries = 0, solvable = 0, failed = 0;
+  for (const std::string& suite : suite_names())
+    for (std::size_t i = 0; i < suite_size(suite); ++i) {
+      const Problem map = suite_map(suite, i, 1).problem;
+      for (int view = 0; view < 4; ++view) {
+        const Problem q = seen(map, view);
+        ++queries;
+        SCOPED_TRACE(map.name + " view " + std::to_string(view));
+        const bool exists = shortest_path(q).exists;
+        solvable += exists;
+        const PlanResult r = plan(q);
+        const std::string name = map.name + " view " + std::to_string(view);
+        const bool known = std::find(std::begin(kKnownFailures), std::end(kKnownFailures), name) !=
+                           std::end(kKnownFailures);
+        if (exists) {
+          // A known failure must still fail (else the list is out of date), unvalidated.
+          EXPECT_EQ(r.success, !known) << to_string(r.reason) << ": " << r.detail;
+          failed += !r.success;
+          if (r.success) {
+            EXPECT_TRUE(independent::independently_valid(q, r.path));
+          }
+        } else {
+          EXPECT_EQ(r.reason, PlanReason::no_path_exists);
+        }
+      }
+    }
+  EXPECT_GT(solvable, queries / 2);
+  std::cout << "[ views    ] " << queries << " queries on held-out maps, " << solvable
+            << " solvable, " << solvable - failed << " answered with a valid path\n";
 }
 
 TEST(EveryDirection, ExactDiagonalsAndAxesAreAnswered) {
