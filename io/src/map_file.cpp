@@ -5,14 +5,18 @@
 #include <cerrno>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <iostream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <utility>
@@ -69,7 +73,8 @@ std::string describe(const Json& value) {
                      : value.is_array()   ? "an array"
                      : value.is_object()  ? "an object"
                                           : "the number";
-  std::string text = dump_compact(value);
+  std::string text =
+      value.is_number_float() ? short_number(value.get<double>()) : dump_compact(value);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   if (value.is_null()) return kind;
   return std::string(kind) + " " + text;
@@ -90,9 +95,16 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// Echoes what the user wrote, shortened: a message must not carry a huge argument.
+std::string quoted_excerpt(const std::string& text) {
+  constexpr std::size_t kMaxShown = 40;
+  if (text.size() <= kMaxShown) return "'" + text + "'";
+  return "'" + text.substr(0, kMaxShown - 3) + "...' (" + std::to_string(text.size()) + " bytes)";
+}
+
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed,
                                 const std::string& what) {
-  std::string message = "unknown " + what + " '" + key + "'";
+  std::string message = "unknown " + what + " " + quoted_excerpt(key);
   std::string best;
   std::size_t best_distance = 3;  // suggest only near misses (typos)
   for (const std::string& candidate : allowed) {
@@ -103,17 +115,6 @@ std::string unknown_key_message(const std::string& key, const std::vector<std::s
   message += " (expected one of:";
   for (const std::string& candidate : allowed) message += " " + candidate;
   return message + ")";
-}
-
-// Line and column (1-based) of the character at `offset`.
-std::pair<int, int> line_and_column(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  int line = 1;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') ++line, line_start = i + 1;
-  }
-  return {line, static_cast<int>(offset - line_start) + 1};
 }
 
 // nlohmann's messages begin "[json.exception.parse_error.101] parse error at
@@ -139,20 +140,155 @@ std::string bare_json_message(const std::string& what) {
   return message;
 }
 
+// What one kind of document may hold (see homotopath::io::limits).
+struct DocumentLimits {
+  std::size_t max_string_bytes;  // after decoding; keys too
+  std::size_t max_array_items;
+  std::size_t max_values;  // every value of the document: bounds the memory it takes
+};
+
+// Every map value fits: an obstacle takes at most 10 values (object, type, centre
+// and its two numbers, size and its two, angle, repulsion).
+constexpr DocumentLimits kMapLimits{limits::max_map_string_bytes, limits::max_obstacles,
+                                    12 * limits::max_obstacles};
+// A path point takes 3 values (array, x, y) and its lambda 1; room for other fields.
+constexpr DocumentLimits kResultLimits{limits::max_result_string_bytes, limits::max_path_points,
+                                       5 * limits::max_path_points};
+
+std::string byte_count_text(std::size_t bytes) {
+  if (bytes % (std::size_t{1} << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  if (bytes % 1024 == 0) return std::to_string(bytes / 1024) + " KiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+// The bytes of one input, read on demand and never more than limits::max_file_bytes
+// of them, with the line and column of what was read. A token (a string or a
+// number) longer than `max_token_bytes` ends the input early too, so that the JSON
+// lexer, which gathers a whole token before it hands it on, never holds a long one.
+class ByteSource {
+ public:
+  ByteSource(std::streambuf* buffer, std::size_t max_token_bytes)
+      : buffer_(buffer), max_token_bytes_(max_token_bytes) {}
+
+  // The next byte, or EOF at the end or at a limit.
+  int peek() {
+    if (stopped_) return EOF;
+    const int ch = buffer_->sgetc();
+    if (ch == EOF) {
+      stopped_ = true;
+    } else if (read_ >= limits::max_file_bytes) {
+      over_file_limit_ = stopped_ = true;
+      return EOF;
+    }
+    return stopped_ ? EOF : ch;
+  }
+
+  void advance() {
+    if (peek() == EOF) return;
+    const char ch = static_cast<char>(buffer_->sbumpc());
+    if (ch == '\0' && !nul_position_) nul_position_ = position();
+    ++read_;
+    if (ch == '\n') {
+      previous_line_start_ = line_start_;
+      line_start_ = read_;
+      ++line_;
+    }
+    track_token(ch);
+  }
+
+  std::size_t bytes_read() const { return read_; }
+  // Where the first NUL byte was read (nlohmann's lexer takes it for the end of the input).
+  const std::optional<std::pair<int, int>>& nul_position() const { return nul_position_; }
+  bool over_file_limit() const { return over_file_limit_; }
+  bool over_token_limit() const { return over_token_limit_; }
+  bool long_token_is_string() const { return in_string_; }
+
+  // Line and column (1-based) of the byte at `offset`, which is on the current line or
+  // the one before (JSON tokens hold no line breaks).
+  std::pair<int, int> position_of(std::size_t offset) const {
+    if (offset >= line_start_) return {line_, static_cast<int>(offset - line_start_) + 1};
+    if (line_ > 1 && offset >= previous_line_start_)
+      return {line_ - 1, static_cast<int>(offset - previous_line_start_) + 1};
+    return {0, 0};
+  }
+  std::pair<int, int> position() const { return position_of(read_); }
+
+ private:
+  void track_token(char ch) {
+    if (in_string_) {
+      if (escaped_) {
+        escaped_ = false;
+      } else if (ch == '\\') {
+        escaped_ = true;
+      } else if (ch == '"') {
+        in_string_ = false;
+        token_bytes_ = 0;
+        return;
+      }
+    } else if (ch == '"') {
+      in_string_ = true;
+      token_bytes_ = 0;
+      return;
+    } else if (std::strchr(" \t\r\n[]{},:", ch) != nullptr) {
+      token_bytes_ = 0;
+      return;
+    }
+    if (++token_bytes_ > max_token_bytes_) over_token_limit_ = stopped_ = true;
+  }
+
+  std::streambuf* buffer_;
+  std::size_t max_token_bytes_;
+  std::size_t read_ = 0;
+  std::size_t line_start_ = 0, previous_line_start_ = 0;
+  int line_ = 1;
+  std::size_t token_bytes_ = 0;
+  bool in_string_ = false, escaped_ = false;
+  bool stopped_ = false, over_file_limit_ = false, over_token_limit_ = false;
+  std::optional<std::pair<int, int>> nul_position_;
+};
+
+// An input iterator over a ByteSource, for nlohmann's parser.
+class ByteIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
+
+  explicit ByteIterator(ByteSource* source = nullptr) : source_(source) {}
+  char operator*() const { return static_cast<char>(source_->peek()); }
+  ByteIterator& operator++() {
+    source_->advance();
+    return *this;
+  }
+  bool operator==(const ByteIterator& other) const { return at_end() == other.at_end(); }
+  bool operator!=(const ByteIterator& other) const { return !(*this == other); }
+
+ private:
+  bool at_end() const { return source_ == nullptr || source_->peek() == EOF; }
+  ByteSource* source_;
+};
+
 // Builds the document from SAX events so that syntax errors (and number
 // overflow, which nlohmann reports without a position otherwise) get a line and
-// column and the field being read, and duplicate keys are caught.
+// column and the field being read, duplicate keys are caught, and the limits hold.
 class DocumentBuilder {
  public:
   using string_t = Json::string_t;
   using binary_t = Json::binary_t;
+
+  explicit DocumentBuilder(const DocumentLimits& limits) : limits_(limits) {}
 
   bool null() { return add(nullptr); }
   bool boolean(bool value) { return add(value); }
   bool number_integer(Json::number_integer_t value) { return add(value); }
   bool number_unsigned(Json::number_unsigned_t value) { return add(value); }
   bool number_float(Json::number_float_t value, const string_t&) { return add(value); }
-  bool string(string_t& value) { return add(value); }
+  bool string(string_t& value) {
+    if (value.size() > limits_.max_string_bytes) return refuse_long_string(next_field());
+    return add(value);
+  }
   bool binary(binary_t& value) { return add(Json::binary(value)); }
   bool start_object(std::size_t) { return open(Json::object()); }
   bool start_array(std::size_t) { return open(Json::array()); }
@@ -160,6 +296,7 @@ class DocumentBuilder {
   bool end_array() { return close(); }
   bool key(string_t& name) {
     Frame& frame = frames_.back();
+    if (name.size() > limits_.max_string_bytes) return refuse_long_string(frame.field);
     if (frame.container->contains(name)) {
       error_field_ = join_key(frame.field, name);
       error_message_ = "duplicate key '" + name + "'";
@@ -178,13 +315,16 @@ class DocumentBuilder {
         e.id == kNumberOverflow ? std::max<std::size_t>(token.size(), 1) : std::size_t{1};
     error_offset_ = position >= back ? position - back : 0;
     error_offset_known_ = true;
-    // Name the value being read: a key was read but not its value, or an array item.
-    if (!frames_.empty()) {
-      const Frame& frame = frames_.back();
-      error_field_ = frame.container->is_array() || frame.key_pending ? next_field() : frame.field;
-    }
+    error_field_ = field_being_read();
     error_message_ = bare_json_message(e.what());
     return false;
+  }
+
+  // The value being read: a key was read but not its value, or an array item.
+  std::string field_being_read() const {
+    if (frames_.empty()) return "";
+    const Frame& frame = frames_.back();
+    return frame.container->is_array() || frame.key_pending ? next_field() : frame.field;
   }
 
   Json& document() { return document_; }
@@ -210,12 +350,32 @@ class DocumentBuilder {
                                         : join_index(frame.field, frame.count);
   }
 
+  bool refuse_long_string(const std::string& field) {
+    error_field_ = field;
+    error_message_ =
+        "string longer than " + byte_count_text(limits_.max_string_bytes) + " (the limit)";
+    return false;
+  }
+
+  // Adds a value; false (with the error set) beyond the limits.
   Json* insert(Json value) {
+    if (++values_ > limits_.max_values) {
+      error_field_ = next_field();
+      error_message_ =
+          "more than " + std::to_string(limits_.max_values) + " values in the file (the limit)";
+      return nullptr;
+    }
     if (frames_.empty()) {
       document_ = std::move(value);
       return &document_;
     }
     Frame& frame = frames_.back();
+    if (frame.container->is_array() && frame.count >= limits_.max_array_items) {
+      error_field_ = frame.field;
+      error_message_ =
+          "more than " + std::to_string(limits_.max_array_items) + " items (the limit)";
+      return nullptr;
+    }
     ++frame.count;
     frame.key_pending = false;
     if (frame.container->is_object()) {
@@ -227,10 +387,7 @@ class DocumentBuilder {
     return &frame.container->back();
   }
 
-  bool add(Json value) {
-    insert(std::move(value));
-    return true;
-  }
+  bool add(Json value) { return insert(std::move(value)) != nullptr; }
   bool open(Json container) {
     std::string field = next_field();
     if (frames_.size() >= kMaxDepth) {  // maps need a few levels; this bounds time and memory
@@ -240,6 +397,7 @@ class DocumentBuilder {
     }
     // The parent is not modified while this child is open, so the pointer stays valid.
     Json* slot = insert(std::move(container));
+    if (slot == nullptr) return false;
     frames_.push_back({slot, std::move(field), {}, 0, false});
     return true;
   }
@@ -250,6 +408,8 @@ class DocumentBuilder {
 
   static constexpr std::size_t kMaxDepth = 64;
 
+  DocumentLimits limits_;
+  std::size_t values_ = 0;
   Json document_;
   std::vector<Frame> frames_;
   std::size_t error_offset_ = 0;
@@ -257,31 +417,99 @@ class DocumentBuilder {
   std::string error_field_, error_message_;
 };
 
-Json parse_json(const std::string& text, const std::string& source) {
-  DocumentBuilder builder;
-  bool ok = false;
-  try {
-    ok = Json::sax_parse(text, &builder);
-  } catch (const nlohmann::json::exception& e) {
-    throw MapError(source, "", bare_json_message(e.what()));
-  }
-  if (ok) return std::move(builder.document());
-  if (!builder.error_offset_known())  // duplicate key or nesting: no position, but the field
-    throw MapError(source, builder.error_field(), builder.error_message());
-  const auto [line, column] = line_and_column(text, builder.error_offset());
-  throw MapError(source, builder.error_field(), builder.error_message(), line, column);
+// Raw bytes of a string token whose decoded text may still be within `max_string_bytes`
+// (an escape "\u0041" is six bytes for one).
+std::size_t max_token_bytes(const DocumentLimits& document_limits) {
+  return 6 * document_limits.max_string_bytes + 2;
 }
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw MapError(path, "", "cannot read: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw MapError(path, "", std::string("cannot read: ") + std::strerror(errno));
-  return text.str();
+// Parses one JSON document from `source` (which may have been read into already).
+Json parse_json(ByteSource& source, const std::string& name,
+                const DocumentLimits& document_limits) {
+  DocumentBuilder builder(document_limits);
+  bool ok = false;
+  try {
+    ok = Json::sax_parse(ByteIterator(&source), ByteIterator(), &builder);
+  } catch (const nlohmann::json::exception& e) {
+    throw MapError(name, "", bare_json_message(e.what()));
+  }
+  if (source.over_file_limit())
+    throw MapError(
+        name, "",
+        "larger than " + byte_count_text(limits::max_file_bytes) + " (the limit for input files)");
+  if (const auto& nul = source.nul_position())
+    throw MapError(name, "", "a NUL byte: not a JSON text", nul->first, nul->second);
+  if (!ok && source.over_token_limit()) {
+    const auto [line, column] = source.position();
+    throw MapError(
+        name, builder.field_being_read(),
+        source.long_token_is_string()
+            ? "string longer than " + byte_count_text(document_limits.max_string_bytes) +
+                  " (the limit)"
+            : "token longer than " + std::to_string(max_token_bytes(document_limits)) + " bytes",
+        line, column);
+  }
+  if (ok) return std::move(builder.document());
+  if (!builder.error_offset_known()) {  // duplicate key, nesting or a limit: the field
+    const auto [line, column] = source.position();
+    throw MapError(name, builder.error_field(), builder.error_message(), line, column);
+  }
+  const auto [line, column] = source.position_of(builder.error_offset());
+  throw MapError(name, builder.error_field(), builder.error_message(), line, column);
+}
+
+Json parse_json_text(const std::string& text, const std::string& name,
+                     const DocumentLimits& document_limits) {
+  std::stringbuf buffer(text, std::ios::in);
+  ByteSource source(&buffer, max_token_bytes(document_limits));
+  return parse_json(source, name, document_limits);
+}
+
+// An input file, or standard input for "-". Directories are refused; anything else
+// that opens (a pipe, /dev/stdin, a device) is read through a ByteSource, so
+// at most limits::max_file_bytes of it.
+class InputFile {
+ public:
+  explicit InputFile(const std::string& path) : path_(path) {
+    if (path == "-") {
+      buffer_ = std::cin.rdbuf();
+      return;
+    }
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw MapError(path, "", "cannot read: is a directory");
+    const auto size = std::filesystem::is_regular_file(path, ec)
+                          ? std::filesystem::file_size(path, ec)
+                          : std::uintmax_t{0};
+    if (!ec && size > limits::max_file_bytes)
+      throw MapError(path, "",
+                     "larger than " + byte_count_text(limits::max_file_bytes) +
+                         " (the limit for input files)");
+    file_.open(path, std::ios::binary);
+    if (!file_) throw MapError(path, "", std::string("cannot open: ") + std::strerror(errno));
+    buffer_ = file_.rdbuf();
+  }
+
+  std::streambuf* buffer() const { return buffer_; }
+  // Name in messages.
+  std::string name() const { return path_ == "-" ? std::string("<stdin>") : path_; }
+  void check_read() const {
+    if (file_.is_open() && file_.bad())
+      throw MapError(name(), "", std::string("cannot read: ") + std::strerror(errno));
+  }
+
+ private:
+  std::string path_;
+  std::ifstream file_;
+  std::streambuf* buffer_ = nullptr;
+};
+
+Json read_json_file(const std::string& path, const DocumentLimits& document_limits) {
+  const InputFile file(path);
+  ByteSource source(file.buffer(), max_token_bytes(document_limits));
+  Json document = parse_json(source, file.name(), document_limits);
+  file.check_read();
+  return document;
 }
 
 // Typed access to the values of one document, with messages naming the field.
@@ -369,10 +597,19 @@ class Reader {
     return value.get<std::string>();
   }
 
+  // A coordinate, size or radius in world units: a number within limits::max_coordinate.
+  double coordinate(const Json& value, const std::string& field) const {
+    const double number_value = number(value, field);
+    if (std::fabs(number_value) > limits::max_coordinate)
+      fail(field, "magnitude above " + short_number(limits::max_coordinate) + " (the limit), got " +
+                      short_number(number_value));
+    return number_value;
+  }
+
   Vec2d point(const Json& value, const std::string& field) const {
     if (!value.is_array() || value.size() != 2)
       fail(field, "expected [x, y] (an array of two numbers), got " + describe(value));
-    return {number(value[0], join_index(field, 0)), number(value[1], join_index(field, 1))};
+    return {coordinate(value[0], join_index(field, 0)), coordinate(value[1], join_index(field, 1))};
   }
 
   const std::string& source() const { return source_; }
@@ -518,7 +755,7 @@ Obstacle read_obstacle(const Json& value, const std::string& field, const Reader
     reader.check_keys(value, field, kCircleKeys, "circle key");
     obstacle.shape = ObstacleShape::circle;
     obstacle.radius =
-        reader.number(reader.required(value, "radius", field), join_key(field, "radius"));
+        reader.coordinate(reader.required(value, "radius", field), join_key(field, "radius"));
   } else if (type == "rectangle") {
     reader.check_keys(value, field, kRectangleKeys, "rectangle key");
     obstacle.shape = ObstacleShape::rectangle;
@@ -555,7 +792,7 @@ MapFile read_map_document(const Json& document, const Reader& reader) {
   problem.start = reader.point(reader.required(document, "start", "", "[x, y]"), "start");
   problem.goal = reader.point(reader.required(document, "goal", "", "[x, y]"), "goal");
   if (const Json* radius = reader.optional(document, "robot_radius"))
-    problem.robot_radius = reader.number(*radius, "robot_radius");
+    problem.robot_radius = reader.coordinate(*radius, "robot_radius");
   if (const Json* bounds = reader.optional(document, "bounds")) {
     reader.object(*bounds, "bounds");
     reader.check_keys(*bounds, "bounds", {"min", "max"});
@@ -582,12 +819,55 @@ std::string message_without_field(const InvalidInput& e) {
   return what;
 }
 
-void validate_map(const MapFile& map, const std::string& source) {
+// The option that set a field, for messages about values the command line gave.
+std::string overridden_field(const std::string& field, const MapOverrides& overrides) {
+  const auto is = [&](const std::string& name) {
+    return field == name || field.rfind(name + "[", 0) == 0;
+  };
+  if (overrides.start && is("start")) return "--start";
+  if (overrides.goal && is("goal")) return "--goal";
+  if (overrides.robot_radius && is("robot_radius")) return "--robot-radius";
+  return field;
+}
+
+void validate_map(const MapFile& map, const std::string& source, const MapOverrides& overrides) {
   try {
     validate(map.problem, map.parameters);
   } catch (const InvalidInput& e) {
-    throw MapError(source, e.field(), message_without_field(e));
+    throw MapError(source, overridden_field(e.field(), overrides), message_without_field(e));
   }
+}
+
+void check_override_coordinate(double value, const std::string& option) {
+  if (!std::isfinite(value))
+    throw MapError("", option, "expected a finite number, got " + short_number(value));
+  if (std::fabs(value) > limits::max_coordinate)
+    throw MapError("", option,
+                   "magnitude above " + short_number(limits::max_coordinate) +
+                       " (the limit), got " + short_number(value));
+}
+
+MapFile read_map_with(const Json& document, const std::string& source,
+                      const MapOverrides& overrides) {
+  const Reader reader(source);
+  MapFile map = read_map_document(document, reader);
+  if (overrides.start) {
+    check_override_coordinate(overrides.start->x, "--start");
+    check_override_coordinate(overrides.start->y, "--start");
+    map.problem.start = *overrides.start;
+  }
+  if (overrides.goal) {
+    check_override_coordinate(overrides.goal->x, "--goal");
+    check_override_coordinate(overrides.goal->y, "--goal");
+    map.problem.goal = *overrides.goal;
+  }
+  if (overrides.robot_radius) {
+    check_override_coordinate(*overrides.robot_radius, "--robot-radius");
+    map.problem.robot_radius = *overrides.robot_radius;
+  }
+  for (const std::string& assignment : overrides.planner) set_parameter(map.parameters, assignment);
+  validate_map(map, source, overrides);
+  return map;
 }
 
 // ---- writing --------------------------------------------------------------
@@ -662,30 +942,85 @@ MapError::MapError(std::string file, std::string field, const std::string& messa
       column_(column) {}
 
 MapFile parse_map(const std::string& text, const std::string& source,
+                  const MapOverrides& overrides) {
+  return read_map_with(parse_json_text(text, source, kMapLimits), source, overrides);
+}
+
+MapFile parse_map(const std::string& text, const std::string& source,
                   const std::vector<std::string>& overrides) {
-  const Reader reader(source);
-  MapFile map = read_map_document(parse_json(text, source), reader);
-  for (const std::string& assignment : overrides) set_parameter(map.parameters, assignment);
-  validate_map(map, source);
-  return map;
+  MapOverrides map_overrides;
+  map_overrides.planner = overrides;
+  return parse_map(text, source, map_overrides);
 }
 
 MapFile parse_map(const std::string& text, const std::string& source) {
-  return parse_map(text, source, {});
+  return parse_map(text, source, MapOverrides{});
+}
+
+MapFile read_map(const std::string& path, const MapOverrides& overrides) {
+  const std::string source = path == "-" ? "<stdin>" : path;
+  return read_map_with(read_json_file(path, kMapLimits), source, overrides);
 }
 
 MapFile read_map_file(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_map(read_text_file(path), path, overrides);
+  MapOverrides map_overrides;
+  map_overrides.planner = overrides;
+  return read_map(path, map_overrides);
 }
 
 MapFile read_map_file(const std::string& path) {
-  return read_map_file(path, {});
+  return read_map(path);
+}
+
+namespace {
+
+enum class Decimal { ok, not_decimal, out_of_range };
+
+Decimal read_decimal(const std::string& text, double& value) {
+  // [+-]? digits [. digits] [e [+-] digits], or [+-]? . digits [...]: what strtod reads
+  // in decimal, without its hexadecimal, "inf", "nan" and leading spaces.
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t first = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - first;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t mantissa_digits = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa_digits += digits();
+  }
+  if (mantissa_digits == 0) return Decimal::not_decimal;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return Decimal::not_decimal;
+  }
+  if (i != text.size()) return Decimal::not_decimal;
+  value = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(value) ? Decimal::ok : Decimal::out_of_range;  // +-HUGE_VAL on overflow
+}
+
+}  // namespace
+
+std::optional<double> parse_decimal(const std::string& text) {
+  double value = 0;
+  if (read_decimal(text, value) != Decimal::ok) return std::nullopt;
+  return value;
+}
+
+std::string short_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
 }
 
 void set_parameter(PlannerParameters& parameters, const std::string& assignment) {
   const Reader reader("--set");
   const std::size_t equals = assignment.find('=');
-  if (equals == std::string::npos) reader.fail("", "expected key=value, got '" + assignment + "'");
+  if (equals == std::string::npos)
+    reader.fail("", "expected key=value, got " + quoted_excerpt(assignment));
   const std::string key = assignment.substr(0, equals);
   const std::string text = assignment.substr(equals + 1);
   const std::string field = join_key("planner", key);
@@ -695,28 +1030,32 @@ void set_parameter(PlannerParameters& parameters, const std::string& assignment)
 
   Json value;
   switch (planner_key->kind) {
-    case KeyKind::choice: value = text; break;
+    case KeyKind::choice:
+      if (text.size() > limits::max_map_string_bytes)
+        reader.fail(
+            field, "longer than " + byte_count_text(limits::max_map_string_bytes) + " (the limit)");
+      value = text;
+      break;
     case KeyKind::boolean:
       if (text == "true" || text == "1") {
         value = true;
       } else if (text == "false" || text == "0") {
         value = false;
       } else {
-        reader.fail(field, "expected true, false, 1 or 0, got '" + text + "'");
+        reader.fail(field, "expected true, false, 1 or 0, got " + quoted_excerpt(text));
       }
       break;
     case KeyKind::number:
     case KeyKind::integer: {
-      // strtod accepts "nan" and "inf": Reader::number rejects them below.
-      char* end = nullptr;
-      errno = 0;
-      const double number_value = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size() || std::isspace(text[0]))
+      // Decimal only: "0x10" (which strtod reads as 16), "inf" and "nan" are refused.
+      double number_value = 0;
+      const Decimal status = read_decimal(text, number_value);
+      if (status == Decimal::out_of_range)
+        reader.fail(field, "number out of range: " + quoted_excerpt(text));
+      if (status != Decimal::ok)
         reader.fail(field, std::string("expected ") +
                                (planner_key->kind == KeyKind::integer ? "an integer" : "a number") +
-                               ", got '" + text + "'");
-      if (errno == ERANGE && std::isinf(number_value))
-        reader.fail(field, "number out of range: '" + text + "'");
+                               " in decimal, got " + quoted_excerpt(text));
       value = number_value;
       break;
     }
@@ -790,20 +1129,190 @@ std::string result_to_json(const PlanResult& result) {
   return to_text(document);
 }
 
+namespace {
+
+std::vector<Vec2d> read_points(const Json& points, const std::string& field, const Reader& reader) {
+  reader.array(points, field);
+  std::vector<Vec2d> path;
+  path.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    path.push_back(reader.point(points[i], join_index(field, i)));
+  return path;
+}
+
+// The "path" of a result file's document.
+std::vector<Vec2d> result_path(const Json& document, const Reader& reader) {
+  reader.object(document, "");
+  return read_points(reader.required(document, "path", "", "[[x, y], ...]"), "path", reader);
+}
+
+std::string trim(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  const std::size_t last = text.find_last_not_of(" \t\r");
+  return text.substr(first, last - first + 1);
+}
+
+// CSV rows "x,y[,...]" from `source`, the first line possibly a header.
+std::vector<Vec2d> read_csv_path(ByteSource& source, const std::string& name) {
+  std::vector<Vec2d> path;
+  std::string line;
+  int line_number = 0;
+  bool first_line = true;
+  while (source.peek() != EOF) {
+    ++line_number;
+    line.clear();
+    while (source.peek() != EOF && source.peek() != '\n') {
+      if (line.size() >= limits::max_csv_line_bytes)
+        throw MapError(
+            name, "",
+            "line longer than " + byte_count_text(limits::max_csv_line_bytes) + " (the limit)",
+            line_number);
+      line.push_back(static_cast<char>(source.peek()));
+      source.advance();
+    }
+    source.advance();  // the line break
+    std::vector<std::string> fields;
+    std::size_t begin = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', begin);
+      fields.push_back(trim(line.substr(begin, comma - begin)));
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+    if (fields.size() == 1 && fields[0].empty()) continue;  // a blank line
+    const bool header = first_line && !parse_decimal(fields[0]);
+    first_line = false;
+    if (header) continue;
+    if (fields.size() < 2)
+      throw MapError(name, "", "expected x,y (two numbers), got " + quoted_excerpt(line),
+                     line_number);
+    if (path.size() >= limits::max_path_points)
+      throw MapError(name, "",
+                     "more than " + std::to_string(limits::max_path_points) + " points (the limit)",
+                     line_number);
+    double coordinates[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const char* axis = k == 0 ? "x" : "y";
+      double value = 0;
+      const Decimal status = read_decimal(fields[k], value);
+      if (status == Decimal::out_of_range)
+        throw MapError(name, axis, "number out of range: " + quoted_excerpt(fields[k]),
+                       line_number);
+      if (status != Decimal::ok)
+        throw MapError(name, axis, "expected a number, got " + quoted_excerpt(fields[k]),
+                       line_number);
+      if (std::fabs(value) > limits::max_coordinate)
+        throw MapError(name, axis,
+                       "magnitude above " + short_number(limits::max_coordinate) +
+                           " (the limit), got " + short_number(value),
+                       line_number);
+      coordinates[k] = value;
+    }
+    path.push_back({coordinates[0], coordinates[1]});
+  }
+  if (source.over_file_limit())
+    throw MapError(
+        name, "",
+        "larger than " + byte_count_text(limits::max_file_bytes) + " (the limit for input files)");
+  return path;
+}
+
+// A count from another program's file: the number when it is a whole number within
+// [0, LONG_MAX], otherwise `fallback` (a cast of 1e300 to long would be undefined).
+long count_or(const Json* value, long fallback) {
+  if (value == nullptr || !value->is_number()) return fallback;
+  if (value->is_number_unsigned())
+    return value->get<unsigned long long>() <=
+                   static_cast<unsigned long long>(std::numeric_limits<long>::max())
+               ? static_cast<long>(value->get<unsigned long long>())
+               : fallback;
+  if (value->is_number_integer()) {
+    const long long integer_value = value->get<long long>();
+    return integer_value >= 0 && integer_value <= std::numeric_limits<long>::max()
+               ? static_cast<long>(integer_value)
+               : fallback;
+  }
+  const double number_value = value->get<double>();
+  // 2^63 is exactly representable; every double below it converts.
+  constexpr double kLongLimit = 9223372036854775808.0;
+  if (!(number_value >= 0 && number_value < kLongLimit) || std::floor(number_value) != number_value)
+    return fallback;
+  return static_cast<long>(number_value);
+}
+
+}  // namespace
+
+const std::vector<PlannerKeyHelp>& planner_key_help() {
+  static const std::vector<PlannerKeyHelp> help = [] {
+    const std::pair<const char*, const char*> meanings[] = {
+        {"mode", "\"auto\" (route, automatic repulsions, adaptive steps) or \"paper\""},
+        {"m1", "slope of the line L1 through the goal (eq. 9); must differ from m2"},
+        {"m2", "slope of the line L2 through the goal (eq. 10)"},
+        {"r0", "initial sphere radius (normalised units)"},
+        {"delta", "eq. 37: the variable radius stays in [r0, delta*r0] (paper mode)"},
+        {"tolerance", "err of eq. 26 on |HS| (paper mode)"},
+        {"max_newton", "Newton iterations per corrector run, >= 1 (paper mode)"},
+        {"rotation_deg", "theta of the reversal correction (eq. 34), in (0, 180)"},
+        {"variable_radius", "eq. 37 with the centre shift of eq. 38; false keeps r = r0"},
+        {"eta", "super-ellipse sharpness of eq. 6, in [1, 32]; 0: the mode's default"},
+        {"max_steps", "sphere steps before the trace ends with max_steps"},
+        {"rectangle_model", "\"contain\" (contains the inflated rectangle) or \"paper\""},
+        {"reversal_angle_deg", "angle under which a corrected point is a reversal (eq. 28)"},
+        {"workspace_margin", "paper mode without bounds: how far the curve may leave the box"},
+        {"clearance", "auto mode: room the route keeps from obstacles (normalised units)"},
+    };
+    const Json defaults = planner_to_json(PlannerParameters{}, EtaOutput::as_set);
+    std::vector<PlannerKeyHelp> result;
+    for (const PlannerKey& key : kPlannerKeys) {
+      std::string meaning;
+      for (const auto& [name, text] : meanings)
+        if (std::strcmp(name, key.name) == 0) meaning = text;
+      result.push_back({key.name, defaults.at(key.name).dump(), meaning});
+    }
+    return result;
+  }();
+  return help;
+}
+
+std::vector<Vec2d> read_path_file(const std::string& path) {
+  const InputFile file(path);
+  const std::string name = file.name();
+  ByteSource source(file.buffer(), max_token_bytes(kResultLimits));
+  // The first byte that is not white space tells the format.
+  while (source.peek() != EOF && std::strchr(" \t\r\n", source.peek()) != nullptr) source.advance();
+  if (source.peek() == EOF) {
+    file.check_read();
+    throw MapError(name, "",
+                   source.over_file_limit()
+                       ? "larger than " + byte_count_text(limits::max_file_bytes) +
+                             " (the limit for input files)"
+                       : "empty file (expected a result file, a JSON array [[x, y], ...] or "
+                         "CSV rows x,y)");
+  }
+  const Reader reader(name);
+  std::vector<Vec2d> points;
+  if (source.peek() == '{') {
+    points = result_path(parse_json(source, name, kResultLimits), reader);
+  } else if (source.peek() == '[') {
+    points = read_points(parse_json(source, name, kResultLimits), "", reader);
+  } else {
+    points = read_csv_path(source, name);
+  }
+  file.check_read();
+  return points;
+}
+
 std::vector<Vec2d> read_result_path(const std::string& path) {
-  return read_result_file(path).path;
+  return read_path_file(path);
 }
 
 PlanResult read_result_file(const std::string& path, const PlannerParameters& parameters) {
-  const Reader reader(path);
-  const Json document = parse_json(read_text_file(path), path);
-  reader.object(document, "");
+  const Json document = read_json_file(path, kResultLimits);
+  const Reader reader(path == "-" ? "<stdin>" : path);
   PlanResult result;
   result.parameters = parameters;
-  const Json& points = reader.array(reader.required(document, "path", "", "[[x, y], ...]"), "path");
-  result.path.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    result.path.push_back(reader.point(points[i], join_index("path", i)));
+  result.path = result_path(document, reader);
   result.length = path_length(result.path);
 
   // The rest is optional and may come from another planner: use what is well-formed.
@@ -833,18 +1342,26 @@ PlanResult read_result_file(const std::string& path, const PlannerParameters& pa
   };
   result.min_clearance = number_or(document, "min_clearance", result.min_clearance);
   if (const Json* stats = reader.optional(document, "stats"); stats && stats->is_object()) {
-    result.stats.steps = static_cast<long>(number_or(*stats, "steps", 0));
-    result.stats.newton_iterations = static_cast<long>(number_or(*stats, "newton_iterations", 0));
-    result.stats.reversals = static_cast<long>(number_or(*stats, "reversals", 0));
-    result.stats.rotations = static_cast<long>(number_or(*stats, "rotations", 0));
+    result.stats.steps = count_or(reader.optional(*stats, "steps"), 0);
+    result.stats.newton_iterations = count_or(reader.optional(*stats, "newton_iterations"), 0);
+    result.stats.reversals = count_or(reader.optional(*stats, "reversals"), 0);
+    result.stats.rotations = count_or(reader.optional(*stats, "rotations"), 0);
     result.stats.time_ms = number_or(*stats, "time_ms", 0);
-    result.legs = static_cast<long>(number_or(*stats, "legs", 1));
+    result.legs = count_or(reader.optional(*stats, "legs"), 1);
   }
   if (const Json* used = reader.optional(document, "parameters"); used && used->is_object()) {
+    // Another planner's keys may share our names with other meanings or types:
+    // a value we cannot use is ignored, and the key keeps its value from `parameters`.
     for (const auto& item : used->items()) {
-      if (find_planner_key(item.key()) != nullptr)
-        apply_planner_key(result.parameters, item.key(), item.value(), reader,
+      if (find_planner_key(item.key()) == nullptr) continue;
+      PlannerParameters candidate = result.parameters;
+      try {
+        apply_planner_key(candidate, item.key(), item.value(), reader,
                           join_key("parameters", item.key()));
+      } catch (const MapError&) {
+        continue;
+      }
+      result.parameters = candidate;
     }
   }
   return result;

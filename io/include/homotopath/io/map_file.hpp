@@ -2,7 +2,9 @@
 // core; the core itself performs no I/O.
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,10 +14,41 @@
 
 namespace homotopath::io {
 
-/// A map file: the problem and the planner parameters it sets (others default).
+/// What a map file holds: the problem AND the planner parameters of its `planner`
+/// block (keys it does not set keep PlannerParameters{}'s defaults). Plan with both,
+/// `plan(map.problem, map.parameters)`, to get the path `homotopath plan` gives.
 struct MapFile {
   Problem problem;
   PlannerParameters parameters;
+};
+
+/// The largest inputs the readers accept; beyond them a file is refused with a
+/// MapError naming the file and the field, and reading stops at the limit (so a
+/// wrong file, or /dev/zero, costs neither the memory nor the time).
+namespace limits {
+/// Bytes of one map, result or path file (or of standard input).
+inline constexpr std::size_t max_file_bytes = std::size_t{256} << 20;  // 256 MiB
+/// Bytes of any string of a map file (the name, obstacle types, keys) after decoding.
+inline constexpr std::size_t max_map_string_bytes = 1024;
+/// Bytes of any string of a result file (another planner's fields may be long).
+inline constexpr std::size_t max_result_string_bytes = std::size_t{1} << 20;  // 1 MiB
+/// Obstacles of one map (and items of any other array of a map file).
+inline constexpr std::size_t max_obstacles = 1000000;
+/// Points of a path in a result or path file.
+inline constexpr std::size_t max_path_points = 4000000;
+/// Largest magnitude of a coordinate, size or radius (world units) in a map or path.
+inline constexpr double max_coordinate = 1e15;
+/// Bytes of one line of a CSV path file.
+inline constexpr std::size_t max_csv_line_bytes = 65536;
+}  // namespace limits
+
+/// What `homotopath plan` changes in a map before it is checked: `--set key=value`
+/// planner overrides (see set_parameter), `--start X Y`, `--goal X Y` and
+/// `--robot-radius R`, so that one map serves many queries.
+struct MapOverrides {
+  std::vector<std::string> planner;
+  std::optional<Vec2d> start, goal;
+  std::optional<double> robot_radius;
 };
 
 /// Bad input with its location. what() reads "FILE:LINE:COLUMN: FIELD: message"
@@ -34,16 +67,32 @@ class MapError : public std::runtime_error {
   int line_, column_;
 };
 
-/// Reads and validates a map file (including homotopath::validate()). Throws MapError.
-/// Unknown keys, duplicate keys, non-finite numbers and wrong types are errors.
+/// Reads a map file into what the CLI plans with: the problem and the map's planner
+/// parameters, with `overrides` applied, checked by homotopath::validate(). `path`
+/// "-" reads standard input; pipes and other streams are read up to the limits.
+/// Unknown keys, duplicate keys, non-finite numbers, wrong types and values beyond
+/// `limits` are errors. Throws MapError.
+MapFile read_map(const std::string& path, const MapOverrides& overrides = {});
+/// The same as read_map(): returns the problem AND the map's planner parameters
+/// (MapFile::parameters). Taking only `.problem` and planning with other parameters
+/// plans a different problem from the one the map describes.
 MapFile read_map_file(const std::string& path);
-/// The same, with "key=value" planner overrides (see set_parameter) applied
-/// before validation, so that e.g. `--set m1=2` can fix m1 == m2.
+/// read_map() with only `--set`-style planner overrides.
 MapFile read_map_file(const std::string& path, const std::vector<std::string>& overrides);
 /// The same on text already in memory; `source` names it in messages.
 MapFile parse_map(const std::string& text, const std::string& source = "<map>");
 MapFile parse_map(const std::string& text, const std::string& source,
                   const std::vector<std::string>& overrides);
+MapFile parse_map(const std::string& text, const std::string& source,
+                  const MapOverrides& overrides);
+
+/// A number written in decimal, as JSON writes numbers (an optional leading '+'
+/// aside): "-1.5", "2e-3", "40". Empty when `text` is anything else (hexadecimal,
+/// "inf", "nan", spaces, a trailing character) or overflows a double.
+std::optional<double> parse_decimal(const std::string& text);
+
+/// `value` with at most 6 significant digits ("%.6g"), as numbers appear in messages.
+std::string short_number(double value);
 
 /// Applies one "key=value" override of a planner key (the CLI's --set). Throws MapError.
 void set_parameter(PlannerParameters& parameters, const std::string& assignment);
@@ -56,7 +105,21 @@ std::string map_to_json(const Problem& problem, const PlannerParameters* paramet
 /// "min_clearance" is null when there are no obstacles.
 std::string result_to_json(const PlanResult& result);
 
-/// The "path" array of a result file (ours or another planner's). Throws MapError.
+/// A planner key's name, its default (PlannerParameters{}, as a map file writes it)
+/// and what it means, for help texts.
+struct PlannerKeyHelp {
+  std::string name, default_value, meaning;
+};
+const std::vector<PlannerKeyHelp>& planner_key_help();
+
+/// The path in a path file, whatever wrote it: a result file (ours or another
+/// planner's: only its "path" is read, other fields are ignored), a bare JSON array
+/// of points `[[x, y], ...]`, or CSV with rows "x,y[,...]" (columns after the second
+/// are ignored; a first line whose first field is not a number is a header), as
+/// `homotopath plan --csv` writes it. "-" reads standard input. Throws MapError.
+std::vector<Vec2d> read_path_file(const std::string& path);
+/// The "path" array of a result file (ours or another planner's); the same as
+/// read_path_file(). Throws MapError.
 std::vector<Vec2d> read_result_path(const std::string& path);
 
 /// A result file read back, for pictures: the path (required, as in
@@ -64,7 +127,9 @@ std::vector<Vec2d> read_result_path(const std::string& path);
 /// min_clearance, stats and planner parameters the file carries. `length` is
 /// recomputed from the path. Fields from another planner's file that are not
 /// ours, or not of our types, are ignored; planner keys the file does not
-/// carry keep their values from `parameters`. Throws MapError.
+/// carry, or carry with values that are not ours (another planner's "mode"), keep
+/// their values from `parameters`. Throws MapError for a missing or bad path, a
+/// syntax error or a file beyond `limits`.
 PlanResult read_result_file(const std::string& path, const PlannerParameters& parameters = {});
 
 /// "x,y,lambda" rows with a header line.
