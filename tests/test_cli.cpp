@@ -1,10 +1,12 @@
 // The homotopath command-line tool, run as a process: exit codes, messages, files.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,8 @@
 
 #include "bad_map_cases.hpp"
 #include "homotopath/io/map_file.hpp"
+#include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
 
 namespace {
 
@@ -77,6 +81,31 @@ class Cli : public testing::Test {
     result.out = read_file(out);
     result.err = read_file(err);
     return result;
+  }
+
+  // Runs `homotopath ARGS` with the output of the shell command `producer` on its
+  // standard input, stopped after 60 s (a reader without limits would not end).
+  CliRun run_piped(const std::string& producer, const std::string& args) const {
+    const std::string out = file("stdout.txt"), err = file("stderr.txt");
+    const std::string command = "(" + producer + ") | timeout 60 " + quote(kCli) + " " + args +
+                                " >" + quote(out) + " 2>" + quote(err);
+    const int status = std::system(command.c_str());
+    CliRun result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = read_file(out);
+    result.err = read_file(err);
+    return result;
+  }
+
+  // The names in the test's directory, but the captured output.
+  std::vector<std::string> files_in_dir() const {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+      const std::string name = entry.path().filename().string();
+      if (name != "stdout.txt" && name != "stderr.txt") names.push_back(name);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
   }
 
   std::string dir_;
@@ -486,6 +515,353 @@ TEST_F(Cli, PicturesWithoutCairoAreUsageErrors) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(has(r.err, "built without cairo")) << r.err;
 #endif
+}
+
+// ---- subcommands and help ---------------------------------------------------------
+
+TEST_F(Cli, UnknownSubcommandIsNamed) {
+  const CliRun r = run("foo");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "unknown subcommand 'foo'")) << r.err;
+  EXPECT_FALSE(has(r.err, "A subcommand is required")) << r.err;
+}
+
+TEST_F(Cli, HelpSubcommandPrintsTheHelp) {
+  CliRun r = run("help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "plan")) << r.out;
+  EXPECT_TRUE(has(r.out, "validate")) << r.out;
+  r = run("help plan");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "--set")) << r.out;
+}
+
+TEST_F(Cli, UnknownGeneratorIsNamed) {
+  const CliRun r = run("generate hexagons --count 3 --seed 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "unknown generator 'hexagons'")) << r.err;
+}
+
+TEST_F(Cli, PlanHelpListsEveryPlannerKeyWithItsDefaultAndTheExitCodes) {
+  const CliRun r = run("plan --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto& keys = homotopath::io::planner_key_help();
+  ASSERT_EQ(keys.size(), 15u);
+  for (const homotopath::io::PlannerKeyHelp& key : keys) {
+    EXPECT_FALSE(key.meaning.empty()) << key.name;
+    EXPECT_TRUE(has(r.out, "  " + key.name + "=" + key.default_value + " ")) << key.name << "\n"
+                                                                             << r.out;
+    EXPECT_TRUE(has(r.out, key.meaning)) << key.name;
+  }
+  // The defaults are PlannerParameters{}'s.
+  EXPECT_TRUE(has(r.out, "max_steps=100000 ")) << r.out;
+  EXPECT_TRUE(has(r.out, "mode=\"auto\" ")) << r.out;
+  EXPECT_TRUE(has(r.out, "Exit codes")) << r.out;
+  EXPECT_TRUE(has(r.out, "2  invalid input")) << r.out;
+}
+
+TEST_F(Cli, SetRefusesNumbersNotInDecimal) {
+  for (const std::string assignment :
+       {"max_steps=0x10", "r0=0x1p-7", "m1=inf", "m1=nan", "max_newton=1e", "r0=.", "m1=1,5"}) {
+    const CliRun r = run("plan " + quote(kSmallMap) + " --set " + quote(assignment));
+    EXPECT_EQ(r.exit_code, 2) << assignment << ": " << r.err;
+    const std::string key = assignment.substr(0, assignment.find('='));
+    EXPECT_TRUE(has(r.err, "planner." + key + ": ")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << assignment;
+  }
+  EXPECT_EQ(run("plan " + quote(kSmallMap) + " --set max_steps=1e4 --set r0=+5e-3").exit_code, 0);
+}
+
+// ---- output files ---------------------------------------------------------------
+
+TEST_F(Cli, WrongOutputExtensionIsRefusedBeforePlanning) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--png", "x.jpg"}, {"--svg", "x.png"},    {"--csv", "x.txt"},
+      {"-o", "r.csv"},    {"--trace", "t.json"}, {"--png", "png"},
+  };
+  for (const auto& [option, name] : cases) {
+    const CliRun r = run("plan " + quote(kSmallMap) + " " + option + " " + quote(file(name)));
+    EXPECT_EQ(r.exit_code, 2) << option << " " << name;
+    EXPECT_TRUE(has(r.err, file(name))) << r.err;
+    EXPECT_TRUE(has(r.err, "expected a file name ending in")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_TRUE(files_in_dir().empty()) << option << " " << name;
+  }
+  // Upper case is the same extension.
+  EXPECT_EQ(run("plan " + quote(kSmallMap) + " -o " + quote(file("R.JSON"))).exit_code, 0);
+}
+
+TEST_F(Cli, OutputInAMissingDirectoryIsRefusedBeforePlanning) {
+  for (const std::string option : {"--png", "--svg", "--csv", "--trace", "-o"}) {
+    const std::string extension = option == "--png"   ? ".png"
+                                  : option == "--svg" ? ".svg"
+                                  : option == "-o"    ? ".json"
+                                                      : ".csv";
+    const std::string target = "/nonexistent/x" + extension;
+    const std::string result = option == "-o" ? "" : " -o " + quote(file("r.json"));
+    const CliRun r = run("plan " + quote(kSmallMap) + result + " " + option + " " + target);
+    EXPECT_EQ(r.exit_code, 2) << option;
+    EXPECT_TRUE(has(r.err, target)) << r.err;
+    EXPECT_TRUE(has(r.err, "does not exist")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << option << ": " << r.out;
+    EXPECT_FALSE(has(r.err, "success")) << "planned before refusing: " << r.err;
+    EXPECT_TRUE(files_in_dir().empty()) << option;
+  }
+  // Without -o the result would go to standard output: nothing goes there either.
+  const CliRun r = run("plan " + quote(kSmallMap) + " --png /nonexistent/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(Cli, OutputThatIsADirectoryIsRefusedBeforeTheTraceIsWritten) {
+  std::filesystem::create_directories(file("r.json"));
+  const CliRun r = run("plan " + quote(kSmallMap) + " --set mode=paper --trace " +
+                       quote(file("t.csv")) + " -o " + quote(file("r.json")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, file("r.json"))) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file("t.csv")));
+}
+
+TEST_F(Cli, UnwritableOutputDirectoryIsRefused) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write into any directory";
+  std::filesystem::create_directories(file("locked"));
+  ::chmod(file("locked").c_str(), 0555);
+  const CliRun r = run("plan " + quote(kSmallMap) + " -o " + quote(file("locked/r.json")));
+  ::chmod(file("locked").c_str(), 0755);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "not writable")) << r.err;
+}
+
+TEST_F(Cli, OutputsReplaceAnOldFileWholeAndLeaveNoTemporaryFiles) {
+  write_file(file("r.json"), "old");
+  write_file(file("p.csv"), "old");
+  struct stat before {};
+  ASSERT_EQ(::stat(file("r.json").c_str(), &before), 0);
+  const CliRun r = run("plan " + quote(kSmallMap) + " -o " + quote(file("r.json")) + " --csv " +
+                       quote(file("p.csv")) + " --trace " + quote(file("t.csv")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // A new file renamed over the old one (a truncated and rewritten file keeps its inode).
+  struct stat after {};
+  ASSERT_EQ(::stat(file("r.json").c_str(), &after), 0);
+  EXPECT_NE(before.st_ino, after.st_ino);
+  EXPECT_EQ(nlohmann::json::parse(read_file(file("r.json")))["status"], "success");
+  EXPECT_TRUE(has(read_file(file("p.csv")), "x,y,lambda"));
+  EXPECT_EQ(files_in_dir(), (std::vector<std::string>{"p.csv", "r.json", "t.csv"}));
+  // Written with the permissions a new file gets, not mkstemp's 0600.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  EXPECT_EQ(after.st_mode & 0777, 0666 & ~mask);
+}
+
+TEST_F(Cli, TwoOutputsNamingOneFileAreRefused) {
+  const CliRun r = run("plan " + quote(kSmallMap) + " --csv " + quote(file("p.csv")) + " --trace " +
+                       quote(file("p.csv")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "--csv and --trace name the same file")) << r.err;
+}
+
+// ---- validate: path files of every kind ------------------------------------------
+
+TEST_F(Cli, ValidateReadsTheCsvThatPlanWrites) {
+  ASSERT_EQ(run("plan " + quote(kSmallMap) + " --csv " + quote(file("p.csv"))).exit_code, 0);
+  const CliRun r = run("validate " + quote(kSmallMap) + " " + quote(file("p.csv")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "path valid")) << r.out;
+}
+
+TEST_F(Cli, ValidateReadsABareJsonArrayAndHeaderlessCsv) {
+  write_file(file("p.json"), "[[0, 0], [0.9, 0.1], [1, 1]]");
+  CliRun r = run("validate " + quote(kSmallMap) + " " + quote(file("p.json")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "3 points")) << r.out;
+  write_file(file("p.csv"), "0,0\r\n0.9, 0.1\r\n\r\n1,1\r\n");
+  r = run("validate " + quote(kSmallMap) + " " + quote(file("p.csv")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "3 points")) << r.out;
+}
+
+TEST_F(Cli, ValidateNamesTheLineAndColumnOfABadCsvRow) {
+  write_file(file("p.csv"), "x,y\n0,0\n0.5,abc\n1,1\n");
+  CliRun r = run("validate " + quote(kSmallMap) + " " + quote(file("p.csv")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, file("p.csv") + ":3: y: expected a number")) << r.err;
+  write_file(file("p.csv"), "0,0\n0x1,0\n");
+  r = run("validate " + quote(kSmallMap) + " " + quote(file("p.csv")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, file("p.csv") + ":2: x: ")) << r.err;
+  write_file(file("p.csv"), "0,0\n0.5\n");
+  r = run("validate " + quote(kSmallMap) + " " + quote(file("p.csv")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, file("p.csv") + ":2: expected x,y")) << r.err;
+}
+
+// Another planner's result file: its fields are not ours to check.
+const char* kForeignResult = R"({"planner": "rrt", "path": [[0, 0], [0.9, 0.1], [1, 1]],
+  "status": 1, "stats": {"steps": 1e300, "legs": -4, "time_ms": "fast"},
+  "parameters": {"mode": "rrtconnect", "m1": "steep", "max_steps": 1e30, "r0": -1,
+                 "range": 0.1}})";
+
+TEST_F(Cli, ValidateIgnoresAnotherPlannersFields) {
+  write_file(file("r.json"), kForeignResult);
+  const CliRun r = run("validate " + quote(kSmallMap) + " " + quote(file("r.json")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(Cli, RenderIgnoresAnotherPlannersFields) {
+#ifndef HOMOTOPATH_HAVE_RENDER
+  GTEST_SKIP() << "built without cairo";
+#else
+  write_file(file("r.json"), kForeignResult);
+  const CliRun r = run("render " + quote(kSmallMap) + " " + quote(file("r.json")) + " --png " +
+                       quote(file("a.png")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(is_png(file("a.png")));
+#endif
+}
+
+TEST_F(Cli, ValidateFailureMessageWritesTheClearanceShort) {
+  write_file(file("far.json"), R"({"start": [0, 0], "goal": [4e14, 4e14],
+    "obstacles": [{"type": "circle", "center": [2e14, 2e14], "radius": 1e14}]})");
+  write_file(file("r.json"), R"({"path": [[0, 0], [4e14, 4e14]]})");
+  const CliRun r = run("validate " + quote(file("far.json")) + " " + quote(file("r.json")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(has(r.err, "cuts obstacle 0 (clearance -1e+14)")) << r.err;
+}
+
+// ---- time limit ---------------------------------------------------------------------
+
+TEST_F(Cli, HugeTimeLimitMeansNoLimit) {
+  for (const std::string limit : {"1e10", "1e300", "0"}) {
+    const CliRun r = run("plan " + quote(kSmallMap) + " --time-limit " + limit);
+    EXPECT_EQ(r.exit_code, 0) << limit << ": " << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["reason"], "goal_reached") << limit;
+  }
+}
+
+TEST_F(Cli, TimeLimitMustBeADecimalNumber) {
+  for (const std::string limit : {"''", "0x10", "inf", "nan", "' 1'", "1e999"}) {
+    const CliRun r = run("plan " + quote(kSmallMap) + " --time-limit " + limit);
+    EXPECT_EQ(r.exit_code, 2) << limit;
+    EXPECT_TRUE(has(r.err, "--time-limit: ")) << limit << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << limit;
+  }
+}
+
+// ---- input limits --------------------------------------------------------------------
+
+TEST_F(Cli, DevZeroIsRefusedQuickly) {
+  const auto begin = std::chrono::steady_clock::now();
+  const CliRun r = run_piped("true", "plan /dev/zero");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "/dev/zero")) << r.err;
+  EXPECT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(5));
+}
+
+TEST_F(Cli, MapFromAPipeIsReadUpToTheLimits) {
+  // A map on standard input plans like the file.
+  CliRun r = run_piped("cat " + quote(kSmallMap), "plan -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // An endless name ends at 1 KiB, an endless number at its token limit, an endless
+  // stream of white space at 1 MiB.
+  r = run_piped("printf '{\"name\": \"'; yes a | tr -d '\\n'", "plan -");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "<stdin>:1:")) << r.err;
+  EXPECT_TRUE(has(r.err, "name: string longer than 1 KiB")) << r.err;
+  r = run_piped("printf '{\"start\": [1'; yes 1 | tr -d '\\n'", "plan -");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "start[0]: token longer than")) << r.err;
+  r = run_piped("printf '{\"start\": '; yes ' '", "plan -");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "start: more than 1 MiB of white space")) << r.err;
+}
+
+TEST_F(Cli, MapFileAboveTheSizeLimitIsRefusedWithoutReadingIt) {
+  {
+    std::ofstream big(file("big.json"), std::ios::binary);
+    big << R"({"start": [0, 0], "goal": [1, 1]})";
+  }
+  // Sparse: no disk space, no time.
+  std::filesystem::resize_file(file("big.json"), homotopath::io::limits::max_file_bytes + 1);
+  const auto begin = std::chrono::steady_clock::now();
+  const CliRun r = run("plan " + quote(file("big.json")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, file("big.json") + ": larger than 256 MiB")) << r.err;
+  EXPECT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(5));
+}
+
+TEST_F(Cli, LongNameAndFarCoordinatesAreRefusedNamingTheField) {
+  write_file(file("m.json"),
+             R"({"name": ")" + std::string(1025, 'n') + R"(", "start": [0, 0], "goal": [1, 1]})");
+  CliRun r = run("plan " + quote(file("m.json")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "name: string longer than 1 KiB")) << r.err;
+  write_file(file("m.json"), R"({"start": [0, 0], "goal": [1, 2e15]})");
+  r = run("plan " + quote(file("m.json")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "goal[1]: magnitude above 1e+15")) << r.err;
+}
+
+// ---- --start, --goal, --robot-radius ---------------------------------------------------
+
+TEST_F(Cli, StartGoalAndRobotRadiusOverrideTheMap) {
+  const CliRun r =
+      run("plan " + quote(kSmallMap) + " --start 0.1 0.05 --goal 0.9 0.95 --robot-radius 0.03 -o " +
+          quote(file("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(read_file(file("r.json")));
+  EXPECT_EQ(result["path"].front(), nlohmann::json::array({0.1, 0.05}));
+  EXPECT_EQ(result["path"].back(), nlohmann::json::array({0.9, 0.95}));
+  // The clearance is the path's distance to the obstacles minus the new robot radius.
+  homotopath::Problem problem = homotopath::io::read_map(kSmallMap).problem;
+  problem.start = {0.1, 0.05};
+  problem.goal = {0.9, 0.95};
+  problem.robot_radius = 0.03;
+  std::vector<homotopath::Vec2d> path;
+  for (const auto& point : result["path"]) path.push_back({point[0], point[1]});
+  const homotopath::PathCheck check = homotopath::check_path(problem, path);
+  EXPECT_TRUE(check.ok) << check.message;
+  EXPECT_EQ(result["min_clearance"].get<double>(), check.min_clearance);
+}
+
+TEST_F(Cli, BadStartGoalOrRobotRadiusNamesTheOption) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--start 0.5 0.5", "--start: lies inside obstacle 0"},
+      {"--goal 2 1", "--goal: lies outside the bounds"},
+      {"--robot-radius -1", "--robot-radius: "},
+      {"--robot-radius 0x1", "--robot-radius: expected a number"},
+      {"--start 0 nan", "--start: expected a number"},
+      {"--goal 1 1e16", "--goal: magnitude above 1e+15"},
+      {"--start 0", "--start"},
+  };
+  for (const auto& [options, message] : cases) {
+    const CliRun r = run("plan " + quote(kSmallMap) + " " + options);
+    EXPECT_EQ(r.exit_code, 2) << options;
+    EXPECT_TRUE(has(r.err, message)) << options << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << options;
+  }
+}
+
+// ---- the library reads a map into what the CLI plans with --------------------------------
+
+TEST_F(Cli, LibraryAndCliPlanAMapWithAPlannerBlockAlike) {
+  const std::string map_path =
+      std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/paper-three-circles.json";
+  const CliRun r = run("plan " + quote(map_path));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(r.out);
+  std::vector<homotopath::Vec2d> cli_path;
+  for (const auto& point : result["path"]) cli_path.push_back({point[0], point[1]});
+
+  const homotopath::io::MapFile map = homotopath::io::read_map(map_path);
+  const homotopath::PlanResult library = homotopath::plan(map.problem, map.parameters);
+  ASSERT_EQ(library.path.size(), cli_path.size());
+  for (std::size_t i = 0; i < cli_path.size(); ++i) {
+    EXPECT_EQ(library.path[i].x, cli_path[i].x) << i;
+    EXPECT_EQ(library.path[i].y, cli_path[i].y) << i;
+  }
+  // The map's planner block matters: without it the path is another one.
+  const homotopath::PlanResult defaults = homotopath::plan(map.problem, {});
+  EXPECT_NE(defaults.length, library.length);
 }
 
 }  // namespace

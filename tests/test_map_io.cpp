@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -11,11 +12,14 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "bad_map_cases.hpp"
 #include "homotopath/io/map_file.hpp"
 #include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
 
 namespace {
 
@@ -645,6 +649,325 @@ TEST(CsvIo, TraceHeaderAndRow) {
   EXPECT_EQ(fields[12], "1");
   EXPECT_EQ(fields[13], "1");
   EXPECT_EQ(fields[14], "-0.5\n");
+}
+
+std::vector<std::pair<double, double>> as_pairs(const std::vector<homotopath::Vec2d>& path) {
+  std::vector<std::pair<double, double>> pairs;
+  for (const homotopath::Vec2d& p : path) pairs.emplace_back(p.x, p.y);
+  return pairs;
+}
+
+// ---- read_map: the problem and the parameters, as the CLI plans them --------------------
+
+const std::string kShippedMaps = std::string(HOMOTOPATH_SOURCE_DIR) + "/maps";
+
+TEST(MapIo, ReadMapReturnsTheProblemAndTheMapsPlannerParameters) {
+  const homotopath::io::MapFile map =
+      homotopath::io::read_map(kShippedMaps + "/paper-three-circles.json");
+  EXPECT_EQ(map.problem.obstacles.size(), 3u);
+  EXPECT_EQ(map.parameters.mode, homotopath::PlannerMode::paper);
+  EXPECT_EQ(map.parameters.m1, 4);
+  EXPECT_EQ(map.parameters.m2, 1);
+  // read_map_file is the same function.
+  expect_same_parameters(
+      homotopath::io::read_map_file(kShippedMaps + "/paper-three-circles.json").parameters,
+      map.parameters);
+}
+
+// The README's C++ example, as printed there ("C++ API").
+TEST(MapIo, ReadmeExampleReadsTheMapAndPlansWithItsParameters) {
+  const homotopath::io::MapFile map =
+      homotopath::io::read_map(kShippedMaps + "/paper-three-circles.json");
+  const homotopath::PlanResult r = homotopath::plan(map.problem, map.parameters);
+  EXPECT_TRUE(r.success) << r.detail;
+  EXPECT_EQ(r.parameters.mode, homotopath::PlannerMode::paper);
+  // Paper mode uses the map's repulsions.
+  ASSERT_EQ(r.model.size(), 3u);
+  EXPECT_EQ(r.model[0].repulsion, 1e-3);
+  EXPECT_EQ(r.model[1].repulsion, -1e-3);
+}
+
+// The README's second example: a problem built in code, planned by the paper's method.
+TEST(MapIo, ReadmeInCodeExampleUsesItsRepulsionsInPaperMode) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.bounds = homotopath::Bounds{{0, 0}, {1, 1}};
+  p.obstacles = {Obstacle::circle({0.2, 0.2}, 0.1, +1e-3), Obstacle::circle({0.5, 0.5}, 0.1, -1e-3),
+                 Obstacle::rectangle({0.75, 0.3}, {0.2, 0.1}, 30)};
+  PlannerParameters k = PlannerParameters::paper_mode();
+  k.m1 = 4;
+  k.m2 = 1;
+  const homotopath::PlanResult r = homotopath::plan(p, k);
+  EXPECT_TRUE(r.success) << r.detail;
+  ASSERT_EQ(r.model.size(), 3u);
+  EXPECT_EQ(r.model[0].repulsion, 1e-3);
+  EXPECT_EQ(r.model[1].repulsion, -1e-3);
+  EXPECT_EQ(r.model[2].repulsion, 1);
+}
+
+TEST(MapIo, ReadMapAppliesOverridesBeforeValidation) {
+  const TempFile file(R"({"start": [0, 0], "goal": [1, 1], "robot_radius": 0.1,
+    "obstacles": [{"type": "circle", "center": [0.5, 0.5], "radius": 0.1}],
+    "planner": {"m1": 2}})");
+  homotopath::io::MapOverrides overrides;
+  overrides.start = homotopath::Vec2d{0.1, 0};
+  overrides.goal = homotopath::Vec2d{1, 0.9};
+  overrides.robot_radius = 0.05;
+  overrides.planner = {"m2=2.5", "mode=paper"};
+  const homotopath::io::MapFile map = homotopath::io::read_map(file.path(), overrides);
+  EXPECT_EQ(as_pairs({map.problem.start, map.problem.goal}),
+            (std::vector<std::pair<double, double>>{{0.1, 0}, {1, 0.9}}));
+  EXPECT_EQ(map.problem.robot_radius, 0.05);
+  EXPECT_EQ(map.parameters.m1, 2);
+  EXPECT_EQ(map.parameters.m2, 2.5);
+  EXPECT_EQ(map.parameters.mode, homotopath::PlannerMode::paper);
+
+  // A value the command line gave is named by its option.
+  homotopath::io::MapOverrides inside;
+  inside.goal = homotopath::Vec2d{0.5, 0.45};
+  try {
+    homotopath::io::read_map(file.path(), inside);
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.field(), "--goal") << e.what();
+  }
+  homotopath::io::MapOverrides negative;
+  negative.robot_radius = -1;
+  try {
+    homotopath::io::read_map(file.path(), negative);
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.field(), "--robot-radius") << e.what();
+  }
+}
+
+TEST(MapIo, ParseDecimalReadsOnlyDecimalNumbers) {
+  using homotopath::io::parse_decimal;
+  EXPECT_EQ(parse_decimal("40"), 40);
+  EXPECT_EQ(parse_decimal("-1.5"), -1.5);
+  EXPECT_EQ(parse_decimal("+5e-3"), 5e-3);
+  EXPECT_EQ(parse_decimal(".5"), 0.5);
+  EXPECT_EQ(parse_decimal("1."), 1);
+  EXPECT_EQ(parse_decimal("1E3"), 1000);
+  for (const std::string text : {"", "0x10", "0X10", "0x1p3", "inf", "-infinity", "nan", " 1", "1 ",
+                                 "1e", "1e+", ".", "+", "-", "1,5", "1e999", "--1", "1.2.3"})
+    EXPECT_FALSE(parse_decimal(text).has_value()) << "'" << text << "'";
+}
+
+TEST(MapIo, SetRefusesNumbersNotInDecimal) {
+  EXPECT_EQ(set_error_of("max_steps=0x10").field(), "planner.max_steps");
+  EXPECT_EQ(set_error_of("r0=0x1p-7").field(), "planner.r0");
+  EXPECT_EQ(set_error_of("m1=1e").field(), "planner.m1");
+  const MapError e = set_error_of("max_newton=0x10");
+  EXPECT_NE(std::string(e.what()).find("in decimal, got '0x10'"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(set_error_of("r0=1e999").what()).find("out of range"), std::string::npos);
+}
+
+TEST(MapIo, MessagesEchoLongValuesShortened) {
+  const std::string what = set_error_of("m1=" + std::string(100000, '9') + "x").what();
+  EXPECT_LT(what.size(), 200u) << what;
+  EXPECT_NE(what.find("(100001 bytes)"), std::string::npos) << what;
+}
+
+TEST(MapIo, MessagesWriteNumbersShort) {
+  const MapError e =
+      parse_error_of(R"({"start": [0, 0], "goal": [1, 1], "name": 0.30000000000000004})");
+  EXPECT_EQ(e.field(), "name");
+  EXPECT_NE(std::string(e.what()).find("got the number 0.3"), std::string::npos) << e.what();
+}
+
+TEST(MapIo, NulByteIsRefused) {
+  const MapError e = parse_error_of(std::string("{\"start\": [0, 0], \"goal\": [1, 1]}\0 x", 36));
+  EXPECT_NE(std::string(e.what()).find("NUL byte"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.column(), 34);
+}
+
+// ---- limits ----------------------------------------------------------------------
+
+std::string map_with(const std::string& extra) {
+  return R"({"start": [0, 0], "goal": [1, 1])" + extra + "}";
+}
+
+TEST(MapIoLimits, NameIsAtMostOneKibibyte) {
+  EXPECT_EQ(
+      parse_map(map_with(R"(, "name": ")" + std::string(1024, 'n') + "\"")).problem.name.size(),
+      1024u);
+  const MapError e = parse_error_of(map_with(R"(, "name": ")" + std::string(1025, 'n') + "\""));
+  EXPECT_EQ(e.field(), "name");
+  EXPECT_NE(std::string(e.what()).find("string longer than 1 KiB (the limit)"), std::string::npos)
+      << e.what();
+  // Escapes count as what they decode to: 1024 "\u0041" are 1024 bytes.
+  std::string escaped;
+  for (int i = 0; i < 1024; ++i) escaped += "\\u0041";
+  EXPECT_EQ(parse_map(map_with(R"(, "name": ")" + escaped + "\"")).problem.name,
+            std::string(1024, 'A'));
+}
+
+TEST(MapIoLimits, LongKeyIsRefused) {
+  const MapError e = parse_error_of(map_with(", \"" + std::string(2000, 'k') + "\": 1"));
+  EXPECT_NE(std::string(e.what()).find("string longer than 1 KiB"), std::string::npos) << e.what();
+}
+
+TEST(MapIoLimits, AtMostAMillionObstacles) {
+  std::string items;
+  items.reserve(2 * 1000001);
+  for (std::size_t i = 0; i <= homotopath::io::limits::max_obstacles; ++i) items += i ? ",0" : "0";
+  const MapError e = parse_error_of(map_with(", \"obstacles\": [" + items + "]"));
+  EXPECT_EQ(e.field(), "obstacles");
+  EXPECT_NE(std::string(e.what()).find("more than 1000000 items (the limit)"), std::string::npos)
+      << e.what();
+}
+
+TEST(MapIoLimits, CoordinatesAreAtMostTenToTheFifteen) {
+  EXPECT_EQ(parse_map(R"({"start": [-1e15, 0], "goal": [1e15, 1]})").problem.goal.x, 1e15);
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"start": [-2e15, 0], "goal": [1, 1]})", "start[0]"},
+      {map_with(R"(, "robot_radius": 1e16)"), "robot_radius"},
+      {map_with(R"(, "bounds": {"min": [0, 0], "max": [1e300, 1]})"), "bounds.max[0]"},
+      {map_with(R"(, "obstacles": [{"type": "circle", "center": [5, 1e20], "radius": 1}])"),
+       "obstacles[0].center[1]"},
+      {map_with(R"(, "obstacles": [{"type": "circle", "center": [5, 5], "radius": 2e15}])"),
+       "obstacles[0].radius"},
+      {map_with(R"(, "obstacles": [{"type": "rectangle", "center": [5, 5], "size": [1, 3e15]}])"),
+       "obstacles[0].size[1]"},
+  };
+  for (const auto& [text, field] : cases) {
+    const MapError e = parse_error_of(text);
+    EXPECT_EQ(e.field(), field) << text;
+    EXPECT_NE(std::string(e.what()).find("magnitude above 1e+15 (the limit)"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(MapIoLimits, DeepButShortDocumentsAndLongWhiteSpaceEndEarly) {
+  const MapError e = parse_error_of("{\"start\": " + std::string(2 << 20, ' ') + "[0, 0]}");
+  EXPECT_EQ(e.field(), "start");
+  EXPECT_NE(std::string(e.what()).find("more than 1 MiB of white space"), std::string::npos)
+      << e.what();
+}
+
+TEST(MapIoLimits, FileAboveTheSizeLimitIsRefusedBeforeItIsRead) {
+  const TempFile file(kMinimalMap);
+  std::filesystem::resize_file(file.path(), homotopath::io::limits::max_file_bytes + 1);
+  try {
+    homotopath::io::read_map(file.path());
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.file(), file.path());
+    EXPECT_NE(std::string(e.what()).find("larger than 256 MiB"), std::string::npos) << e.what();
+  }
+  // At the limit exactly, the file is read (white space after the map).
+  std::filesystem::resize_file(file.path(), 0);
+  {
+    std::ofstream out(file.path(), std::ios::binary);
+    out << kMinimalMap;
+    for (int i = 0; i < 8; ++i) out << std::string(64 << 10, ' ') << '\n';
+  }
+  EXPECT_EQ(homotopath::io::read_map(file.path()).problem.goal.x, 1);
+}
+
+// ---- result files from other programs ----------------------------------------------
+
+TEST(MapIoResult, CountsOutOfRangeAreIgnored) {
+  const TempFile file(R"({"path": [[0, 0], [1, 1]],
+    "stats": {"steps": 1e300, "newton_iterations": 1e18, "reversals": -3, "rotations": 2.5,
+              "legs": 9.3e18, "time_ms": 4}})");
+  const homotopath::PlanResult r = homotopath::io::read_result_file(file.path());
+  EXPECT_EQ(r.stats.steps, 0);
+  EXPECT_EQ(r.stats.newton_iterations, 1000000000000000000L);
+  EXPECT_EQ(r.stats.reversals, 0);
+  EXPECT_EQ(r.stats.rotations, 0);
+  EXPECT_EQ(r.legs, 1);
+  EXPECT_EQ(r.stats.time_ms, 4);
+}
+
+TEST(MapIoResult, AnotherPlannersParametersAreIgnoredWhereTheyAreNotOurs) {
+  const TempFile file(R"({"path": [[0, 0], [1, 1]],
+    "parameters": {"mode": "rrtconnect", "m1": "steep", "max_steps": 1e30, "m2": 2.5,
+                   "range": 0.1}})");
+  PlannerParameters given;
+  given.m1 = 3;
+  const homotopath::PlanResult r = homotopath::io::read_result_file(file.path(), given);
+  EXPECT_EQ(r.parameters.mode, homotopath::PlannerMode::automatic);
+  EXPECT_EQ(r.parameters.m1, 3);
+  EXPECT_EQ(r.parameters.max_steps, PlannerParameters{}.max_steps);
+  EXPECT_EQ(r.parameters.m2, 2.5);  // one of ours, well-formed: used
+  // Map files stay strict.
+  EXPECT_EQ(parse_error_of(map_with(R"(, "planner": {"range": 0.1})")).field(), "planner.range");
+}
+
+// ---- path files: result, bare array, CSV ---------------------------------------------
+
+TEST(MapIoPathFile, ReadsEveryFormat) {
+  const std::vector<homotopath::Vec2d> expected = {{0, 0}, {0.5, -0.25}, {1, 1}};
+  for (const std::string text :
+       {R"({"status": "success", "path": [[0, 0], [0.5, -0.25], [1, 1]]})",
+        "  [[0, 0], [0.5, -0.25], [1, 1]]\n", "x,y,lambda\n0,0,0\n0.5,-0.25,0.5\n1,1,\n",
+        "0,0\r\n\r\n0.5 , -0.25\r\n1,1", "px,py\n0,0,7,8\n0.5,-0.25,x\n1,1\n"}) {
+    const TempFile file(text);
+    EXPECT_EQ(as_pairs(homotopath::io::read_path_file(file.path())), as_pairs(expected)) << text;
+  }
+}
+
+TEST(MapIoPathFile, ReadsTheCsvThatWritePathCsvWrites) {
+  homotopath::PlanResult r = sample_result();
+  std::ostringstream out;
+  homotopath::io::write_path_csv(out, r);
+  const TempFile file(out.str());
+  EXPECT_EQ(as_pairs(homotopath::io::read_path_file(file.path())), as_pairs(r.path));
+}
+
+TEST(MapIoPathFile, BadInputIsNamed) {
+  const std::tuple<std::string, std::string, int, std::string> cases[] = {
+      {"", "", 0, "empty file"},
+      {"  \n ", "", 0, "empty file"},
+      {"x,y\n0,0\n0.5,abc\n", "y", 3, "expected a number, got 'abc'"},
+      {"0,0\n0x1,1\n", "x", 2, "expected a number"},
+      {"0,0\n1\n", "", 2, "expected x,y"},
+      {"0,0\n1,2e15\n", "y", 2, "magnitude above 1e+15"},
+      {"[[0, 0], [1]]", "[1]", 0, "expected [x, y]"},
+      {"[[0, 0], [1, 1e16]]", "[1][1]", 0, "magnitude above"},
+  };
+  for (const auto& [text, field, line, fragment] : cases) {
+    const TempFile file(text);
+    try {
+      homotopath::io::read_path_file(file.path());
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const MapError& e) {
+      EXPECT_EQ(e.file(), file.path());
+      EXPECT_EQ(e.field(), field) << e.what();
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(MapIoPathFile, LongCsvLineIsRefused) {
+  const TempFile file("0,0\n" + std::string(100000, '1') + "\n");
+  try {
+    homotopath::io::read_path_file(file.path());
+    FAIL();
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("line longer than 64 KiB"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIo, PlannerKeyHelpCoversEveryKeyWithItsDefault) {
+  const auto& keys = homotopath::io::planner_key_help();
+  ASSERT_EQ(keys.size(), 15u);
+  for (const auto& key : keys) {
+    EXPECT_FALSE(key.meaning.empty()) << key.name;
+    // Every listed key is one set_parameter knows, and its default reads back as the default.
+    PlannerParameters k;
+    const std::string value = key.default_value.front() == '"'
+                                  ? key.default_value.substr(1, key.default_value.size() - 2)
+                                  : key.default_value;
+    homotopath::io::set_parameter(k, key.name + "=" + value);
+    expect_same_parameters(k, PlannerParameters{});
+  }
 }
 
 }  // namespace

@@ -172,20 +172,13 @@ class ByteSource {
 
   // The next byte, or EOF at the end or at a limit.
   int peek() {
-    if (stopped_) return EOF;
-    const int ch = buffer_->sgetc();
-    if (ch == EOF) {
-      stopped_ = true;
-    } else if (read_ >= limits::max_file_bytes) {
-      over_file_limit_ = stopped_ = true;
-      return EOF;
-    }
-    return stopped_ ? EOF : ch;
+    if (next_ < end_) return static_cast<unsigned char>(chunk_[next_]);
+    return refill();
   }
 
   void advance() {
     if (peek() == EOF) return;
-    const char ch = static_cast<char>(buffer_->sbumpc());
+    const char ch = chunk_[next_++];
     if (ch == '\0' && !nul_position_) nul_position_ = position();
     ++read_;
     if (ch == '\n') {
@@ -201,6 +194,8 @@ class ByteSource {
   const std::optional<std::pair<int, int>>& nul_position() const { return nul_position_; }
   bool over_file_limit() const { return over_file_limit_; }
   bool over_token_limit() const { return over_token_limit_; }
+  bool over_gap_limit() const { return over_gap_limit_; }
+  static constexpr std::size_t kMaxGapBytes = std::size_t{1} << 20;
   bool long_token_is_string() const { return in_string_; }
 
   // Line and column (1-based) of the byte at `offset`, which is on the current line or
@@ -227,23 +222,73 @@ class ByteSource {
       }
     } else if (ch == '"') {
       in_string_ = true;
-      token_bytes_ = 0;
+      token_bytes_ = gap_bytes_ = 0;
       return;
-    } else if (std::strchr(" \t\r\n[]{},:", ch) != nullptr) {
+    } else if (is_delimiter(ch)) {
       token_bytes_ = 0;
+      // The lexer keeps every byte since the last value, and its messages quote them
+      // nine bytes to a line break: a long stretch must end the input too.
+      if (++gap_bytes_ > kMaxGapBytes) stop(over_gap_limit_);
       return;
     }
-    if (++token_bytes_ > max_token_bytes_) over_token_limit_ = stopped_ = true;
+    gap_bytes_ = 0;
+    if (++token_bytes_ > max_token_bytes_) stop(over_token_limit_);
+  }
+
+  void stop(bool& reason) {
+    reason = stopped_ = true;
+    end_ = next_;  // the rest of the chunk is not read
+  }
+
+  static bool is_delimiter(char ch) {
+    switch (ch) {
+      case ' ':
+      case '\t':
+      case '\r':
+      case '\n':
+      case '[':
+      case ']':
+      case '{':
+      case '}':
+      case ',':
+      case ':': return true;
+      default: return false;
+    }
+  }
+
+  // Reads the next chunk, never past limits::max_file_bytes; EOF at the end, at the
+  // file limit (one more byte exists) and after a token limit.
+  int refill() {
+    if (stopped_) return EOF;
+    next_ = end_ = 0;
+    const std::size_t allowed = limits::max_file_bytes - read_;
+    if (allowed == 0) {
+      if (buffer_->sgetc() != EOF) over_file_limit_ = true;
+      stopped_ = true;
+      return EOF;
+    }
+    const std::streamsize got =
+        buffer_->sgetn(chunk_, static_cast<std::streamsize>(std::min(sizeof chunk_, allowed)));
+    if (got <= 0) {
+      stopped_ = true;
+      return EOF;
+    }
+    end_ = static_cast<std::size_t>(got);
+    return static_cast<unsigned char>(chunk_[0]);
   }
 
   std::streambuf* buffer_;
   std::size_t max_token_bytes_;
+  char chunk_[1 << 16];
+  std::size_t next_ = 0, end_ = 0;  // the unread bytes of chunk_
   std::size_t read_ = 0;
   std::size_t line_start_ = 0, previous_line_start_ = 0;
   int line_ = 1;
   std::size_t token_bytes_ = 0;
   bool in_string_ = false, escaped_ = false;
+  std::size_t gap_bytes_ = 0;  // white space and punctuation since the last value
   bool stopped_ = false, over_file_limit_ = false, over_token_limit_ = false;
+  bool over_gap_limit_ = false;
   std::optional<std::pair<int, int>> nul_position_;
 };
 
@@ -439,6 +484,13 @@ Json parse_json(ByteSource& source, const std::string& name,
         "larger than " + byte_count_text(limits::max_file_bytes) + " (the limit for input files)");
   if (const auto& nul = source.nul_position())
     throw MapError(name, "", "a NUL byte: not a JSON text", nul->first, nul->second);
+  if (source.over_gap_limit()) {
+    const auto [line, column] = source.position();
+    throw MapError(name, builder.field_being_read(),
+                   "more than " + byte_count_text(ByteSource::kMaxGapBytes) +
+                       " of white space and brackets without a value (the limit)",
+                   line, column);
+  }
   if (!ok && source.over_token_limit()) {
     const auto [line, column] = source.position();
     throw MapError(
