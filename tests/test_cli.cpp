@@ -843,25 +843,29 @@ TEST_F(Cli, BadStartGoalOrRobotRadiusNamesTheOption) {
 
 // ---- the library reads a map into what the CLI plans with --------------------------------
 
+// indoor-room.json plans in paper mode (length 18.18); planning its problem with
+// PlannerParameters{} (auto mode) gives another path (17.87).
 TEST_F(Cli, LibraryAndCliPlanAMapWithAPlannerBlockAlike) {
-  const std::string map_path =
-      std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/paper-three-circles.json";
-  const CliRun r = run("plan " + quote(map_path));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto result = nlohmann::json::parse(r.out);
-  std::vector<homotopath::Vec2d> cli_path;
-  for (const auto& point : result["path"]) cli_path.push_back({point[0], point[1]});
+  for (const std::string name : {"indoor-room", "paper-three-circles"}) {
+    const std::string map_path = std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/" + name + ".json";
+    const CliRun r = run("plan " + quote(map_path));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto result = nlohmann::json::parse(r.out);
+    std::vector<homotopath::Vec2d> cli_path;
+    for (const auto& point : result["path"]) cli_path.push_back({point[0], point[1]});
 
-  const homotopath::io::MapFile map = homotopath::io::read_map(map_path);
-  const homotopath::PlanResult library = homotopath::plan(map.problem, map.parameters);
-  ASSERT_EQ(library.path.size(), cli_path.size());
-  for (std::size_t i = 0; i < cli_path.size(); ++i) {
-    EXPECT_EQ(library.path[i].x, cli_path[i].x) << i;
-    EXPECT_EQ(library.path[i].y, cli_path[i].y) << i;
+    const homotopath::io::MapFile map = homotopath::io::read_map(map_path);
+    const homotopath::PlanResult library = homotopath::plan(map.problem, map.parameters);
+    ASSERT_EQ(library.path.size(), cli_path.size()) << name;
+    for (std::size_t i = 0; i < cli_path.size(); ++i) {
+      EXPECT_EQ(library.path[i].x, cli_path[i].x) << name << " " << i;
+      EXPECT_EQ(library.path[i].y, cli_path[i].y) << name << " " << i;
+    }
+    EXPECT_EQ(result["length"].get<double>(), library.length) << name;
+    // The map's planner block matters: without it the path is another one.
+    const homotopath::PlanResult defaults = homotopath::plan(map.problem, {});
+    EXPECT_NE(defaults.length, library.length) << name;
   }
-  // The map's planner block matters: without it the path is another one.
-  const homotopath::PlanResult defaults = homotopath::plan(map.problem, {});
-  EXPECT_NE(defaults.length, library.length);
 }
 
 }  // namespace

@@ -299,7 +299,7 @@ int run_plan(const PlanCommand& command) {
     // Only reachable if plan() is stricter than validate(); keep the file name in the message.
     const std::string what = e.what();
     const std::string prefix = e.field() + ": ";
-    throw homotopath::io::MapError(command.map, e.field(),
+    throw homotopath::io::MapError(command.map == "-" ? "<stdin>" : command.map, e.field(),
                                    what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
   }
 
