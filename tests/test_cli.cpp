@@ -622,14 +622,22 @@ TEST_F(Cli, OutputThatIsADirectoryIsRefusedBeforeTheTraceIsWritten) {
   EXPECT_FALSE(std::filesystem::exists(file("t.csv")));
 }
 
-TEST_F(Cli, UnwritableOutputDirectoryIsRefused) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root may write into any directory";
-  std::filesystem::create_directories(file("locked"));
-  ::chmod(file("locked").c_str(), 0555);
-  const CliRun r = run("plan " + quote(kSmallMap) + " -o " + quote(file("locked/r.json")));
+TEST_F(Cli, UnwritableOutputDirectoryIsRefusedBeforePlanning) {
+  std::string target = file("locked/r.json");
+  if (::geteuid() == 0) {
+    target = "/sys/homotopath-test-r.json";  // root may write anywhere, but not into sysfs
+  } else {
+    std::filesystem::create_directories(file("locked"));
+    ::chmod(file("locked").c_str(), 0555);
+  }
+  // The trace is written while planning: it must not exist.
+  const CliRun r = run("plan " + quote(kSmallMap) + " --set mode=paper --trace " +
+                       quote(file("t.csv")) + " -o " + quote(target));
   ::chmod(file("locked").c_str(), 0755);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(has(r.err, "not writable")) << r.err;
+  EXPECT_TRUE(has(r.err, "--output: " + target + ": ")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file("t.csv"))) << "planned before refusing";
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST_F(Cli, OutputsReplaceAnOldFileWholeAndLeaveNoTemporaryFiles) {

@@ -89,6 +89,9 @@ class OutputFile {
     if (::access(directory_.c_str(), W_OK | X_OK) != 0)
       throw UsageError(option_ + ": " + path_ + ": directory " + directory_ +
                        " is not writable: " + std::strerror(errno));
+    // The temporary file now: where even root cannot create one (sysfs, a read-only
+    // mount), that is found before any work too.
+    temporary();
   }
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
@@ -109,7 +112,8 @@ class OutputFile {
                            .string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0)
-      throw UsageError(path_ + ": cannot create a file beside it: " + std::strerror(errno));
+      throw UsageError(option_ + ": " + path_ + ": cannot create a file in " + directory_ + ": " +
+                       std::strerror(errno));
     // mkstemp makes the file private; give it the permissions a new file would get.
     const mode_t mask = ::umask(0);
     ::umask(mask);
