@@ -555,7 +555,8 @@ TEST_F(Cli, PlanHelpListsEveryPlannerKeyWithItsDefaultAndTheExitCodes) {
   }
   // The defaults are PlannerParameters{}'s.
   EXPECT_TRUE(has(r.out, "max_steps=100000 ")) << r.out;
-  EXPECT_TRUE(has(r.out, "mode=\"auto\" ")) << r.out;
+  EXPECT_TRUE(has(r.out, "mode=auto ")) << r.out;
+  EXPECT_TRUE(has(r.out, "m2=4 ")) << r.out;
   EXPECT_TRUE(has(r.out, "Exit codes")) << r.out;
   EXPECT_TRUE(has(r.out, "2  invalid input")) << r.out;
 }

@@ -958,16 +958,14 @@ TEST(MapIoPathFile, LongCsvLineIsRefused) {
 TEST(MapIo, PlannerKeyHelpCoversEveryKeyWithItsDefault) {
   const auto& keys = homotopath::io::planner_key_help();
   ASSERT_EQ(keys.size(), 15u);
+  // Setting every listed default, as printed, onto parameters that differ in every key
+  // gives PlannerParameters{}: the list is complete and its defaults are true.
+  PlannerParameters k = unusual_parameters();
   for (const auto& key : keys) {
     EXPECT_FALSE(key.meaning.empty()) << key.name;
-    // Every listed key is one set_parameter knows, and its default reads back as the default.
-    PlannerParameters k;
-    const std::string value = key.default_value.front() == '"'
-                                  ? key.default_value.substr(1, key.default_value.size() - 2)
-                                  : key.default_value;
-    homotopath::io::set_parameter(k, key.name + "=" + value);
-    expect_same_parameters(k, PlannerParameters{});
+    homotopath::io::set_parameter(k, key.name + "=" + key.default_value);
   }
+  expect_same_parameters(k, PlannerParameters{});
 }
 
 }  // namespace

@@ -1298,7 +1298,7 @@ long count_or(const Json* value, long fallback) {
 const std::vector<PlannerKeyHelp>& planner_key_help() {
   static const std::vector<PlannerKeyHelp> help = [] {
     const std::pair<const char*, const char*> meanings[] = {
-        {"mode", "\"auto\" (route, automatic repulsions, adaptive steps) or \"paper\""},
+        {"mode", "auto (route, automatic repulsions, adaptive steps) or paper (the paper)"},
         {"m1", "slope of the line L1 through the goal (eq. 9); must differ from m2"},
         {"m2", "slope of the line L2 through the goal (eq. 10)"},
         {"r0", "initial sphere radius (normalised units)"},
@@ -1309,7 +1309,7 @@ const std::vector<PlannerKeyHelp>& planner_key_help() {
         {"variable_radius", "eq. 37 with the centre shift of eq. 38; false keeps r = r0"},
         {"eta", "super-ellipse sharpness of eq. 6, in [1, 32]; 0: the mode's default"},
         {"max_steps", "sphere steps before the trace ends with max_steps"},
-        {"rectangle_model", "\"contain\" (contains the inflated rectangle) or \"paper\""},
+        {"rectangle_model", "contain (contains the inflated rectangle) or paper (eq. 6)"},
         {"reversal_angle_deg", "angle under which a corrected point is a reversal (eq. 28)"},
         {"workspace_margin", "paper mode without bounds: how far the curve may leave the box"},
         {"clearance", "auto mode: room the route keeps from obstacles (normalised units)"},
@@ -1320,7 +1320,13 @@ const std::vector<PlannerKeyHelp>& planner_key_help() {
       std::string meaning;
       for (const auto& [name, text] : meanings)
         if (std::strcmp(name, key.name) == 0) meaning = text;
-      result.push_back({key.name, defaults.at(key.name).dump(), meaning});
+      // As one would write it after --set: auto, 1, 1e-06, true.
+      const Json& value = defaults.at(key.name);
+      const std::string default_value = value.is_string() ? value.get<std::string>()
+                                        : value.is_number_float()
+                                            ? short_number(value.get<double>())
+                                            : value.dump();
+      result.push_back({key.name, default_value, meaning});
     }
     return result;
   }();

@@ -105,8 +105,8 @@ std::string map_to_json(const Problem& problem, const PlannerParameters* paramet
 /// "min_clearance" is null when there are no obstacles.
 std::string result_to_json(const PlanResult& result);
 
-/// A planner key's name, its default (PlannerParameters{}, as a map file writes it)
-/// and what it means, for help texts.
+/// A planner key's name, its default (PlannerParameters{}'s, written as `--set` takes
+/// it: "auto", "1", "1e-06", "true") and what it means, for help texts.
 struct PlannerKeyHelp {
   std::string name, default_value, meaning;
 };
