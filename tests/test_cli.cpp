@@ -838,6 +838,8 @@ TEST_F(Cli, BadStartGoalOrRobotRadiusNamesTheOption) {
       {"--goal 2 1", "--goal: lies outside the bounds"},
       {"--robot-radius -1", "--robot-radius: "},
       {"--robot-radius 0x1", "--robot-radius: expected a number"},
+      {"--robot-radius ''", "--robot-radius: expected a number"},
+      {"--start '' 0", "--start: expected a number"},
       {"--start 0 nan", "--start: expected a number"},
       {"--goal 1 1e16", "--goal: magnitude above 1e+15"},
       {"--start 0", "--start"},

@@ -249,7 +249,7 @@ struct PlanCommand {
   std::string csv, png, svg, trace;
   std::vector<std::string> overrides;
   std::vector<std::string> start, goal;
-  std::string robot_radius;
+  std::optional<std::string> robot_radius;  // given, even as "", or not
   std::string time_limit = "1";
 };
 
@@ -273,8 +273,8 @@ int run_plan(const PlanCommand& command) {
   overrides.planner = command.overrides;
   if (!command.start.empty()) overrides.start = command_line_point("--start", command.start);
   if (!command.goal.empty()) overrides.goal = command_line_point("--goal", command.goal);
-  if (!command.robot_radius.empty())
-    overrides.robot_radius = command_line_number("--robot-radius", command.robot_radius);
+  if (command.robot_radius)
+    overrides.robot_radius = command_line_number("--robot-radius", *command.robot_radius);
   OutputFile output("--output", command.output.empty() ? "-" : command.output, ".json", true);
   OutputFile csv("--csv", command.csv, ".csv", false);
   OutputFile png("--png", command.png, ".png", false);

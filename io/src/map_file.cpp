@@ -1298,7 +1298,7 @@ long count_or(const Json* value, long fallback) {
 const std::vector<PlannerKeyHelp>& planner_key_help() {
   static const std::vector<PlannerKeyHelp> help = [] {
     const std::pair<const char*, const char*> meanings[] = {
-        {"mode", "auto (route, automatic repulsions, adaptive steps) or paper (the paper)"},
+        {"mode", "auto (route, automatic repulsions, adaptive steps) or paper"},
         {"m1", "slope of the line L1 through the goal (eq. 9); must differ from m2"},
         {"m2", "slope of the line L2 through the goal (eq. 10)"},
         {"r0", "initial sphere radius (normalised units)"},
