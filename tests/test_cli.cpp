@@ -704,6 +704,18 @@ TEST_F(Cli, ValidateNamesTheLineAndColumnOfABadCsvRow) {
   EXPECT_TRUE(has(r.err, file("p.csv") + ":2: expected x,y")) << r.err;
 }
 
+TEST_F(Cli, ValidateReadsThePathFromStandardInput) {
+  CliRun r =
+      run_piped("echo '[[0, 0], [0.9, 0.1], [1, 1]]'", "validate " + quote(kSmallMap) + " -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_piped("printf '0,0\\n1,1\\n'", "validate " + quote(kSmallMap) + " -");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "cuts obstacle 0")) << r.err;
+  r = run_piped("cat " + quote(kSmallMap), "validate - -");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "both be standard input")) << r.err;
+}
+
 // Another planner's result file: its fields are not ours to check.
 const char* kForeignResult = R"({"planner": "rrt", "path": [[0, 0], [0.9, 0.1], [1, 1]],
   "status": 1, "stats": {"steps": 1e300, "legs": -4, "time_ms": "fast"},
