@@ -189,7 +189,6 @@ class ByteSource {
     track_token(ch);
   }
 
-  std::size_t bytes_read() const { return read_; }
   // Where the first NUL byte was read (nlohmann's lexer takes it for the end of the input).
   const std::optional<std::pair<int, int>>& nul_position() const { return nul_position_; }
   bool over_file_limit() const { return over_file_limit_; }
@@ -491,7 +490,7 @@ Json parse_json(ByteSource& source, const std::string& name,
                        " of white space and brackets without a value (the limit)",
                    line, column);
   }
-  if (!ok && source.over_token_limit()) {
+  if (source.over_token_limit()) {
     const auto [line, column] = source.position();
     throw MapError(
         name, builder.field_being_read(),
