@@ -249,7 +249,8 @@ struct PlanCommand {
   std::string csv, png, svg, trace;
   std::vector<std::string> overrides;
   std::vector<std::string> start, goal;
-  std::optional<std::string> robot_radius;  // given, even as "", or not
+  std::string robot_radius;
+  bool robot_radius_given = false;  // even as ""
   std::string time_limit = "1";
 };
 
@@ -273,8 +274,8 @@ int run_plan(const PlanCommand& command) {
   overrides.planner = command.overrides;
   if (!command.start.empty()) overrides.start = command_line_point("--start", command.start);
   if (!command.goal.empty()) overrides.goal = command_line_point("--goal", command.goal);
-  if (command.robot_radius)
-    overrides.robot_radius = command_line_number("--robot-radius", *command.robot_radius);
+  if (command.robot_radius_given)
+    overrides.robot_radius = command_line_number("--robot-radius", command.robot_radius);
   OutputFile output("--output", command.output.empty() ? "-" : command.output, ".json", true);
   OutputFile csv("--csv", command.csv, ".csv", false);
   OutputFile png("--png", command.png, ".png", false);
@@ -594,7 +595,10 @@ int run(int argc, char** argv) {
     return code == 0 ? kExitSuccess : kExitInvalid;
   }
 
-  if (plan->parsed()) return run_plan(plan_command);
+  if (plan->parsed()) {
+    plan_command.robot_radius_given = plan->count("--robot-radius") > 0;
+    return run_plan(plan_command);
+  }
   if (validate->parsed()) return run_validate(validate_command);
   if (render->parsed()) return run_render(render_command);
   if (random_circles->parsed()) return run_generate_random_circles(generate_command);
