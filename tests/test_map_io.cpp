@@ -775,6 +775,7 @@ TEST(MapIo, MessagesWriteNumbersShort) {
       parse_error_of(R"({"start": [0, 0], "goal": [1, 1], "name": 0.30000000000000004})");
   EXPECT_EQ(e.field(), "name");
   EXPECT_NE(std::string(e.what()).find("got the number 0.3"), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find("0.30000000000000004"), std::string::npos) << e.what();
 }
 
 TEST(MapIo, NulByteIsRefused) {
