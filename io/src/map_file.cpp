@@ -168,7 +168,7 @@ std::string byte_count_text(std::size_t bytes) {
 class ByteSource {
  public:
   ByteSource(std::streambuf* buffer, std::size_t max_token_bytes)
-      : buffer_(buffer), max_token_bytes_(max_token_bytes) {}
+      : buffer_(buffer), max_token_bytes_(max_token_bytes), chunk_(kChunkBytes) {}
 
   // The next byte, or EOF at the end or at a limit.
   int peek() {
@@ -267,7 +267,7 @@ class ByteSource {
       return EOF;
     }
     const std::streamsize got =
-        buffer_->sgetn(chunk_, static_cast<std::streamsize>(std::min(sizeof chunk_, allowed)));
+        buffer_->sgetn(chunk_.data(), static_cast<std::streamsize>(std::min(kChunkBytes, allowed)));
     if (got <= 0) {
       stopped_ = true;
       return EOF;
@@ -278,7 +278,8 @@ class ByteSource {
 
   std::streambuf* buffer_;
   std::size_t max_token_bytes_;
-  char chunk_[1 << 16];
+  static constexpr std::size_t kChunkBytes = std::size_t{1} << 16;
+  std::vector<char> chunk_;         // on the heap: readers may run on small thread stacks
   std::size_t next_ = 0, end_ = 0;  // the unread bytes of chunk_
   std::size_t read_ = 0;
   std::size_t line_start_ = 0, previous_line_start_ = 0;
