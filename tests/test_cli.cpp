@@ -115,10 +115,12 @@ bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+#ifdef HOMOTOPATH_HAVE_RENDER
 bool is_png(const std::string& path) {
   const std::string bytes = read_file(path);
   return bytes.size() > 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
 }
+#endif
 
 // ---- bad maps: one test per file of tests/data/bad ------------------------------
 
@@ -816,10 +818,10 @@ TEST_F(Cli, LongNameAndFarCoordinatesAreRefusedNamingTheField) {
   CliRun r = run("plan " + quote(file("m.json")));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(has(r.err, "name: string longer than 1 KiB")) << r.err;
-  write_file(file("m.json"), R"({"start": [0, 0], "goal": [1, 2e15]})");
+  write_file(file("m.json"), R"({"start": [0, 0], "goal": [1, 2e300]})");
   r = run("plan " + quote(file("m.json")));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(has(r.err, "goal[1]: magnitude above 1e+15")) << r.err;
+  EXPECT_TRUE(has(r.err, "goal[1]: magnitude above 1e+300")) << r.err;
 }
 
 // ---- --start, --goal, --robot-radius ---------------------------------------------------
@@ -853,7 +855,7 @@ TEST_F(Cli, BadStartGoalOrRobotRadiusNamesTheOption) {
       {"--robot-radius ''", "--robot-radius: expected a number"},
       {"--start '' 0", "--start: expected a number"},
       {"--start 0 nan", "--start: expected a number"},
-      {"--goal 1 1e16", "--goal: magnitude above 1e+15"},
+      {"--goal 1 1e301", "--goal: magnitude above 1e+300"},
       {"--start 0", "--start"},
   };
   for (const auto& [options, message] : cases) {

@@ -821,23 +821,23 @@ TEST(MapIoLimits, AtMostAMillionObstacles) {
       << e.what();
 }
 
-TEST(MapIoLimits, CoordinatesAreAtMostTenToTheFifteen) {
-  EXPECT_EQ(parse_map(R"({"start": [-1e15, 0], "goal": [1e15, 1]})").problem.goal.x, 1e15);
+TEST(MapIoLimits, CoordinatesAreAtMostTenToTheThreeHundred) {
+  EXPECT_EQ(parse_map(R"({"start": [-1e300, 0], "goal": [1e300, 1]})").problem.goal.x, 1e300);
   const std::pair<std::string, std::string> cases[] = {
-      {R"({"start": [-2e15, 0], "goal": [1, 1]})", "start[0]"},
-      {map_with(R"(, "robot_radius": 1e16)"), "robot_radius"},
-      {map_with(R"(, "bounds": {"min": [0, 0], "max": [1e300, 1]})"), "bounds.max[0]"},
-      {map_with(R"(, "obstacles": [{"type": "circle", "center": [5, 1e20], "radius": 1}])"),
+      {R"({"start": [-2e300, 0], "goal": [1, 1]})", "start[0]"},
+      {map_with(R"(, "robot_radius": 1e301)"), "robot_radius"},
+      {map_with(R"(, "bounds": {"min": [0, 0], "max": [2e300, 1]})"), "bounds.max[0]"},
+      {map_with(R"(, "obstacles": [{"type": "circle", "center": [5, 1e301], "radius": 1}])"),
        "obstacles[0].center[1]"},
-      {map_with(R"(, "obstacles": [{"type": "circle", "center": [5, 5], "radius": 2e15}])"),
+      {map_with(R"(, "obstacles": [{"type": "circle", "center": [5, 5], "radius": 2e300}])"),
        "obstacles[0].radius"},
-      {map_with(R"(, "obstacles": [{"type": "rectangle", "center": [5, 5], "size": [1, 3e15]}])"),
+      {map_with(R"(, "obstacles": [{"type": "rectangle", "center": [5, 5], "size": [1, 3e300]}])"),
        "obstacles[0].size[1]"},
   };
   for (const auto& [text, field] : cases) {
     const MapError e = parse_error_of(text);
     EXPECT_EQ(e.field(), field) << text;
-    EXPECT_NE(std::string(e.what()).find("magnitude above 1e+15 (the limit)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("magnitude above 1e+300 (the limit)"), std::string::npos)
         << e.what();
   }
 }
@@ -927,9 +927,9 @@ TEST(MapIoPathFile, BadInputIsNamed) {
       {"x,y\n0,0\n0.5,abc\n", "y", 3, "expected a number, got 'abc'"},
       {"0,0\n0x1,1\n", "x", 2, "expected a number"},
       {"0,0\n1\n", "", 2, "expected x,y"},
-      {"0,0\n1,2e15\n", "y", 2, "magnitude above 1e+15"},
+      {"0,0\n1,2e300\n", "y", 2, "magnitude above 1e+300"},
       {"[[0, 0], [1]]", "[1]", 0, "expected [x, y]"},
-      {"[[0, 0], [1, 1e16]]", "[1][1]", 0, "magnitude above"},
+      {"[[0, 0], [1, 1e301]]", "[1][1]", 0, "magnitude above"},
   };
   for (const auto& [text, field, line, fragment] : cases) {
     const TempFile file(text);

@@ -37,7 +37,7 @@ inline constexpr std::size_t max_obstacles = 1000000;
 /// Points of a path in a result or path file.
 inline constexpr std::size_t max_path_points = 4000000;
 /// Largest magnitude of a coordinate, size or radius (world units) in a map or path.
-inline constexpr double max_coordinate = 1e15;
+inline constexpr double max_coordinate = 1e300;  // the core's range (map_frame.hpp)
 /// Bytes of one line of a CSV path file.
 inline constexpr std::size_t max_csv_line_bytes = 65536;
 }  // namespace limits
