@@ -1,6 +1,7 @@
 #include "homotopath/problem.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "homotopath/path_check.hpp"
 #include "map_frame.hpp"
@@ -19,6 +20,13 @@ const char* to_string(PlannerMode mode) {
 }
 
 namespace {
+
+// A number for a message, in few digits.
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
 
 // The checks take the field's name as text or as a function that makes it: a valid
 // map of many obstacles then builds no strings (it did 800 per plan of 200 circles).
@@ -42,7 +50,7 @@ void require_finite(Vec2d v, const Name& field) {
 template <class Name>
 void require_positive(double v, const Name& field) {
   require_finite(v, field);
-  if (!(v > 0)) throw InvalidInput(name_of(field), "must be > 0 (got " + std::to_string(v) + ")");
+  if (!(v > 0)) throw InvalidInput(name_of(field), "must be > 0 (got " + short_number(v) + ")");
 }
 
 // The name of a field of obstacle i: obstacles[i].part.
@@ -66,7 +74,7 @@ void check_point_free(const Problem& p, Vec2d q, const std::string& field,
     if (d < 0)
       throw InvalidInput(field, "lies inside obstacle " + std::to_string(i) +
                                     " inflated by the robot radius (clearance " +
-                                    std::to_string(d * length_to_world) + ")");
+                                    short_number(d * length_to_world) + ")");
   }
 }
 

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "homotopath/barrier.hpp"
+#include "homotopath/io/map_file.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/suites.hpp"
 
@@ -181,6 +184,60 @@ TEST(Barrier, HeldOutUnsolvableMapsHaveValidBarriers) {
         EXPECT_EQ(barrier_fault(m.problem, r.barrier), "") << m.name;
       }
   EXPECT_GT(unsolvable, 10);
+}
+
+TEST(Barrier, IsWrittenInTheResultFileAndReadBack) {
+  Problem p = walled_goal();
+  p.obstacles.push_back(Obstacle::rectangle({5, 1.5}, {0.5, 3.2}, 0));  // from the bottom side
+  p.obstacles.push_back(Obstacle::rectangle({5, 4.2}, {0.5, 3}, 0));
+  const PlanResult r = plan(p);
+  ASSERT_EQ(r.reason, PlanReason::no_path_exists);
+  const std::string json = io::result_to_json(r);
+  EXPECT_NE(json.find("\"barrier\""), std::string::npos);
+  const std::string path = testing::TempDir() + "barrier-result.json";
+  std::ofstream(path) << json;
+  const PlanResult back = io::read_result_file(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(back.barrier.size(), r.barrier.size());
+  for (std::size_t i = 0; i < r.barrier.size(); ++i) {
+    EXPECT_EQ(back.barrier[i].obstacle, r.barrier[i].obstacle);
+    EXPECT_EQ(back.barrier[i].side, r.barrier[i].side);
+    EXPECT_EQ(back.barrier[i].witness.x, r.barrier[i].witness.x);
+    EXPECT_EQ(back.barrier[i].witness.y, r.barrier[i].witness.y);
+  }
+  EXPECT_EQ(barrier_fault(p, back.barrier), "");
+}
+
+TEST(Barrier, SidesOfTheBoundsAreWrittenByName) {
+  Problem p;
+  p.start = {1, 1};
+  p.goal = {9, 9};
+  p.bounds = Bounds{{0, 0}, {10, 10}};
+  p.obstacles = {Obstacle::rectangle({5, 5}, {16, 0.5}, -45)};
+  const PlanResult r = plan(p);
+  ASSERT_EQ(r.reason, PlanReason::no_path_exists);
+  EXPECT_EQ(barrier_fault(p, r.barrier), "");
+  const std::string json = io::result_to_json(r);
+  EXPECT_NE(json.find("\"bounds\": \""), std::string::npos) << json;
+}
+
+TEST(Barrier, TranslatedAndScaledMapsGetAValidBarrierInWorldUnits) {
+  for (const double scale : {1e-9, 1.0, 1e9})
+    for (const double shift : {0.0, 3e7}) {
+      Problem p = walled_goal();
+      // A shift of 3e7 map sizes: the map stays representable at every scale.
+      const auto at = [&](Vec2d v) { return Vec2d{(v.x + shift) * scale, (v.y + shift) * scale}; };
+      p.start = at(p.start);
+      p.goal = at(p.goal);
+      p.bounds = Bounds{at(p.bounds->min), at(p.bounds->max)};
+      for (Obstacle& o : p.obstacles) {
+        o.center = at(o.center);
+        o.radius *= scale;
+      }
+      const PlanResult r = plan(p);
+      ASSERT_EQ(r.reason, PlanReason::no_path_exists) << scale << " " << shift;
+      EXPECT_EQ(barrier_fault(p, r.barrier), "") << scale << " " << shift;
+    }
 }
 
 }  // namespace

@@ -1166,6 +1166,20 @@ std::string result_to_json(const PlanResult& result) {
                         {"steps", attempt.steps},
                         {"time_ms", attempt.time_ms}});
   document["attempts"] = std::move(attempts);
+  if (!result.barrier.empty()) {
+    // The certificate of no_path_exists (barrier.hpp): links in order round the cycle.
+    Json barrier = Json::array();
+    for (const BarrierLink& link : result.barrier) {
+      Json item = Json::object();
+      if (link.obstacle >= 0)
+        item["obstacle"] = link.obstacle;
+      else
+        item["bounds"] = to_string(link.side);
+      item["witness"] = {link.witness.x, link.witness.y};
+      barrier.push_back(std::move(item));
+    }
+    document["barrier"] = std::move(barrier);
+  }
   Json parameters = planner_to_json(result.parameters, EtaOutput::resolved);
   // Auto mode chooses the repulsions per leg, so the map's values were not used.
   if (result.parameters.mode == PlannerMode::paper) {
@@ -1406,6 +1420,31 @@ PlanResult read_result_file(const std::string& path, const PlannerParameters& pa
     result.stats.rotations = count_or(reader.optional(*stats, "rotations"), 0);
     result.stats.time_ms = number_or(*stats, "time_ms", 0);
     result.legs = count_or(reader.optional(*stats, "legs"), 1);
+  }
+  if (const Json* barrier = reader.optional(document, "barrier"); barrier && barrier->is_array()) {
+    // A link that is not ours in form is dropped: the barrier is shown, not trusted.
+    for (const Json& item : *barrier) {
+      if (!item.is_object()) continue;
+      BarrierLink link;
+      const Json* obstacle = reader.optional(item, "obstacle");
+      const Json* side = reader.optional(item, "bounds");
+      const Json* witness = reader.optional(item, "witness");
+      if (!witness || !witness->is_array() || witness->size() != 2 || !(*witness)[0].is_number() ||
+          !(*witness)[1].is_number())
+        continue;
+      link.witness = {(*witness)[0].get<double>(), (*witness)[1].get<double>()};
+      if (obstacle && obstacle->is_number_integer() && obstacle->get<long>() >= 0) {
+        link.obstacle = obstacle->get<long>();
+      } else if (side && side->is_string()) {
+        for (BoundsSide b :
+             {BoundsSide::left, BoundsSide::bottom, BoundsSide::right, BoundsSide::top})
+          if (side->get<std::string>() == to_string(b)) link.side = b;
+        if (link.side == BoundsSide::none) continue;
+      } else {
+        continue;
+      }
+      result.barrier.push_back(link);
+    }
   }
   if (const Json* used = reader.optional(document, "parameters"); used && used->is_object()) {
     // Another planner's keys may share our names with other meanings or types:

@@ -32,6 +32,7 @@ constexpr Rgb kObstacleEdge{0.42, 0.42, 0.42};
 constexpr Rgb kModel{0.90, 0.55, 0.00};
 constexpr Rgb kPath{0.00, 0.45, 0.70};
 constexpr Rgb kPartialPath{0.62, 0.20, 0.70};
+constexpr Rgb kBarrier{0.80, 0.10, 0.15};
 constexpr Rgb kStart{0.00, 0.62, 0.45};
 constexpr Rgb kGoal{0.84, 0.15, 0.16};
 constexpr Rgb kBounds{0.25, 0.25, 0.25};
@@ -231,7 +232,7 @@ std::string fit_text(cairo_t* cr, const Font& f, std::string text, double max_wi
 
 // ---- layout ------------------------------------------------------------------------------
 
-enum class Swatch { filled, dashed, line, partial_line, start, goal, bounds };
+enum class Swatch { filled, dashed, line, partial_line, start, goal, bounds, barrier };
 
 struct LegendItem {
   Swatch swatch;
@@ -411,6 +412,7 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
   if (result && result->path.size() >= 2)
     items.push_back(result->success ? LegendItem{Swatch::line, "path"}
                                     : LegendItem{Swatch::partial_line, "partial path"});
+  if (result && !result->barrier.empty()) items.push_back({Swatch::barrier, "barrier (no path)"});
   items.push_back({Swatch::start, "start (A)"});
   items.push_back({Swatch::goal, "goal (B)"});
   const double swatch_w = 22 * u, swatch_gap = 6 * u, item_gap = 20 * u;
@@ -525,6 +527,41 @@ void draw_models(cairo_t* cr, const Layout& L, const std::vector<ModelObstacle>&
   set_colour(cr, kModel);
   cairo_set_line_width(cr, 1.3 * L.unit);
   cairo_set_dash(cr, dash, 2, 0);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+// The certificate of no_path_exists: the barrier's obstacles outlined, and the closed
+// curve through the witnesses that turns at each obstacle's centre (barrier.hpp).
+void draw_barrier(cairo_t* cr, const Layout& L, const Problem& problem, const PlanResult& result) {
+  const std::size_t n = result.barrier.size();
+  cairo_new_path(cr);
+  for (const BarrierLink& link : result.barrier) {
+    if (link.obstacle < 0 || link.obstacle >= static_cast<long>(problem.obstacles.size())) continue;
+    const Obstacle& o = problem.obstacles[static_cast<std::size_t>(link.obstacle)];
+    if (!well_formed(o)) continue;
+    if (o.shape == ObstacleShape::circle)
+      add_circle(cr, L, o.center, o.radius);
+    else
+      add_polygon(cr, L, rectangle_corners(o));
+  }
+  set_colour(cr, kBarrier);
+  cairo_set_line_width(cr, 1.8 * L.unit);
+  cairo_stroke(cr);
+  cairo_new_path(cr);
+  for (std::size_t i = 0; i < n; ++i) {
+    const BarrierLink& link = result.barrier[i];
+    const Vec2d before = result.barrier[(i + n - 1) % n].witness;
+    if (!finite(before) || !finite(link.witness)) continue;
+    if (link.obstacle < 0 || link.obstacle >= static_cast<long>(problem.obstacles.size())) continue;
+    const Vec2d c = problem.obstacles[static_cast<std::size_t>(link.obstacle)].center;
+    cairo_move_to(cr, L.to_x(before.x), L.to_y(before.y));
+    cairo_line_to(cr, L.to_x(c.x), L.to_y(c.y));
+    cairo_line_to(cr, L.to_x(link.witness.x), L.to_y(link.witness.y));
+  }
+  const double dash[] = {3 * L.unit, 2.5 * L.unit};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1.4 * L.unit);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
 }
@@ -705,6 +742,17 @@ void draw_swatch(cairo_t* cr, const Layout& L, Swatch swatch, double x, double y
       cairo_set_dash(cr, nullptr, 0, 0);
       break;
     }
+    case Swatch::barrier: {
+      const double dash[] = {3 * u, 2.5 * u};
+      cairo_set_dash(cr, dash, 2, 0);
+      cairo_move_to(cr, x, y);
+      cairo_line_to(cr, x + w, y);
+      set_colour(cr, kBarrier);
+      cairo_set_line_width(cr, 1.4 * u);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      break;
+    }
     case Swatch::start: draw_start_marker(cr, x + w / 2, y, u); break;
     case Swatch::goal: draw_goal_marker(cr, x + w / 2, y, u); break;
   }
@@ -777,6 +825,7 @@ void draw_figure(cairo_t* cr, const Layout& L, const Problem& problem, const Pla
     cairo_set_line_width(cr, 1.2 * L.unit);
     cairo_stroke(cr);
   }
+  if (result && !result->barrier.empty()) draw_barrier(cr, L, problem, *result);
   if (result && result->path.size() >= 2) draw_path(cr, L, *result);
   draw_endpoints(cr, L, problem, result);
   cairo_restore(cr);
