@@ -13,11 +13,13 @@ int main() {
   room.robot_radius = 0.25;
   room.bounds = homotopath::Bounds{{0, 0}, {10, 10}};
   room.obstacles = {
-      Obstacle::rectangle({5, 4.5}, {2.5, 1}, 30, 1.0),  // a table, rotated
-      Obstacle::circle({3, 6}, 0.6, 1e-3),               // a round column
+      Obstacle::rectangle({5, 4.5}, {2.5, 1}, 30),  // a table, rotated
+      Obstacle::circle({3, 6}, 0.6),                // a round column
   };
 
-  homotopath::PlannerParameters parameters;  // the paper's defaults: m1 = 1, m2 = 4, r0 = 0.01
+  // Auto mode (the default): the planner chooses the repulsions and steps itself.
+  // PlannerParameters::paper_mode() plans with the obstacles' repulsion values instead.
+  homotopath::PlannerParameters parameters;
   homotopath::PlanOptions options;
   options.time_limit_s = 1;
 
