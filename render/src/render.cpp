@@ -6,6 +6,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -700,6 +701,18 @@ void draw_grid(cairo_t* cr, const Layout& L) {
   cairo_stroke(cr);
 }
 
+// A dashed line of a legend's swatch: `dash` holds the dash and the gap.
+void dashed_swatch(cairo_t* cr, double x, double y, double w, std::array<double, 2> dash,
+                   const Rgb& colour, double width) {
+  cairo_set_dash(cr, dash.data(), 2, 0);
+  cairo_move_to(cr, x, y);
+  cairo_line_to(cr, x + w, y);
+  set_colour(cr, colour);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
 void draw_swatch(cairo_t* cr, const Layout& L, Swatch swatch, double x, double y, double w) {
   const double u = L.unit;
   cairo_new_path(cr);
@@ -712,17 +725,7 @@ void draw_swatch(cairo_t* cr, const Layout& L, Swatch swatch, double x, double y
       cairo_set_line_width(cr, 0.8 * u);
       cairo_stroke(cr);
       break;
-    case Swatch::dashed: {
-      const double dash[] = {5 * u, 3.5 * u};
-      cairo_set_dash(cr, dash, 2, 0);
-      cairo_move_to(cr, x, y);
-      cairo_line_to(cr, x + w, y);
-      set_colour(cr, kModel);
-      cairo_set_line_width(cr, 1.3 * u);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
-      break;
-    }
+    case Swatch::dashed: dashed_swatch(cr, x, y, w, {5 * u, 3.5 * u}, kModel, 1.3 * u); break;
     case Swatch::bounds:
       cairo_rectangle(cr, x + 3 * u, y - 6 * u, w - 6 * u, 12 * u);
       set_colour(cr, kBounds);
@@ -742,17 +745,7 @@ void draw_swatch(cairo_t* cr, const Layout& L, Swatch swatch, double x, double y
       cairo_set_dash(cr, nullptr, 0, 0);
       break;
     }
-    case Swatch::barrier: {
-      const double dash[] = {3 * u, 2.5 * u};
-      cairo_set_dash(cr, dash, 2, 0);
-      cairo_move_to(cr, x, y);
-      cairo_line_to(cr, x + w, y);
-      set_colour(cr, kBarrier);
-      cairo_set_line_width(cr, 1.4 * u);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
-      break;
-    }
+    case Swatch::barrier: dashed_swatch(cr, x, y, w, {3 * u, 2.5 * u}, kBarrier, 1.4 * u); break;
     case Swatch::start: draw_start_marker(cr, x + w / 2, y, u); break;
     case Swatch::goal: draw_goal_marker(cr, x + w / 2, y, u); break;
   }
