@@ -326,7 +326,7 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
     // The retry after a refusal, at half the radius: on an arc the point half as far
     // lies at half the angle between the tangent and the refused point's chord, so the
     // predictor takes the mean of the two directions instead of the tangent (rooms:
-    // 5 % fewer Newton updates; docs/auto-mode.md, "Eighth pass").
+    // 5 % fewer Newton updates; docs/auto-mode.md, § 4).
     const Point3<T> d = refused_point_ - s.centre;
     const T ld = norm(d);
     if (ld > T(0)) {

@@ -193,7 +193,7 @@ TEST(MapIo, OptionalValuesTakeTheirDefaults) {
   expect_same_parameters(map.parameters, PlannerParameters{});
 }
 
-TEST(MapIo, ReadsTheIssueExampleMap) {
+TEST(MapIo, ReadsTheReadmeExampleMap) {
   const homotopath::io::MapFile map = parse_map(R"({
     "name": "paper-three-circles",
     "start": [0, 0], "goal": [1, 1],

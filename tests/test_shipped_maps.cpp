@@ -25,7 +25,7 @@ std::vector<std::string> shipped_maps() {
   return out;
 }
 
-TEST(ShippedMaps, TheIssueMapsArePresent) {
+TEST(ShippedMaps, TheDocumentedMapsArePresent) {
   const std::vector<std::string> maps = shipped_maps();
   for (const char* name : {"paper-three-circles.json", "indoor-room.json", "corridor.json",
                            "random-circles-200.json"}) {

@@ -1,4 +1,4 @@
-// The seeded suites of issue 3: deterministic, the promised sizes, valid maps with unique
+// The seeded suites (suites.hpp): deterministic, the promised sizes, valid maps with unique
 // names, rooms whose endpoints are far apart, the reference deciding solvability on a
 // small sample of every suite (the whole suites run in homotopath_suite_bench), and the
 // hardest maps found there as regressions of auto mode.

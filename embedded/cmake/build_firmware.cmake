@@ -23,8 +23,8 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/firmware -B ${BUILD_DIR} -DCMAKE_BUILD_TYP
     -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/arm-none-eabi.cmake -DHOMOTOPATH_WERROR=${WERROR})
 run(${CMAKE_COMMAND} --build ${BUILD_DIR} -j2)
 
-# RAM = .data + .bss (the stack is reserved in .bss). The issue's budget is for the
-# float build: 200 obstacles and 4096 path points in under 64 KiB.
+# RAM = .data + .bss (the stack is reserved in .bss). The budget is for the float
+# build: 200 obstacles and 4096 path points in under 64 KiB (docs/embedded.md).
 foreach(scalar float double)
   execute_process(COMMAND ${ARM_SIZE} ${BUILD_DIR}/fw-${scalar}.elf OUTPUT_VARIABLE size_out)
   if(NOT size_out MATCHES "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")

@@ -1,4 +1,4 @@
-// Seeded benchmark and test suites (issue 3): the paper's random circles, dense
+// Seeded benchmark and test suites: the paper's random circles, dense
 // overlapping circles, rooms with doorways, corridors and mazes, and rotated rectangles
 // mixed with circles. Every map comes from a fixed seed through SplitMix64, so a map is
 // the same on every platform and compiler (the only libm calls are std::cos / std::sin

@@ -468,7 +468,7 @@ std::string write_summary(const MapSummary& m, const Options& opt) {
         "(EHPPM, Bug2: the path as returned) or first solution + simplification (sampling "
         "planners, whose usable length is the simplified one).\n\n";
 
-  // The targets, measured.
+  // The comparison's targets (docs/ompl-comparison.md), measured.
   const Row* ehppm = nullptr;
   const Row* fastest = nullptr;
   const Row* shortest = nullptr;

@@ -86,7 +86,8 @@ ob::PlannerStatus::StatusType read_query(const ob::SpaceInformationPtr& si,
 // holds it any more: OMPL's harness clears the problem's solutions before every run). Its
 // states are reused and only the missing ones allocated (two allocations each, and on a
 // new thread's fragmented malloc arena, after other planners' trees, storing 73 new
-// states took 32 us against 4 on a fresh heap: docs/auto-mode.md, "Ninth pass").
+// states took 32 us against 4 on a fresh heap: docs/ompl-comparison.md, "The harness's
+// own costs").
 // A path that a caller still holds is left alone and a new one made.
 void fill_path(const ob::SpaceInformationPtr& si, const std::vector<Vec2d>& polyline,
                std::shared_ptr<og::PathGeometric>& kept) {
