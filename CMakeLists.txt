@@ -50,6 +50,7 @@ add_library(homotopath
   src/suites.cpp
   src/auto_planner.cpp
   src/route_clearance.cpp
+  src/path_check_near.cpp
   src/scratch_memory.cpp
   src/bug2.cpp)
 add_library(homotopath::homotopath ALIAS homotopath)

@@ -5,7 +5,7 @@ find_package(benchmark REQUIRED)
 option(HOMOTOPATH_BENCH_MAPS "Benchmark every maps/*.json (needs homotopath::io)" ON)
 
 file(GLOB HOMOTOPATH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_suites\\.cpp$")  # own main, below
+list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_(suites|scaling)\\.cpp$")  # own mains, below
 find_package(Threads REQUIRED)
 add_executable(homotopath_bench ${HOMOTOPATH_BENCH_SOURCES})
 target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath benchmark::benchmark
@@ -22,3 +22,8 @@ target_compile_definitions(homotopath_bench PRIVATE
 add_executable(homotopath_suite_bench bench_suites.cpp)
 target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath::io
                       homotopath_warnings)
+
+# Plan time and peak memory against the number of obstacles (1e3 to 1e5), and the wall
+# time against the time budget (docs/benchmarks.md, "Scaling and the time budget").
+add_executable(homotopath_scaling_bench bench_scaling.cpp)
+target_link_libraries(homotopath_scaling_bench PRIVATE homotopath::homotopath homotopath_warnings)

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <exception>
 #include <filesystem>
@@ -61,6 +63,9 @@ struct Outcome {
   long legs = 0;
   std::size_t attempts = 0;
   std::vector<std::string> defects;  ///< wrong answers: never expected, always printed
+  /// FNV-1a digests of the bits of the reported path (failures too) and of the reference
+  /// polyline: two builds planned the same paths when these agree.
+  std::uint64_t path_digest = 0, reference_digest = 0;
 
   bool solved() const { return solvable && verified; }
   /// Correct, but not what the targets ask: a solvable map not solved, or an
@@ -112,6 +117,18 @@ double largest_turn_deg(const std::vector<hp::Vec2d>& path,
 
 // Plans the map `repeat` times (the answer is the same each time: plan() is
 // deterministic) and keeps the median times, which the machine's noise moves less.
+// FNV-1a over the bit patterns of the points' coordinates.
+std::uint64_t digest(const std::vector<hp::Vec2d>& points) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const hp::Vec2d& p : points)
+    for (const double v : {p.x, p.y}) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &v, sizeof bits);
+      for (int byte = 0; byte < 8; ++byte, bits >>= 8) h = (h ^ (bits & 0xff)) * 1099511628211ull;
+    }
+  return h;
+}
+
 Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, double time_limit_s,
                 int repeat) {
   Outcome out;
@@ -132,6 +149,7 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   out.reference_ms = median(reference_ms);
   out.solvable = reference.exists;
   out.optimum = reference.length;
+  out.reference_digest = digest(reference.polyline);
 
   hp::PlanOptions options;
   options.time_limit_s = time_limit_s;
@@ -157,6 +175,7 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   out.detail = result.detail;
   out.legs = result.legs;
   out.attempts = result.attempts.size();
+  out.path_digest = digest(result.path);
   if (!result.success) return out;
 
   const hp::PathCheck check = hp::check_path(problem, result.path);
@@ -380,7 +399,7 @@ void write_csv(const std::string& path, const std::vector<Outcome>& outcomes,
   f.precision(10);
   f << "configuration,suite,name,description,obstacles,solvable,optimum,reference_ms,success,"
        "verified,reason,length,ratio,time_ms,wall_ms,legs,attempts,max_turn_deg,"
-       "max_join_turn_deg,defects,detail\n";
+       "max_join_turn_deg,defects,detail,path_digest,reference_digest\n";
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const Outcome& o = outcomes[i];
     std::string defects;
@@ -391,7 +410,8 @@ void write_csv(const std::string& path, const std::vector<Outcome>& outcomes,
       << o.verified << "," << o.reason << "," << o.length << ","
       << (std::isnan(o.ratio) ? -1 : o.ratio) << "," << o.time_ms << "," << o.wall_ms << ","
       << o.legs << "," << o.attempts << "," << o.max_turn_deg << "," << o.max_join_turn_deg << ","
-      << csv_field(defects) << "," << csv_field(o.detail) << "\n";
+      << csv_field(defects) << "," << csv_field(o.detail) << "," << o.path_digest << ","
+      << o.reference_digest << "\n";
   }
 }
 

@@ -26,12 +26,15 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "box_grid.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "path_check_near.hpp"
 #include "route_clearance.hpp"
 #include "scratch_paths.hpp"
 #include "super_ellipse_math.hpp"
@@ -315,19 +318,14 @@ struct LegOutcome {
 class AutoPlanner {
  public:
   AutoPlanner(const Problem& p, const PlannerParameters& k, const PlanOptions& o, double protrusion,
-              PlanResult& r)
+              const detail::Deadline& deadline, PlanResult& r)
       : problem_(p),
         params_(k),
         options_(o),
         model_protrusion_(protrusion),
         result_(r),
-        begin_(Clock::now()) {
-    if (o.time_limit_s > 0)
-      deadline_ = begin_ + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(o.time_limit_s));
-    else
-      deadline_ = Clock::time_point::max();
-  }
+        begin_(Clock::now()),
+        deadline_(deadline) {}
 
   void run();
 
@@ -365,7 +363,13 @@ class AutoPlanner {
   // of all tracking steps (docs/auto-mode.md, "Tenth pass", item 1).
   static constexpr double kMostRouteDetour = 1.5;
 
-  bool out_of_time() const { return Clock::now() > deadline_; }
+  // Legs on maps of more models than this take them from model_grid_.
+  static constexpr std::size_t kScanEveryModel = 256;
+
+  bool out_of_time() const { return deadline_.passed(); }
+  // The models a leg's ellipse of foci a and b (world) and length sum `reach` may
+  // touch, ascending (model_candidates_), when the map has a grid.
+  void leg_candidates(Vec2d a, Vec2d b, double reach) const;
   bool trace_route(const std::vector<Vec2d>& route, const std::string& what);
   LegOutcome trace_leg(const Leg& leg, bool weak) const;
   Leg make_leg(const Polyline& route, double detour,
@@ -383,8 +387,49 @@ class AutoPlanner {
   const PlanOptions& options_;
   const double model_protrusion_;
   PlanResult& result_;
-  Clock::time_point begin_, deadline_;
+  Clock::time_point begin_;
+  const detail::Deadline& deadline_;
+  // The legs' and joins' collision tests among the obstacles near them (a large map).
+  detail::NearPathChecks& near_path() const;
+  mutable std::optional<detail::NearPathChecks> near_path_;
+  mutable BoxGrid model_grid_;
+  mutable ScratchVector<AxisBox> model_boxes_;
+  mutable ScratchVector<std::uint32_t> model_candidates_;
 };
+
+detail::NearPathChecks& AutoPlanner::near_path() const {
+  if (!near_path_) near_path_.emplace(problem_);
+  return *near_path_;
+}
+
+void AutoPlanner::leg_candidates(Vec2d a, Vec2d b, double reach) const {
+  // On a large map a leg takes its obstacles from a grid of the models' holding boxes
+  // (world units), made for the first leg, rather than from a scan of them all.
+  if (model_boxes_.empty()) {
+    model_boxes_.reserve(result_.model.size());
+    AxisBox extent;
+    for (const ModelObstacle& m : result_.model) {
+      const double r = m.shape == ObstacleShape::circle ? m.radius : std::hypot(m.alpha, m.beta);
+      model_boxes_.push_back({{m.center.x - r, m.center.y - r}, {m.center.x + r, m.center.y + r}});
+      extent.include(model_boxes_.back());
+    }
+    model_grid_ = BoxGrid(model_boxes_, extent, 1.0, 1024);
+  }
+  model_candidates_.clear();
+  // A point P with |P - a| + |P - b| <= reach is within reach / 2 of the midpoint; a
+  // model whose holding disc (c, r) the leg keeps passes |c - a| + |c - b| - 2 r <= reach,
+  // so it lies within reach / 2 + r of it and its box meets the query box.
+  const Vec2d middle = (a + b) * 0.5;
+  const double half = 0.5 * reach;
+  const AxisBox query{{middle.x - half, middle.y - half}, {middle.x + half, middle.y + half}};
+  model_grid_.for_each_in_box(query, [&](std::uint32_t k) {
+    const AxisBox& box = model_boxes_[k];
+    if (!(box.hi.x < query.lo.x || query.hi.x < box.lo.x || box.hi.y < query.lo.y ||
+          query.hi.y < box.lo.y))
+      model_candidates_.push_back(k);
+  });
+  std::sort(model_candidates_.begin(), model_candidates_.end());
+}
 
 void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanStats& s) {
   PlanAttempt a;
@@ -414,9 +459,14 @@ Leg AutoPlanner::make_leg(const Polyline& route, double detour, std::size_t most
   // against every obstacle anyway).
   leg.length_budget = detour * leg.route_length + 0.01;
   ScratchVector<LegObstacle>& obs = leg.obstacles;
-  obs.reserve(result_.model.size());
   const bool contained = params_.rectangle_model == RectangleModel::contain;
-  for (std::size_t i = 0; i < result_.model.size(); ++i) {
+  const bool gridded = result_.model.size() > kScanEveryModel;
+  // The ellipse's length sum in world units (with a rounding margin).
+  if (gridded) leg_candidates(leg.a, leg.b, leg.length_budget / frame.scale * (1 + 1e-9));
+  const std::size_t candidates = gridded ? model_candidates_.size() : result_.model.size();
+  obs.reserve(candidates);
+  for (std::size_t candidate = 0; candidate < candidates; ++candidate) {
+    const std::size_t i = gridded ? model_candidates_[candidate] : candidate;
     const ModelObstacle& m = result_.model[i];
     LegObstacle o;
     o.circle = m.shape == ObstacleShape::circle;
@@ -773,8 +823,21 @@ LegOutcome AutoPlanner::trace_leg(const Leg& leg, bool weak) const {
 }
 
 void AutoPlanner::run() {
+  std::vector<PhaseTime>& phases = result_.stats.phases;
+  const auto ran_out = [&](const char* phase, const std::string& what) {
+    result_.reason = PlanReason::time_limit;
+    result_.detail = detail::out_of_time(phase, what);
+  };
+  ShortestPathOptions exact_options;
+  exact_options.deadline = deadline_.at();
   // The exact shortest path decides whether a path exists at all.
-  const ShortestPath exact = shortest_path(problem_);
+  auto t_phase = Clock::now();
+  const ShortestPath exact = shortest_path(problem_, exact_options);
+  t_phase = detail::add_phase_time(phases, "route search", t_phase);
+  if (exact.timed_out) {
+    ran_out("route search", "before the shortest path was known");
+    return;
+  }
   if (!exact.exists) {
     result_.reason = PlanReason::no_path_exists;
     result_.detail = "the free space does not connect start and goal";
@@ -787,8 +850,15 @@ void AutoPlanner::run() {
   const double c0 = params_.clearance / result_.normalisation.scale;  // world units
   const double floor = 1.5 * model_protrusion_;
   const double room = std::max(c0, floor);
-  if (trace_route(widen_route(problem_, exact.polyline, room), "exact route, widened")) return;
-  if (result_.reason == PlanReason::time_limit) return;
+  const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room);
+  t_phase = detail::add_phase_time(phases, "widening", t_phase);
+  if (out_of_time()) {
+    ran_out("widening", "the route was found and widened");
+    return;
+  }
+  const bool traced = trace_route(widened, "exact route, widened");
+  t_phase = detail::add_phase_time(phases, "tracking", t_phase);
+  if (traced || result_.reason == PlanReason::time_limit) return;
 
   // Second try: the shortest route that keeps `room` (or a quarter or a twentieth of
   // it, never less than the floor) everywhere, when one exists and is not much
@@ -797,17 +867,23 @@ void AutoPlanner::run() {
   for (const double fraction : {1.0, 0.25, 0.05}) {
     const double clearance = std::max(room * fraction, floor);
     if (out_of_time()) {
-      result_.reason = PlanReason::time_limit;
-      result_.detail = "the time budget ran out after the first route failed";
+      ran_out("route search", "the first route failed");
       return;
     }
     if (clearance == last) break;
     last = clearance;
-    ShortestPathOptions so;
+    ShortestPathOptions so = exact_options;
     so.extra_clearance = clearance;
+    t_phase = Clock::now();
     const ShortestPath wide = shortest_path(problem_, so);
+    t_phase = detail::add_phase_time(phases, "route search", t_phase);
+    if (wide.timed_out) {
+      ran_out("route search", "the first route failed; searching a route with clearance");
+      return;
+    }
     if (!wide.exists || wide.length > kSecondRouteLength * exact.length) continue;
     trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
+    detail::add_phase_time(phases, "tracking", t_phase);
     return;
   }
 }
@@ -866,7 +942,7 @@ void AutoPlanner::smooth_join(LegOutcome& before, LegOutcome& after) const {
       curve.push_back(a * (u * u * u) + c1 * (3 * u * u * t) + c2 * (3 * u * t * t) +
                       b * (t * t * t));
     }
-    if (!path_is_clear(problem_, curve)) continue;
+    if (!near_path().path_is_clear(curve)) continue;
     // The first leg keeps its points up to a, then the blend's first half; the second
     // starts at the blend's middle (the shared target) and goes on after b.
     const std::size_t keep_before = before.path.size() - 1 - back_index;  // points before a
@@ -934,7 +1010,8 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
   while (!todo.empty()) {
     if (out_of_time()) {
       result_.reason = PlanReason::time_limit;
-      result_.detail = "the time budget ran out after " + std::to_string(done.size()) + " legs";
+      result_.detail = detail::out_of_time(
+          "tracking", what + ": after " + std::to_string(done.size()) + " legs");
       return false;
     }
     Pending leg = std::move(todo.back());
@@ -946,7 +1023,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     // A leg counts when its curve reached the target and passes the exact check.
     const auto passes = [&](LegOutcome& traced) {
       if (traced.status != TrackStatus::success) return false;
-      if (path_is_clear(problem_, traced.path)) return true;
+      if (near_path().path_is_clear(traced.path)) return true;
       traced.status = TrackStatus::collision;
       return false;
     };
@@ -993,7 +1070,10 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     }
     if (!splittable) {
       result_.reason = reason_for(o.status);
-      result_.detail = what + ": a leg failed after " + std::to_string(leg.depth) + " splits";
+      result_.detail =
+          o.status == TrackStatus::time_limit
+              ? detail::out_of_time("tracking", what + ": in leg " + std::to_string(done.size()))
+              : what + ": a leg failed after " + std::to_string(leg.depth) + " splits";
       result_.path.assign(o.path.begin(), o.path.end());
       result_.lambda.assign(o.lambda.begin(), o.lambda.end());
       return false;
@@ -1023,13 +1103,17 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
 }  // namespace
 
 void plan_auto(const Problem& problem, const PlannerParameters& parameters,
-               const PlanOptions& options, double protrusion, PlanResult& result) {
-  AutoPlanner planner(problem, parameters, options, protrusion, result);
+               const PlanOptions& options, double protrusion, const detail::Deadline& deadline,
+               PlanResult& result) {
+  AutoPlanner planner(problem, parameters, options, protrusion, deadline, result);
   planner.run();
 }
 
 // From 64 boundary points of each model.
-double model_protrusion(const Problem& problem, const std::vector<ModelObstacle>& model) {
+double model_protrusion(const Problem& problem, const std::vector<ModelObstacle>& model,
+                        const detail::Deadline* deadline) {
+  const detail::Deadline none;
+  detail::DeadlinePoll poll(deadline ? *deadline : none, 64);
   // The 64 boundary points of the unit super-ellipse (for one eta at a time: every
   // rectangle of a plan has the same). The model and the rectangle are both symmetric
   // about the rectangle's axes, so the 17 points of one quadrant (k = 0..16) give the
@@ -1041,6 +1125,7 @@ double model_protrusion(const Problem& problem, const std::vector<ModelObstacle>
   for (std::size_t i = 0; i < model.size(); ++i) {
     const ModelObstacle& m = model[i];
     if (m.shape != ObstacleShape::rectangle) continue;
+    if (poll.passed()) break;
     if (m.eta != table_eta) {
       table_eta = m.eta;
       for (int k = 0; k < kQuadrant; ++k) {

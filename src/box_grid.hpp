@@ -112,6 +112,28 @@ class BoxGrid {
     return false;
   }
 
+  // Cell by cell visits: begin_visits(), then visit_cell(x, y, visit) calls visit(k)
+  // for the items listed in cell (x, y) not visited since begin_visits().
+  void begin_visits() { ++visit_; }
+  template <class Visit>
+  void visit_cell(int x, int y, Visit&& visit) {
+    const std::size_t c = cell_index(x, y);
+    for (std::uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
+      const std::uint32_t k = items_[i];
+      if (last_visit_[k] == visit_) continue;
+      last_visit_[k] = visit_;
+      visit(k);
+    }
+  }
+  std::uint32_t items_in_cell(int x, int y) const {
+    const std::size_t c = cell_index(x, y);
+    return cell_begin_[c + 1] - cell_begin_[c];
+  }
+  int columns() const { return columns_; }
+  int rows() const { return rows_; }
+  Vec2d origin() const { return origin_; }
+  double cell_size() const { return cell_size_; }
+
   // Calls visit(k) once for each item listed in a cell the box touches.
   template <class Visit>
   void for_each_in_box(const AxisBox& box, Visit&& visit) {

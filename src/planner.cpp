@@ -6,8 +6,10 @@
 #include <limits>
 
 #include "auto_planner.hpp"
+#include "deadline.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
+#include "path_check_near.hpp"
 #include "scratch_memory.hpp"
 #include "validation.hpp"
 
@@ -157,10 +159,20 @@ Normalisation normalisation_for(const Problem& p) {
   return n;
 }
 
-std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParameters& k) {
+namespace {
+
+// The models, or as many as the budget allowed (complete = false).
+std::vector<ModelObstacle> models_within(const Problem& p, const PlannerParameters& k,
+                                         const detail::Deadline& deadline, bool& complete) {
   std::vector<ModelObstacle> out;
   out.reserve(p.obstacles.size());
+  complete = true;
+  detail::DeadlinePoll poll(deadline, 256);
   for (const Obstacle& o : p.obstacles) {
+    if (poll.passed()) {
+      complete = false;
+      return out;
+    }
     ModelObstacle m;
     m.shape = o.shape;
     m.center = o.center;
@@ -185,13 +197,30 @@ std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParame
   return out;
 }
 
+}  // namespace
+
+std::vector<ModelObstacle> obstacle_models(const Problem& p, const PlannerParameters& k) {
+  bool complete = true;
+  return models_within(p, k, detail::Deadline(), complete);
+}
+
 namespace {
 
 // The exact check of the traced path, its length and clearance: success only
 // when the curve reached the goal and the path passes.
-void verify(const Problem& problem, bool reached_goal, PlanResult& result) {
+void verify(const Problem& problem, bool reached_goal, PlanResult& result,
+            const detail::Deadline& deadline) {
   if (result.path.empty()) return;
-  const PathCheck check = check_path(problem, result.path);
+  if (deadline.passed()) {
+    result.length = path_length(result.path);
+    if (!reached_goal) return;
+    result.reason = PlanReason::time_limit;
+    result.detail = detail::out_of_time("exact check", "the traced path is not checked");
+    return;
+  }
+  const auto t_check = std::chrono::steady_clock::now();
+  const PathCheck check = detail::check_path_near(problem, result.path);
+  detail::add_phase_time(result.stats.phases, "exact check", t_check);
   result.min_clearance = check.min_clearance;
   result.length = path_length(result.path);
   if (!reached_goal) return;
@@ -213,27 +242,48 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 
 namespace {
 
+// Where a plan stands when its validated problem reaches plan_validated(): when it began,
+// its budget, the phases run so far and the one the budget ran out in (or null).
+struct PlanStart {
+  std::chrono::steady_clock::time_point begin;
+  detail::Deadline deadline;
+  std::vector<PhaseTime> phases;
+  const char* ran_out_in = nullptr;
+};
+
 // A plan of a validated problem with its obstacle models (`protrusion`: auto mode's
 // model_protrusion(); negative to compute it here).
 PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
                           const PlanOptions& options, std::vector<ModelObstacle> model,
-                          double protrusion) {
-  const auto t_begin = std::chrono::steady_clock::now();
+                          double protrusion, PlanStart start) {
+  const auto t_begin = start.begin;
+  const detail::Deadline& deadline = start.deadline;
   // The plan's working memory (scratch_memory.hpp); what it returns is std::vector.
   const detail::ScratchScope scratch;
 
   PlanResult result;
   result.parameters = k;
   result.parameters.eta = k.resolved_eta();
+  result.stats.phases = std::move(start.phases);
+  const auto out_of_time = [&](const char* phase) {
+    result.reason = PlanReason::time_limit;
+    result.detail = detail::out_of_time(phase);
+    result.stats.time_ms = elapsed_ms(t_begin);
+    return result;
+  };
+  if (start.ran_out_in) return out_of_time(start.ran_out_in);
+  auto t_phase = std::chrono::steady_clock::now();
   result.normalisation = normalisation_for(problem);
   result.model = std::move(model);
   const Normalisation& nz = result.normalisation;
   if (k.mode == PlannerMode::automatic) {
     // Auto mode shrinks a model for the legs whose route it blocks, so a start or
     // goal inside a model (but free of the obstacle) is no obstacle there.
-    if (protrusion < 0) protrusion = model_protrusion(problem, result.model);
-    plan_auto(problem, k, options, protrusion, result);
-    verify(problem, result.reason == PlanReason::goal_reached, result);
+    if (protrusion < 0) protrusion = model_protrusion(problem, result.model, &deadline);
+    detail::add_phase_time(result.stats.phases, "model", t_phase);
+    if (deadline.passed()) return out_of_time("model");
+    plan_auto(problem, k, options, protrusion, deadline, result);
+    verify(problem, result.reason == PlanReason::goal_reached, result, deadline);
     result.stats.time_ms = elapsed_ms(t_begin);
     return result;
   }
@@ -253,6 +303,8 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
 
   const Vec2d a = nz.to_normalised(problem.start), b = nz.to_normalised(problem.goal);
   const HomotopySystem<double> system(field, a, b, k.m1, k.m2);
+  t_phase = detail::add_phase_time(result.stats.phases, "model", t_phase);
+  if (deadline.passed()) return out_of_time("model");
 
   Workspace<double> ws;
   if (problem.bounds) {
@@ -294,18 +346,15 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
     SphereTracker<double> tracker(system, to, ws);
     curve.reserve(256);  // typical maps need 100-400 steps: few reallocations
     curve.push_back(tracker.state().point);
-    const bool timed = options.time_limit_s > 0;
-    const auto deadline =
-        t_begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                      std::chrono::duration<double>(timed ? options.time_limit_s : 0));
     StepRecord<double> rec;
     status = tracker.state().status;
     // The clock is read every kClockStride steps: a read (~25 ns) is ~10 % of a step
     // on a small map, and every step is bounded (3 (max_newton + 1) evaluations per
-    // radius tried).
-    constexpr long kClockStride = 8;
+    // radius tried, each over every obstacle): on every step once the obstacles make a
+    // step cost far more than a read.
+    const long clock_stride = problem.obstacles.size() > 64 ? 1 : 8;
     for (long n = 0; status == TrackStatus::tracking; ++n) {
-      if (timed && n % kClockStride == 0 && std::chrono::steady_clock::now() > deadline) {
+      if (n % clock_stride == 0 && deadline.passed()) {
         tracker.stop();
         status = tracker.state().status;
         break;
@@ -321,9 +370,12 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
     result.stats.reversals = s.reversals;
     result.stats.rotations = s.rotations;
     result.reason = reason_for(status);
-    if (status != TrackStatus::success)
+    if (status == TrackStatus::time_limit)
+      result.detail = detail::out_of_time("tracking", "stopped at step " + std::to_string(s.steps));
+    else if (status != TrackStatus::success)
       result.detail = std::string("tracking stopped at step ") + std::to_string(s.steps) + ": " +
                       to_string(status);
+    detail::add_phase_time(result.stats.phases, "tracking", t_phase);
   }
 
   result.path.reserve(curve.size());
@@ -335,7 +387,7 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
   if (!result.path.empty()) result.path.front() = problem.start;
   if (status == TrackStatus::success) result.path.back() = problem.goal;
 
-  verify(problem, status == TrackStatus::success, result);
+  verify(problem, status == TrackStatus::success, result, deadline);
   result.stats.time_ms = elapsed_ms(t_begin);
   return result;
 }
@@ -343,8 +395,21 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
 }  // namespace
 
 PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
+  PlanStart start;
+  start.begin = std::chrono::steady_clock::now();
+  start.deadline = detail::Deadline(start.begin, options.time_limit_s);
   validate(problem, k);
-  return plan_validated(problem, k, options, obstacle_models(problem, k), -1);
+  auto t = detail::add_phase_time(start.phases, "validation", start.begin);
+  std::vector<ModelObstacle> model;
+  if (start.deadline.passed()) {
+    start.ran_out_in = "validation";
+  } else {
+    bool complete = true;
+    model = models_within(problem, k, start.deadline, complete);
+    detail::add_phase_time(start.phases, "model", t);
+    if (!complete) start.ran_out_in = "model";
+  }
+  return plan_validated(problem, k, options, std::move(model), -1, std::move(start));
 }
 
 PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
@@ -357,11 +422,17 @@ PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
 }
 
 PlanResult PreparedWorld::plan(Vec2d start, Vec2d goal, const PlanOptions& options) const {
+  PlanStart plan_start;
+  plan_start.begin = std::chrono::steady_clock::now();
+  plan_start.deadline = detail::Deadline(plan_start.begin, options.time_limit_s);
   Problem query = world_;
   query.start = start;
   query.goal = goal;
   detail::validate_query(query, parameters_, &obstacles_);
-  return plan_validated(query, parameters_, options, model_, model_protrusion_);
+  detail::add_phase_time(plan_start.phases, "validation", plan_start.begin);
+  if (plan_start.deadline.passed()) plan_start.ran_out_in = "validation";
+  return plan_validated(query, parameters_, options, model_, model_protrusion_,
+                        std::move(plan_start));
 }
 
 }  // namespace homotopath

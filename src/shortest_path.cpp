@@ -59,6 +59,19 @@ constexpr std::size_t kPlainRounds = 2;
 // four (it was one): the rooms' route 0.039 -> 0.011 ms, mixed 0.031 -> 0.026 ms
 // (medians; suite and held-out maps), the circle suites unchanged.
 constexpr std::size_t kSmallCluster = 16;
+// A disc expanded with more discs than this to pair with pairs only with those it may
+// reach (ShortestPathSolver::reachable_discs()); below, the search for them costs more
+// than it saves.
+constexpr std::size_t kPairWithEveryDisc = 64;
+constexpr std::size_t kIncrementalObstacles = 2000;
+// The most discs held in one rectangle that cast shadows for reachable_discs().
+constexpr int kMostShadowDiscs = 16;
+constexpr std::uint32_t kNoDisc = std::numeric_limits<std::uint32_t>::max();
+// The clock is read once per this many tangent pairs, and per this many search states.
+constexpr std::size_t kPairsPerClockRead = 64;
+constexpr std::size_t kStatesPerClockRead = 64;
+constexpr std::size_t kDiscsPerClockRead = 256;
+constexpr std::size_t kObstaclesPerClockRead = 1024;
 
 double distance_between(Vec2d a, Vec2d b) {
   return norm(a - b);
@@ -162,6 +175,7 @@ struct Disc {
   // range was blocked since.
   bool arcs_built = false, arcs_stale = false;
   std::size_t sorted_upto = 0;  // of the disc's tangent nodes, those in its sorted order
+  bool built = false;           // ShortestPathSolver::ensure_built()
 };
 
 constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
@@ -289,11 +303,6 @@ class ShortestPathSolver {
       : problem_(problem),
         options_(options),
         inflation_(problem.robot_radius + options.extra_clearance),
-        obstacles_(inflate(problem, inflation_)),
-        tolerance_(kRelativeTolerance * map_size(problem, obstacles_)),
-        margin_(kPolylineMarginInTolerances * tolerance_),
-        grid_(padded_boxes(obstacles_, 2 * margin_),
-              map_extent(problem, obstacles_).padded(4 * margin_ + tolerance_), 2.0, kMaxGridCells),
         arrays_(arrays),
         nodes_(arrays_.nodes),
         edges_(arrays_.edges),
@@ -305,8 +314,28 @@ class ShortestPathSolver {
         on_disc_(arrays_.on_disc),
         disc_order_(arrays_.disc_order),
         hub_segments_(arrays_.hub_segments),
-        active_(obstacles_.size(), 0),
-        round_of_(obstacles_.size(), 0) {}
+        lazy_discs_(problem.obstacles.size() > kIncrementalObstacles) {}
+
+  // The inflated obstacles, the map's tolerance and the grid; false when the deadline
+  // passed first.
+  bool prepare() {
+    const std::size_t n = problem_.obstacles.size();
+    obstacles_.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k % kObstaclesPerClockRead == 0 && options_.deadline_passed()) return false;
+      obstacles_.push_back(inflated(problem_.obstacles[k], inflation_));
+    }
+    tolerance_ = kRelativeTolerance * map_size(problem_, obstacles_);
+    margin_ = kPolylineMarginInTolerances * tolerance_;
+    if (options_.deadline_passed()) return false;
+    grid_ = BoxGrid(padded_boxes(obstacles_, 2 * margin_),
+                    map_extent(problem_, obstacles_).padded(4 * margin_ + tolerance_), 2.0,
+                    kMaxGridCells);
+    active_.assign(n, 0);
+    round_of_.assign(n, 0);
+    first_disc_.assign(n, kNoDisc);
+    return !options_.deadline_passed();
+  }
 
   // The search runs over a growing set of active obstacles: first those the straight
   // segment start -> goal enters, then, each round, those the round's path enters. A
@@ -315,6 +344,10 @@ class ShortestPathSolver {
   // none among all.
   ShortestPath solve() {
     ShortestPath result;
+    if (!prepare()) {
+      result.timed_out = true;
+      return result;
+    }
     const Vec2d start = problem_.start, goal = problem_.goal;
     if (!point_is_free(start, true) || !point_is_free(goal, true)) return result;
     if (!segment_is_blocked(start, goal, tolerance_, true)) {
@@ -324,7 +357,7 @@ class ShortestPathSolver {
       return result;
     }
     const std::size_t n = obstacles_.size();
-    if (options_.incremental) {
+    if (options_.incremental && !lazy_discs_) {
       activate_blockers_of_segment(start, goal);
     } else {
       activate_all();
@@ -332,7 +365,11 @@ class ShortestPathSolver {
     for (;;) {
       rounds_ = ++result.rounds;
       update_graph();
-      search();
+      if (!timed_out_) search();
+      if (timed_out_ || options_.deadline_passed()) {
+        result.timed_out = true;
+        return result;
+      }
       result.graph_nodes = nodes_.size() - 2;
       result.graph_edges = edges_.size();
       result.segments_checked = segments_checked_;
@@ -351,26 +388,21 @@ class ShortestPathSolver {
  private:
   static constexpr std::uint32_t kStart = 0, kGoal = 1;
 
-  static ScratchVector<InflatedObstacle> inflate(const Problem& problem, double inflation) {
-    ScratchVector<InflatedObstacle> inflated;
-    inflated.reserve(problem.obstacles.size());
-    for (const Obstacle& o : problem.obstacles) {
-      InflatedObstacle io;
-      io.shape = &o;
-      io.prepared = PreparedObstacle(o);
-      io.inflation = inflation;
-      if (o.shape == ObstacleShape::circle) {
-        const double r = o.radius + inflation;
-        io.box = {{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}};
-      } else {
-        io.frame = RectangleFrame(o);
-        for (int su = -1; su <= 1; su += 2)
-          for (int sv = -1; sv <= 1; sv += 2) io.box.include(io.frame.corner(su, sv));
-        io.box = io.box.padded(inflation);
-      }
-      inflated.push_back(io);
+  static InflatedObstacle inflated(const Obstacle& o, double inflation) {
+    InflatedObstacle io;
+    io.shape = &o;
+    io.prepared = PreparedObstacle(o);
+    io.inflation = inflation;
+    if (o.shape == ObstacleShape::circle) {
+      const double r = o.radius + inflation;
+      io.box = {{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}};
+    } else {
+      io.frame = RectangleFrame(o);
+      for (int su = -1; su <= 1; su += 2)
+        for (int sv = -1; sv <= 1; sv += 2) io.box.include(io.frame.corner(su, sv));
+      io.box = io.box.padded(inflation);
     }
-    return inflated;
+    return io;
   }
 
   // The obstacles' boxes, padded: the grid lists an obstacle in the cells of its box.
@@ -579,10 +611,36 @@ class ShortestPathSolver {
     activated_upto_[rounds_] = activation_order_.size();
     active_grid_.select(grid_, active_);
     const std::size_t old_discs = discs_.size();
-    for (std::size_t d = 0; d < old_discs; ++d) block_by_new_obstacles(d);
+    for (std::size_t d = 0; d < old_discs; ++d) {
+      if (d % kDiscsPerClockRead == 0 && options_.deadline_passed()) {
+        timed_out_ = true;
+        return;
+      }
+      block_by_new_obstacles(d);
+    }
     build_discs();
-    for (const std::uint32_t endpoint : {kStart, kGoal})
-      for (std::size_t j = old_discs; j < discs_.size(); ++j) add_tangents(endpoint, j);
+    if (timed_out_) return;
+    // Tangents from start and goal to the new discs (to those they may reach, on a
+    // crowded map: the same tangents in the same order).
+    for (const std::uint32_t endpoint : {kStart, kGoal}) {
+      const std::size_t added = discs_.size() - old_discs;
+      if (added > kPairWithEveryDisc &&
+          reachable_discs(nodes_[endpoint].position, 0, 4.0 * added)) {
+        std::sort(reachable_.begin(), reachable_.end());
+        viewing_ = true;
+        for (const std::uint32_t j : reachable_)
+          if (j >= old_discs) add_tangents(endpoint, j);
+        viewing_ = false;
+      } else {
+        for (std::size_t j = old_discs; j < discs_.size(); ++j) {
+          if ((j - old_discs) % kDiscsPerClockRead == 0 && options_.deadline_passed()) {
+            timed_out_ = true;
+            return;
+          }
+          add_tangents(endpoint, j);
+        }
+      }
+    }
     distance_.assign(2 * nodes_.size(), kInfinity);
     via_edge_.assign(2 * nodes_.size(), kNoEdge);
     via_state_.assign(2 * nodes_.size(), 0);
@@ -595,7 +653,7 @@ class ShortestPathSolver {
   // cover, and its tangent points inside them (they die).
   void block_by_new_obstacles(std::size_t d) {
     Disc& disc = discs_[d];
-    if (disc.fully_blocked) return;
+    if (disc.fully_blocked || !disc.built) return;
     ScratchVector<std::uint32_t>& near = cluster_near_;
     near.clear();
     for_each_near(
@@ -668,8 +726,18 @@ class ShortestPathSolver {
     added.assign(activation_order_.begin() + static_cast<long>(activated_upto_[rounds_ - 1]),
                  activation_order_.end());
     std::sort(added.begin(), added.end());
+    if (lazy_discs_) {
+      std::size_t more = 0;
+      for (const std::uint32_t k : added) more += discs_of(k);
+      discs_.reserve(discs_.size() + more);
+    }
     for (const std::uint32_t k : added) {
+      if (discs_.size() % kObstaclesPerClockRead == 0 && options_.deadline_passed()) {
+        timed_out_ = true;
+        return;
+      }
       const Obstacle& o = *obstacles_[k].shape;
+      first_disc_[k] = static_cast<std::uint32_t>(discs_.size());
       if (o.shape == ObstacleShape::circle) {
         Disc d;
         d.center = o.center;
@@ -698,14 +766,27 @@ class ShortestPathSolver {
     if (on_disc_.size() < discs_.size()) on_disc_.resize(discs_.size());
     if (disc_order_.size() < discs_.size()) disc_order_.resize(discs_.size());
     for (std::size_t i = first; i < discs_.size(); ++i) {
-      Disc& d = discs_[i];
-      if (d.radius > 0) {
-        find_blocked_arcs(d);
-      } else if (point_is_free(d.center)) {
-        d.point_node = add_hub(d.center, static_cast<std::int32_t>(&d - discs_.data()));
-      } else {
-        d.fully_blocked = true;
+      if ((i - first) % kDiscsPerClockRead == 0 && options_.deadline_passed()) {
+        timed_out_ = true;
+        return;
       }
+      if (!lazy_discs_) ensure_built(i);
+    }
+  }
+
+  // Disc i's blocked ranges (or, for a point, its node): made when the disc is built, or
+  // on a large map (lazy_discs_) when the search first needs them, as most discs of such
+  // a map lie where the search never goes. A disc's nodes come after it is built.
+  void ensure_built(std::size_t i) {
+    Disc& d = discs_[i];
+    if (d.built) return;
+    d.built = true;
+    if (d.radius > 0) {
+      find_blocked_arcs(d);
+    } else if (point_is_free(d.center)) {
+      d.point_node = add_hub(d.center, static_cast<std::int32_t>(i));
+    } else {
+      d.fully_blocked = true;
     }
   }
 
@@ -859,13 +940,47 @@ class ShortestPathSolver {
   // there, though more segments are checked). Blocked stays blocked as obstacles join.
   bool segment_is_free_now(Vec2d a, Vec2d b) {
     ++segments_checked_;
+    if (in_a_shadow(a, b)) return false;
     return !segment_is_blocked(a, b, tolerance_);
+  }
+
+  // Whether the segment, from or to the viewer of the last reachable_discs() (during
+  // expand() and the endpoints' tangents), lies on a line of the viewer's circle in a
+  // shadow whose obstacle lies nearer the viewer than the segment's far end: then it is
+  // blocked (see Shadow), as segment_is_blocked() would find, only sooner.
+  bool in_a_shadow(Vec2d a, Vec2d b) const {
+    if (!viewing_) return false;
+    const Vec2d from_a = a - viewer_center_, from_b = b - viewer_center_;
+    // The end on the viewer's circle leaves it; the other is the far end.
+    const bool a_near = dot(from_a, from_a) <= dot(from_b, from_b);
+    const Vec2d near = a_near ? a : b, far = a_near ? b : a;
+    const Vec2d u = far - near;
+    const double length = norm(u);
+    if (!(length > 0)) return false;
+    const double theta = wrapped(angle_of(u));
+    // The side: the offset of the line from the viewer's centre along u turned left.
+    const Vec2d w = near - viewer_center_;
+    const double offset = (u.x * w.y - u.y * w.x) / length;
+    const int side = viewer_radius_ > 0 && offset < 0 ? 1 : 0;
+    const double reach = norm(far - viewer_center_);
+    const auto& bucket =
+        shadow_buckets_[side]
+                       [static_cast<std::size_t>(theta / kTwoPi * kShadowBuckets) % kShadowBuckets];
+    for (const ShadowRange& r : bucket) {
+      if (r.reach > reach) break;
+      if (wrapped(theta - r.begin) <= r.span) return true;
+    }
+    return false;
   }
 
   // The same for a common tangent of discs a and b, tried first against the obstacles
   // that reach into them: near its ends, where most blocked tangents are blocked
   // (181-200-circle maps: route 0.40 -> 0.38 ms).
   bool tangent_is_free_now(Vec2d p, Vec2d q, const Disc& a, const Disc& b) {
+    if (in_a_shadow(p, q)) {
+      ++segments_checked_;
+      return false;
+    }
     const SegmentProbe probe(p, q);
     for (const Disc* disc : {&a, &b})
       for (const std::uint32_t k : disc->neighbours)
@@ -903,6 +1018,7 @@ class ShortestPathSolver {
 
   // The two tangents from a free point (start or goal) to disc j.
   void add_tangents(std::uint32_t endpoint, std::size_t j) {
+    ensure_built(j);
     const Disc& disc = discs_[j];
     if (disc.fully_blocked) return;
     if (disc.radius == 0) {
@@ -927,6 +1043,8 @@ class ShortestPathSolver {
 
   // The outer and inner common tangents of discs i and j.
   void add_bitangents(std::size_t i, std::size_t j) {
+    ensure_built(i);
+    ensure_built(j);
     const Disc& a = discs_[i];
     const Disc& b = discs_[j];
     if (a.fully_blocked || b.fully_blocked) return;
@@ -993,15 +1111,278 @@ class ShortestPathSolver {
   // every disc it has none with yet (a pair's tangents are made once, by the first of
   // the two expanded), then its arcs. A node's edges are thus complete before the
   // search leaves it.
+  // On a crowded map only the discs near j can have a free tangent with it
+  // (reachable_discs()): pairing j with every disc made the search quadratic in the
+  // obstacles. The pairs are made in the same order either way, so the graph and the
+  // path are the same.
   void expand(std::size_t j) {
     Disc& disc = discs_[j];
     disc.expanded_round = static_cast<std::uint32_t>(rounds_);
     const auto count = static_cast<std::uint32_t>(discs_.size());
-    for (std::uint32_t k = disc.paired_upto; k < count; ++k)
-      if (k != j && discs_[k].paired_upto <= j)
-        add_bitangents(std::min<std::size_t>(j, k), std::max<std::size_t>(j, k));
+    const std::uint32_t from = disc.paired_upto;
+    std::size_t pairs = 0;
+    const auto pair_with = [&](std::uint32_t k) {
+      if (k == j || k < from || discs_[k].paired_upto > j) return true;
+      add_bitangents(std::min<std::size_t>(j, k), std::max<std::size_t>(j, k));
+      if (++pairs % kPairsPerClockRead == 0 && options_.deadline_passed()) timed_out_ = true;
+      return !timed_out_;
+    };
+    if (count - from > kPairWithEveryDisc &&
+        reachable_discs(disc.center, disc.radius, 4.0 * (count - from))) {
+      std::sort(reachable_.begin(), reachable_.end());
+      viewing_ = true;
+      for (const std::uint32_t k : reachable_)
+        if (!pair_with(k)) {
+          viewing_ = false;
+          return;
+        }
+      viewing_ = false;
+    } else {
+      for (std::uint32_t k = from; k < count; ++k)
+        if (!pair_with(k)) return;
+    }
     discs_[j].paired_upto = count;
     add_arcs(j);
+  }
+
+  // The tangent lines of a circle in direction theta (unit u) are the two lines
+  // {centre + s n + t u}, s = +-radius, n = u turned a quarter left, that leave their
+  // tangent points at t = 0. A disc (c, rho) held in an active inflated obstacle, with
+  // rho less two tolerances, blocks the line of side s when |(c - centre) . n - s| < rho
+  // and (c - centre) . u >= 0: a segment along the line from t = 0 to a point farther
+  // than |c - centre| + rho from the centre passes within rho of c (at the foot of c,
+  // which it contains), so it enters the obstacle deeper than the tolerance. With
+  // w = c - centre at angle phi and alpha = phi - theta, that is
+  // s - rho < |w| sin(alpha) < s + rho, |alpha| <= pi / 2: one range of theta (when
+  // |w| > |s| + rho), the disc's shadow on that side.
+  // A shadow's range of theta on one side, and its reach.
+  struct ShadowRange {
+    double begin, span, reach;
+  };
+  struct Shadow {
+    Vec2d center;
+    double radius;  // rho, less the margin
+    double reach;   // |c - centre| + rho
+    bool operator>(const Shadow& other) const { return reach > other.reach; }
+  };
+  static double box_distance(const Box& b, Vec2d p) {
+    const double dx = std::max({b.lo.x - p.x, 0.0, p.x - b.hi.x});
+    const double dy = std::max({b.lo.y - p.y, 0.0, p.y - b.hi.y});
+    return std::hypot(dx, dy);
+  }
+
+  // reachable_: the discs that a tangent segment from the circle (centre, radius; 0: a
+  // point) may reach free, a superset of them. The cells of the active grid are visited
+  // ring by ring about the centre's cell, their obstacles met: their discs listed, their
+  // shadows kept. After each ring, what is left of the grid (up to four boxes beside the
+  // square of rings visited) holds every obstacle not met; when, on each side, every line
+  // from the circle that may meet those boxes lies in the shadows of obstacles that lie
+  // nearer the centre than the boxes do, every segment to a disc not met is blocked.
+  // False when that did not happen within `most_cells` cells: any disc may be reached.
+  bool reachable_discs(Vec2d center, double radius, double most_cells) {
+    reachable_.clear();
+    pending_shadows_.clear();
+    const int sides = radius > 0 ? 2 : 1;
+    for (auto& side : shadow_ranges_) side.clear();
+    for (auto& side : shadow_buckets_)
+      for (auto& bucket : side) bucket.clear();
+    viewer_center_ = center;
+    viewer_radius_ = radius;
+    const double margin = 2 * tolerance_;
+    const auto later = std::greater<>();
+    const auto add_shadow = [&](Vec2d c, double rho) {
+      rho -= margin;
+      if (!(rho > 0)) return;
+      pending_shadows_.push_back({c, rho, norm(c - center) + rho});
+      std::push_heap(pending_shadows_.begin(), pending_shadows_.end(), later);
+    };
+    const auto meet = [&](std::uint32_t k) {
+      const std::uint32_t first = first_disc_[k];
+      if (first != kNoDisc)
+        for (std::uint32_t i = 0; i < discs_of(k); ++i) reachable_.push_back(first + i);
+      const InflatedObstacle& o = obstacles_[k];
+      if (o.shape->shape == ObstacleShape::circle) {
+        add_shadow(o.shape->center, o.shape->radius + o.inflation);
+        return;
+      }
+      // A rounded rectangle holds the discs of radius (shorter half side + inflation)
+      // centred on its long axis up to (longer - shorter half side) from its centre.
+      const RectangleFrame& f = o.frame;
+      const bool wide = f.half_width >= f.half_height;
+      const double shorter = wide ? f.half_height : f.half_width;
+      const double along = (wide ? f.half_width : f.half_height) - shorter;
+      const Vec2d axis = wide ? f.axis_u : f.axis_v;
+      const double rho = shorter + o.inflation;
+      if (!(rho > margin)) return;
+      const int pieces =
+          std::min(kMostShadowDiscs - 1, static_cast<int>(std::ceil(2 * along / rho)));
+      for (int i = 0; i <= pieces; ++i) {
+        const double u = pieces > 0 ? -along + 2 * along * i / pieces : 0;
+        add_shadow(f.center + (axis * u), rho);
+      }
+    };
+    // The shadows of the obstacles met whose discs lie within `distance`.
+    const auto promote = [&](double distance) {
+      while (!pending_shadows_.empty() && pending_shadows_.front().reach <= distance) {
+        std::pop_heap(pending_shadows_.begin(), pending_shadows_.end(), later);
+        const Shadow sh = pending_shadows_.back();
+        pending_shadows_.pop_back();
+        const Vec2d w = sh.center - center;
+        const double d = norm(w), phi = angle_of(w);
+        for (int side = 0; side < sides; ++side) {
+          const double s = side == 0 ? radius : -radius;
+          if (!(d > std::fabs(s) + sh.radius)) continue;
+          const double low = std::asin((s - sh.radius) / d), high = std::asin((s + sh.radius) / d);
+          add_range(shadow_ranges_[side], wrapped(phi - high), high - low);
+          add_to_buckets(side, {wrapped(phi - high), high - low, sh.reach});
+        }
+      }
+    };
+    // Every line from the circle that may meet the box (at `distance` > radius) is in
+    // the shadows: the box's angles seen from the centre, widened by asin(radius /
+    // distance) (a point q on the line of side s in direction theta has
+    // |angle(q - centre) - theta| <= asin(|s| / |q - centre|)).
+    const auto shadowed = [&](const Box& box, double distance) {
+      if (!(distance > radius) || shadow_ranges_[0].empty()) return false;
+      const Vec2d middle{(box.lo.x + box.hi.x) / 2, (box.lo.y + box.hi.y) / 2};
+      const double toward = angle_of(middle - center);
+      double least = 0, most = 0;
+      for (const Vec2d corner :
+           {box.lo, box.hi, Vec2d{box.lo.x, box.hi.y}, Vec2d{box.hi.x, box.lo.y}}) {
+        double turn = angle_of(corner - center) - toward;
+        if (turn > kPi) turn -= kTwoPi;
+        if (turn < -kPi) turn += kTwoPi;
+        least = std::min(least, turn);
+        most = std::max(most, turn);
+      }
+      const double widen = std::asin(radius / distance) + 1e-12;
+      const double begin = toward + least - widen, span = most - least + 2 * widen;
+      for (int side = 0; side < sides; ++side)
+        if (!range_covered(shadow_ranges_[side], wrapped(begin), span)) return false;
+      return true;
+    };
+    BoxGrid& grid = active_grid_;
+    const int columns = grid.columns(), rows = grid.rows();
+    const double cell = grid.cell_size();
+    const Vec2d origin = grid.origin();
+    const auto at_x = [&](int x) { return origin.x + x * cell; };
+    const auto at_y = [&](int y) { return origin.y + y * cell; };
+    const auto cell_of = [](double t, int count) {
+      return static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(count - 1)));
+    };
+    const int cx = cell_of((center.x - origin.x) / cell, columns);
+    const int cy = cell_of((center.y - origin.y) / cell, rows);
+    // A cell is met unless it is shadowed (as a disc about its middle holding it, a
+    // test cheaper than the box's corners: tan bounds asin from above).
+    const double half_diagonal = cell * std::sqrt(0.5);
+    const auto visit = [&](int x, int y) {
+      if (grid.items_in_cell(x, y) == 0) return;
+      const Vec2d middle{origin.x + (x + 0.5) * cell, origin.y + (y + 0.5) * cell};
+      const Vec2d m = middle - center;
+      const double d2 = dot(m, m), h2 = half_diagonal * half_diagonal;
+      const double nearest_d = std::sqrt(d2) - half_diagonal;
+      if (!shadow_ranges_[0].empty() && d2 > h2 && nearest_d > radius) {
+        const double widen = half_diagonal / std::sqrt(d2 - h2) +
+                             radius / std::sqrt(nearest_d * nearest_d - radius * radius) + 1e-12;
+        if (widen < kPi / 2) {
+          const double toward = angle_of(m);
+          bool covered = true;
+          for (int side = 0; side < sides && covered; ++side)
+            covered = range_covered(shadow_ranges_[side], wrapped(toward - widen), 2 * widen);
+          if (covered) return;
+        }
+      }
+      grid.visit_cell(x, y, meet);
+    };
+    grid.begin_visits();
+    double cells = 0;
+    for (int r = 0;; ++r) {
+      const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
+      const int vx0 = std::max(x0, 0), vx1 = std::min(x1, columns - 1);
+      const int vy0 = std::max(y0, 0), vy1 = std::min(y1, rows - 1);
+      if (r == 0) {
+        grid.visit_cell(cx, cy, meet);
+      } else {
+        // The shadows that lie nearer than every cell of the ring.
+        promote(std::max(0.0, std::min({center.x - at_x(x0 + 1), at_x(x1) - center.x,
+                                        center.y - at_y(y0 + 1), at_y(y1) - center.y})));
+        if (y0 >= 0)
+          for (int x = vx0; x <= vx1; ++x) visit(x, y0);
+        if (y1 < rows)
+          for (int x = vx0; x <= vx1; ++x) visit(x, y1);
+        for (int y = std::max(y0 + 1, 0); y <= std::min(y1 - 1, rows - 1); ++y) {
+          if (x0 >= 0) visit(x0, y);
+          if (x1 < columns) visit(x1, y);
+        }
+      }
+      cells += 8.0 * r + 1;
+      // The grid beyond the square: below and above it (full width), left and right
+      // of it (the square's height).
+      Box rest[4];
+      int count = 0;
+      const double gx0 = at_x(0), gx1 = at_x(columns), gy0 = at_y(0), gy1 = at_y(rows);
+      const double sx0 = at_x(vx0), sx1 = at_x(vx1 + 1), sy0 = at_y(vy0), sy1 = at_y(vy1 + 1);
+      if (y0 > 0) rest[count++] = {{gx0, gy0}, {gx1, sy0}};
+      if (y1 < rows - 1) rest[count++] = {{gx0, sy1}, {gx1, gy1}};
+      if (x0 > 0) rest[count++] = {{gx0, sy0}, {sx0, sy1}};
+      if (x1 < columns - 1) rest[count++] = {{sx1, sy0}, {gx1, sy1}};
+      if (count == 0) return true;  // every cell visited
+      double nearest = kInfinity;
+      for (int i = 0; i < count; ++i) nearest = std::min(nearest, box_distance(rest[i], center));
+      promote(nearest);
+      bool all_shadowed = true;
+      for (int i = 0; i < count && all_shadowed; ++i)
+        all_shadowed = shadowed(rest[i], box_distance(rest[i], center));
+      if (all_shadowed) return true;
+      if (cells > most_cells) return false;
+    }
+  }
+
+  // A shadow's range [begin, begin + span] of theta on one side, in the buckets it meets
+  // (in the order the shadows were promoted: by reach).
+  void add_to_buckets(int side, const ShadowRange& range) {
+    const double width = kTwoPi / kShadowBuckets;
+    const auto first = static_cast<std::size_t>(range.begin / width);
+    const auto pieces = std::min<std::size_t>(
+        kShadowBuckets, static_cast<std::size_t>((range.begin + range.span) / width) - first + 1);
+    for (std::size_t i = 0; i < pieces; ++i)
+      shadow_buckets_[side][(first + i) % kShadowBuckets].push_back(range);
+  }
+
+  // Disjoint ranges [begin, end] sorted, within [0, 2 pi]: adds [begin, begin + span]
+  // (wrapped), merging the ranges it meets.
+  static void add_range(ScratchVector<std::pair<double, double>>& ranges, double begin,
+                        double span) {
+    if (begin + span > kTwoPi) {
+      add_range(ranges, begin, kTwoPi - begin);
+      add_range(ranges, 0, begin + span - kTwoPi);
+      return;
+    }
+    double end = begin + span;
+    auto first = std::lower_bound(ranges.begin(), ranges.end(), begin,
+                                  [](const auto& r, double b) { return r.second < b; });
+    auto last = first;
+    for (; last != ranges.end() && last->first <= end; ++last) {
+      begin = std::min(begin, last->first);
+      end = std::max(end, last->second);
+    }
+    first = ranges.erase(first, last);
+    ranges.insert(first, {begin, end});
+  }
+
+  // Whether [begin, begin + span] (wrapped) lies in the ranges.
+  static bool range_covered(const ScratchVector<std::pair<double, double>>& ranges, double begin,
+                            double span) {
+    if (span >= kTwoPi)
+      return !ranges.empty() && ranges.front().first <= 0 && ranges.front().second >= kTwoPi;
+    if (begin + span > kTwoPi)
+      return range_covered(ranges, begin, kTwoPi - begin) &&
+             range_covered(ranges, 0, begin + span - kTwoPi);
+    auto after = std::upper_bound(ranges.begin(), ranges.end(), begin,
+                                  [](double b, const auto& r) { return b < r.first; });
+    if (after == ranges.begin()) return false;
+    --after;
+    return after->second >= begin + span;
   }
 
   // Arcs between consecutive nodes on the circle, where the arc is on the free boundary.
@@ -1132,7 +1513,12 @@ class ShortestPathSolver {
         relax(from, index, next, state_of(next, 1));
       }
     };
+    std::size_t popped = 0;
     while (!open_.empty()) {
+      if (++popped % kStatesPerClockRead == 0 && options_.deadline_passed()) {
+        timed_out_ = true;
+        return;
+      }
       std::pop_heap(open_.begin(), open_.end(), later);
       const std::uint32_t s = open_.back().second;
       open_.pop_back();
@@ -1141,8 +1527,10 @@ class ShortestPathSolver {
       const std::uint32_t n = s / 2;
       if (n == kGoal) break;
       const std::int32_t disc = nodes_[n].disc;
-      if (disc >= 0 && discs_[static_cast<std::size_t>(disc)].expanded_round != rounds_)
+      if (disc >= 0 && discs_[static_cast<std::size_t>(disc)].expanded_round != rounds_) {
         expand(static_cast<std::size_t>(disc));
+        if (timed_out_) return;
+      }
       const Node& node = nodes_[n];
       if (node.hub >= 0) {
         ScratchVector<std::uint32_t>& segments = incident_;
@@ -1250,9 +1638,9 @@ class ShortestPathSolver {
   const Problem& problem_;
   const ShortestPathOptions& options_;
   const double inflation_;
-  const ScratchVector<InflatedObstacle> obstacles_;
-  const double tolerance_;
-  const double margin_;
+  ScratchVector<InflatedObstacle> obstacles_;
+  double tolerance_ = 0;
+  double margin_ = 0;
   // About two cells per obstacle: few obstacles per cell, short walks along segments.
   static constexpr int kMaxGridCells = 1024;  // per side
   BoxGrid grid_;                              // every obstacle
@@ -1282,6 +1670,20 @@ class ShortestPathSolver {
   std::size_t rounds_ = 0;
   ScratchVector<std::uint32_t> cluster_stack_, cluster_near_, cluster_members_;
   std::size_t segments_checked_ = 0;
+  ScratchVector<std::uint32_t> first_disc_;  // of each obstacle with discs (kNoDisc: none)
+  // reachable_discs()'s
+  ScratchVector<std::uint32_t> reachable_;
+  ScratchVector<Shadow> pending_shadows_;
+  ScratchVector<std::pair<double, double>> shadow_ranges_[2];
+  static constexpr std::size_t kShadowBuckets = 64;
+  ScratchVector<ShadowRange> shadow_buckets_[2][kShadowBuckets];
+  bool viewing_ = false;  // in_a_shadow() applies
+  Vec2d viewer_center_{};
+  double viewer_radius_ = 0;
+
+  bool timed_out_ = false;
+  // A large map: every obstacle from the first round, discs built lazily.
+  const bool lazy_discs_;
 };
 
 }  // namespace

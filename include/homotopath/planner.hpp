@@ -53,12 +53,24 @@ struct ModelObstacle {
   double repulsion = 0;  ///< p_i actually used (normalised units)
 };
 
+/// The wall time of one phase of a plan (PlanStats::phases).
+struct PhaseTime {
+  /// "validation", "model" (the obstacle models), "route search" (auto mode's shortest
+  /// paths), "widening" (auto mode's route clearance), "tracking", "exact check".
+  std::string phase;
+  double ms = 0;  ///< summed over the phase's runs (auto mode may search several routes)
+};
+
 struct PlanStats {
   long steps = 0;
   long newton_iterations = 0;
   long reversals = 0;
   long rotations = 0;
   double time_ms = 0;
+  /// The phases that ran, in the order each first ran, with their times: together they
+  /// make up nearly all of time_ms (PreparedWorld: without the map's validation and
+  /// models, made once). A plan whose budget ran out names the phase in its detail.
+  std::vector<PhaseTime> phases;
 };
 
 /// One attempt of auto mode (a leg traced, or a retry) and how it ended.
@@ -86,7 +98,10 @@ struct PlanResult {
 };
 
 struct PlanOptions {
-  double time_limit_s = 1;  ///< wall-clock budget; <= 0 means none (max_steps still applies)
+  /// Wall-clock budget for the whole plan, every phase included (PhaseTime); <= 0, or
+  /// 1e6 s and more, means none (max_steps still applies). A plan that runs out of it
+  /// ends with PlanReason::time_limit.
+  double time_limit_s = 1;
   /// Called after every tracking step (the trace): in paper mode in normalised
   /// coordinates; in auto mode in the frame of the leg being traced, where the leg
   /// runs from (0, 0) to (1, 1), with the step count restarting at each leg.

@@ -3,6 +3,7 @@
 // decides whether a map is solvable and the optimum path lengths are measured against.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -25,10 +26,21 @@ struct ShortestPathOptions {
   /// A* weight on the straight-line distance to the goal: 1 gives the shortest path;
   /// w > 1 one at most w times as long, found with fewer nodes expanded.
   double heuristic_weight = 1;
+  /// The search gives up once this time has passed (ShortestPath::timed_out); the
+  /// default is no limit.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+
+  bool deadline_passed() const {
+    return deadline != std::chrono::steady_clock::time_point::max() &&
+           std::chrono::steady_clock::now() > deadline;
+  }
 };
 
 struct ShortestPath {
   bool exists = false;
+  /// The search ran out of time (ShortestPathOptions::deadline) before it knew: `exists`
+  /// is false and says nothing then.
+  bool timed_out = false;
   /// Exact length of the path of `vertices` with its arcs; +infinity without a path.
   double length = std::numeric_limits<double>::infinity();
   /// start..goal, for pictures and for seeding planners. Each arc is replaced by the
