@@ -850,7 +850,7 @@ void AutoPlanner::run() {
   const double c0 = params_.clearance / result_.normalisation.scale;  // world units
   const double floor = 1.5 * model_protrusion_;
   const double room = std::max(c0, floor);
-  const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room);
+  const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room, deadline_);
   t_phase = detail::add_phase_time(phases, "widening", t_phase);
   if (out_of_time()) {
     ran_out("widening", "the route was found and widened");

@@ -42,10 +42,9 @@ class Deadline {
 class DeadlinePoll {
  public:
   DeadlinePoll(const Deadline& deadline, unsigned stride) : deadline_(deadline), stride_(stride) {}
+  // Reads the clock at the first call and every `stride` calls after it.
   bool passed() {
-    if (!deadline_.limited()) return false;
-    if (++count_ < stride_) return false;
-    count_ = 0;
+    if (!deadline_.limited() || count_++ % stride_ != 0) return false;
     return deadline_.passed();
   }
 

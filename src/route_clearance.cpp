@@ -119,7 +119,7 @@ double robot_clearance(const Problem& problem, Vec2d p) {
 }
 
 std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>& route,
-                               double target) {
+                               double target, const detail::Deadline& deadline) {
   std::vector<Vec2d> out = route;
   if (route.size() < 3 || !(target > 0)) return out;
   // A point moves about `target`: obstacles farther than 3 target cannot become the
@@ -127,7 +127,9 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
   BoxGrid bins = holding_circle_grid(problem);
   NearbyObstacles nearby(problem, bins, 3 * target, target);
   const Prepared prepared(problem.obstacles.begin(), problem.obstacles.end());
+  detail::DeadlinePoll poll(deadline, 16);
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+    if (poll.passed()) break;
     Vec2d v = out[i];
     const detail::ScratchVector<std::size_t>& near = nearby.around(v);
     double c = clearance_among(problem, prepared, near, v);

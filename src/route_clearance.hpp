@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "deadline.hpp"
 #include "homotopath/problem.hpp"
 
 namespace homotopath {
@@ -17,7 +18,8 @@ double robot_clearance(const Problem& problem, Vec2d p);
 /// (the exact shortest path, or one with a small clearance because of one narrow
 /// passage) thus keeps its small clearance only where it must. Segments that the moves
 /// would make collide keep their original points, so the result is collision-free too.
+/// Points not reached when the deadline passes keep their places.
 std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>& route,
-                               double target);
+                               double target, const detail::Deadline& deadline = {});
 
 }  // namespace homotopath

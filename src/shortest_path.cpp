@@ -624,7 +624,7 @@ class ShortestPathSolver {
     // crowded map: the same tangents in the same order).
     for (const std::uint32_t endpoint : {kStart, kGoal}) {
       const std::size_t added = discs_.size() - old_discs;
-      if (added > kPairWithEveryDisc &&
+      if (options_.shadow_pruning && added > kPairWithEveryDisc &&
           reachable_discs(nodes_[endpoint].position, 0, 4.0 * added)) {
         std::sort(reachable_.begin(), reachable_.end());
         viewing_ = true;
@@ -1127,7 +1127,7 @@ class ShortestPathSolver {
       if (++pairs % kPairsPerClockRead == 0 && options_.deadline_passed()) timed_out_ = true;
       return !timed_out_;
     };
-    if (count - from > kPairWithEveryDisc &&
+    if (options_.shadow_pruning && count - from > kPairWithEveryDisc &&
         reachable_discs(disc.center, disc.radius, 4.0 * (count - from))) {
       std::sort(reachable_.begin(), reachable_.end());
       viewing_ = true;

@@ -23,6 +23,12 @@ struct ShortestPathOptions {
   /// same, exactly: a path among some obstacles that none of the others blocks is
   /// shortest among all. false builds the graph over every obstacle (for comparison).
   bool incremental = true;
+  /// Pair a disc only with the discs it may see: those met ring by ring about it until
+  /// the obstacles met cast shadows over every tangent line that could reach the rest
+  /// (a disc held in an obstacle blocks the lines through it), and skip a tangent in such
+  /// a shadow without a collision test. The graph is the same, exactly; false pairs
+  /// every disc with every other (for comparison).
+  bool shadow_pruning = true;
   /// A* weight on the straight-line distance to the goal: 1 gives the shortest path;
   /// w > 1 one at most w times as long, found with fewer nodes expanded.
   double heuristic_weight = 1;
@@ -65,7 +71,10 @@ struct ShortestPath {
   /// Segment collision checks of all rounds: every tangent segment when made, and again
   /// against the obstacles added since when a later round needs it.
   std::size_t segments_checked = 0;
-  /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one.
+  /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one. A map
+  /// of more than 2000 obstacles is searched in one round over all of them, each disc's
+  /// blocked arcs worked out when the search first reaches it (most discs of such a map
+  /// lie where the search never goes).
   std::size_t rounds = 0;
   std::size_t obstacles_used = 0;
 };

@@ -1,0 +1,136 @@
+// Large maps: the route search's shadow pruning and one-round search keep the exact
+// answer, and the checks among the obstacles near a path give check_path()'s answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "homotopath/generators.hpp"
+#include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
+#include "homotopath/shortest_path.hpp"
+#include "path_check_near.hpp"
+
+namespace homotopath {
+namespace {
+
+// Random circles at the density of maps/random-circles-200.json.
+Problem circles(int count, std::uint64_t seed) {
+  RandomCirclesOptions o;
+  o.count = count;
+  o.seed = seed;
+  const double s = std::sqrt(200.0 / count);
+  o.r_min = 0.002 * s;
+  o.r_max = 0.05 * s;
+  o.endpoint_clearance = 0.01 * s;
+  return random_circles(o);
+}
+
+Problem rectangles(int count, std::uint64_t seed, double robot_radius) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  p.robot_radius = robot_radius;
+  SplitMix64 rng(seed);
+  const double s = std::sqrt(200.0 / count);
+  while (static_cast<int>(p.obstacles.size()) < count) {
+    const Vec2d c{rng.uniform(0, 1), rng.uniform(0, 1)};
+    const Vec2d size{rng.uniform(0.02, 0.1) * s, rng.uniform(0.005, 0.03) * s};
+    if (std::hypot(c.x, c.y) < 0.1 || std::hypot(c.x - 1, c.y - 1) < 0.1) continue;
+    p.obstacles.push_back(Obstacle::rectangle(c, size, rng.uniform(0, 180)));
+  }
+  return p;
+}
+
+// The pruned search finds the length of the unpruned one with far fewer collision tests,
+// on maps below the one-round size (incremental rounds) and above it.
+TEST(LargeMaps, ShadowPruningKeepsTheShortestPath) {
+  std::vector<Problem> maps;
+  for (const std::uint64_t seed : {1u, 2u}) {
+    maps.push_back(circles(600, seed));
+    maps.push_back(circles(2500, seed));
+  }
+  maps.push_back(rectangles(2500, 3, 0.0005));
+  maps.push_back(rectangles(800, 4, 0));  // corners are points
+  std::size_t solved = 0;
+  for (const Problem& p : maps) {
+    SCOPED_TRACE(std::to_string(p.obstacles.size()) + " obstacles");
+    ShortestPathOptions plain;
+    plain.shadow_pruning = false;
+    const ShortestPath a = shortest_path(p, plain);
+    const ShortestPath b = shortest_path(p);
+    ASSERT_EQ(a.exists, b.exists);
+    if (!a.exists) continue;
+    ++solved;
+    EXPECT_NEAR(b.length, a.length, 1e-12 * a.length);
+    EXPECT_EQ(b.graph_nodes, a.graph_nodes);  // the same graph
+    if (p.obstacles.size() > 2000) {
+      EXPECT_LT(b.segments_checked, a.segments_checked / 2);
+    }
+    EXPECT_TRUE(check_path(p, b.polyline).ok);
+  }
+  EXPECT_GE(solved, 4u);
+}
+
+// Above 2000 obstacles the search takes every obstacle in one round: a map of 2000
+// circles (searched in rounds) and the same map with 1000 more far outside it (one
+// round) have the same shortest path.
+TEST(LargeMaps, OneRoundSearchEqualsTheRounds) {
+  Problem small = circles(2000, 5);
+  Problem large = small;
+  // 1000 more circles far off the map: they change nothing but the map's size class.
+  SplitMix64 rng(9);
+  for (int i = 0; i < 1000; ++i)
+    large.obstacles.push_back(
+        Obstacle::circle({rng.uniform(5, 6), rng.uniform(5, 6)}, rng.uniform(0.001, 0.01)));
+  large.bounds.reset();
+  small.bounds.reset();
+  const ShortestPath a = shortest_path(small), b = shortest_path(large);
+  ASSERT_EQ(a.exists, b.exists);
+  ASSERT_TRUE(a.exists);
+  EXPECT_GT(a.rounds, 1u);
+  EXPECT_EQ(b.rounds, 1u);
+  EXPECT_NEAR(b.length, a.length, 1e-9 * a.length);
+}
+
+TEST(LargeMaps, NearPathChecksGiveTheWholeMapAnswers) {
+  Problem p;
+  ShortestPath sp;
+  for (std::uint64_t seed = 1; seed < 20 && !sp.exists; ++seed) {
+    p = circles(5000, seed);
+    sp = shortest_path(p);
+  }
+  ASSERT_TRUE(sp.exists);
+  const std::vector<std::vector<Vec2d>> paths{
+      sp.polyline,                     // clear, touching circles
+      {p.start, p.goal},               // cuts circles
+      {p.start, {0.5, 0.02}, p.goal},  // another
+      {{0.1, 0.1}, {0.1, 0.1000001}},  // a short piece away from the endpoints
+  };
+  detail::NearPathChecks near(p);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    SCOPED_TRACE("path " + std::to_string(i));
+    const PathCheck whole = check_path(p, paths[i]), found = near.check_path(paths[i]);
+    EXPECT_EQ(found.ok, whole.ok);
+    EXPECT_EQ(found.min_clearance, whole.min_clearance);
+    EXPECT_EQ(found.closest_obstacle, whole.closest_obstacle);
+    EXPECT_EQ(found.closest_segment, whole.closest_segment);
+    EXPECT_EQ(found.message, whole.message);
+    EXPECT_EQ(near.path_is_clear(paths[i]), path_is_clear(p, paths[i]));
+  }
+}
+
+// A plan on a map of 10000 circles succeeds and passes the exact check (the legs take
+// their obstacles from a grid there).
+TEST(LargeMaps, PlanOnTenThousandCircles) {
+  const Problem p = circles(10000, 1);
+  PlanOptions o;
+  o.time_limit_s = 60;
+  const PlanResult r = plan(p, {}, o);
+  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_TRUE(check_path(p, r.path).ok);
+}
+
+}  // namespace
+}  // namespace homotopath
