@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -331,6 +332,11 @@ class ShortestPathSolver {
     grid_ = BoxGrid(padded_boxes(obstacles_, 2 * margin_),
                     map_extent(problem_, obstacles_).padded(4 * margin_ + tolerance_), 2.0,
                     kMaxGridCells);
+    circle_of_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Obstacle& o = problem_.obstacles[k];
+      circle_of_[k] = {o.center, o.shape == ObstacleShape::circle ? o.radius + inflation_ : 0};
+    }
     active_.assign(n, 0);
     round_of_.assign(n, 0);
     first_disc_.assign(n, kNoDisc);
@@ -977,10 +983,6 @@ class ShortestPathSolver {
   // that reach into them: near its ends, where most blocked tangents are blocked
   // (181-200-circle maps: route 0.40 -> 0.38 ms).
   bool tangent_is_free_now(Vec2d p, Vec2d q, const Disc& a, const Disc& b) {
-    if (in_a_shadow(p, q)) {
-      ++segments_checked_;
-      return false;
-    }
     const SegmentProbe probe(p, q);
     for (const Disc* disc : {&a, &b})
       for (const std::uint32_t k : disc->neighbours)
@@ -1070,10 +1072,13 @@ class ShortestPathSolver {
       for (const double side : {-1.0, 1.0}) {
         const Vec2d normal = (u * along) + (v * (side * across));
         const Vec2d normal_b = normal * b_side;
-        if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b)) {
-          const Vec2d p = a.center + (normal * a.radius), q = b.center + (normal_b * b.radius);
-          if (tangent_is_free_now(p, q, a, b))
-            add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+        const Vec2d p = a.center + (normal * a.radius), q = b.center + (normal_b * b.radius);
+        // A tangent in a shadow is blocked whatever its ends (the cheaper test first).
+        if (in_a_shadow(p, q)) {
+          ++segments_checked_;
+        } else if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
+                   tangent_is_free_now(p, q, a, b)) {
+          add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
         }
         if (across == 0) break;
       }
@@ -1197,14 +1202,16 @@ class ShortestPathSolver {
       std::push_heap(pending_shadows_.begin(), pending_shadows_.end(), later);
     };
     const auto meet = [&](std::uint32_t k) {
+      const CircleOrNot& c = circle_of_[k];
       const std::uint32_t first = first_disc_[k];
-      if (first != kNoDisc)
-        for (std::uint32_t i = 0; i < discs_of(k); ++i) reachable_.push_back(first + i);
-      const InflatedObstacle& o = obstacles_[k];
-      if (o.shape->shape == ObstacleShape::circle) {
-        add_shadow(o.shape->center, o.shape->radius + o.inflation);
+      if (c.radius > 0) {
+        if (first != kNoDisc) reachable_.push_back(first);
+        add_shadow(c.center, c.radius);
         return;
       }
+      if (first != kNoDisc)
+        for (std::uint32_t i = 0; i < 4; ++i) reachable_.push_back(first + i);
+      const InflatedObstacle& o = obstacles_[k];
       // A rounded rectangle holds the discs of radius (shorter half side + inflation)
       // centred on its long axis up to (longer - shorter half side) from its centre.
       const RectangleFrame& f = o.frame;
@@ -1670,7 +1677,14 @@ class ShortestPathSolver {
   std::size_t rounds_ = 0;
   ScratchVector<std::uint32_t> cluster_stack_, cluster_near_, cluster_members_;
   std::size_t segments_checked_ = 0;
-  ScratchVector<std::uint32_t> first_disc_;  // of each obstacle with discs (kNoDisc: none)
+  ScratchVector<std::uint32_t> first_disc_;
+  // Each obstacle's inflated circle (radius 0 for a rectangle), packed for
+  // reachable_discs().
+  struct CircleOrNot {
+    Vec2d center;
+    double radius;
+  };
+  ScratchVector<CircleOrNot> circle_of_;  // of each obstacle with discs (kNoDisc: none)
   // reachable_discs()'s
   ScratchVector<std::uint32_t> reachable_;
   ScratchVector<Shadow> pending_shadows_;
@@ -1694,6 +1708,11 @@ ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& op
   if (!std::isfinite(options.heuristic_weight) || options.heuristic_weight < 1)
     throw InvalidInput("heuristic_weight", "must be finite and >= 1");
   SearchArraysLease lease;
+  // A large map's search works in an arena of its own, given back when it ends: the
+  // plan's arena would keep every search's memory (auto mode searches up to four
+  // routes) until the plan ends.
+  std::optional<detail::ScratchScope> own_arena;
+  if (problem.obstacles.size() > kIncrementalObstacles) own_arena.emplace();
   return ShortestPathSolver(problem, options, lease.arrays()).solve();
 }
 
