@@ -8,6 +8,10 @@ every suite, all maps and the 181-200-circle paper-random maps.
 
     bench/ab_suites.py RUNS BENCH[|ARG...] BENCH[|ARG...] ... [-- ARGS FOR ALL]
 
+The column compared is time_ms (PlanResult::stats.time_ms), or the one the environment
+variable AB_COLUMN names (wall_ms: the steady clock around plan(), the same span for
+builds whose time_ms covered different phases).
+
 A build is a path with optional arguments of its own after '|', e.g.
     bench/ab_suites.py 3 /tmp/old/homotopath_suite_bench \\
         'build/bin/homotopath_suite_bench|--repeat|1' -- --variants 1-3
@@ -31,6 +35,7 @@ def main(argv):
         print(__doc__)
         return 2
     runs = int(argv[1])
+    column = os.environ.get('AB_COLUMN', 'time_ms')
     rest = argv[2:]
     common = []
     if '--' in rest:
@@ -49,7 +54,7 @@ def main(argv):
                 with open(out) as f:
                     for row in csv.DictReader(f):
                         key = row['name']
-                        best[b][key] = min(best[b].get(key, float('inf')), float(row['time_ms']))
+                        best[b][key] = min(best[b].get(key, float('inf')), float(row[column]))
                         rows[b][key] = row
     groups = [('all', lambda r: True)]
     for suite in ['paper-random', 'dense-overlap', 'rooms', 'corridors', 'mixed']:

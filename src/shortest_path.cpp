@@ -63,8 +63,8 @@ constexpr std::size_t kSmallCluster = 16;
 // A disc expanded with more discs than this to pair with pairs only with those it may
 // reach (ShortestPathSolver::reachable_discs()); below, the search for them costs more
 // than it saves.
-constexpr std::size_t kPairWithEveryDisc = 64;
-constexpr std::size_t kIncrementalObstacles = 2000;
+constexpr std::size_t kPairWithEveryDisc = 1024;
+constexpr std::size_t kIncrementalObstacles = 5000;
 // The most discs held in one rectangle that cast shadows for reachable_discs().
 constexpr int kMostShadowDiscs = 16;
 constexpr std::uint32_t kNoDisc = std::numeric_limits<std::uint32_t>::max();

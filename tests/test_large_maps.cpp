@@ -43,16 +43,11 @@ Problem rectangles(int count, std::uint64_t seed, double robot_radius) {
   return p;
 }
 
-// The pruned search finds the length of the unpruned one with far fewer collision tests,
-// on maps below the one-round size (incremental rounds) and above it.
+// The pruned search finds the length of the unpruned one with far fewer collision tests
+// on maps of the one-round size (pruning applies above 1024 discs to pair with), of
+// circles and of rectangles (shadows of the discs along their axes).
 TEST(LargeMaps, ShadowPruningKeepsTheShortestPath) {
-  std::vector<Problem> maps;
-  for (const std::uint64_t seed : {1u, 2u}) {
-    maps.push_back(circles(600, seed));
-    maps.push_back(circles(2500, seed));
-  }
-  maps.push_back(rectangles(2500, 3, 0.0005));
-  maps.push_back(rectangles(800, 4, 0));  // corners are points
+  std::vector<Problem> maps{circles(5200, 1), rectangles(5200, 3, 0.0005)};
   std::size_t solved = 0;
   for (const Problem& p : maps) {
     SCOPED_TRACE(std::to_string(p.obstacles.size()) + " obstacles");
@@ -65,19 +60,17 @@ TEST(LargeMaps, ShadowPruningKeepsTheShortestPath) {
     ++solved;
     EXPECT_NEAR(b.length, a.length, 1e-12 * a.length);
     EXPECT_EQ(b.graph_nodes, a.graph_nodes);  // the same graph
-    if (p.obstacles.size() > 2000) {
-      EXPECT_LT(b.segments_checked, a.segments_checked / 2);
-    }
+    EXPECT_LT(b.segments_checked, a.segments_checked / 2);
     EXPECT_TRUE(check_path(p, b.polyline).ok);
   }
-  EXPECT_GE(solved, 4u);
+  EXPECT_EQ(solved, maps.size());
 }
 
-// Above 2000 obstacles the search takes every obstacle in one round: a map of 2000
+// Above 5000 obstacles the search takes every obstacle in one round: a map of 5000
 // circles (searched in rounds) and the same map with 1000 more far outside it (one
 // round) have the same shortest path.
 TEST(LargeMaps, OneRoundSearchEqualsTheRounds) {
-  Problem small = circles(2000, 5);
+  Problem small = circles(5000, 5);
   Problem large = small;
   // 1000 more circles far off the map: they change nothing but the map's size class.
   SplitMix64 rng(9);

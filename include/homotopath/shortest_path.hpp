@@ -72,7 +72,7 @@ struct ShortestPath {
   /// against the obstacles added since when a later round needs it.
   std::size_t segments_checked = 0;
   /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one. A map
-  /// of more than 2000 obstacles is searched in one round over all of them, each disc's
+  /// of more than 5000 obstacles is searched in one round over all of them, each disc's
   /// blocked arcs worked out when the search first reaches it (most discs of such a map
   /// lie where the search never goes).
   std::size_t rounds = 0;
