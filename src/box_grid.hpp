@@ -45,6 +45,15 @@ class BoxGrid {
     const double cells = std::max(1.0, cells_per_item * static_cast<double>(boxes.size()));
     cell_size_ =
         std::max({std::sqrt(width * height / cells), width / max_cells, height / max_cells});
+    // Items much larger than the cells would each be listed in very many (100000 circles
+    // of radii up to 0.05 in the unit square: 2000 cells each, 800 MB of lists): cells of
+    // at least half the items' mean side keep it to about nine.
+    if (!boxes.empty()) {
+      double sides = 0;
+      for (const AxisBox& b : boxes) sides += (b.hi.x - b.lo.x) + (b.hi.y - b.lo.y);
+      const double mean_side = sides / (2.0 * static_cast<double>(boxes.size()));
+      if (std::isfinite(mean_side)) cell_size_ = std::max(cell_size_, 0.5 * mean_side);
+    }
     if (!(cell_size_ > 0)) cell_size_ = std::max({width, height, 1.0});
     columns_ = std::clamp(static_cast<int>(std::ceil(width / cell_size_)), 1, max_cells);
     rows_ = std::clamp(static_cast<int>(std::ceil(height / cell_size_)), 1, max_cells);
