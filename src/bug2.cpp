@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "deadline.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 
@@ -206,10 +207,8 @@ const char* to_string(Bug2Status status) {
 Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
   validate(problem, PlannerParameters{});
   const Clock::time_point begin = Clock::now();
-  const bool timed = options.time_limit_s > 0;
-  const Clock::time_point deadline =
-      begin + std::chrono::duration_cast<Clock::duration>(
-                  std::chrono::duration<double>(timed ? options.time_limit_s : 0));
+  // A huge limit means none: no overflow in the time point (deadline.hpp).
+  const detail::Deadline deadline(begin, options.time_limit_s);
 
   const double size = map_size(problem);
   const double offset = options.relative_offset * size;
@@ -281,7 +280,7 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
       if (++result.boundary_steps > options.max_boundary_steps)
         return finish(Bug2Status::step_limit, "the boundary-step budget ran out");
       if ((result.boundary_steps & 63) == 0 &&
-          ((timed && Clock::now() > deadline) || (options.should_stop && options.should_stop())))
+          (deadline.passed() || (options.should_stop && options.should_stop())))
         return finish(Bug2Status::time_limit, "the time budget ran out");
       const World::Terms at_p = world.terms(p);
       Vec2d directions[2];

@@ -467,3 +467,18 @@ TEST(SupportedRange, AutoModeRefusesTheSlopeMinusOne) {
 
 }  // namespace
 }  // namespace homotopath
+
+namespace homotopath {
+namespace {
+
+TEST(SupportedRange, AHugeTimeLimitMeansNoneForBug2) {
+  Problem p = ring_map_with_circle();
+  p.start = {1, 5};
+  p.goal = {9, 5};
+  Bug2Options options;
+  options.time_limit_s = 1e10;  // beyond steady_clock's range: no overflow, no limit
+  EXPECT_TRUE(bug2(p, options).success);
+}
+
+}  // namespace
+}  // namespace homotopath

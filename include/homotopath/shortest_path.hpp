@@ -3,6 +3,7 @@
 // decides whether a map is solvable and the optimum path lengths are measured against.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -22,13 +23,30 @@ struct ShortestPathOptions {
   /// same, exactly: a path among some obstacles that none of the others blocks is
   /// shortest among all. false builds the graph over every obstacle (for comparison).
   bool incremental = true;
+  /// Pair a disc only with the discs it may see: those met ring by ring about it until
+  /// the obstacles met cast shadows over every tangent line that could reach the rest
+  /// (a disc held in an obstacle blocks the lines through it), and skip a tangent in such
+  /// a shadow without a collision test. The graph is the same, exactly; false pairs
+  /// every disc with every other (for comparison).
+  bool shadow_pruning = true;
   /// A* weight on the straight-line distance to the goal: 1 gives the shortest path;
   /// w > 1 one at most w times as long, found with fewer nodes expanded.
   double heuristic_weight = 1;
+  /// The search gives up once this time has passed (ShortestPath::timed_out); the
+  /// default is no limit.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+
+  bool deadline_passed() const {
+    return deadline != std::chrono::steady_clock::time_point::max() &&
+           std::chrono::steady_clock::now() > deadline;
+  }
 };
 
 struct ShortestPath {
   bool exists = false;
+  /// The search ran out of time (ShortestPathOptions::deadline) before it knew: `exists`
+  /// is false and says nothing then.
+  bool timed_out = false;
   /// Exact length of the path of `vertices` with its arcs; +infinity without a path.
   double length = std::numeric_limits<double>::infinity();
   /// start..goal, for pictures and for seeding planners. Each arc is replaced by the
@@ -53,7 +71,10 @@ struct ShortestPath {
   /// Segment collision checks of all rounds: every tangent segment when made, and again
   /// against the obstacles added since when a later round needs it.
   std::size_t segments_checked = 0;
-  /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one.
+  /// Searches run (ShortestPathOptions::incremental) and obstacles in the last one. A map
+  /// of more than 5000 obstacles is searched in one round over all of them, each disc's
+  /// blocked arcs worked out when the search first reaches it (most discs of such a map
+  /// lie where the search never goes).
   std::size_t rounds = 0;
   std::size_t obstacles_used = 0;
 };
