@@ -761,6 +761,20 @@ TEST_F(Cli, HugeTimeLimitMeansNoLimit) {
   }
 }
 
+TEST_F(Cli, VerbosePrintsEachPhaseWithItsTime) {
+  const CliRun quiet = run("plan " + quote(kSmallMap) + " --set mode=auto");
+  EXPECT_FALSE(has(quiet.err, "route search")) << quiet.err;
+  const CliRun r = run("plan " + quote(kSmallMap) + " --set mode=auto --verbose");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* phase : {"reading the map ", "validation ", "model ", "route search ",
+                            "tracking ", "exact check ", "writing the outputs "})
+    EXPECT_TRUE(has(r.err, std::string("homotopath: ") + phase)) << phase << "\n" << r.err;
+  // Paper mode has no route search.
+  const CliRun paper = run("plan " + quote(kSmallMap) + " --set mode=paper -v");
+  EXPECT_TRUE(has(paper.err, "homotopath: tracking ")) << paper.err;
+  EXPECT_FALSE(has(paper.err, "route search")) << paper.err;
+}
+
 TEST_F(Cli, TimeLimitMustBeADecimalNumber) {
   for (const std::string limit : {"''", "0x10", "inf", "nan", "' 1'", "1e999"}) {
     const CliRun r = run("plan " + quote(kSmallMap) + " --time-limit " + limit);

@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -252,7 +254,27 @@ struct PlanCommand {
   std::string robot_radius;
   bool robot_radius_given = false;  // even as ""
   std::string time_limit = "1";
+  bool verbose = false;
 };
+
+// --verbose: one line on stderr per phase with its time, in the order the phases ran.
+void print_phases(const std::string& read_what, double read_ms,
+                  const homotopath::PlanResult& result, double write_ms) {
+  std::cerr << "homotopath: " << read_what << " " << format_short(read_ms) << " ms\n";
+  double phases_ms = 0;
+  for (const homotopath::PhaseTime& phase : result.stats.phases) {
+    std::cerr << "homotopath: " << phase.phase << " " << format_short(phase.ms) << " ms\n";
+    phases_ms += phase.ms;
+  }
+  std::cerr << "homotopath: the rest of the plan "
+            << format_short(std::max(0.0, result.stats.time_ms - phases_ms)) << " ms\n"
+            << "homotopath: writing the outputs " << format_short(write_ms) << " ms\n";
+}
+
+double ms_since(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
 
 double time_limit_seconds(const std::string& text) {
   const double seconds = command_line_number("--time-limit", text);
@@ -284,7 +306,9 @@ int run_plan(const PlanCommand& command) {
   require_distinct({&output, &csv, &png, &svg, &trace_file});
   require_pictures_available(png, svg);
 
+  const auto t_read = std::chrono::steady_clock::now();
   const homotopath::io::MapFile map = homotopath::io::read_map(command.map, overrides);
+  const double read_ms = ms_since(t_read);
 
   std::ofstream trace;
   if (trace_file.wanted()) {
@@ -326,6 +350,7 @@ int run_plan(const PlanCommand& command) {
 
   // Every file is complete before the first is renamed into place, and standard
   // output comes last, so that a failure leaves no output behind.
+  const auto t_write = std::chrono::steady_clock::now();
   const std::string result_text = homotopath::io::result_to_json(result);
   if (!output.to_stdout()) output.write(result_text);
   if (csv.wanted()) {
@@ -336,6 +361,7 @@ int run_plan(const PlanCommand& command) {
   write_pictures(map.problem, &result, map.parameters, png, svg);
   for (OutputFile* file : {&output, &csv, &png, &svg, &trace_file}) file->commit();
   if (output.to_stdout()) output.write(result_text);
+  if (command.verbose) print_phases("reading the map", read_ms, result, ms_since(t_write));
 
   std::cerr << "homotopath: " << (result.success ? "success" : "failed") << " ("
             << homotopath::to_string(result.reason) << "), length " << format_short(result.length)
@@ -532,6 +558,9 @@ int run(int argc, char** argv) {
   plan->add_option("--time-limit", plan_command.time_limit,
                    "Wall-clock limit in seconds; 0 or above 1e6: none (max_steps still applies)")
       ->capture_default_str();
+  plan->add_flag("-v,--verbose", plan_command.verbose,
+                 "Each phase (reading, validation, model, route search, widening, tracking, "
+                 "exact check, writing) with its time on stderr");
   plan->footer(planner_keys_help() + "\n" + kExitCodesHelp);
 
   ValidateCommand validate_command;
