@@ -18,7 +18,7 @@ endif()
 target_compile_definitions(homotopath_bench PRIVATE
   HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 
-# The per-suite table of issue 3: solvability by the reference, plan(), exact check.
+# The per-suite table: solvability by the reference, plan(), exact check.
 add_executable(homotopath_suite_bench bench_suites.cpp)
 target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath::io
                       homotopath_warnings)

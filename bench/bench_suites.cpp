@@ -1,4 +1,4 @@
-// The per-suite benchmark of issue 3. For every map of the seeded suites
+// The per-suite benchmark. For every map of the seeded suites
 // (homotopath/suites.hpp): the exact reference decides solvability and gives the optimum,
 // plan() runs with the default parameters (auto mode) under a time limit, and every
 // reported path is verified with check_path(). Prints the per-suite table, a histogram
@@ -640,7 +640,7 @@ int main(int argc, char** argv) {
     print_table_row(out, summarise("all", all));
   }
   if (!args.compare_paper) {
-    // The issue's time target is for 200 circles: the largest maps of the paper's protocol.
+    // The time target is for 200 circles: the largest maps of the paper's protocol.
     std::vector<const Outcome*> largest;
     for (const Outcome& o : outcomes)
       if (o.suite == "paper-random" && o.obstacles >= 181) largest.push_back(&o);

@@ -340,14 +340,13 @@ class AutoPlanner {
   // on crowded maps, and the fit is cubic in the obstacles. Against 64, 24 took the
   // 181-200-circle maps from 1.47 to 1.41 ms (held-out: 1.50 to 1.08 ms). Against 24,
   // 8 gave shorter paths with smaller turns on every suite, every suite's p95 time
-  // down, the same maps solved (held-out too): docs/auto-mode.md, "Third pass on
-  // speed", item 5.
+  // down, the same maps solved (held-out too): docs/auto-mode.md, § 5.
   static constexpr std::size_t kMaxLegObstacles = 8;
   // A traced point whose chord turns more than this (degrees) from the last chord is
   // tried again at half the radius (TrackerOptions::max_turn_deg). With the largest
   // radius below, 15 gave smaller turns than 30 with a radius of 0.05 (p95 of each
-  // path's largest turn 28.3 -> 14.9 degrees) in fewer steps (docs/auto-mode.md,
-  // "Fifth pass on speed").
+  // path's largest turn 28.3 -> 14.9 degrees) in fewer steps (docs/auto-mode.md, § 4,
+  // "Why 0.2 and 15°").
   static constexpr double kMaxTurnDeg = 15;
   // The largest sphere radius in the leg frame (the leg is sqrt 2 long): the turn
   // limit and the clearance bound shorten the chords where the curve bends or nears
@@ -356,12 +355,12 @@ class AutoPlanner {
   // A leg's trace stops after this many steps (most take 15-40) when there is a
   // fallback, a split or for a straight stretch the weak field: a curve that creeps
   // along an obstacle at a tiny radius costs more than the fallback (paper-random-099:
-  // a straight leg of 1362 steps; docs/auto-mode.md, "Fourth pass on speed", item 6).
+  // a straight leg of 1362 steps; docs/auto-mode.md, § 5, "Step cap").
   static constexpr long kStepsBeforeFallback = 400;
   // A leg whose route is this many times as long as its chord is split before it is
   // traced, as it would be after failing: over the 1280 suite and held-out maps such
   // legs reached their target in 28 of 757 attempts, and their failures took a tenth
-  // of all tracking steps (docs/auto-mode.md, "Tenth pass", item 1).
+  // of all tracking steps (docs/auto-mode.md, § 5).
   static constexpr double kMostRouteDetour = 1.5;
 
   // Legs on maps of more models than this take them from model_grid_.
@@ -730,20 +729,20 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   to.r_min = 1e-4;
   to.clearance_fraction = 0.9;
   // The chord rule: along walls chords of up to 1.8 times the clearance instead of 0.9
-  // (1.0 gained nothing, 1.8 no more than 1.4: docs/auto-mode.md, "Seventh pass").
+  // (1.0 gained nothing, 1.8 no more than 1.4: docs/auto-mode.md, § 4).
   to.chord_reach = 1.4;
   to.max_turn_deg = kMaxTurnDeg;
   // A point within 1e-4 leg lengths of the curve, and within 1 % of its sphere's
   // radius so that chord directions stay true for the turn limit (1e-4 alone let the
   // largest turn reach 61 degrees), is far closer than a path needs; against 1e-6,
-  // rooms 0.080 -> 0.074 ms with the chord rule (docs/auto-mode.md, "Seventh pass").
+  // rooms 0.080 -> 0.074 ms with the chord rule (docs/auto-mode.md, § 4).
   to.tolerance = 1e-4;
   to.relative_tolerance = 1e-2;
   to.max_newton = 8;
   // Give up on a corrector run that stops contracting, and on an iterate whose chord
   // already turns half as much again as the limit allows: with the tracker's bent retry,
   // the rooms' Newton updates 10278 -> 7797 (on the root-form model) with the same paths'
-  // quality (docs/auto-mode.md, "Eighth pass").
+  // quality (docs/auto-mode.md, § 4).
   to.newton_contraction = 0.5;
   to.early_turn_factor = 1.5;
   to.rotation_deg = params_.rotation_deg;
@@ -778,9 +777,9 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   StepRecord<double> rec;
   // A curve that wanders off the route is not wanted: stop it once its polyline is
   // certain to end longer than `detour` times the route (or after leg.max_steps): the
-  // rest is at least as long as the straight line to B. (Until the largest radius
-  // grew to 0.2, the last chord was not counted; counting it gave shorter paths and
-  // stopped such curves earlier: docs/auto-mode.md, "Fifth pass on speed".)
+  // rest is at least as long as the straight line to B. The last chord counts too:
+  // that gives shorter paths and stops such curves earlier (docs/auto-mode.md, § 5,
+  // "Length budget").
   double traced = 0;
   Vec2d last{0, 0};
   while (status == TrackStatus::tracking) {
@@ -1037,8 +1036,8 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     const bool splittable = leg.depth < kMaxDepth && !straight;
     // A whole route that strays from its chord (by more than a tenth of it, at a
     // vertex in its middle 70 %) is split there before it is traced: one curve seldom
-    // follows it, and both halves are nearer straight. Splitting deeper legs so too
-    // lost a suite map (docs/auto-mode.md, "Fourth pass on speed", item 2).
+    // follows it, and both halves are nearer straight. Only the whole route: splitting
+    // deeper legs so too lost a suite map (docs/auto-mode.md, § 5).
     if (splittable && leg.depth == 0) {
       const std::size_t corner = farthest_from_chord(leg.route);
       if (corner > 0) {

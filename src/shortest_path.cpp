@@ -236,7 +236,7 @@ using OpenEntry = std::pair<double, std::uint32_t>;  // A*'s f and node
 
 // The search's big arrays, kept from call to call: a call on a map like an earlier one
 // then touches no fresh memory, whose page faults cost more than the search itself
-// (docs/auto-mode.md, "Second pass on speed").
+// (docs/auto-mode.md, § 1).
 struct SearchArrays {
   std::vector<Node> nodes;
   std::vector<Edge> edges;
