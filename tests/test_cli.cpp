@@ -20,6 +20,7 @@
 #include "homotopath/io/map_file.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
+#include "independent_assertions.hpp"
 
 namespace {
 
@@ -761,6 +762,27 @@ TEST_F(Cli, HugeTimeLimitMeansNoLimit) {
   }
 }
 
+// No false success from the tool: every shipped map planned by the CLI, its result's path
+// checked by the independent verifier against the map the tool read.
+TEST_F(Cli, EveryShippedMapsResultPassesTheIndependentVerifier) {
+  int planned = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(HOMOTOPATH_SOURCE_DIR) + "/maps")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string map_path = entry.path().string();
+    const CliRun r = run("plan " + quote(map_path));
+    SCOPED_TRACE(map_path);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json result = nlohmann::json::parse(r.out);
+    std::vector<homotopath::Vec2d> path;
+    for (const auto& point : result["path"]) path.push_back({point[0], point[1]});
+    EXPECT_TRUE(homotopath::independent::independently_valid(
+        homotopath::io::read_map(map_path).problem, path));
+    ++planned;
+  }
+  EXPECT_GE(planned, 6);
+}
+
 TEST_F(Cli, VerbosePrintsEachPhaseWithItsTime) {
   const CliRun quiet = run("plan " + quote(kSmallMap) + " --set mode=auto");
   EXPECT_FALSE(has(quiet.err, "route search")) << quiet.err;
@@ -855,8 +877,8 @@ TEST_F(Cli, StartGoalAndRobotRadiusOverrideTheMap) {
   problem.robot_radius = 0.03;
   std::vector<homotopath::Vec2d> path;
   for (const auto& point : result["path"]) path.push_back({point[0], point[1]});
+  EXPECT_TRUE(homotopath::independent::independently_valid(problem, path));
   const homotopath::PathCheck check = homotopath::check_path(problem, path);
-  EXPECT_TRUE(check.ok) << check.message;
   EXPECT_EQ(result["min_clearance"].get<double>(), check.min_clearance);
 }
 

@@ -9,6 +9,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "independent_assertions.hpp"
 #include "path_check_near.hpp"
 
 namespace homotopath {
@@ -122,7 +123,7 @@ TEST(LargeMaps, PlanOnTenThousandCircles) {
   o.time_limit_s = 60;
   const PlanResult r = plan(p, {}, o);
   ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-  EXPECT_TRUE(check_path(p, r.path).ok);
+  EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "homotopath/ompl/adapter.hpp"
+#include "independent_assertions.hpp"
 #endif
 
 namespace homotopath {
@@ -48,8 +49,7 @@ TEST_P(Bug2OnMap, ReachesTheGoalWithAnExactlyCheckedPathInBothDirections) {
     const Bug2Result r = bug2(map.problem, o);
     ASSERT_TRUE(r.success) << GetParam() << " left=" << left << ": " << to_string(r.status) << ": "
                            << r.detail;
-    const PathCheck c = check_path(map.problem, r.path);
-    EXPECT_TRUE(c.ok) << c.message;
+    EXPECT_TRUE(independent::independently_valid(map.problem, r.path));
     EXPECT_GT(r.hits, 0);
     EXPECT_NEAR(r.length, path_length(r.path), 1e-9);
   }
@@ -129,7 +129,7 @@ TEST(OmplAdapter, EhppmSolvesAndFillsPlannerData) {
   const ob::PlannerStatus status = ss->solve(5.0);
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << planner->last_result().detail;
   const std::vector<Vec2d> path = homotopath::ompl::to_polyline(ss->getSolutionPath());
-  EXPECT_TRUE(check_path(map.problem, path).ok);
+  EXPECT_TRUE(independent::independently_valid(map.problem, path));
   ob::PlannerData data(ss->getSpaceInformation());
   planner->getPlannerData(data);
   EXPECT_EQ(data.numVertices(), path.size());
@@ -318,7 +318,8 @@ TEST(OmplAdapter, Bug2PlannerSolvesAndReportsTrapped) {
   ss->setPlanner(planner);
   EXPECT_TRUE(planner->params().hasParam("obstacle_on_left"));
   ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
-  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+  EXPECT_TRUE(independent::independently_valid(
+      map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())));
 
   const Problem trapped = enclosed_goal();
   auto ss2 = homotopath::ompl::make_simple_setup(trapped);
@@ -338,9 +339,11 @@ TEST(OmplAdapter, SamplingPlannersSeeTheSameExactWorld) {
   auto ss = homotopath::ompl::make_simple_setup(map.problem);
   ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
   ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
-  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+  EXPECT_TRUE(independent::independently_valid(
+      map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())));
   ss->simplifySolution();
-  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+  EXPECT_TRUE(independent::independently_valid(
+      map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())));
 }
 
 // ---- the SpaceInformation is the world ---------------------------------------------
@@ -495,7 +498,8 @@ TEST(OmplAdapter, PlannersTakeTheWorldFromTheExactValidityChecker) {
   ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << ehppm->last_result().detail;
   EXPECT_EQ(ehppm->world().obstacles.size(), map.problem.obstacles.size());
   EXPECT_EQ(ehppm->world().robot_radius, map.problem.robot_radius);
-  EXPECT_TRUE(check_path(map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())).ok);
+  EXPECT_TRUE(independent::independently_valid(
+      map.problem, homotopath::ompl::to_polyline(ss->getSolutionPath())));
   EXPECT_TRUE(ss->getSolutionPath().check());
 
   ss->clear();
