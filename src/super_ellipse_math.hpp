@@ -23,9 +23,9 @@ inline void odd_even_powers(T s, int eta, T& odd, T& even) {
 /// away, as a circle's C (eq. 5) does, where eq. 6's S - 1 grows like distance^(2 eta).
 /// On the boundary B is about eta, so R's slope there is that of S^(1/eta) - 1, the
 /// form of S^(1/eta) - 1; R and its gradient take one division (p / R = p B / A) where
-/// that form takes log2(eta) square roots and two (docs/auto-mode.md, § 3). `numerator` and `denominator` are A = S - 1 and B; `ga` and `gb` are
-/// A_a B - A B_a and A_b B - A B_b (subscripts: partial derivatives), so that
-/// d(p / R)/da = -p ga / A^2.
+/// that form takes log2(eta) square roots and two (docs/auto-mode.md, § 3). `numerator` and
+/// `denominator` are A = S - 1 and B; `ga` and `gb` are A_a B - A B_a and A_b B - A B_b
+/// (subscripts: partial derivatives), so that d(p / R)/da = -p ga / A^2.
 template <class T>
 struct RationalSuperEllipse {
   T numerator, denominator, ga, gb;

@@ -1,7 +1,7 @@
 // The worked example of Section VII-A, checked against every value in the table
-// of docs/method.md, § 11 (the paper's misprints corrected). The paper prints truncated digits, so a
-// value matches when it is within one unit of its last printed digit; values
-// printed with six or more digits are thereby checked to five significant digits.
+// of docs/method.md, § 11 (the paper's misprints corrected). The paper prints truncated digits, so
+// a value matches when it is within one unit of its last printed digit; values printed with six or
+// more digits are thereby checked to five significant digits.
 #include <gtest/gtest.h>
 
 #include <cmath>
