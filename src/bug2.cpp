@@ -8,6 +8,7 @@
 #include "deadline.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
+#include "map_frame.hpp"
 
 namespace homotopath {
 
@@ -204,8 +205,10 @@ const char* to_string(Bug2Status status) {
   return "unknown";
 }
 
-Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
-  validate(problem, PlannerParameters{});
+namespace {
+
+// Bug2 on a validated problem in its frame (map_frame.hpp).
+Bug2Result bug2_in_frame(const Problem& problem, const Bug2Options& options) {
   const Clock::time_point begin = Clock::now();
   // A huge limit means none: no overflow in the time point (deadline.hpp).
   const detail::Deadline deadline(begin, options.time_limit_s);
@@ -350,6 +353,30 @@ Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
       h = std::min(1.5 * h, max_step);
     }
   }
+}
+
+}  // namespace
+
+Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
+  validate(problem, PlannerParameters{});
+  const detail::MapFrame frame = detail::frame_for(problem);
+  if (frame.identity) return bug2_in_frame(problem, options);
+  // A map the frame moves walks there; its polyline comes back in world units with the
+  // world's start and goal, and is checked again against the world's shapes.
+  Bug2Result result = bug2_in_frame(detail::to_frame(problem, frame), options);
+  result.length = path_length(result.path) / frame.scale;
+  for (Vec2d& v : result.path) v = frame.to_world(v);
+  if (!result.path.empty()) result.path.front() = problem.start;
+  if (result.success) {
+    result.path.back() = problem.goal;
+    const PathCheck check = check_path(problem, result.path);
+    if (!check.ok) {
+      result.success = false;
+      result.status = Bug2Status::check_failed;
+      result.detail = "the Bug2 polyline failed the exact check: " + check.message;
+    }
+  }
+  return result;
 }
 
 }  // namespace homotopath

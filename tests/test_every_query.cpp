@@ -482,3 +482,26 @@ TEST(SupportedRange, AHugeTimeLimitMeansNoneForBug2) {
 
 }  // namespace
 }  // namespace homotopath
+
+namespace homotopath {
+namespace {
+
+TEST(EveryScale, Bug2AnswersAtEveryPositionAndSize) {
+  // Bug2 walks in the map's frame too: at 1e12 from the origin its hit point landed on
+  // the circle (clearance 0), and at 1e250 its distances overflowed (check_failed).
+  for (const double scale : {1e-150, 1e-12, 1.0, 1e12, 1e150, 1e250})
+    for (const double shift : {0.0, 3e7, 1e12}) {  // in map sizes of 10
+      Problem p = ring_map_with_circle();
+      p.start = {1, 5};
+      p.goal = {9, 5};
+      const Problem q = transformed(p, scale, {shift * scale, shift * scale});
+      const Bug2Result r = bug2(q);
+      EXPECT_TRUE(r.success) << scale << " " << shift << ": " << r.detail;
+      if (r.success) {
+        EXPECT_TRUE(independent::independently_valid(q, r.path)) << scale << " " << shift;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace homotopath
