@@ -35,6 +35,7 @@
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
+#include "homotopath/trace.hpp"
 #include "path_check_near.hpp"
 #include "route_clearance.hpp"
 #include "scratch_paths.hpp"
@@ -48,7 +49,6 @@ namespace {
 using detail::ScratchVector;
 using Polyline = ScratchVector<Vec2d>;
 
-constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
 
 // The leg frame: a -> (0, 0), b -> (1, 1), a rotation and a uniform scale.
@@ -326,7 +326,8 @@ class AutoPlanner {
         model_protrusion_(protrusion),
         result_(r),
         begin_(Clock::now()),
-        deadline_(deadline) {}
+        deadline_(deadline),
+        leg_tracker_options_(leg_tracker_options(k)) {}
 
   void run();
 
@@ -378,6 +379,8 @@ class AutoPlanner {
   void fit_repulsions(const Leg& leg, const Polyline& near, const ScratchVector<double>& gap,
                       const ScratchVector<double>& sign, ScratchVector<char>& active,
                       ScratchVector<double>& p) const;
+  // The tracker's options of every leg: adaptive step control with the chord rule.
+  static TrackerOptions<double> leg_tracker_options(const PlannerParameters& k);
   LegOutcome track_leg(const Leg& leg, const ScratchVector<double>& p) const;
   void note(const std::string& what, PlanReason reason, const PlanStats& s);
   void smooth_join(LegOutcome& before, LegOutcome& after) const;
@@ -389,6 +392,7 @@ class AutoPlanner {
   PlanResult& result_;
   Clock::time_point begin_;
   const detail::Deadline& deadline_;
+  const TrackerOptions<double> leg_tracker_options_;
   // The legs' and joins' collision tests among the obstacles near them (a large map).
   detail::NearPathChecks& near_path() const;
   mutable std::optional<detail::NearPathChecks> near_path_;
@@ -700,29 +704,13 @@ void AutoPlanner::fit_repulsions(const Leg& leg, const Polyline& near,
   }
 }
 
-// Traces the leg's homotopy curve with repulsions p.
-LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p) const {
-  const ScratchVector<LegObstacle>& obs = leg.obstacles;
-  const LegFrame& frame = leg.frame;
-  const std::size_t n = obs.size();
-  std::size_t circles = 0;
-  for (const LegObstacle& o : obs) circles += o.circle;
-  const int eta = params_.resolved_eta();
-  // Build the leg's field and trace.
-  ObstacleStore<double> store(circles, n - circles);
-  ObstacleField<double> field = store.field(eta);
-  field.set_rational_super_ellipses(true);
-  for (std::size_t j = 0; j < n; ++j) {
-    if (obs[j].circle)
-      field.add_circle(obs[j].c.x, obs[j].c.y, obs[j].radius, p[j]);
-    else
-      field.add_super_ellipse(obs[j].c.x, obs[j].c.y, obs[j].alpha, obs[j].beta, obs[j].cos_psi,
-                              obs[j].sin_psi, p[j]);
-  }
-  const HomotopySystem<double> system(field, kLegStart, kLegGoal, params_.m1, params_.m2);
+// Adaptive steps with the chord rule, the turn limit and a corrector that gives up
+// early, at auto mode's own values; of the parameters only r0, theta (eq. 34), the
+// reversal angle (eq. 28) and the step budget.
+TrackerOptions<double> AutoPlanner::leg_tracker_options(const PlannerParameters& k) {
   TrackerOptions<double> to;
   to.step_control = StepControl::adaptive;
-  to.r0 = params_.r0;
+  to.r0 = k.r0;
   to.r_max = kMaxRadius;
   // A curve that needs steps below 1e-4 of the leg hugs an obstacle: splitting
   // the leg is cheaper than following it.
@@ -745,9 +733,32 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   // quality (docs/auto-mode.md, § 4).
   to.newton_contraction = 0.5;
   to.early_turn_factor = 1.5;
-  to.rotation_deg = params_.rotation_deg;
-  to.reversal_angle_deg = params_.reversal_angle_deg;
-  to.max_steps = params_.max_steps;
+  to.rotation_deg = k.rotation_deg;
+  to.reversal_angle_deg = k.reversal_angle_deg;
+  to.max_steps = k.max_steps;
+  return to;
+}
+
+// Traces the leg's homotopy curve with repulsions p.
+LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p) const {
+  const ScratchVector<LegObstacle>& obs = leg.obstacles;
+  const LegFrame& frame = leg.frame;
+  const std::size_t n = obs.size();
+  std::size_t circles = 0;
+  for (const LegObstacle& o : obs) circles += o.circle;
+  const int eta = params_.resolved_eta();
+  // Build the leg's field and trace.
+  ObstacleStore<double> store(circles, n - circles);
+  ObstacleField<double> field = store.field(eta);
+  field.set_rational_super_ellipses(true);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (obs[j].circle)
+      field.add_circle(obs[j].c.x, obs[j].c.y, obs[j].radius, p[j]);
+    else
+      field.add_super_ellipse(obs[j].c.x, obs[j].c.y, obs[j].alpha, obs[j].beta, obs[j].cos_psi,
+                              obs[j].sin_psi, p[j]);
+  }
+  const HomotopySystem<double> system(field, kLegStart, kLegGoal, params_.m1, params_.m2);
   Workspace<double> ws;
   if (problem_.bounds) {
     const Bounds& bd = *problem_.bounds;
@@ -770,11 +781,9 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   // Most legs take 15-40 points: room for that many, and more as needed.
   out.path.reserve(64);
   out.lambda.reserve(64);
-  SphereTracker<double> tracker(system, to, ws);
+  SphereTracker<double> tracker(system, leg_tracker_options_, ws);
   out.path.push_back(leg.a);
   out.lambda.push_back(0);
-  TrackStatus status = tracker.state().status;
-  StepRecord<double> rec;
   // A curve that wanders off the route is not wanted: stop it once its polyline is
   // certain to end longer than `detour` times the route (or after leg.max_steps): the
   // rest is at least as long as the straight line to B. The last chord counts too:
@@ -782,32 +791,33 @@ LegOutcome AutoPlanner::track_leg(const Leg& leg, const ScratchVector<double>& p
   // "Length budget").
   double traced = 0;
   Vec2d last{0, 0};
-  while (status == TrackStatus::tracking) {
-    if (traced + norm(kLegGoal - last) > leg.length_budget ||
-        tracker.state().steps >= leg.max_steps) {
-      status = TrackStatus::max_steps;
-      break;
-    }
-    if ((tracker.state().steps & 31) == 0 && out_of_time()) {
-      tracker.stop();
-      status = tracker.state().status;
-      break;
-    }
-    status = tracker.step(&rec);
-    if (rec.step == 0) break;
-    if (options_.on_step) options_.on_step(rec);
-    if (rec.accepted) {
-      const Point3<double>& q = tracker.state().point;
-      traced += norm(Vec2d{q.x, q.y} - last);
-      last = {q.x, q.y};
-      const Vec2d from = out.path.back(),
-                  to_point = status == TrackStatus::success ? leg.b : frame.to_world(last);
-      out.path.push_back(to_point);
-      out.lambda.push_back(q.lambda);
-      for (const PreparedObstacle& u : unheld)
-        if (segment_within(from, to_point, u, problem_.robot_radius))
-          status = TrackStatus::collision;
-    }
+  const auto over_budget = [&] {
+    return traced + norm(kLegGoal - last) > leg.length_budget ||
+           tracker.state().steps >= leg.max_steps;
+  };
+  TrackStatus status = tracker.state().status;
+  if (status == TrackStatus::tracking && over_budget()) {
+    status = TrackStatus::max_steps;
+  } else {
+    status = trace(
+        tracker, 32, [&] { return out_of_time(); },
+        [&](const StepRecord<double>& rec, TrackStatus after) {
+          if (options_.on_step) options_.on_step(rec);
+          if (rec.accepted) {
+            const Point3<double>& q = tracker.state().point;
+            traced += norm(Vec2d{q.x, q.y} - last);
+            last = {q.x, q.y};
+            const Vec2d from = out.path.back(),
+                        to_point = after == TrackStatus::success ? leg.b : frame.to_world(last);
+            out.path.push_back(to_point);
+            out.lambda.push_back(q.lambda);
+            for (const PreparedObstacle& u : unheld)
+              if (segment_within(from, to_point, u, problem_.robot_radius))
+                after = TrackStatus::collision;
+          }
+          if (after == TrackStatus::tracking && over_budget()) after = TrackStatus::max_steps;
+          return after;
+        });
   }
   const TrackerState<double>& s = tracker.state();
   out.status = status;

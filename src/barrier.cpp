@@ -22,8 +22,6 @@ const char* to_string(BoundsSide side) {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // An inflated obstacle as a core (a point, or a rectangle's four corners
 // counter-clockwise) grown by `grow`: a circle is its centre grown by radius + robot
 // radius, a rectangle its rectangle grown by the robot radius.

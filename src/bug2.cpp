@@ -24,13 +24,6 @@ constexpr double kChordKeep = 0.25;
 // Successive boundary tangents may turn at most this much (cosine of 20 degrees).
 constexpr double kMinTangentCosine = 0.9397;
 
-double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
-  const Vec2d ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot((p - a), ab) / len2, 0.0, 1.0) : 0.0;
-  return norm(p - (a + (ab * t)));
-}
-
 double map_size(const Problem& p) {
   if (p.bounds)
     return std::max(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y);

@@ -12,16 +12,6 @@ namespace homotopath {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
-  const Vec2d ab = b - a, ap = p - a;
-  const double l2 = dot(ab, ab);
-  double t = l2 > 0 ? dot(ap, ab) / l2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  return norm(Vec2d{ap.x - t * ab.x, ap.y - t * ab.y});
-}
-
 // A point in the rectangle's frame: u along the rotated width, v along the height.
 Vec2d to_local(const PreparedObstacle& o, Vec2d p) {
   const Vec2d d = p - o.center;

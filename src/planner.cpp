@@ -9,6 +9,7 @@
 #include "deadline.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
+#include "homotopath/trace.hpp"
 #include "map_frame.hpp"
 #include "path_check_near.hpp"
 #include "scratch_memory.hpp"
@@ -17,8 +18,6 @@
 namespace homotopath {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double default_repulsion(const Obstacle& o) {
   return o.shape == ObstacleShape::circle ? 1e-4 : 1.0;
@@ -85,6 +84,19 @@ PlanReason reason_for(TrackStatus status) {
     case TrackStatus::tracking: break;
   }
   return PlanReason::time_limit;
+}
+
+TrackerOptions<double> paper_tracker_options(const PlannerParameters& k) {
+  TrackerOptions<double> to;
+  to.r0 = k.r0;
+  to.delta = k.delta;
+  to.variable_radius = k.variable_radius;
+  to.tolerance = k.tolerance;
+  to.max_newton = k.max_newton;
+  to.rotation_deg = k.rotation_deg;
+  to.reversal_angle_deg = k.reversal_angle_deg;
+  to.max_steps = k.max_steps;
+  return to;
 }
 
 Vec2d containing_super_ellipse(double a, double b, double r, int eta) {
@@ -352,16 +364,6 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
           hi.y + k.workspace_margin};
   }
 
-  TrackerOptions<double> to;
-  to.r0 = k.r0;
-  to.delta = k.delta;
-  to.variable_radius = k.variable_radius;
-  to.tolerance = k.tolerance;
-  to.max_newton = k.max_newton;
-  to.rotation_deg = k.rotation_deg;
-  to.reversal_angle_deg = k.reversal_angle_deg;
-  to.max_steps = k.max_steps;
-
   std::vector<Point3<double>> curve;
   TrackStatus status = TrackStatus::tracking;
   if (field.first_containing(a.x, a.y).inside) {
@@ -371,27 +373,21 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
     result.reason = PlanReason::goal_inside_model;
     result.detail = "the goal lies inside the planning model of an obstacle";
   } else {
-    SphereTracker<double> tracker(system, to, ws);
+    SphereTracker<double> tracker(system, paper_tracker_options(k), ws);
     curve.reserve(256);  // typical maps need 100-400 steps: few reallocations
     curve.push_back(tracker.state().point);
-    StepRecord<double> rec;
-    status = tracker.state().status;
-    // The clock is read every kClockStride steps: a read (~25 ns) is ~10 % of a step
-    // on a small map, and every step is bounded (3 (max_newton + 1) evaluations per
-    // radius tried, each over every obstacle): on every step once the obstacles make a
-    // step cost far more than a read.
+    // Up to 64 obstacles the clock is read every 8 steps: a read (~25 ns) is ~10 % of a
+    // step on a small map, and every step is bounded (3 (max_newton + 1) evaluations per
+    // radius tried, each over every obstacle). Above, a step costs far more than a read:
+    // every step.
     const long clock_stride = problem.obstacles.size() > 64 ? 1 : 8;
-    for (long n = 0; status == TrackStatus::tracking; ++n) {
-      if (n % clock_stride == 0 && deadline.passed()) {
-        tracker.stop();
-        status = tracker.state().status;
-        break;
-      }
-      status = tracker.step(&rec);
-      if (rec.step == 0) break;  // the budget ended before a step
-      if (rec.accepted) curve.push_back(tracker.state().point);
-      if (options.on_step) options.on_step(rec);
-    }
+    status = trace(
+        tracker, clock_stride, [&] { return deadline.passed(); },
+        [&](const StepRecord<double>& rec, TrackStatus after) {
+          if (rec.accepted) curve.push_back(tracker.state().point);
+          if (options.on_step) options.on_step(rec);
+          return after;
+        });
     const TrackerState<double>& s = tracker.state();
     result.stats.steps = s.steps;
     result.stats.newton_iterations = s.newton_iterations;

@@ -23,7 +23,6 @@ namespace {
 // the search's big arrays (SearchArrays) are pooled on their own.
 using detail::ScratchVector;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A segment or arc may reach this far (times the map size) into an inflated obstacle

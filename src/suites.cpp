@@ -13,8 +13,6 @@
 namespace homotopath {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct SuiteSpec {
   const char* name;
   std::size_t size;

@@ -16,6 +16,7 @@
 #include "homotopath/obstacle_field.hpp"
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/sphere_tracker.hpp"
+#include "homotopath/trace.hpp"
 #include "map_spec.hpp"
 #include "platform.hpp"
 #include "random_circles_200_map.hpp"
@@ -168,20 +169,17 @@ PlanSummary<T> plan(const MapSpec& map, StaticObstacleStore<T, Circles, 0>& stor
 
   std::size_t n = 0;
   path[n++] = {tracker.state().point.x, tracker.state().point.y};
-  StepRecord<T> record;
-  TrackStatus status = tracker.state().status;
+  // The only stop condition is a full buffer (there is no time budget): asked before
+  // every step, as a step may add a point.
   bool full = false;
-  while (status == TrackStatus::tracking) {
-    if (n == capacity) {
-      tracker.stop();
-      full = true;
-      break;
-    }
-    status = tracker.step(&record);
-    if (record.accepted) path[n++] = {tracker.state().point.x, tracker.state().point.y};
-  }
-  out.status = full ? "path_buffer_full" : to_string(tracker.state().status);
-  out.success = !full && tracker.state().status == TrackStatus::success;
+  const TrackStatus status = trace(
+      tracker, 1, [&] { return full = n == capacity; },
+      [&](const StepRecord<T>& record, TrackStatus after) {
+        if (record.accepted) path[n++] = {tracker.state().point.x, tracker.state().point.y};
+        return after;
+      });
+  out.status = full ? "path_buffer_full" : to_string(status);
+  out.success = status == TrackStatus::success;
   out.points = n;
   for (std::size_t i = 1; i < n; ++i) {
     const T dx = path[i].x - path[i - 1].x;

@@ -2,6 +2,7 @@
 // segment-circle and segment-rectangle distances, no sampling.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -30,6 +31,15 @@ struct PreparedObstacle {
 
 /// The obstacles of a list, prepared.
 std::vector<PreparedObstacle> prepare_obstacles(const std::vector<Obstacle>& obstacles);
+
+/// Distance from the point p to the segment [a, b] (to a when a == b).
+inline double point_segment_distance(Vec2d p, Vec2d a, Vec2d b) {
+  const Vec2d ab = b - a, ap = p - a;
+  const double l2 = dot(ab, ab);
+  double t = l2 > 0 ? dot(ap, ab) / l2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return norm(Vec2d{ap.x - t * ab.x, ap.y - t * ab.y});
+}
 
 /// Distance from segment [a, b] to the obstacle's true shape; 0 when they touch
 /// or intersect. For a segment that enters the shape, the result is minus the

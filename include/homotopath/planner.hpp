@@ -33,6 +33,12 @@ const char* to_string(PlanReason reason);
 /// The reason a trace that ended with `status` gives (tracking counts as time_limit).
 PlanReason reason_for(TrackStatus status);
 
+/// The tracker's options in paper mode: the parameters' r0, Delta and variable radius
+/// (eq. 37), err (eq. 26), jmax, theta (eq. 34), the reversal angle (eq. 28) and the
+/// step budget; the rest at TrackerOptions' defaults. (Auto mode's legs use adaptive
+/// step control with values of their own.)
+TrackerOptions<double> paper_tracker_options(const PlannerParameters& parameters);
+
 /// The uniform scale and shift between world and normalised coordinates:
 /// normalised = (world - offset) * scale.
 struct Normalisation {

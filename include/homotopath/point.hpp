@@ -6,6 +6,9 @@
 
 namespace homotopath {
 
+/// pi to the precision of a double (the angles of the core's inputs are in degrees).
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// A point or vector of the plane.
 template <class T>
 struct Vec2 {

@@ -17,8 +17,6 @@
 namespace homotopath::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct Rgb {
   double r, g, b;
 };
