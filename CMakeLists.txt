@@ -37,34 +37,44 @@ if(HOMOTOPATH_SANITIZE)
   add_link_options(-fsanitize=${HOMOTOPATH_SANITIZE})
 endif()
 
-# The numerical core and the host planner: no I/O, no third-party dependency.
-add_library(homotopath
-  src/obstacle_field.cpp
-  src/homotopy_system.cpp
-  src/sphere_tracker.cpp
-  src/problem.cpp
-  src/path_check.cpp
-  src/planner.cpp
-  src/generators.cpp
-  src/shortest_path.cpp
-  src/suites.cpp
-  src/auto_planner.cpp
-  src/route_clearance.cpp
-  src/path_check_near.cpp
-  src/scratch_memory.cpp
-  src/bug2.cpp
-  src/map_frame.cpp
-  src/barrier.cpp)
+# The source lists, shared with the firmware (embedded/firmware/CMakeLists.txt).
+include(cmake/homotopath_sources.cmake)
+
+# The numerical core: obstacle field, homotopy, tracker. The firmware builds the same
+# library from the same list.
+homotopath_add_core_library(homotopath_core)
+add_library(homotopath::core ALIAS homotopath_core)
+target_include_directories(homotopath_core PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(homotopath_core PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
+set_target_properties(homotopath_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+
+# The host planner on the core: no I/O, no third-party dependency.
+add_library(homotopath ${HOMOTOPATH_PLANNER_SOURCES})
 add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# -fopenmp-simd only honours '#pragma omp simd' (vectorised reductions); no OpenMP runtime.
 target_compile_options(homotopath PRIVATE -fopenmp-simd)
-target_link_libraries(homotopath PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
+target_link_libraries(homotopath PUBLIC homotopath_core
+                      PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
 set_target_properties(homotopath PROPERTIES EXPORT_NAME homotopath POSITION_INDEPENDENT_CODE ON)
 
-set(HOMOTOPATH_EXPORT_TARGETS homotopath)
+# The seeded map generators and suites (tests, benchmarks, the CLI's generate, the OMPL
+# comparison) and Bug2 (the OMPL adapter's Bug2Planner, the comparisons): not part of
+# planning, so not in homotopath.
+add_library(homotopath_maps ${HOMOTOPATH_MAPS_SOURCES})
+add_library(homotopath::maps ALIAS homotopath_maps)
+add_library(homotopath_baselines ${HOMOTOPATH_BASELINES_SOURCES})
+add_library(homotopath::baselines ALIAS homotopath_baselines)
+foreach(lib maps baselines)
+  target_compile_options(homotopath_${lib} PRIVATE -fopenmp-simd)
+  target_link_libraries(homotopath_${lib} PUBLIC homotopath
+                        PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
+  set_target_properties(homotopath_${lib} PROPERTIES EXPORT_NAME ${lib}
+                        POSITION_INDEPENDENT_CODE ON)
+endforeach()
+
+set(HOMOTOPATH_EXPORT_TARGETS homotopath_core homotopath homotopath_maps homotopath_baselines)
 
 add_subdirectory(io)
 if(HOMOTOPATH_BUILD_CLI)
@@ -76,6 +86,10 @@ if(HOMOTOPATH_BUILD_EXAMPLES)
 endif()
 if(HOMOTOPATH_BUILD_TESTS)
   enable_testing()
+endif()
+# The OMPL adapter and homotopath-bench, when Debian's libompl-dev is present.
+add_subdirectory(ompl)
+if(HOMOTOPATH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(HOMOTOPATH_BUILD_EMBEDDED_TESTS)
@@ -87,8 +101,6 @@ endif()
 if(HOMOTOPATH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
-# The OMPL adapter and homotopath-bench, when Debian's libompl-dev is present.
-add_subdirectory(ompl)
 
 # Installation and find_package(homotopath).
 include(CMakePackageConfigHelpers)

@@ -8,8 +8,8 @@ file(GLOB HOMOTOPATH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_(suites|scaling)\\.cpp$")  # own mains, below
 find_package(Threads REQUIRED)
 add_executable(homotopath_bench ${HOMOTOPATH_BENCH_SOURCES})
-target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath benchmark::benchmark
-                      Threads::Threads homotopath_warnings)
+target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath homotopath::maps
+                      benchmark::benchmark Threads::Threads homotopath_warnings)
 if(HOMOTOPATH_BENCH_MAPS AND TARGET homotopath::io)
   target_link_libraries(homotopath_bench PRIVATE homotopath::io)
   target_compile_definitions(homotopath_bench PRIVATE HOMOTOPATH_BENCH_MAPS=1)
@@ -20,10 +20,11 @@ target_compile_definitions(homotopath_bench PRIVATE
 
 # The per-suite table: solvability by the reference, plan(), exact check.
 add_executable(homotopath_suite_bench bench_suites.cpp)
-target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath::io
-                      homotopath_warnings)
+target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homotopath::maps
+                      homotopath::io homotopath_warnings)
 
 # Plan time and peak memory against the number of obstacles (1e3 to 1e5), and the wall
 # time against the time budget (docs/benchmarks.md, "Scaling and the time budget").
 add_executable(homotopath_scaling_bench bench_scaling.cpp)
-target_link_libraries(homotopath_scaling_bench PRIVATE homotopath::homotopath homotopath_warnings)
+target_link_libraries(homotopath_scaling_bench PRIVATE homotopath::homotopath homotopath::maps
+                      homotopath_warnings)

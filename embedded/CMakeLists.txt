@@ -11,7 +11,7 @@ foreach(scalar float double)
   add_dependencies(${app} homotopath_fw_map_header)
   target_compile_definitions(${app} PRIVATE HOMOTOPATH_FW_SCALAR=${scalar})
   target_include_directories(${app} PRIVATE app ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_link_libraries(${app} PRIVATE homotopath::homotopath homotopath_warnings)
+  target_link_libraries(${app} PRIVATE homotopath::core homotopath_warnings)
 endforeach()
 
 add_executable(homotopath_fw_compare tools/compare_output.cpp)

@@ -37,13 +37,14 @@ else()
   target_link_libraries(homotopath_ompl_dependency INTERFACE ${HOMOTOPATH_OMPL_LIBRARIES})
 endif()
 
+# Bug2Planner wraps homotopath::baselines' bug2().
 add_library(homotopath_ompl src/adapter.cpp)
 add_library(homotopath::ompl ALIAS homotopath_ompl)
 target_include_directories(homotopath_ompl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(homotopath_ompl
-  PUBLIC homotopath $<BUILD_INTERFACE:homotopath_ompl_dependency>
+  PUBLIC homotopath homotopath_baselines $<BUILD_INTERFACE:homotopath_ompl_dependency>
   PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
 set_target_properties(homotopath_ompl PROPERTIES EXPORT_NAME ompl POSITION_INDEPENDENT_CODE ON)
 
@@ -68,8 +69,8 @@ if(NOT TARGET homotopath::io OR NOT HOMOTOPATH_OMPL_CAIRO_FOUND)
 endif()
 add_executable(homotopath_ompl_bench bench/homotopath_bench.cpp bench/box_plot.cpp)
 set_target_properties(homotopath_ompl_bench PROPERTIES OUTPUT_NAME homotopath-bench)
-target_link_libraries(homotopath_ompl_bench PRIVATE homotopath_ompl homotopath::io
-                      PkgConfig::HOMOTOPATH_OMPL_CAIRO homotopath_warnings)
+target_link_libraries(homotopath_ompl_bench PRIVATE homotopath_ompl homotopath::maps
+                      homotopath::io PkgConfig::HOMOTOPATH_OMPL_CAIRO homotopath_warnings)
 target_include_directories(homotopath_ompl_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(homotopath_ompl_bench PRIVATE
   HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
@@ -81,5 +82,5 @@ if(HOMOTOPATH_BUILD_TESTS)
     COMMAND homotopath_ompl_bench --runs 3 --time-limit 1
             --maps ${PROJECT_SOURCE_DIR}/maps/paper-indoor-1.json,${PROJECT_SOURCE_DIR}/maps/random-circles-200.json
             --output ${CMAKE_CURRENT_BINARY_DIR}/comparison-short --check)
-  set_tests_properties(ompl_comparison_short PROPERTIES LABELS ompl TIMEOUT 600)
+  set_tests_properties(ompl_comparison_short PROPERTIES LABELS "ompl;comparison" TIMEOUT 600)
 endif()

@@ -2,7 +2,8 @@
 # One command: install what is missing, build with warnings as errors, plan the
 # shipped indoor room, and run the whole test suite:
 #   1. unit, CLI and shipped-map tests, and the find_package consumer (Release);
-#   2. the same unit tests under AddressSanitizer and UndefinedBehaviorSanitizer;
+#   2. every GoogleTest test (labels unit, suite, cli, ompl) under AddressSanitizer and
+#      UndefinedBehaviorSanitizer;
 #   3. a short libFuzzer run on the map parser (clang);
 #   4. the CLI and unit tests of a build without cairo;
 #   5. a smoke run of every benchmark (success counters checked) and a clang-format check.
@@ -46,7 +47,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMOTOPATH_WERROR=O
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
-  ctest --output-on-failure -j"$jobs" -L unit)
+  ctest --output-on-failure -j"$jobs" -L '^(unit|suite|cli|ompl)$' -LE '^(export|comparison)$')
 
 echo "== fuzzing the map parser for ${fuzz_seconds} s"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \

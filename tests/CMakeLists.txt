@@ -1,11 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary for every tests/test_*.cpp; each file owns its own fixtures.
-file(GLOB HOMOTOPATH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-if(NOT HOMOTOPATH_BUILD_CLI)
-  list(FILTER HOMOTOPATH_TEST_SOURCES EXCLUDE REGEX "test_cli\\.cpp$")  # it runs the CLI
-endif()
 # The independent path verifier (tests/independent/): written from the definitions,
 # it uses the core's headers for the data types only and links nothing of the core,
 # so that the tests' "no false success" assertions do not echo check_path().
@@ -13,22 +8,67 @@ add_library(homotopath_independent_check STATIC independent/independent_check.cp
 target_include_directories(homotopath_independent_check
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/independent ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(homotopath_independent_check PRIVATE homotopath_warnings)
-list(APPEND HOMOTOPATH_TEST_SOURCES
-     ${CMAKE_CURRENT_SOURCE_DIR}/independent/test_independent_check.cpp)
 
-add_executable(homotopath_tests ${HOMOTOPATH_TEST_SOURCES})
-target_link_libraries(homotopath_tests PRIVATE homotopath::homotopath homotopath::io
-                      homotopath_independent_check
-                      GTest::gtest GTest::gtest_main homotopath_warnings)
+# One test binary per label, each linking the targets its tests exercise; ctest runs
+# every GoogleTest test under its binary's label:
+#   unit   the core, the planner, the file formats, the pictures, Bug2 (test_*.cpp not below)
+#   suite  the seeded suites and the barriers of their unsolvable maps
+#   cli    the homotopath tool, run as a program
+#   ompl   the OMPL adapter
+# The target homotopath_tests builds them all.
+set(suite_sources test_suites.cpp test_barrier.cpp)
+set(cli_sources test_cli.cpp)
+set(ompl_sources test_ompl.cpp)
+file(GLOB unit_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(REMOVE_ITEM unit_sources ${suite_sources} ${cli_sources} ${ompl_sources})
+list(APPEND unit_sources independent/test_independent_check.cpp)
+
+add_custom_target(homotopath_tests)
+function(homotopath_add_tests label)
+  set(binary homotopath_${label}_tests)
+  add_executable(${binary} ${ARGN})
+  target_link_libraries(${binary} PRIVATE homotopath_independent_check GTest::gtest
+                        GTest::gtest_main homotopath_warnings)
+  target_compile_definitions(${binary} PRIVATE HOMOTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${binary} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  add_dependencies(homotopath_tests ${binary})
+endfunction()
+
+homotopath_add_tests(unit ${unit_sources})
+target_link_libraries(homotopath_unit_tests PRIVATE homotopath::homotopath homotopath::maps
+                      homotopath::baselines homotopath::io)
 if(TARGET homotopath::render)
-  target_link_libraries(homotopath_tests PRIVATE homotopath::render)
-  target_compile_definitions(homotopath_tests PRIVATE HOMOTOPATH_HAVE_RENDER=1)
+  target_link_libraries(homotopath_unit_tests PRIVATE homotopath::render)
+  target_compile_definitions(homotopath_unit_tests PRIVATE HOMOTOPATH_HAVE_RENDER=1)
 endif()
-target_compile_definitions(homotopath_tests PRIVATE
-  HOMOTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HOMOTOPATH_CLI="$<$<TARGET_EXISTS:homotopath_cli>:$<TARGET_FILE:homotopath_cli>>")
-gtest_discover_tests(homotopath_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# Internal parts with tests of their own (tests/test_route_clearance.cpp).
+target_include_directories(homotopath_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+homotopath_add_tests(suite ${suite_sources})
+target_link_libraries(homotopath_suite_tests PRIVATE homotopath::homotopath homotopath::maps
+                      homotopath::io)
+
+if(TARGET homotopath_cli)
+  homotopath_add_tests(cli ${cli_sources})
+  target_link_libraries(homotopath_cli_tests PRIVATE homotopath::homotopath homotopath::io)
+  target_compile_definitions(homotopath_cli_tests PRIVATE
+    HOMOTOPATH_CLI="$<TARGET_FILE:homotopath_cli>")
+  if(TARGET homotopath::render)
+    target_compile_definitions(homotopath_cli_tests PRIVATE HOMOTOPATH_HAVE_RENDER=1)
+  endif()
+  add_dependencies(homotopath_cli_tests homotopath_cli)  # the tests run the real binary
+endif()
+
+# The OMPL adapter's tests when ompl/ built it (without OMPL, ompl/ records a skipped
+# test under the label instead).
+if(TARGET homotopath_ompl)
+  homotopath_add_tests(ompl ${ompl_sources})
+  target_link_libraries(homotopath_ompl_tests PRIVATE homotopath_ompl homotopath::baselines
+                        homotopath::io)
+  target_compile_definitions(homotopath_ompl_tests PRIVATE HOMOTOPATH_HAVE_OMPL=1)
+endif()
 
 # find_package(homotopath) from an installed tree, as a consumer would use it.
 add_test(NAME cmake_export
@@ -52,18 +92,6 @@ if(OMPL_FOUND)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export_ompl/run.cmake)
   set_tests_properties(cmake_export_ompl PROPERTIES LABELS "ompl;export" TIMEOUT 900)
 endif()
-if(TARGET homotopath_cli)
-  add_dependencies(homotopath_tests homotopath_cli)  # the CLI tests run the real binary
-endif()
-# The OMPL adapter's tests (tests/test_ompl.cpp) when ompl/ built it. ompl/ is added
-# after tests/, so the target is looked up at generate time.
-target_link_libraries(homotopath_tests PRIVATE
-  $<$<TARGET_EXISTS:homotopath_ompl>:homotopath_ompl>)
-target_compile_definitions(homotopath_tests PRIVATE
-  $<$<TARGET_EXISTS:homotopath_ompl>:HOMOTOPATH_HAVE_OMPL=1>)
-# Internal parts with tests of their own (tests/test_route_clearance.cpp).
-target_include_directories(homotopath_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-
 # The examples run as tests: each exits 0 only when its plans succeeded.
 foreach(example example_plan_room example_replan_room)
   if(TARGET ${example})

@@ -3,7 +3,8 @@
 #   cmake -S embedded/firmware -B build-embedded/firmware \
 #     -DCMAKE_TOOLCHAIN_FILE=embedded/cmake/arm-none-eabi.cmake
 #   cmake --build build-embedded/firmware
-# builds fw-float.elf and fw-double.elf from the core's own sources (src/) and the
+# builds fw-float.elf and fw-double.elf from the core library (homotopath_core, the
+# source list in cmake/homotopath_sources.cmake that the host build uses too) and the
 # application that the host build also compiles (embedded/app/).
 cmake_minimum_required(VERSION 3.19)
 project(homotopath_firmware LANGUAGES CXX)
@@ -29,13 +30,9 @@ target_compile_options(fw_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 
 # The numerical core, unchanged: float and double are both instantiated in it;
 # --gc-sections drops the one a firmware does not use.
-add_library(fw_core STATIC
-  ${root}/src/obstacle_field.cpp
-  ${root}/src/homotopy_system.cpp
-  ${root}/src/sphere_tracker.cpp)
-target_include_directories(fw_core PUBLIC ${root}/include)
-target_compile_options(fw_core PRIVATE -fopenmp-simd)
-target_link_libraries(fw_core PRIVATE fw_warnings)
+include(${root}/cmake/homotopath_sources.cmake)
+homotopath_add_core_library(homotopath_core)
+target_link_libraries(homotopath_core PRIVATE fw_warnings)
 
 include(${embedded}/cmake/map_header.cmake)
 homotopath_fw_map_header(${CMAKE_CURRENT_BINARY_DIR}/generated fw_map_header)
@@ -51,7 +48,7 @@ foreach(scalar float double)
   target_compile_definitions(${fw} PRIVATE HOMOTOPATH_FW_SCALAR=${scalar})
   target_include_directories(${fw} PRIVATE ${embedded}/app ${CMAKE_CURRENT_BINARY_DIR}/generated)
   target_compile_options(${fw} PRIVATE -fopenmp-simd)
-  target_link_libraries(${fw} PRIVATE fw_core fw_warnings)
+  target_link_libraries(${fw} PRIVATE homotopath_core fw_warnings)
   target_link_options(${fw} PRIVATE
     -T${embedded}/target/mps2_an386.ld
     -Wl,--defsym=__stack_size=${HOMOTOPATH_FW_STACK_SIZE}

@@ -16,3 +16,5 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/cmake_export -B ${BUILD_DIR}/consume
     -DCMAKE_PREFIX_PATH=${BUILD_DIR}/prefix -DCMAKE_CXX_COMPILER=${COMPILER})
 run(${CMAKE_COMMAND} --build ${BUILD_DIR}/consumer)
 run(${BUILD_DIR}/consumer/consumer)
+run(${BUILD_DIR}/consumer/core_consumer)
+run(${BUILD_DIR}/consumer/maps_consumer)

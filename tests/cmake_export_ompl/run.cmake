@@ -31,7 +31,8 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR}/lib -DCMAKE_BUILD_TYPE=Rel
     -DHOMOTOPATH_BUILD_CLI=OFF -DHOMOTOPATH_BUILD_EXAMPLES=OFF
     -DHOMOTOPATH_BUILD_EMBEDDED_TESTS=OFF -DCMAKE_INSTALL_PREFIX=${prefix})
 # The installed libraries only (not homotopath-bench).
-run(${CMAKE_COMMAND} --build ${BUILD_DIR}/lib -j2 --target homotopath homotopath_io homotopath_ompl)
+run(${CMAKE_COMMAND} --build ${BUILD_DIR}/lib -j2 --target homotopath_core homotopath
+    homotopath_maps homotopath_baselines homotopath_io homotopath_ompl)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR}/lib)
 file(GLOB_RECURSE ompl_targets ${prefix}/*/homotopath-omplTargets.cmake)
 foreach(installed include/homotopath/ompl/adapter.hpp include/homotopath/planner.hpp)

@@ -1,0 +1,44 @@
+# The source lists of homotopath's libraries, written once and included by the host build
+# (CMakeLists.txt) and by the firmware (embedded/firmware/CMakeLists.txt), which compile
+# the same numerical core. Paths are absolute, so that either project can use them.
+get_filename_component(_homotopath_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+
+# homotopath_core: the obstacle field W (eqs. 4-6), the Newton homotopy H (eqs. 9-13) and
+# the spherical tracker. No I/O, no heap of its own, no exceptions: it builds for a
+# Cortex-M4F as it is.
+set(HOMOTOPATH_CORE_SOURCES
+  ${_homotopath_root}/src/obstacle_field.cpp
+  ${_homotopath_root}/src/homotopy_system.cpp
+  ${_homotopath_root}/src/sphere_tracker.cpp)
+
+# homotopath: the host planner on top of the core (normalisation, obstacle models, auto
+# mode, the exact check).
+set(HOMOTOPATH_PLANNER_SOURCES
+  ${_homotopath_root}/src/problem.cpp
+  ${_homotopath_root}/src/path_check.cpp
+  ${_homotopath_root}/src/planner.cpp
+  ${_homotopath_root}/src/shortest_path.cpp
+  ${_homotopath_root}/src/auto_planner.cpp
+  ${_homotopath_root}/src/route_clearance.cpp
+  ${_homotopath_root}/src/path_check_near.cpp
+  ${_homotopath_root}/src/scratch_memory.cpp
+  ${_homotopath_root}/src/map_frame.cpp
+  ${_homotopath_root}/src/barrier.cpp)
+
+# homotopath_maps: the seeded map generators and the test suites built from them.
+set(HOMOTOPATH_MAPS_SOURCES
+  ${_homotopath_root}/src/generators.cpp
+  ${_homotopath_root}/src/suites.cpp)
+
+# homotopath_baselines: Bug2, the reference planner of the comparisons.
+set(HOMOTOPATH_BASELINES_SOURCES
+  ${_homotopath_root}/src/bug2.cpp)
+
+# Adds the core as the static library NAME: its sources, its public headers and the
+# flags it is compiled with, the same in both projects. -fopenmp-simd only honours
+# '#pragma omp simd' (vectorised reductions); it needs no OpenMP runtime.
+function(homotopath_add_core_library name)
+  add_library(${name} STATIC ${HOMOTOPATH_CORE_SOURCES})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${_homotopath_root}/include>)
+  target_compile_options(${name} PRIVATE -fopenmp-simd)
+endfunction()
