@@ -5,7 +5,7 @@
 #   2. every GoogleTest test (labels unit, suite, cli, ompl) under AddressSanitizer and
 #      UndefinedBehaviorSanitizer;
 #   3. a short libFuzzer run on the map parser (clang);
-#   4. the CLI and unit tests of a build without cairo;
+#   4. the CLI tests (label cli) of a build without cairo;
 #   5. a smoke run of every benchmark (success counters checked) and a clang-format check.
 # It fails when the OMPL or firmware tests did not run (scripts/check-required-tests.py).
 # Options: --long-fuzz SECONDS  fuzz for longer than the default 20 s.
@@ -39,7 +39,7 @@ cmake -S . -B build-nocairo -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON \
   -DHOMOTOPATH_WITH_CAIRO=OFF -DHOMOTOPATH_BUILD_BENCH=OFF -DHOMOTOPATH_BUILD_EMBEDDED_TESTS=OFF \
   -DHOMOTOPATH_BUILD_EXAMPLES=OFF
 cmake --build build-nocairo -j"$jobs" --target homotopath_cli homotopath_tests
-(cd build-nocairo && ctest --output-on-failure -j"$jobs" -R '^Cli\.')
+(cd build-nocairo && ctest --output-on-failure -j"$jobs" -L '^cli$')
 
 echo "== sanitizers (address, undefined)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMOTOPATH_WERROR=ON \
