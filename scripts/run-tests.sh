@@ -34,11 +34,11 @@ build/bin/homotopath plan maps/indoor-room.json -o out/indoor-room.result.json -
 # The OMPL and firmware tests must have run: a missing dependency fails CI, not a skip.
 scripts/check-required-tests.py build/ctest-junit.xml ompl embedded
 
-echo "== build without cairo (no pictures), CLI and unit tests"
+echo "== build without cairo (no pictures), the CLI tests"
 cmake -S . -B build-nocairo -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON \
   -DHOMOTOPATH_WITH_CAIRO=OFF -DHOMOTOPATH_BUILD_BENCH=OFF -DHOMOTOPATH_BUILD_EMBEDDED_TESTS=OFF \
   -DHOMOTOPATH_BUILD_EXAMPLES=OFF
-cmake --build build-nocairo -j"$jobs" --target homotopath_cli homotopath_tests
+cmake --build build-nocairo -j"$jobs" --target homotopath_cli homotopath_cli_tests
 (cd build-nocairo && ctest --output-on-failure -j"$jobs" -L '^cli$')
 
 echo "== sanitizers (address, undefined)"
