@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <unordered_map>
 
 namespace homotopath {
@@ -46,9 +47,8 @@ Shape shape_of(const Obstacle& o, double robot_radius) {
   s.grow = robot_radius;
   const double psi = o.angle_deg * kPi / 180, c = std::cos(psi), n = std::sin(psi);
   const double hw = o.size.x / 2, hh = o.size.y / 2;
-  const double u[4] = {hw, -hw, -hw, hw}, v[4] = {-hh, -hh, hh, hh};
-  // (hw, -hh), (hw, hh), (-hw, hh), (-hw, -hh) counter-clockwise
-  const double uu[4] = {u[0], u[3], u[1], u[2]}, vv[4] = {v[0], v[3], v[2], v[1]};
+  // The corners in the rectangle's frame, counter-clockwise.
+  const double uu[4] = {hw, hw, -hw, -hw}, vv[4] = {-hh, hh, hh, -hh};
   s.lo = s.hi = o.center;
   for (int k = 0; k < 4; ++k) {
     s.corner[k] = {o.center.x + c * uu[k] - n * vv[k], o.center.y + n * uu[k] + c * vv[k]};
@@ -111,8 +111,8 @@ std::vector<Vec2d> clip(const std::array<Vec2d, 4>& a, const std::array<Vec2d, 4
   return poly;
 }
 
-// The closest points of two cores (a in s, b in t); `overlap` when the cores share a
-// point, and then a and b are one such point.
+// The closest points of two cores (a in s, b in t); where the cores share points, a and b
+// are one such point.
 void closest_cores(const Shape& s, const Shape& t, Vec2d& a, Vec2d& b) {
   if (s.point && t.point) {
     a = s.center;

@@ -490,17 +490,20 @@ void add_polygon(cairo_t* cr, const Layout& L, const std::vector<Vec2d>& points)
   cairo_close_path(cr);
 }
 
+// The true shape of an obstacle as a sub-path (a malformed one adds nothing).
+void add_obstacle(cairo_t* cr, const Layout& L, const Obstacle& o) {
+  if (!well_formed(o)) return;
+  if (o.shape == ObstacleShape::circle)
+    add_circle(cr, L, o.center, o.radius);
+  else
+    add_polygon(cr, L, rectangle_corners(o));
+}
+
 void draw_obstacles(cairo_t* cr, const Layout& L, const Problem& problem) {
   // One path for all obstacles, all wound the same way: overlaps merge, and 200+ circles
   // cost a single fill and a single stroke.
   cairo_new_path(cr);
-  for (const Obstacle& o : problem.obstacles) {
-    if (!well_formed(o)) continue;
-    if (o.shape == ObstacleShape::circle)
-      add_circle(cr, L, o.center, o.radius);
-    else
-      add_polygon(cr, L, rectangle_corners(o));
-  }
+  for (const Obstacle& o : problem.obstacles) add_obstacle(cr, L, o);
   set_colour(cr, kObstacleFill);
   cairo_fill_preserve(cr);
   set_colour(cr, kObstacleEdge);
@@ -536,13 +539,8 @@ void draw_barrier(cairo_t* cr, const Layout& L, const Problem& problem, const Pl
   const std::size_t n = result.barrier.size();
   cairo_new_path(cr);
   for (const BarrierLink& link : result.barrier) {
-    if (link.obstacle < 0 || link.obstacle >= static_cast<long>(problem.obstacles.size())) continue;
-    const Obstacle& o = problem.obstacles[static_cast<std::size_t>(link.obstacle)];
-    if (!well_formed(o)) continue;
-    if (o.shape == ObstacleShape::circle)
-      add_circle(cr, L, o.center, o.radius);
-    else
-      add_polygon(cr, L, rectangle_corners(o));
+    if (link.obstacle >= 0 && link.obstacle < static_cast<long>(problem.obstacles.size()))
+      add_obstacle(cr, L, problem.obstacles[static_cast<std::size_t>(link.obstacle)]);
   }
   set_colour(cr, kBarrier);
   cairo_set_line_width(cr, 1.8 * L.unit);
