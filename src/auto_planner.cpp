@@ -840,6 +840,7 @@ void AutoPlanner::run() {
   };
   ShortestPathOptions exact_options;
   exact_options.deadline = deadline_.at();
+  if (deadline_.stop()) exact_options.should_stop = *deadline_.stop();
   // The exact shortest path decides whether a path exists at all.
   auto t_phase = Clock::now();
   const ShortestPath exact = shortest_path(problem_, exact_options);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,19 +23,26 @@ class Deadline {
   // No budget.
   Deadline() = default;
   // `limit_s` seconds from `begin`; <= 0, non-finite or >= kLongestLimitS: none.
-  Deadline(Clock::time_point begin, double limit_s) {
+  // `stop` (PlanOptions::should_stop, or null): asked wherever the clock is read; true
+  // ends the budget as the clock would. It must outlive the deadline.
+  Deadline(Clock::time_point begin, double limit_s, const std::function<bool()>* stop = nullptr)
+      : stop_(stop && *stop ? stop : nullptr) {
     if (limit_s > 0 && limit_s < kLongestLimitS)
       at_ = begin +
             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s));
   }
 
-  bool limited() const { return at_ != Clock::time_point::max(); }
+  bool limited() const { return at_ != Clock::time_point::max() || stop_; }
   // Reads the clock (~25 ns) only when there is a budget.
-  bool passed() const { return limited() && Clock::now() > at_; }
+  bool passed() const {
+    return (at_ != Clock::time_point::max() && Clock::now() > at_) || (stop_ && (*stop_)());
+  }
   Clock::time_point at() const { return at_; }
+  const std::function<bool()>* stop() const { return stop_; }
 
  private:
   Clock::time_point at_ = Clock::time_point::max();
+  const std::function<bool()>* stop_ = nullptr;
 };
 
 // Checks a deadline once every `stride` calls: loops whose iterations cost far less

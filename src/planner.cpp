@@ -422,7 +422,7 @@ PlanResult plan_validated(const Problem& problem, const PlannerParameters& k,
 PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOptions& options) {
   PlanStart start;
   start.begin = std::chrono::steady_clock::now();
-  start.deadline = detail::Deadline(start.begin, options.time_limit_s);
+  start.deadline = detail::Deadline(start.begin, options.time_limit_s, &options.should_stop);
   detail::validate_map(problem, k);
   detail::validate_query_values(problem, detail::smallest_length(problem),
                                 detail::thinnest_obstacle(problem));
@@ -462,7 +462,8 @@ PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
 PlanResult PreparedWorld::plan(Vec2d start, Vec2d goal, const PlanOptions& options) const {
   PlanStart plan_start;
   plan_start.begin = std::chrono::steady_clock::now();
-  plan_start.deadline = detail::Deadline(plan_start.begin, options.time_limit_s);
+  plan_start.deadline =
+      detail::Deadline(plan_start.begin, options.time_limit_s, &options.should_stop);
   Problem query = world_;
   query.start = start;
   query.goal = goal;

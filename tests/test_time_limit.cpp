@@ -236,3 +236,55 @@ TEST(TimeLimit, PhasesAddUpToThePlan) {
 
 }  // namespace
 }  // namespace homotopath
+
+namespace homotopath {
+namespace {
+
+// PlanOptions::should_stop ends a plan as the budget does, in the phase it is asked in:
+// the route search of a large map, and paper mode's tracking.
+TEST(ShouldStop, EndsThePlanInThePhaseItIsAskedIn) {
+  Problem room;
+  room.start = {0.02, 0.02};
+  room.goal = {0.98, 0.98};
+  room.bounds = Bounds{{0, 0}, {1, 1}};
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j)
+      if ((i + j) % 3 == 0)
+        room.obstacles.push_back(Obstacle::circle({0.05 + i * 0.015, 0.05 + j * 0.015}, 0.004));
+  int asked = 0;
+  PlanOptions options;
+  options.time_limit_s = 0;  // no clock budget: only the predicate
+  options.should_stop = [&asked] { return ++asked > 3; };
+  const PlanResult r = plan(room, {}, options);
+  EXPECT_EQ(r.reason, PlanReason::time_limit) << r.detail;
+  EXPECT_GT(asked, 3);
+  EXPECT_FALSE(r.success);
+  // Never true: the plan is the plan without it, bit for bit.
+  PlanOptions never;
+  never.time_limit_s = 0;
+  never.should_stop = [] { return false; };
+  const PlanResult a = plan(room, {}, never), b = plan(room, {}, PlanOptions{});
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+  }
+  // Paper mode: asked while tracking.
+  Problem corridor;
+  corridor.start = {0, 0};
+  corridor.goal = {1, 1};
+  corridor.obstacles = {Obstacle::circle({0.5, 0.5}, 0.1, 1e-3)};
+  // True once tracking has taken a step (on_step): the stop must come from tracking.
+  long tracked = 0;
+  PlanOptions paper_options;
+  paper_options.time_limit_s = 0;
+  paper_options.on_step = [&tracked](const StepRecord<double>&) { ++tracked; };
+  paper_options.should_stop = [&tracked] { return tracked > 20; };
+  const PlanResult p = plan(corridor, PlannerParameters::paper_mode(), paper_options);
+  EXPECT_EQ(p.reason, PlanReason::time_limit) << p.detail;
+  EXPECT_NE(p.detail.find("tracking"), std::string::npos) << p.detail;
+  EXPECT_LT(p.stats.steps, 40);  // stopped within a poll stride of the 20th step
+}
+
+}  // namespace
+}  // namespace homotopath

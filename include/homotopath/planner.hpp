@@ -117,6 +117,10 @@ struct PlanOptions {
   /// coordinates; in auto mode in the frame of the leg being traced, where the leg
   /// runs from (0, 0) to (1, 1), with the step count restarting at each leg.
   std::function<void(const StepRecord<double>&)> on_step;
+  /// Asked wherever the plan reads its clock, in every phase (e.g. OMPL's termination
+  /// condition, or a robot's cancel button): returning true ends the plan as the time
+  /// budget does, with PlanReason::time_limit and the phase in the detail.
+  std::function<bool()> should_stop;
 };
 
 /// The semi-axes (alpha, beta) of the smallest super-ellipse of sharpness eta

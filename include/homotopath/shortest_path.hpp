@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -36,9 +37,12 @@ struct ShortestPathOptions {
   /// default is no limit.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 
+  /// Asked with the clock: true ends the search as the deadline does (timed_out).
+  std::function<bool()> should_stop;
   bool deadline_passed() const {
-    return deadline != std::chrono::steady_clock::time_point::max() &&
-           std::chrono::steady_clock::now() > deadline;
+    return (deadline != std::chrono::steady_clock::time_point::max() &&
+            std::chrono::steady_clock::now() > deadline) ||
+           (should_stop && should_stop());
   }
 };
 

@@ -31,9 +31,6 @@ namespace homotopath::ompl {
 
 namespace {
 
-// Thrown from the tracking callback to stop plan() when OMPL asks the planner to stop.
-struct TerminationRequested {};
-
 // OMPL 1.6 added INFEASIBLE; before it, ABORT is the closest truthful status.
 constexpr ob::PlannerStatus::StatusType kInfeasibleStatus =
 #if OMPL_VERSION_VALUE >= 1006000
@@ -502,20 +499,11 @@ ob::PlannerStatus EHPPM::solve(const ob::PlannerTerminationCondition& ptc) {
 
   PlanOptions options;
   options.time_limit_s = time_limit_s_;
-  // The condition is checked every kStepsPerCheck tracking steps (in auto mode a step
-  // takes about a microsecond, a timed condition's clock read a few percent of that).
-  constexpr long kStepsPerCheck = 8;
-  long steps = 0;
-  options.on_step = [&ptc, &steps](const StepRecord<double>&) {
-    if (++steps % kStepsPerCheck == 0 && ptc()) throw TerminationRequested{};
-  };
+  // The condition is asked wherever the plan reads its clock, in every phase.
+  options.should_stop = [&ptc] { return ptc(); };
   try {
     if (!prepared_) prepared_.emplace(query, parameters_);
     result_ = prepared_->plan(query.start, query.goal, options);
-  } catch (const TerminationRequested&) {
-    result_.reason = PlanReason::time_limit;
-    result_.detail = "the termination condition stopped the plan";
-    return ob::PlannerStatus::TIMEOUT;
   } catch (const InvalidInput& e) {
     log_error(getName() + ": " + e.what());
     const std::string& field = e.field();
