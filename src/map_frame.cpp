@@ -22,20 +22,41 @@ void FrameBox::include(const FrameBox& b) {
   include(b.hi);
 }
 
-FrameBox map_box(const Problem& p) {
-  FrameBox box;
+namespace {
+
+// An obstacle's width grown by the robot: a circle's diameter, a rectangle's shorter side.
+double inflated_width(const Obstacle& o, double robot_radius) {
+  return (o.shape == ObstacleShape::circle ? 2 * o.radius : std::min(o.size.x, o.size.y)) +
+         2 * robot_radius;
+}
+
+}  // namespace
+
+MapExtent map_extent(const Problem& p) {
+  MapExtent e;
+  e.smallest_length = e.thinnest_obstacle = std::numeric_limits<double>::infinity();
+  if (p.robot_radius > 0) e.smallest_length = p.robot_radius;
   if (p.bounds) {
-    box.include(p.bounds->min);
-    box.include(p.bounds->max);
+    e.box.include(p.bounds->min);
+    e.box.include(p.bounds->max);
   }
   for (const Obstacle& o : p.obstacles) {
+    const bool circle = o.shape == ObstacleShape::circle;
     // A rectangle's half-diagonal is at most (w + h) / 2: no root, no overflow.
-    const double reach =
-        (o.shape == ObstacleShape::circle ? o.radius : 0.5 * (o.size.x + o.size.y)) +
-        p.robot_radius;
-    box.include(Vec2d{o.center.x - reach, o.center.y - reach});
-    box.include(Vec2d{o.center.x + reach, o.center.y + reach});
+    const double reach = (circle ? o.radius : 0.5 * (o.size.x + o.size.y)) + p.robot_radius;
+    e.box.include(Vec2d{o.center.x - reach, o.center.y - reach});
+    e.box.include(Vec2d{o.center.x + reach, o.center.y + reach});
+    e.smallest_length =
+        std::min(e.smallest_length, circle ? o.radius : std::min(o.size.x, o.size.y));
+    e.thinnest_obstacle = std::min(e.thinnest_obstacle, inflated_width(o, p.robot_radius));
   }
+  return e;
+}
+
+FrameBox box_with_endpoints(const MapExtent& extent, const Problem& p) {
+  FrameBox box = extent.box;
+  box.include(p.start);
+  box.include(p.goal);
   return box;
 }
 
@@ -69,10 +90,7 @@ MapFrame frame_for(const FrameBox& box) {
 }
 
 MapFrame frame_for(const Problem& p) {
-  FrameBox box = map_box(p);
-  box.include(p.start);
-  box.include(p.goal);
-  return frame_for(box);
+  return frame_for(box_with_endpoints(map_extent(p), p));
 }
 
 Problem to_frame(const Problem& p, const MapFrame& f) {
@@ -128,25 +146,6 @@ void require_length(double v, double size, const std::string& field) {
 
 }  // namespace
 
-double inflated_width(const Obstacle& o, double robot_radius) {
-  return (o.shape == ObstacleShape::circle ? 2 * o.radius : std::min(o.size.x, o.size.y)) +
-         2 * robot_radius;
-}
-
-double smallest_length(const Problem& p) {
-  double s = std::numeric_limits<double>::infinity();
-  if (p.robot_radius > 0) s = p.robot_radius;
-  for (const Obstacle& o : p.obstacles)
-    s = std::min(s, o.shape == ObstacleShape::circle ? o.radius : std::min(o.size.x, o.size.y));
-  return s;
-}
-
-double thinnest_obstacle(const Problem& p) {
-  double s = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : p.obstacles) s = std::min(s, inflated_width(o, p.robot_radius));
-  return s;
-}
-
 void require_supported_range(const Problem& p) {
   if (p.bounds) {
     require_point(p.bounds->min, "bounds.min");
@@ -157,7 +156,7 @@ void require_supported_range(const Problem& p) {
     if (!(std::fabs(o.center.x) <= kLargestMagnitude && std::fabs(o.center.y) <= kLargestMagnitude))
       require_point(o.center, "obstacles[" + std::to_string(i) + "].center");
   }
-  const double size = size_of(map_box(p));
+  const double size = size_of(map_extent(p).box);
   require_length(p.robot_radius, size, "robot_radius");
   if (p.bounds)
     require_length(std::min(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y),
@@ -184,27 +183,25 @@ void require_supported_range(const Problem& p) {
   }
 }
 
-void require_supported_query(const Problem& p, double map_smallest_length,
-                             double map_thinnest_obstacle) {
+FrameBox require_supported_query(const Problem& p, const MapExtent& extent) {
   require_point(p.start, "start");
   require_point(p.goal, "goal");
-  FrameBox box = map_box(p);
-  box.include(p.start);
-  box.include(p.goal);
+  const FrameBox box = box_with_endpoints(extent, p);
   const double size = size_of(box);
   const double apart = std::max(std::fabs(p.goal.x - p.start.x), std::fabs(p.goal.y - p.start.y));
   if (!(apart >= kSmallestRelativeLength * size))
     throw InvalidInput("goal",
                        "lies closer to the start than 1e-150 of the map's size, the "
                        "supported resolution");
-  if (!(map_smallest_length >= kSmallestRelativeLength * size))
+  if (!(extent.smallest_length >= kSmallestRelativeLength * size))
     throw InvalidInput("start",
                        "lies so far from the map that its smallest obstacle is below "
                        "1e-150 of the map's size, the supported resolution");
-  if (!(map_thinnest_obstacle >= kThinnestRelativeObstacle * size))
+  if (!(extent.thinnest_obstacle >= kThinnestRelativeObstacle * size))
     throw InvalidInput("start",
                        "lies so far from the map that its thinnest obstacle is below 1e-7 of "
                        "the map's size, the planner's resolution");
+  return box;
 }
 
 }  // namespace homotopath::detail

@@ -17,8 +17,10 @@
 
 namespace homotopath::detail {
 
-/// The box of the map alone: the bounds and every obstacle's reach (not start or goal).
-FrameBox map_box(const Problem& problem);
+/// The map's extent (MapExtent), in one pass.
+MapExtent map_extent(const Problem& problem);
+/// The box of the extent with the problem's start and goal.
+FrameBox box_with_endpoints(const MapExtent& extent, const Problem& problem);
 
 /// The frame for a box of finite points within kLargestMagnitude.
 MapFrame frame_for(const FrameBox& box);
@@ -34,15 +36,10 @@ std::vector<Vec2d> to_frame(const std::vector<Vec2d>& path, const MapFrame& fram
 /// an obstacle thinner than kThinnestRelativeObstacle of the map's box. The values are already
 /// known to be finite.
 void require_supported_range(const Problem& problem);
-/// The smallest positive length of the map: robot radius, circle radius, rectangle side.
-double smallest_length(const Problem& problem);
 /// The start and the goal within kLargestMagnitude, and their distance and the map's
-/// smallest length (smallest_length()) at least kSmallestRelativeLength, and its
-/// thinnest obstacle at least kThinnestRelativeObstacle, of the box of the map, the
-/// start and the goal.
-void require_supported_query(const Problem& problem, double map_smallest_length,
-                             double map_thinnest_obstacle);
-/// The smallest inflated width of the map's obstacles (kThinnestRelativeObstacle).
-double thinnest_obstacle(const Problem& problem);
+/// smallest length at least kSmallestRelativeLength, and its thinnest obstacle at least
+/// kThinnestRelativeObstacle, of the box of the map, the start and the goal; returns that
+/// box (frame_for() takes it).
+FrameBox require_supported_query(const Problem& problem, const MapExtent& extent);
 
 }  // namespace homotopath::detail

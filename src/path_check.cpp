@@ -280,21 +280,22 @@ long first_out_of_range(const std::vector<Vec2d>& path) {
   return -1;
 }
 
-// The box of a problem (map, start and goal) and a path of finite vertices.
-detail::FrameBox box_with_path(const Problem& problem, const std::vector<Vec2d>& path) {
-  detail::FrameBox box = detail::map_box(problem);
-  box.include(problem.start);
-  box.include(problem.goal);
-  for (const Vec2d& v : path) box.include(v);
-  return box;
-}
+// The box of a problem (map, start and goal) and a path of finite vertices, and whether
+// the map's smallest length is at least kSmallestRelativeLength of it: the frame then
+// resolves every distance that decides the check.
+struct PathBox {
+  detail::FrameBox box;
+  bool resolvable = true;
+};
 
-// Whether the map's smallest length is at least kSmallestRelativeLength of the box of
-// the map and the path: the frame then resolves every distance that decides the check.
-bool resolvable(const Problem& problem, const detail::FrameBox& box) {
-  return box.empty() ||
-         detail::smallest_length(problem) >=
-             detail::kSmallestRelativeLength * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+PathBox box_with_path(const Problem& problem, const std::vector<Vec2d>& path) {
+  const detail::MapExtent extent = detail::map_extent(problem);
+  PathBox b{detail::box_with_endpoints(extent, problem)};
+  for (const Vec2d& v : path) b.box.include(v);
+  b.resolvable =
+      extent.smallest_length >=
+      detail::kSmallestRelativeLength * std::max(b.box.hi.x - b.box.lo.x, b.box.hi.y - b.box.lo.y);
+  return b;
 }
 
 // A clearance for a message, in few digits.
@@ -308,9 +309,9 @@ std::string short_number(double v) {
 
 bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
   if (first_non_finite(path) >= 0 || first_out_of_range(path) >= 0) return false;
-  const detail::FrameBox box = box_with_path(problem, path);
-  if (!resolvable(problem, box)) return false;
-  const detail::MapFrame frame = detail::frame_for(box);
+  const PathBox b = box_with_path(problem, path);
+  if (!b.resolvable) return false;
+  const detail::MapFrame frame = detail::frame_for(b.box);
   if (frame.identity) return path_is_clear_of(problem, path);
   return path_is_clear_of(detail::to_frame(problem, frame), detail::to_frame(path, frame));
 }
@@ -397,9 +398,9 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
                 " lies beyond the supported range of +-1e300 (not checked)";
     return c;
   }
-  const detail::FrameBox box =
-      first_non_finite(path) >= 0 ? detail::FrameBox{} : box_with_path(problem, path);
-  if (!resolvable(problem, box)) {
+  const PathBox b = first_non_finite(path) >= 0 ? PathBox{} : box_with_path(problem, path);
+  const detail::FrameBox& box = b.box;
+  if (!b.resolvable) {
     PathCheck c;
     c.message =
         "the path reaches so far from the map that its smallest obstacle is below "

@@ -424,9 +424,8 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   start.begin = std::chrono::steady_clock::now();
   start.deadline = detail::Deadline(start.begin, options.time_limit_s, &options.should_stop);
   detail::validate_map(problem, k);
-  detail::validate_query_values(problem, detail::smallest_length(problem),
-                                detail::thinnest_obstacle(problem));
-  const detail::MapFrame frame = detail::frame_for(problem);
+  const detail::MapFrame frame =
+      detail::frame_for(detail::validate_query_values(problem, detail::map_extent(problem)));
   // The map in its frame (map_frame.hpp): a copy only where the frame moves it.
   const Problem moved = frame.identity ? Problem{} : detail::to_frame(problem, frame);
   const Problem& framed = frame.identity ? problem : moved;
@@ -447,10 +446,8 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
 PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
     : world_(std::move(world)), parameters_(parameters) {
   detail::validate_map(world_, parameters_);
-  map_box_ = detail::map_box(world_);
-  smallest_length_ = detail::smallest_length(world_);
-  thinnest_obstacle_ = detail::thinnest_obstacle(world_);
-  frame_ = detail::frame_for(map_box_);
+  extent_ = detail::map_extent(world_);
+  frame_ = detail::frame_for(extent_.box);
   framed_world_ = detail::to_frame(world_, frame_);
   model_ = obstacle_models(framed_world_, parameters_);
   world_model_ = frame_.identity ? model_ : obstacle_models(world_, parameters_);
@@ -467,11 +464,7 @@ PlanResult PreparedWorld::plan(Vec2d start, Vec2d goal, const PlanOptions& optio
   Problem query = world_;
   query.start = start;
   query.goal = goal;
-  detail::validate_query_values(query, smallest_length_, thinnest_obstacle_);
-  detail::FrameBox box = map_box_;
-  box.include(start);
-  box.include(goal);
-  const detail::MapFrame frame = detail::frame_for(box);
+  const detail::MapFrame frame = detail::frame_for(detail::validate_query_values(query, extent_));
   // A query that reaches beyond the map's frame is planned as plan() plans it.
   if (!(frame == frame_)) return homotopath::plan(query, parameters_, options);
   Problem moved;

@@ -82,8 +82,8 @@ void check_point_free(const Problem& p, Vec2d q, const std::string& field,
 
 void validate(const Problem& p, const PlannerParameters& k) {
   detail::validate_map(p, k);
-  detail::validate_query_values(p, detail::smallest_length(p), detail::thinnest_obstacle(p));
-  const detail::MapFrame frame = detail::frame_for(p);
+  const detail::MapFrame frame =
+      detail::frame_for(detail::validate_query_values(p, detail::map_extent(p)));
   detail::validate_query(detail::to_frame(p, frame), k, nullptr, 1 / frame.scale);
 }
 
@@ -140,13 +140,12 @@ void validate_map(const Problem& p, const PlannerParameters& k) {
   if (k.workspace_margin < 0) throw InvalidInput("planner.workspace_margin", "must be >= 0");
 }
 
-void validate_query_values(const Problem& p, double map_smallest_length,
-                           double map_thinnest_obstacle) {
+FrameBox validate_query_values(const Problem& p, const MapExtent& extent) {
   require_finite(p.start, "start");
   require_finite(p.goal, "goal");
   if (p.start.x == p.goal.x && p.start.y == p.goal.y)
     throw InvalidInput("goal", "equals the start");
-  require_supported_query(p, map_smallest_length, map_thinnest_obstacle);
+  return require_supported_query(p, extent);
 }
 
 void validate_query(const Problem& p, const PlannerParameters& k,

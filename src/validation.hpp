@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "homotopath/map_frame.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/problem.hpp"
 
@@ -13,10 +14,10 @@ namespace homotopath::detail {
 /// obstacles and parameters.
 void validate_map(const Problem& problem, const PlannerParameters& parameters);
 
-/// The start and goal as given: finite, distinct, and within the supported range
-/// (map_frame.hpp; the map's smallest_length() and thinnest_obstacle()).
-void validate_query_values(const Problem& problem, double map_smallest_length,
-                           double map_thinnest_obstacle);
+/// The start and goal as given: finite, distinct, and within the supported range of the
+/// map's extent (map_frame.hpp). Returns the box of the map, the start and the goal,
+/// whose frame_for() the plan computes in.
+FrameBox validate_query_values(const Problem& problem, const MapExtent& extent);
 
 /// The start and goal of a problem in its frame (map_frame.hpp): free of the inflated
 /// obstacles and inside the bounds, and in paper mode the start off the line L1

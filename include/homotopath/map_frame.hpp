@@ -30,6 +30,16 @@ struct FrameBox {
   void include(const FrameBox& b);
 };
 
+/// What the frame and the supported range need of a map (not its start or goal), found
+/// in one pass over it: its box (the bounds and every obstacle's reach), its smallest
+/// positive length (robot radius, circle radius, rectangle side) and its thinnest
+/// obstacle inflated by the robot radius (+infinity without obstacles).
+struct MapExtent {
+  FrameBox box;
+  double smallest_length = 0;
+  double thinnest_obstacle = 0;
+};
+
 struct MapFrame {
   Vec2d offset{};
   double scale = 1;  ///< a power of two

@@ -163,8 +163,7 @@ class PreparedWorld {
   Problem world_;
   PlannerParameters parameters_;
   // The map in the frame every plan computes in (src/map_frame.hpp), and its models.
-  detail::FrameBox map_box_;
-  double smallest_length_ = 0, thinnest_obstacle_ = 0;
+  detail::MapExtent extent_;
   detail::MapFrame frame_;
   Problem framed_world_;
   std::vector<ModelObstacle> model_;
