@@ -48,13 +48,7 @@ double density_scale(int count) {
 }
 
 hp::Problem circles_map(int count, std::uint64_t seed) {
-  hp::RandomCirclesOptions o;
-  o.count = count;
-  o.seed = seed;
-  o.r_min = 0.002 * density_scale(count);
-  o.r_max = 0.05 * density_scale(count);
-  o.endpoint_clearance = 0.01 * density_scale(count);
-  return hp::random_circles(o);
+  return hp::random_circles(hp::RandomCirclesOptions::at_density_of_200(count, seed));
 }
 
 hp::Problem rectangles_map(int count, std::uint64_t seed) {

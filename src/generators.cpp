@@ -5,6 +5,17 @@
 
 namespace homotopath {
 
+RandomCirclesOptions RandomCirclesOptions::at_density_of_200(int count, std::uint64_t seed) {
+  RandomCirclesOptions o;
+  o.count = count;
+  o.seed = seed;
+  const double s = std::sqrt(200.0 / count);
+  o.r_min = 0.002 * s;
+  o.r_max = 0.05 * s;
+  o.endpoint_clearance = 0.01 * s;
+  return o;
+}
+
 std::uint64_t SplitMix64::next() {
   std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

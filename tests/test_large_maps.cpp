@@ -17,14 +17,7 @@ namespace {
 
 // Random circles at the density of maps/random-circles-200.json.
 Problem circles(int count, std::uint64_t seed) {
-  RandomCirclesOptions o;
-  o.count = count;
-  o.seed = seed;
-  const double s = std::sqrt(200.0 / count);
-  o.r_min = 0.002 * s;
-  o.r_max = 0.05 * s;
-  o.endpoint_clearance = 0.01 * s;
-  return random_circles(o);
+  return random_circles(RandomCirclesOptions::at_density_of_200(count, seed));
 }
 
 Problem rectangles(int count, std::uint64_t seed, double robot_radius) {

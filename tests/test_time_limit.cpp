@@ -29,14 +29,7 @@ double seconds_since(Clock::time_point t) {
 // Random circles at the density of maps/random-circles-200.json: radii in [0.002, 0.05]
 // scaled by sqrt(200 / count).
 Problem circles(int count, std::uint64_t seed = 1) {
-  RandomCirclesOptions o;
-  o.count = count;
-  o.seed = seed;
-  const double s = std::sqrt(200.0 / count);
-  o.r_min = 0.002 * s;
-  o.r_max = 0.05 * s;
-  o.endpoint_clearance = 0.01 * s;
-  return random_circles(o);
+  return random_circles(RandomCirclesOptions::at_density_of_200(count, seed));
 }
 
 // Random rotated rectangles, small and sparse (their models cost more than their checks).

@@ -32,6 +32,11 @@ struct RandomCirclesOptions {
   double robot_radius = 0;
   /// A circle is redrawn when it comes closer than this to the start or goal.
   double endpoint_clearance = 0.01;
+
+  /// `count` circles at the density of maps/random-circles-200.json: the radii and the
+  /// endpoint clearance scaled by sqrt(200 / count), so that the circles' total area is
+  /// the same at every count (the large-map benchmarks and tests).
+  static RandomCirclesOptions at_density_of_200(int count, std::uint64_t seed);
 };
 
 /// `count` circles with centres uniform in the bounds and radii uniform in
