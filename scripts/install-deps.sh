@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config nlohmann-json3-dev libcli11-dev libcairo2-dev
           libgtest-dev libbenchmark-dev)
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(clang libclang-rt-dev clang-format
+  packages+=(python3 clang libclang-rt-dev clang-format
              gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
              libompl-dev)
 fi
