@@ -146,7 +146,7 @@ void require_length(double v, double size, const std::string& field) {
 
 }  // namespace
 
-void require_supported_range(const Problem& p) {
+MapExtent require_supported_range(const Problem& p) {
   if (p.bounds) {
     require_point(p.bounds->min, "bounds.min");
     require_point(p.bounds->max, "bounds.max");
@@ -156,7 +156,8 @@ void require_supported_range(const Problem& p) {
     if (!(std::fabs(o.center.x) <= kLargestMagnitude && std::fabs(o.center.y) <= kLargestMagnitude))
       require_point(o.center, "obstacles[" + std::to_string(i) + "].center");
   }
-  const double size = size_of(map_extent(p).box);
+  const MapExtent extent = map_extent(p);
+  const double size = size_of(extent.box);
   require_length(p.robot_radius, size, "robot_radius");
   if (p.bounds)
     require_length(std::min(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y),
@@ -181,6 +182,7 @@ void require_supported_range(const Problem& p) {
                          "the obstacle, inflated by the robot radius, is thinner than 1e-7 of "
                          "the map's size, the planner's resolution");
   }
+  return extent;
 }
 
 FrameBox require_supported_query(const Problem& p, const MapExtent& extent) {

@@ -34,8 +34,8 @@ std::vector<Vec2d> to_frame(const std::vector<Vec2d>& path, const MapFrame& fram
 /// Throws InvalidInput for a coordinate or length of the map (bounds, obstacles, robot
 /// radius) beyond kLargestMagnitude, a positive length below kSmallestRelativeLength or
 /// an obstacle thinner than kThinnestRelativeObstacle of the map's box. The values are already
-/// known to be finite.
-void require_supported_range(const Problem& problem);
+/// known to be finite. Returns the map's extent.
+MapExtent require_supported_range(const Problem& problem);
 /// The start and the goal within kLargestMagnitude, and their distance and the map's
 /// smallest length at least kSmallestRelativeLength, and its thinnest obstacle at least
 /// kThinnestRelativeObstacle, of the box of the map, the start and the goal; returns that

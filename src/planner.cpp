@@ -423,9 +423,8 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
   PlanStart start;
   start.begin = std::chrono::steady_clock::now();
   start.deadline = detail::Deadline(start.begin, options.time_limit_s, &options.should_stop);
-  detail::validate_map(problem, k);
-  const detail::MapFrame frame =
-      detail::frame_for(detail::validate_query_values(problem, detail::map_extent(problem)));
+  const detail::MapExtent extent = detail::validate_map(problem, k);
+  const detail::MapFrame frame = detail::frame_for(detail::validate_query_values(problem, extent));
   // The map in its frame (map_frame.hpp): a copy only where the frame moves it.
   const Problem moved = frame.identity ? Problem{} : detail::to_frame(problem, frame);
   const Problem& framed = frame.identity ? problem : moved;
@@ -445,8 +444,7 @@ PlanResult plan(const Problem& problem, const PlannerParameters& k, const PlanOp
 
 PreparedWorld::PreparedWorld(Problem world, const PlannerParameters& parameters)
     : world_(std::move(world)), parameters_(parameters) {
-  detail::validate_map(world_, parameters_);
-  extent_ = detail::map_extent(world_);
+  extent_ = detail::validate_map(world_, parameters_);
   frame_ = detail::frame_for(extent_.box);
   framed_world_ = detail::to_frame(world_, frame_);
   model_ = obstacle_models(framed_world_, parameters_);

@@ -81,15 +81,14 @@ void check_point_free(const Problem& p, Vec2d q, const std::string& field,
 }  // namespace
 
 void validate(const Problem& p, const PlannerParameters& k) {
-  detail::validate_map(p, k);
-  const detail::MapFrame frame =
-      detail::frame_for(detail::validate_query_values(p, detail::map_extent(p)));
+  const detail::MapExtent extent = detail::validate_map(p, k);
+  const detail::MapFrame frame = detail::frame_for(detail::validate_query_values(p, extent));
   detail::validate_query(detail::to_frame(p, frame), k, nullptr, 1 / frame.scale);
 }
 
 namespace detail {
 
-void validate_map(const Problem& p, const PlannerParameters& k) {
+MapExtent validate_map(const Problem& p, const PlannerParameters& k) {
   require_finite(p.robot_radius, "robot_radius");
   if (p.robot_radius < 0) throw InvalidInput("robot_radius", "must be >= 0");
   if (p.bounds) {
@@ -110,7 +109,7 @@ void validate_map(const Problem& p, const PlannerParameters& k) {
     }
     if (o.repulsion) require_finite(*o.repulsion, obstacle_field(i, "repulsion"));
   }
-  require_supported_range(p);
+  const MapExtent extent = require_supported_range(p);
   require_finite(k.m1, "planner.m1");
   require_finite(k.m2, "planner.m2");
   if (k.m1 == k.m2)
@@ -138,6 +137,7 @@ void validate_map(const Problem& p, const PlannerParameters& k) {
   if (!(k.clearance > 0)) throw InvalidInput("planner.clearance", "must be > 0");
   require_finite(k.workspace_margin, "planner.workspace_margin");
   if (k.workspace_margin < 0) throw InvalidInput("planner.workspace_margin", "must be >= 0");
+  return extent;
 }
 
 FrameBox validate_query_values(const Problem& p, const MapExtent& extent) {

@@ -11,8 +11,9 @@
 namespace homotopath::detail {
 
 /// Everything validate() checks but the start and goal: the robot radius, bounds,
-/// obstacles and parameters.
-void validate_map(const Problem& problem, const PlannerParameters& parameters);
+/// obstacles and parameters. Returns the map's extent (map_frame.hpp), which the checks
+/// of the start and goal take.
+MapExtent validate_map(const Problem& problem, const PlannerParameters& parameters);
 
 /// The start and goal as given: finite, distinct, and within the supported range of the
 /// map's extent (map_frame.hpp). Returns the box of the map, the start and the goal,
