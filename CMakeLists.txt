@@ -54,6 +54,7 @@ add_library(homotopath::homotopath ALIAS homotopath)
 target_include_directories(homotopath PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(homotopath PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(homotopath PRIVATE -fopenmp-simd)
 target_link_libraries(homotopath PUBLIC homotopath_core
                       PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
@@ -67,6 +68,7 @@ add_library(homotopath::maps ALIAS homotopath_maps)
 add_library(homotopath_baselines ${HOMOTOPATH_BASELINES_SOURCES})
 add_library(homotopath::baselines ALIAS homotopath_baselines)
 foreach(lib maps baselines)
+  target_include_directories(homotopath_${lib} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(homotopath_${lib} PRIVATE -fopenmp-simd)
   target_link_libraries(homotopath_${lib} PUBLIC homotopath
                         PRIVATE $<BUILD_INTERFACE:homotopath_warnings>)
@@ -76,10 +78,10 @@ endforeach()
 
 set(HOMOTOPATH_EXPORT_TARGETS homotopath_core homotopath homotopath_maps homotopath_baselines)
 
-add_subdirectory(io)
+add_subdirectory(adapters/io)
 if(HOMOTOPATH_BUILD_CLI)
-  add_subdirectory(render)
-  add_subdirectory(apps/cli)
+  add_subdirectory(adapters/render)
+  add_subdirectory(adapters/cli)
 endif()
 if(HOMOTOPATH_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -88,7 +90,7 @@ if(HOMOTOPATH_BUILD_TESTS)
   enable_testing()
 endif()
 # The OMPL adapter and homotopath-bench, when Debian's libompl-dev is present.
-add_subdirectory(ompl)
+add_subdirectory(adapters/ompl)
 if(HOMOTOPATH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
@@ -111,7 +113,7 @@ install(TARGETS ${HOMOTOPATH_EXPORT_TARGETS} EXPORT homotopathTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT homotopathTargets NAMESPACE homotopath::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)
-# The OMPL adapter, the component "ompl" (ompl/CMakeLists.txt), when OMPL was found.
+# The OMPL adapter, the component "ompl" (adapters/ompl/CMakeLists.txt), when OMPL was found.
 if(HOMOTOPATH_OMPL_EXPORTED)
   install(EXPORT homotopathOmplTargets NAMESPACE homotopath:: FILE homotopath-omplTargets.cmake
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homotopath)

@@ -39,12 +39,12 @@ void run_plans(benchmark::State& state, const hp::Problem& problem,
     benchmark::DoNotOptimize(r.path.data());
     benchmark::ClobberMemory();
   }
-  state.counters["success"] = r.success ? 1 : 0;
+  state.counters["success"] = r.success() ? 1 : 0;
   state.counters["steps"] = static_cast<double>(r.stats.steps);
   state.counters["newton"] = static_cast<double>(r.stats.newton_iterations);
   state.counters["rotations"] = static_cast<double>(r.stats.rotations);
   state.counters["obstacles"] = static_cast<double>(problem.obstacles.size());
-  if (!r.success) state.SetLabel(hp::to_string(r.reason));
+  if (!r.success()) state.SetLabel(hp::to_string(r.reason));
 }
 
 void BM_WorkedExample(benchmark::State& state) {
@@ -82,7 +82,7 @@ void BM_AutoCrowded(benchmark::State& state) {
     benchmark::DoNotOptimize(r.path.data());
     benchmark::ClobberMemory();
   }
-  state.counters["success"] = r.success ? 1 : 0;
+  state.counters["success"] = r.success() ? 1 : 0;
   state.counters["legs"] = static_cast<double>(r.legs);
 }
 BENCHMARK(BM_AutoCrowded)->ArgName("fresh_thread")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -123,7 +123,7 @@ void register_comparison_benchmarks(const std::vector<NamedProblem>& maps) {
             benchmark::DoNotOptimize(r.path.data());
             benchmark::ClobberMemory();
           }
-          state.counters["success"] = r.success ? 1 : 0;
+          state.counters["success"] = r.success() ? 1 : 0;
           state.counters["steps"] = static_cast<double>(r.stats.steps);
         })
         ->ArgNames({"rotated", "prepared"})

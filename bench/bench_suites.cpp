@@ -171,13 +171,13 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   }
   out.wall_ms = median(wall_ms);
   out.time_ms = median(time_ms);
-  out.success = result.success;
+  out.success = result.success();
   out.reason = hp::to_string(result.reason);
   out.detail = result.detail;
   out.legs = result.legs;
   out.attempts = result.attempts.size();
   out.path_digest = digest(result.path);
-  if (!result.success) return out;
+  if (!result.success()) return out;
 
   const hp::PathCheck check = hp::check_path(problem, result.path);
   out.verified = check.ok;

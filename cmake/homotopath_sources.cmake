@@ -7,38 +7,40 @@ get_filename_component(_homotopath_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 # the spherical tracker. No I/O, no heap of its own, no exceptions: it builds for a
 # Cortex-M4F as it is.
 set(HOMOTOPATH_CORE_SOURCES
-  ${_homotopath_root}/src/obstacle_field.cpp
-  ${_homotopath_root}/src/homotopy_system.cpp
-  ${_homotopath_root}/src/sphere_tracker.cpp)
+  ${_homotopath_root}/src/core/obstacle_field.cpp
+  ${_homotopath_root}/src/core/homotopy_system.cpp
+  ${_homotopath_root}/src/core/sphere_tracker.cpp)
 
 # homotopath: the host planner on top of the core (normalisation, obstacle models, auto
 # mode, the exact check).
 set(HOMOTOPATH_PLANNER_SOURCES
-  ${_homotopath_root}/src/problem.cpp
-  ${_homotopath_root}/src/path_check.cpp
-  ${_homotopath_root}/src/planner.cpp
-  ${_homotopath_root}/src/shortest_path.cpp
-  ${_homotopath_root}/src/auto_planner.cpp
-  ${_homotopath_root}/src/route_clearance.cpp
-  ${_homotopath_root}/src/path_check_near.cpp
-  ${_homotopath_root}/src/scratch_memory.cpp
-  ${_homotopath_root}/src/map_frame.cpp
-  ${_homotopath_root}/src/barrier.cpp)
+  ${_homotopath_root}/src/planner/problem.cpp
+  ${_homotopath_root}/src/geometry/path_check.cpp
+  ${_homotopath_root}/src/planner/planner.cpp
+  ${_homotopath_root}/src/planner/paper_mode.cpp
+  ${_homotopath_root}/src/geometry/shortest_path.cpp
+  ${_homotopath_root}/src/planner/auto_mode/auto_planner.cpp
+  ${_homotopath_root}/src/planner/auto_mode/route_clearance.cpp
+  ${_homotopath_root}/src/geometry/path_check_near.cpp
+  ${_homotopath_root}/src/scratch/scratch_memory.cpp
+  ${_homotopath_root}/src/geometry/map_frame.cpp
+  ${_homotopath_root}/src/geometry/barrier.cpp)
 
 # homotopath_maps: the seeded map generators and the test suites built from them.
 set(HOMOTOPATH_MAPS_SOURCES
-  ${_homotopath_root}/src/generators.cpp
-  ${_homotopath_root}/src/suites.cpp)
+  ${_homotopath_root}/src/maps/generators.cpp
+  ${_homotopath_root}/src/maps/suites.cpp)
 
 # homotopath_baselines: Bug2, the reference planner of the comparisons.
 set(HOMOTOPATH_BASELINES_SOURCES
-  ${_homotopath_root}/src/bug2.cpp)
+  ${_homotopath_root}/src/baselines/bug2.cpp)
 
 # Adds the core as the static library NAME: its sources, its public headers and the
 # flags it is compiled with, the same in both projects. -fopenmp-simd only honours
 # '#pragma omp simd' (vectorised reductions); it needs no OpenMP runtime.
 function(homotopath_add_core_library name)
   add_library(${name} STATIC ${HOMOTOPATH_CORE_SOURCES})
-  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${_homotopath_root}/include>)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${_homotopath_root}/include>
+                             PRIVATE ${_homotopath_root}/src)
   target_compile_options(${name} PRIVATE -fopenmp-simd)
 endfunction()

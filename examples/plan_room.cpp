@@ -24,10 +24,10 @@ int main() {
   options.time_limit_s = 1;
 
   const homotopath::PlanResult r = homotopath::plan(room, parameters, options);
-  std::cout << (r.success ? "success" : "failed") << " (" << homotopath::to_string(r.reason)
+  std::cout << (r.success() ? "success" : "failed") << " (" << homotopath::to_string(r.reason)
             << "): " << r.detail << "\n"
             << "length " << r.length << " m, clearance " << r.min_clearance << " m, "
             << r.stats.steps << " steps, " << r.stats.time_ms << " ms\n";
   for (const homotopath::Vec2d& q : r.path) std::cout << q.x << " " << q.y << "\n";
-  return r.success ? 0 : 1;
+  return r.success() ? 0 : 1;
 }

@@ -41,7 +41,7 @@ int main() {
     const homotopath::PlanResult r = world.plan(robot, goal);
     std::cout << "from (" << robot.x << ", " << robot.y << "): " << homotopath::to_string(r.reason)
               << ", " << r.length << " m to go, " << r.stats.time_ms << " ms\n";
-    if (!r.success) return 1;
+    if (!r.success()) return 1;
     if (r.length <= 2) {
       std::cout << "arrived\n";
       return 0;

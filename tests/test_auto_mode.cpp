@@ -32,7 +32,7 @@ TEST_P(AutoModeRandomCircles, SolvesThePapersProtocol) {
   const ShortestPath optimum = shortest_path(p);
   ASSERT_TRUE(optimum.exists);
   const PlanResult r = plan(p, PlannerParameters{}, generous());
-  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
   EXPECT_GE(r.length, optimum.length * (1 - 1e-9));
   EXPECT_LT(r.length, optimum.length * 1.5);
@@ -55,7 +55,7 @@ TEST(AutoMode, EnclosedGoalHasNoPath) {
         Obstacle::circle({0.5 + 0.2 * std::cos(a), 0.5 + 0.2 * std::sin(a)}, 0.04));
   }
   const PlanResult r = plan(p);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
 }
 
@@ -65,7 +65,7 @@ TEST(AutoMode, StraightLineWhenNothingIsInTheWay) {
   p.goal = {7, 3};
   p.obstacles = {Obstacle::circle({4, 6}, 1)};
   const PlanResult r = plan(p);
-  ASSERT_TRUE(r.success) << r.detail;
+  ASSERT_TRUE(r.success()) << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
   EXPECT_NEAR(r.length, std::hypot(6.0, 1.0), 1e-3 * std::hypot(6.0, 1.0));
 }
@@ -82,7 +82,7 @@ TEST(AutoMode, RoomWithWallsAndRobotRadius) {
       Obstacle::rectangle({10, 7}, {4, 1.6}, 35), Obstacle::circle({15, 10}, 0.9),
       Obstacle::rectangle({8, 10}, {12, 0.2})};
   const PlanResult r = plan(p, PlannerParameters{}, generous());
-  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
@@ -94,7 +94,7 @@ TEST(AutoMode, TimeLimitIsHonoured) {
   PlanOptions o;
   o.time_limit_s = 1e-6;
   const PlanResult r = plan(p, PlannerParameters{}, o);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::time_limit) << r.detail;
 }
 
@@ -108,7 +108,7 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
                                      {"mixed", 29}}) {
     const SuiteMap m = suite_map(suite, index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
-    ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    ASSERT_TRUE(r.success()) << m.name << ": " << r.detail;
     EXPECT_TRUE(independent::independently_valid(m.problem, r.path)) << m.name;
     ASSERT_GT(r.legs, 1) << m.name;
     long joins = 0;
@@ -131,7 +131,7 @@ TEST(AutoMode, LegsJoinWithoutCorners) {
 TEST(AutoMode, LegOfARouteFarLongerThanItsChordIsSplitUntraced) {
   const SuiteMap m = suite_map("corridors", 10);
   const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
-  ASSERT_TRUE(r.success) << r.detail;
+  ASSERT_TRUE(r.success()) << r.detail;
   EXPECT_TRUE(independent::independently_valid(m.problem, r.path));
   ASSERT_FALSE(r.attempts.empty());
   EXPECT_NE(r.attempts.front().what.find("leg 0 depth 2"), std::string::npos)
@@ -148,7 +148,7 @@ TEST(AutoMode, PathTurnsNoMoreThanTheLimit) {
   for (const std::size_t index : {26, 46, 50}) {
     const SuiteMap m = suite_map("rooms", index);
     const PlanResult r = plan(m.problem, PlannerParameters{}, generous());
-    ASSERT_TRUE(r.success) << m.name << ": " << r.detail;
+    ASSERT_TRUE(r.success()) << m.name << ": " << r.detail;
     EXPECT_TRUE(independent::independently_valid(m.problem, r.path)) << m.name;
     for (std::size_t k = 1; k + 1 < r.path.size(); ++k) {
       const Vec2d u = r.path[k] - r.path[k - 1], v = r.path[k + 1] - r.path[k];
@@ -177,7 +177,7 @@ TEST(AutoMode, NoFalseSuccessAtAnyScale) {
                                   : Obstacle::circle({5 * unit, 5 * unit}, unit));
         const PlanResult r =
             plan(p, paper ? PlannerParameters::paper_mode() : PlannerParameters{}, generous());
-        if (!r.success) continue;
+        if (!r.success()) continue;
         ++successes;
         EXPECT_TRUE(independent::independently_valid(p, r.path))
             << "scale " << unit << (rectangle ? " rectangle" : " circle")
@@ -197,9 +197,9 @@ TEST(AutoMode, ScaleDoesNotChangeTheAnswer) {
       p.obstacles.push_back(rectangle ? Obstacle::rectangle({5 * unit, 5 * unit}, {unit, unit}, 30)
                                       : Obstacle::circle({5 * unit, 5 * unit}, unit));
       const PlanResult r = plan(p, PlannerParameters{}, generous());
-      EXPECT_TRUE(r.success) << "scale " << unit << (rectangle ? " rectangle: " : " circle: ")
-                             << to_string(r.reason);
-      if (r.success) {
+      EXPECT_TRUE(r.success()) << "scale " << unit << (rectangle ? " rectangle: " : " circle: ")
+                               << to_string(r.reason);
+      if (r.success()) {
         EXPECT_TRUE(independent::independently_valid(p, r.path));
       }
     }

@@ -83,8 +83,8 @@ void expect_answered(const Problem& q, const std::string& what, int& solvable) {
   PlanResult r;
   ASSERT_NO_THROW(r = plan(q)) << what;
   if (exists) {
-    EXPECT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
-    if (r.success) {
+    EXPECT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
+    if (r.success()) {
       EXPECT_TRUE(independent::independently_valid(q, r.path));
     }
   } else {
@@ -93,12 +93,12 @@ void expect_answered(const Problem& q, const std::string& what, int& solvable) {
   Bug2Result b;
   ASSERT_NO_THROW(b = bug2(q)) << what;
   if (exists) {
-    EXPECT_TRUE(b.success) << to_string(b.status) << ": " << b.detail;
-    if (b.success) {
+    EXPECT_TRUE(b.success()) << to_string(b.status) << ": " << b.detail;
+    if (b.success()) {
       EXPECT_TRUE(independent::independently_valid(q, b.path));
     }
   } else {
-    EXPECT_FALSE(b.success);
+    EXPECT_FALSE(b.success());
   }
 }
 
@@ -168,9 +168,9 @@ TEST(EveryDirection, HeldOutMapsSwappedMirroredAndTransposedAreAnswered) {
                            std::end(kKnownFailures);
         if (exists) {
           // A known failure must still fail (else the list is out of date), unvalidated.
-          EXPECT_EQ(r.success, !known) << to_string(r.reason) << ": " << r.detail;
-          failed += !r.success;
-          if (r.success) {
+          EXPECT_EQ(r.success(), !known) << to_string(r.reason) << ": " << r.detail;
+          failed += !r.success();
+          if (r.success()) {
             EXPECT_TRUE(independent::independently_valid(q, r.path));
           }
         } else {
@@ -254,7 +254,7 @@ std::vector<Problem> invariance_queries() {
 
 std::string verdict(const Problem& q, const PlannerParameters& k) {
   const PlanResult r = plan(q, k);
-  if (r.success && !independent::verify_path(q, r.path).valid()) return "false success";
+  if (r.success() && !independent::verify_path(q, r.path).valid()) return "false success";
   return to_string(r.reason);
 }
 
@@ -302,7 +302,7 @@ TEST(EveryPosition, AMapThirtyMillionUnitsFromTheOriginIsPlanned) {
   p.goal = {30000001, 30000001};
   p.obstacles = {Obstacle::circle({30000000.5, 30000000.5}, 0.1)};
   const PlanResult r = plan(p);
-  EXPECT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
@@ -326,13 +326,13 @@ TEST(ExactCheckAtEveryScale, ThePaperModeCurveThroughACircleAt1e160IsNoSuccess) 
   p.goal = {1e160, 1e160};
   p.obstacles = {Obstacle::circle({5e159, 5e159}, 1e157, 1e-12)};
   const PlanResult r = plan(p, PlannerParameters::paper_mode());
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::collision);
   EXPECT_TRUE(std::isfinite(r.length));
   EXPECT_LT(r.min_clearance, 0);
   // Auto mode goes round it.
   const PlanResult a = plan(p);
-  EXPECT_TRUE(a.success) << to_string(a.reason) << ": " << a.detail;
+  EXPECT_TRUE(a.success()) << to_string(a.reason) << ": " << a.detail;
   EXPECT_TRUE(independent::independently_valid(p, a.path));
   EXPECT_LT(a.length / 1.4142135623730951e160, 1.01);
 }
@@ -414,7 +414,7 @@ TEST(EveryScale, APreparedWorldPlansAsPlanDoesAtEveryScale) {
       EXPECT_EQ(a.path[i].x, b.path[i].x) << s << " at " << i;
       EXPECT_EQ(a.path[i].y, b.path[i].y) << s << " at " << i;
     }
-    EXPECT_TRUE(a.success) << s;
+    EXPECT_TRUE(a.success()) << s;
   }
 }
 
@@ -477,7 +477,7 @@ TEST(SupportedRange, AHugeTimeLimitMeansNoneForBug2) {
   p.goal = {9, 5};
   Bug2Options options;
   options.time_limit_s = 1e10;  // beyond steady_clock's range: no overflow, no limit
-  EXPECT_TRUE(bug2(p, options).success);
+  EXPECT_TRUE(bug2(p, options).success());
 }
 
 }  // namespace
@@ -496,8 +496,8 @@ TEST(EveryScale, Bug2AnswersAtEveryPositionAndSize) {
       p.goal = {9, 5};
       const Problem q = transformed(p, scale, {shift * scale, shift * scale});
       const Bug2Result r = bug2(q);
-      EXPECT_TRUE(r.success) << scale << " " << shift << ": " << r.detail;
-      if (r.success) {
+      EXPECT_TRUE(r.success()) << scale << " " << shift << ": " << r.detail;
+      if (r.success()) {
         EXPECT_TRUE(independent::independently_valid(q, r.path)) << scale << " " << shift;
       }
     }

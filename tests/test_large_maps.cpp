@@ -5,12 +5,12 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/path_check_near.hpp"
 #include "homotopath/generators.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "independent_assertions.hpp"
-#include "path_check_near.hpp"
 
 namespace homotopath {
 namespace {
@@ -115,7 +115,7 @@ TEST(LargeMaps, PlanOnTenThousandCircles) {
   PlanOptions o;
   o.time_limit_s = 60;
   const PlanResult r = plan(p, {}, o);
-  ASSERT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 

@@ -440,7 +440,6 @@ TEST(SetParameter, MissingEqualsSignIsRejected) {
 
 homotopath::PlanResult sample_result() {
   homotopath::PlanResult r;
-  r.success = true;
   r.reason = homotopath::PlanReason::goal_reached;
   r.detail = "reached";
   r.path = {{0, 0}, {0.5, 0.25}, {1, 1}};
@@ -539,7 +538,7 @@ TEST(ResultIo, ResultFileReadsBack) {
   EXPECT_EQ(path[1].x, 0.5);
   EXPECT_EQ(path[1].y, 0.25);
   const homotopath::PlanResult r = homotopath::io::read_result_file(file.path());
-  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.success());
   EXPECT_EQ(r.reason, homotopath::PlanReason::goal_reached);
   EXPECT_EQ(r.stats.steps, 7);
   EXPECT_EQ(r.lambda.size(), 3u);
@@ -551,7 +550,6 @@ TEST(ResultIo, EveryReasonReadsBack) {
        std::string(homotopath::to_string(static_cast<homotopath::PlanReason>(i))) != "unknown";
        ++i) {
     homotopath::PlanResult r = sample_result();
-    r.success = false;
     r.reason = static_cast<homotopath::PlanReason>(i);
     const TempFile file(homotopath::io::result_to_json(r));
     EXPECT_EQ(homotopath::io::read_result_file(file.path()).reason, r.reason) << i;
@@ -562,7 +560,7 @@ TEST(ResultIo, ForeignResultFileNeedsOnlyAPath) {
   const TempFile file(R"({"planner": "rrt", "path": [[0, 0], [1, 1]], "cost": 1.4})");
   const homotopath::PlanResult r = homotopath::io::read_result_file(file.path());
   EXPECT_EQ(r.path.size(), 2u);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_DOUBLE_EQ(r.length, std::sqrt(2.0));
 }
 
@@ -679,7 +677,7 @@ TEST(MapIo, ReadmeExampleReadsTheMapAndPlansWithItsParameters) {
   const homotopath::io::MapFile map =
       homotopath::io::read_map(kShippedMaps + "/paper-three-circles.json");
   const homotopath::PlanResult r = homotopath::plan(map.problem, map.parameters);
-  EXPECT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(r.success()) << r.detail;
   EXPECT_EQ(r.parameters.mode, homotopath::PlannerMode::paper);
   // Paper mode uses the map's repulsions.
   ASSERT_EQ(r.model.size(), 3u);
@@ -699,7 +697,7 @@ TEST(MapIo, ReadmeInCodeExampleUsesItsRepulsionsInPaperMode) {
   k.m1 = 4;
   k.m2 = 1;
   const homotopath::PlanResult r = homotopath::plan(p, k);
-  EXPECT_TRUE(r.success) << r.detail;
+  EXPECT_TRUE(r.success()) << r.detail;
   ASSERT_EQ(r.model.size(), 3u);
   EXPECT_EQ(r.model[0].repulsion, 1e-3);
   EXPECT_EQ(r.model[1].repulsion, -1e-3);

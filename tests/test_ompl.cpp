@@ -47,8 +47,8 @@ TEST_P(Bug2OnMap, ReachesTheGoalWithAnExactlyCheckedPathInBothDirections) {
     Bug2Options o;
     o.obstacle_on_left = left;
     const Bug2Result r = bug2(map.problem, o);
-    ASSERT_TRUE(r.success) << GetParam() << " left=" << left << ": " << to_string(r.status) << ": "
-                           << r.detail;
+    ASSERT_TRUE(r.success()) << GetParam() << " left=" << left << ": " << to_string(r.status)
+                             << ": " << r.detail;
     EXPECT_TRUE(independent::independently_valid(map.problem, r.path));
     EXPECT_GT(r.hits, 0);
     EXPECT_NEAR(r.length, path_length(r.path), 1e-9);
@@ -66,14 +66,14 @@ TEST(Bug2, FreeLineGoesStraight) {
   p.goal = {1, 1};
   p.obstacles = {Obstacle::circle({0.8, 0.2}, 0.1)};
   const Bug2Result r = bug2(p);
-  ASSERT_TRUE(r.success);
+  ASSERT_TRUE(r.success());
   EXPECT_EQ(r.path.size(), 2u);
   EXPECT_EQ(r.hits, 0);
 }
 
 TEST(Bug2, ReportsTrappedWhenTheGoalIsEnclosed) {
   const Bug2Result r = bug2(enclosed_goal());
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.status, Bug2Status::trapped) << r.detail;
 }
 
@@ -253,7 +253,7 @@ TEST(OmplAdapter, EhppmPlansWithParametersChangedAfterSetup) {
   planner->clear();
   EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(5.0)) ==
                 ob::PlannerStatus::EXACT_SOLUTION,
-            paper.success);
+            paper.success());
   EXPECT_EQ(planner->last_result().parameters.mode, PlannerMode::paper);
   expect_same_result(planner->last_result(), paper);
 }
@@ -390,7 +390,7 @@ TEST(OmplAdapter, EhppmNeverReportsAPathTheUsersCheckerRejects) {
   EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_NE(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
   EXPECT_FALSE(ss->getProblemDefinition()->hasSolution());
-  EXPECT_FALSE(planner->last_result().success);
+  EXPECT_FALSE(planner->last_result().success());
 }
 
 TEST(OmplAdapter, Bug2NeverReportsAPathTheUsersCheckerRejects) {
@@ -402,7 +402,7 @@ TEST(OmplAdapter, Bug2NeverReportsAPathTheUsersCheckerRejects) {
   EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_NE(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
   EXPECT_FALSE(ss->getProblemDefinition()->hasSolution());
-  EXPECT_FALSE(planner->last_result().success);
+  EXPECT_FALSE(planner->last_result().success());
 }
 
 // What the planners say of the rejected path: the state or segment, the reason.

@@ -49,7 +49,7 @@ int side_passed(double repulsion, double m1, double m2) {
   k.m1 = m1;
   k.m2 = m2;
   const PlanResult r = plan(p, k);
-  if (!r.success) {
+  if (!r.success()) {
     ADD_FAILURE() << "no path: " << to_string(r.reason) << ": " << r.detail;
     return 0;
   }
@@ -102,7 +102,7 @@ TEST(PaperClaims, WithoutObstaclesThePathIsTheStraightSegment) {
   p.start = {0.1, 0.2};
   p.goal = {0.9, 0.7};
   const PlanResult r = plan(p, PlannerParameters::paper_mode());
-  ASSERT_TRUE(r.success) << r.detail;
+  ASSERT_TRUE(r.success()) << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
   for (const Vec2d& q : r.path) {
     // Distance to the line through start and goal.

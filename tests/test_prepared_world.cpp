@@ -14,7 +14,7 @@ namespace homotopath {
 namespace {
 
 void expect_same_plan(const PlanResult& a, const PlanResult& b, const std::string& what) {
-  EXPECT_EQ(a.success, b.success) << what;
+  EXPECT_EQ(a.success(), b.success()) << what;
   EXPECT_EQ(a.reason, b.reason) << what;
   EXPECT_EQ(a.stats.steps, b.stats.steps) << what;
   EXPECT_EQ(a.stats.newton_iterations, b.stats.newton_iterations) << what;
@@ -109,7 +109,7 @@ TEST(PreparedWorld, PlansFromSeveralThreadsAtOnce) {
   const PreparedWorld world(p);
   const PlanResult forwards = world.plan(p.start, p.goal, generous());
   const PlanResult backwards = world.plan(p.goal, p.start, generous());
-  ASSERT_TRUE(forwards.success && backwards.success);
+  ASSERT_TRUE(forwards.success() && backwards.success());
   std::vector<PlanResult> a(10), b(10);
   std::thread one([&] {
     for (PlanResult& r : a) r = world.plan(p.start, p.goal, generous());

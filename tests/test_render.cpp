@@ -112,7 +112,7 @@ TEST_F(RenderTest, DrawsAFailedPlan) {
   homotopath::PlannerParameters parameters;
   parameters.max_steps = 3;  // stops early: a partial path
   const PlanResult result = homotopath::plan(problem, parameters);
-  ASSERT_FALSE(result.success);
+  ASSERT_FALSE(result.success());
   render::render_png(problem, &result, file("failed.png"));
   EXPECT_GT(png_size(read_all(file("failed.png"))).height, 0u);
 }

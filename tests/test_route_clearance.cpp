@@ -7,7 +7,7 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/shortest_path.hpp"
 #include "homotopath/suites.hpp"
-#include "route_clearance.hpp"
+#include "planner/auto_mode/route_clearance.hpp"
 
 namespace homotopath {
 namespace {

@@ -42,7 +42,7 @@ TEST_P(ShippedMap, PlansAndPassesTheIndependentCheck) {
   PlanOptions o;
   o.time_limit_s = 60;  // generous: sanitizer builds are slow
   const PlanResult r = plan(map.problem, map.parameters, o);
-  ASSERT_TRUE(r.success) << GetParam() << ": " << to_string(r.reason) << ": " << r.detail;
+  ASSERT_TRUE(r.success()) << GetParam() << ": " << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(map.problem, r.path));
   EXPECT_EQ(r.path.front().x, map.problem.start.x);
   EXPECT_EQ(r.path.front().y, map.problem.start.y);

@@ -250,7 +250,7 @@ bool check_answer(const SuiteMap& m, bool require_success, double max_ratio = 0)
     return true;
   }
   EXPECT_NE(r.reason, PlanReason::no_path_exists);
-  if (!r.success) {
+  if (!r.success()) {
     EXPECT_FALSE(require_success) << to_string(r.reason) << ": " << r.detail;
     return false;
   }

@@ -11,11 +11,11 @@
 #include <thread>
 #include <vector>
 
-#include "deadline.hpp"
 #include "homotopath/generators.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
-#include "route_clearance.hpp"
+#include "planner/auto_mode/route_clearance.hpp"
+#include "planner/deadline.hpp"
 
 namespace homotopath {
 namespace {
@@ -62,7 +62,7 @@ TEST(TimeLimit, ValidationPhase) {
   EXPECT_LT(seconds_since(t), 0.5);
   EXPECT_EQ(r.reason, PlanReason::time_limit);
   EXPECT_TRUE(names_phase(r, "validation")) << r.detail;
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   ASSERT_FALSE(r.stats.phases.empty());
   EXPECT_EQ(r.stats.phases.front().phase, "validation");
 }
@@ -191,11 +191,11 @@ TEST(TimeLimit, ExactCheckPhase) {
   const PlanResult r = plan(p, {}, o);
   EXPECT_EQ(r.reason, PlanReason::time_limit);
   EXPECT_TRUE(names_phase(r, "exact check")) << r.detail;
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_FALSE(r.path.empty());
   // The same plan with time to spare passes the check.
   o.time_limit_s = 5;
-  EXPECT_TRUE(plan(p, {}, o).success);
+  EXPECT_TRUE(plan(p, {}, o).success());
 }
 
 TEST(TimeLimit, HugeLimitMeansNone) {
@@ -208,12 +208,12 @@ TEST(TimeLimit, HugeLimitMeansNone) {
   PlanOptions o;
   o.time_limit_s = 1e10;
   const PlanResult r = plan(circles(200, 74), {}, o);
-  EXPECT_TRUE(r.success) << to_string(r.reason) << ": " << r.detail;
+  EXPECT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
 }
 
 TEST(TimeLimit, PhasesAddUpToThePlan) {
   const PlanResult r = plan(circles(1000), {}, {});
-  ASSERT_TRUE(r.success) << r.detail;
+  ASSERT_TRUE(r.success()) << r.detail;
   double sum = 0;
   std::vector<std::string> names;
   for (const PhaseTime& t : r.stats.phases) {
@@ -251,7 +251,7 @@ TEST(ShouldStop, EndsThePlanInThePhaseItIsAskedIn) {
   const PlanResult r = plan(room, {}, options);
   EXPECT_EQ(r.reason, PlanReason::time_limit) << r.detail;
   EXPECT_GT(asked, 3);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   // Never true: the plan is the plan without it, bit for bit.
   PlanOptions never;
   never.time_limit_s = 0;

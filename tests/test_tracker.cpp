@@ -145,7 +145,7 @@ TEST(TrackerEndings, MaxSteps) {
   PlannerParameters k = PlannerParameters::paper_mode();
   k.max_steps = 5;
   const PlanResult r = plan(one_circle(), k);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::max_steps);
   EXPECT_EQ(r.stats.steps, 5);
   EXPECT_EQ(r.path.size(), 6u);  // the start and five accepted points
@@ -155,7 +155,7 @@ TEST(TrackerEndings, TimeLimitStopsTheTrace) {
   PlanOptions o;
   o.time_limit_s = 1e-9;
   const PlanResult r = plan(one_circle(), PlannerParameters::paper_mode(), o);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::time_limit);
 }
 
@@ -164,7 +164,7 @@ TEST(TrackerEndings, LeftWorkspace) {
   Problem p = one_circle();
   p.obstacles[0].repulsion = 0.5;
   const PlanResult r = plan(p, PlannerParameters::paper_mode());
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::left_workspace) << to_string(r.reason);
 }
 
@@ -176,11 +176,11 @@ TEST(TrackerEndings, StartInsideTheModelOnly) {
   p.goal = {1, 1};
   p.obstacles = {Obstacle::rectangle({0.1, 0.5}, {0.2, 0.2})};
   const PlanResult paper = plan(p, PlannerParameters::paper_mode());
-  EXPECT_FALSE(paper.success);
+  EXPECT_FALSE(paper.success());
   EXPECT_EQ(paper.reason, PlanReason::start_inside_model);
   // Auto mode shrinks the model for the leg that starts inside it.
   const PlanResult automatic = plan(p);
-  EXPECT_TRUE(automatic.success) << to_string(automatic.reason) << ": " << automatic.detail;
+  EXPECT_TRUE(automatic.success()) << to_string(automatic.reason) << ": " << automatic.detail;
   EXPECT_TRUE(independent::independently_valid(p, automatic.path));
 }
 
@@ -423,7 +423,7 @@ double winding(const std::vector<Vec2d>& path, Vec2d c) {
 TEST(TrackerEndings, ClosedCurve) {
   const Vec2d centre{0.25, -0.05};
   const PlanResult r = plan_one_circle(centre, 0.07, -0.1, 0.1, false);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   ASSERT_EQ(r.reason, PlanReason::closed_curve) << to_string(r.reason) << ": " << r.detail;
   ASSERT_GE(r.path.size(), 4u);
   // Back within one sphere radius (0.1 normalised, 0.2 world) of A, and the loop closed
@@ -439,7 +439,7 @@ TEST(TrackerEndings, ClosedCurve) {
 TEST(TrackerEndings, CollisionOfAnAcceptedPoint) {
   const Vec2d centre{0.45, 0.5};
   const PlanResult r = plan_one_circle(centre, 0.1, 1e-4, 0.1, true);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   ASSERT_EQ(r.reason, PlanReason::collision) << to_string(r.reason) << ": " << r.detail;
   EXPECT_EQ(r.detail.find("exact check"), std::string::npos) << r.detail;  // the tracker's
   // The last point is inside the true circle (the model is the circle: robot radius 0).
@@ -452,7 +452,7 @@ TEST(TrackerEndings, CollisionOfAnAcceptedPoint) {
 // predictor and from both rotated predictors (eqs. 29-36).
 TEST(TrackerEndings, CorrectorFailed) {
   const PlanResult r = plan_one_circle({0.1, 0.1}, 0.08, 0.01, 0.3, true);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   ASSERT_EQ(r.reason, PlanReason::corrector_failed) << to_string(r.reason) << ": " << r.detail;
   EXPECT_EQ(r.stats.steps, 1);
   EXPECT_EQ(r.stats.rotations, 2);
@@ -467,7 +467,7 @@ TEST(TrackerEndings, GoalInsideTheModelOnly) {
   EXPECT_EQ(independent::segment_margin(p.goal, p.goal, p.obstacles[0], 0).verdict,
             independent::Verdict::clear);
   const PlanResult r = plan(p, PlannerParameters::paper_mode());
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   EXPECT_EQ(r.reason, PlanReason::goal_inside_model) << to_string(r.reason) << ": " << r.detail;
 }
 
@@ -533,7 +533,7 @@ TEST(TrackerEndings, ExactCheckRejectsAPathThroughAClippedCorner) {
   PlannerParameters k = PlannerParameters::paper_mode();
   k.rectangle_model = RectangleModel::paper;
   const PlanResult r = plan(p, k);
-  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.success());
   ASSERT_EQ(r.reason, PlanReason::collision) << to_string(r.reason) << ": " << r.detail;
   EXPECT_NE(r.detail.find("failed the exact check"), std::string::npos) << r.detail;
   // The tracker reached the goal: the path ends exactly there, at lambda = 1.
@@ -549,7 +549,7 @@ TEST(TrackerEndings, ExactCheckRejectsAPathThroughAClippedCorner) {
   // With the containing model the same map is planned and the path is valid.
   k.rectangle_model = RectangleModel::contain;
   const PlanResult contained = plan(p, k);
-  ASSERT_TRUE(contained.success) << to_string(contained.reason) << ": " << contained.detail;
+  ASSERT_TRUE(contained.success()) << to_string(contained.reason) << ": " << contained.detail;
   EXPECT_TRUE(independent::independently_valid(p, contained.path));
 }
 

@@ -152,7 +152,7 @@ int side_of_diagonal(const std::vector<Vec2d>& path, Vec2d centre) {
 
 TEST(WorkedExamplePlan, ReachesTheGoalAboveBelowAbove) {
   const PlanResult r = plan(worked_example_problem(), worked_example_parameters());
-  ASSERT_TRUE(r.success) << r.detail;
+  ASSERT_TRUE(r.success()) << r.detail;
   EXPECT_EQ(r.reason, PlanReason::goal_reached);
   EXPECT_EQ(r.path.front().x, 0);
   EXPECT_EQ(r.path.front().y, 0);
@@ -173,7 +173,7 @@ TEST(WorkedExamplePlan, TraceRowsMatchTheTable) {
   PlanOptions o;
   o.on_step = [&](const StepRecord<double>& s) { trace.push_back(s); };
   const PlanResult r = plan(worked_example_problem(), worked_example_parameters(), o);
-  ASSERT_TRUE(r.success);
+  ASSERT_TRUE(r.success());
   ASSERT_EQ(static_cast<long>(trace.size()), r.stats.steps);
   EXPECT_EQ(trace[0].step, 1);
   EXPECT_PRINTED(trace[0].predictor.x, "0.005118");
@@ -190,7 +190,7 @@ TEST(WorkedExamplePlan, FixedRadiusAlsoReachesTheGoal) {
   k.variable_radius = false;
   const PlanResult fixed = plan(worked_example_problem(), k);
   const PlanResult variable = plan(worked_example_problem(), worked_example_parameters());
-  ASSERT_TRUE(fixed.success) << fixed.detail;
+  ASSERT_TRUE(fixed.success()) << fixed.detail;
   // The variable radius only grows (eq. 37 keeps r in [r0, delta r0]): fewer steps.
   EXPECT_LT(variable.stats.steps, fixed.stats.steps);
 }

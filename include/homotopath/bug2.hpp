@@ -38,7 +38,6 @@ enum class Bug2Status {
 const char* to_string(Bug2Status status);
 
 struct Bug2Result {
-  bool success = false;
   Bug2Status status = Bug2Status::step_limit;
   std::string detail;
   std::vector<Vec2d> path;  ///< start .. goal on success; the part walked otherwise
@@ -46,6 +45,9 @@ struct Bug2Result {
   long hits = 0;  ///< obstacles hit (boundary-following episodes)
   long boundary_steps = 0;
   double time_ms = 0;
+
+  /// The goal was reached and the polyline passed check_path().
+  bool success() const { return status == Bug2Status::goal_reached; }
 };
 
 /// Runs Bug2 for the disc robot of problem.robot_radius. A success has passed

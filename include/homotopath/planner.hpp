@@ -90,7 +90,6 @@ struct PlanAttempt {
 };
 
 struct PlanResult {
-  bool success = false;
   PlanReason reason = PlanReason::corrector_failed;
   std::string detail;          ///< human-readable explanation
   std::vector<Vec2d> path;     ///< world units; on success from start exactly to goal exactly
@@ -106,6 +105,9 @@ struct PlanResult {
   /// from the goal (barrier.hpp), in world units.
   Barrier barrier;
   long legs = 1;  ///< homotopy curves joined into the path
+
+  /// The goal was reached and the path passed check_path().
+  bool success() const { return reason == PlanReason::goal_reached; }
 };
 
 struct PlanOptions {

@@ -16,5 +16,5 @@ int main() {
   k.m2 = 1;
   const homotopath::PlanResult r = homotopath::plan(p, k);
   std::cout << homotopath::io::result_to_json(r) << "\n";
-  return r.success ? 0 : 1;
+  return r.success() ? 0 : 1;
 }

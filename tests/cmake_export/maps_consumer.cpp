@@ -13,5 +13,5 @@ int main() {
   const homotopath::Bug2Result r = homotopath::bug2(map);
   std::printf("%zu obstacles, Bug2: %s, %zu points, length %.6f\n", map.obstacles.size(),
               homotopath::to_string(r.status), r.path.size(), r.length);
-  return map.obstacles.size() == 20 && r.success ? 0 : 1;
+  return map.obstacles.size() == 20 && r.success() ? 0 : 1;
 }

@@ -1,0 +1,655 @@
+// The homotopath command-line tool: plan, validate, render and generate maps.
+//
+// Exit codes: 0 path found and verified (validate: the path is valid), 1 no path
+// found (validate: the path is invalid), 2 invalid input or usage.
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <new>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "homotopath/generators.hpp"
+#include "homotopath/io/map_file.hpp"
+#include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
+#include "homotopath/problem.hpp"
+
+#ifdef HOMOTOPATH_HAVE_RENDER
+#include "homotopath/render/render.hpp"
+#endif
+
+#ifndef HOMOTOPATH_VERSION
+#define HOMOTOPATH_VERSION "unknown"
+#endif
+
+namespace {
+
+constexpr int kExitSuccess = 0;
+constexpr int kExitNoPath = 1;
+constexpr int kExitInvalid = 2;
+
+// Bad usage or an output that cannot be written: exit 2 with this message.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Circles are drawn in the unit square, away from start and goal; beyond this
+// radius the generator could search forever for a place.
+constexpr double kMaxGeneratorRadius = 0.5;
+constexpr int kMaxGeneratorCount = 1000000;
+
+// ---- output files ------------------------------------------------------------
+
+std::string lower_case(std::string text) {
+  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return text;
+}
+
+// An output file named by `option`: checked before any work is done (the extension,
+// and that its directory exists and is writable), written to a temporary file in
+// the same directory and renamed over the target only when complete, so that a
+// failure never leaves a half-written file. "" is no output; "-" (where allowed)
+// is standard output.
+class OutputFile {
+ public:
+  OutputFile(std::string option, std::string path, std::string extension, bool stdout_allowed)
+      : option_(std::move(option)), path_(std::move(path)) {
+    if (path_.empty()) return;
+    if (path_ == "-") {
+      if (!stdout_allowed) throw UsageError(option_ + ": cannot write to standard output");
+      return;
+    }
+    const std::filesystem::path target(path_);
+    if (lower_case(target.extension().string()) != extension)
+      throw UsageError(option_ + ": " + path_ + ": expected a file name ending in " + extension);
+    std::error_code ec;
+    if (std::filesystem::is_directory(target, ec))
+      throw UsageError(option_ + ": " + path_ + ": is a directory");
+    directory_ = target.has_parent_path() ? target.parent_path().string() : std::string(".");
+    if (!std::filesystem::is_directory(directory_, ec))
+      throw UsageError(option_ + ": " + path_ + ": directory " + directory_ + " does not exist");
+    if (::access(directory_.c_str(), W_OK | X_OK) != 0)
+      throw UsageError(option_ + ": " + path_ + ": directory " + directory_ +
+                       " is not writable: " + std::strerror(errno));
+    // The temporary file now: where even root cannot create one (sysfs, a read-only
+    // mount), that is found before any work too.
+    temporary();
+  }
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  ~OutputFile() {
+    if (!temporary_.empty()) ::unlink(temporary_.c_str());
+  }
+
+  bool wanted() const { return !path_.empty(); }
+  bool to_stdout() const { return path_ == "-"; }
+  const std::string& path() const { return path_; }
+  const std::string& option() const { return option_; }
+
+  // Creates the temporary file and returns its name.
+  const std::string& temporary() {
+    if (!temporary_.empty()) return temporary_;
+    std::string name = (std::filesystem::path(directory_) /
+                        ("." + std::filesystem::path(path_).filename().string() + ".XXXXXX"))
+                           .string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0)
+      throw UsageError(option_ + ": " + path_ + ": cannot create a file in " + directory_ + ": " +
+                       std::strerror(errno));
+    // mkstemp makes the file private; give it the permissions a new file would get.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    const int chmod_status = ::fchmod(fd, 0666 & ~mask);
+    ::close(fd);
+    temporary_ = name;
+    if (chmod_status != 0)
+      throw UsageError(path_ + ": cannot set permissions: " + std::strerror(errno));
+    return temporary_;
+  }
+
+  void write(const std::string& text) {
+    if (to_stdout()) {
+      std::cout << text << std::flush;
+      if (!std::cout) throw UsageError("cannot write to standard output");
+      return;
+    }
+    std::ofstream out(temporary(), std::ios::binary | std::ios::trunc);
+    if (!out) throw UsageError(path_ + ": cannot open for writing: " + std::strerror(errno));
+    out << text;
+    out.close();
+    if (!out) throw UsageError(path_ + ": cannot write: " + std::strerror(errno));
+  }
+
+  // Renames the complete temporary file over the target.
+  void commit() {
+    if (temporary_.empty()) return;
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
+      throw UsageError(path_ + ": cannot write: " + std::strerror(errno));
+    temporary_.clear();
+  }
+
+ private:
+  std::string option_, path_, directory_, temporary_;
+};
+
+// Two outputs naming one file would overwrite each other.
+void require_distinct(const std::vector<const OutputFile*>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const OutputFile& a = *outputs[i];
+      const OutputFile& b = *outputs[j];
+      if (!a.wanted() || !b.wanted()) continue;
+      if (a.to_stdout() && b.to_stdout())
+        throw UsageError(a.option() + " and " + b.option() + " both name standard output");
+      if (a.to_stdout() || b.to_stdout()) continue;
+      std::error_code ec_a, ec_b;
+      const auto path_a = std::filesystem::weakly_canonical(a.path(), ec_a);
+      const auto path_b = std::filesystem::weakly_canonical(b.path(), ec_b);
+      if (ec_a || ec_b ? a.path() == b.path() : path_a == path_b)
+        throw UsageError(a.option() + " and " + b.option() + " name the same file " + a.path());
+    }
+  }
+}
+
+void require_pictures_available(const OutputFile& png, const OutputFile& svg) {
+#ifndef HOMOTOPATH_HAVE_RENDER
+  if (png.wanted() || svg.wanted())
+    throw UsageError(std::string(png.wanted() ? "--png" : "--svg") +
+                     ": pictures are not available: homotopath was built without cairo");
+#else
+  (void)png;
+  (void)svg;
+#endif
+}
+
+// Draws into the pictures' temporary files; commit() them afterwards.
+void write_pictures(const homotopath::Problem& problem, const homotopath::PlanResult* result,
+                    const homotopath::PlannerParameters& parameters, OutputFile& png,
+                    OutputFile& svg) {
+  require_pictures_available(png, svg);
+#ifdef HOMOTOPATH_HAVE_RENDER
+  homotopath::render::RenderOptions options;
+  options.parameters = parameters;
+  // The renderer names the file it was given, the temporary one: name ours.
+  const auto render_one = [&](OutputFile& picture, auto render_function) {
+    if (!picture.wanted()) return;
+    const std::string temporary = picture.temporary();
+    try {
+      render_function(problem, result, temporary, options);
+    } catch (const std::exception& e) {
+      std::string what = e.what();
+      for (std::size_t at = what.find(temporary); at != std::string::npos;
+           at = what.find(temporary, at + picture.path().size()))
+        what.replace(at, temporary.size(), picture.path());
+      throw UsageError(
+          what.find(picture.path()) != std::string::npos ? what : picture.path() + ": " + what);
+    }
+  };
+  render_one(png, homotopath::render::render_png);
+  render_one(svg, homotopath::render::render_svg);
+#else
+  (void)problem;
+  (void)result;
+  (void)parameters;
+#endif
+}
+
+std::string format_short(double value) {
+  return homotopath::io::short_number(value);
+}
+
+// A number given on the command line, in decimal; `option` names it in messages.
+double command_line_number(const std::string& option, const std::string& text) {
+  const std::optional<double> value = homotopath::io::parse_decimal(text);
+  if (!value) {
+    const std::string shown = text.size() > 40 ? text.substr(0, 37) + "..." : text;
+    throw UsageError(option + ": expected a number in decimal, got '" + shown + "'");
+  }
+  return *value;
+}
+
+// What went wrong with a path, with numbers short (the core's message prints
+// std::to_string's six decimals, or hundreds of digits for a large clearance).
+std::string path_check_message(const homotopath::PathCheck& check) {
+  if (check.starts_at_start && check.ends_at_goal && !check.collision_free &&
+      check.closest_obstacle >= 0)
+    return "segment " + std::to_string(check.closest_segment) + " cuts obstacle " +
+           std::to_string(check.closest_obstacle) + " (clearance " +
+           format_short(check.min_clearance) + ")";
+  return check.message;
+}
+
+// ---- plan -------------------------------------------------------------------
+
+// --time-limit: at most this many seconds count as a limit; anything above (a
+// year of seconds, 1e10) means no limit, as 0 does: max_steps still ends every plan.
+constexpr double kMaxTimeLimitSeconds = 1e6;
+
+struct PlanCommand {
+  std::string map;
+  std::string output;
+  std::string csv, png, svg, trace;
+  std::vector<std::string> overrides;
+  std::vector<std::string> start, goal;
+  std::string robot_radius;
+  bool robot_radius_given = false;  // even as ""
+  std::string time_limit = "1";
+  bool verbose = false;
+};
+
+// --verbose: one line on stderr per phase with its time, in the order the phases ran.
+void print_phases(const std::string& read_what, double read_ms,
+                  const homotopath::PlanResult& result, double write_ms) {
+  std::cerr << "homotopath: " << read_what << " " << format_short(read_ms) << " ms\n";
+  double phases_ms = 0;
+  for (const homotopath::PhaseTime& phase : result.stats.phases) {
+    std::cerr << "homotopath: " << phase.phase << " " << format_short(phase.ms) << " ms\n";
+    phases_ms += phase.ms;
+  }
+  std::cerr << "homotopath: the rest of the plan "
+            << format_short(std::max(0.0, result.stats.time_ms - phases_ms)) << " ms\n"
+            << "homotopath: writing the outputs " << format_short(write_ms) << " ms\n";
+}
+
+double ms_since(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+double time_limit_seconds(const std::string& text) {
+  const double seconds = command_line_number("--time-limit", text);
+  if (seconds < 0) throw UsageError("--time-limit: must be >= 0 seconds (0: no limit)");
+  return seconds > kMaxTimeLimitSeconds ? 0 : seconds;
+}
+
+homotopath::Vec2d command_line_point(const std::string& option,
+                                     const std::vector<std::string>& values) {
+  if (values.size() != 2) throw UsageError(option + ": expected two numbers, X Y");
+  return {command_line_number(option, values[0]), command_line_number(option, values[1])};
+}
+
+int run_plan(const PlanCommand& command) {
+  // Everything the command line says is checked before the map is read and planned.
+  homotopath::PlanOptions options;
+  options.time_limit_s = time_limit_seconds(command.time_limit);
+  homotopath::io::MapOverrides overrides;
+  overrides.planner = command.overrides;
+  if (!command.start.empty()) overrides.start = command_line_point("--start", command.start);
+  if (!command.goal.empty()) overrides.goal = command_line_point("--goal", command.goal);
+  if (command.robot_radius_given)
+    overrides.robot_radius = command_line_number("--robot-radius", command.robot_radius);
+  OutputFile output("--output", command.output.empty() ? "-" : command.output, ".json", true);
+  OutputFile csv("--csv", command.csv, ".csv", false);
+  OutputFile png("--png", command.png, ".png", false);
+  OutputFile svg("--svg", command.svg, ".svg", false);
+  OutputFile trace_file("--trace", command.trace, ".csv", false);
+  require_distinct({&output, &csv, &png, &svg, &trace_file});
+  require_pictures_available(png, svg);
+
+  const auto t_read = std::chrono::steady_clock::now();
+  const homotopath::io::MapFile map = homotopath::io::read_map(command.map, overrides);
+  const double read_ms = ms_since(t_read);
+
+  std::ofstream trace;
+  if (trace_file.wanted()) {
+    trace.open(trace_file.temporary(), std::ios::binary | std::ios::trunc);
+    if (!trace)
+      throw UsageError(trace_file.path() + ": cannot open for writing: " + std::strerror(errno));
+    homotopath::io::write_trace_header(trace);
+    options.on_step = [&trace](const homotopath::StepRecord<double>& record) {
+      homotopath::io::write_trace_row(trace, record);
+    };
+  }
+
+  homotopath::PlanResult result;
+  try {
+    result = homotopath::plan(map.problem, map.parameters, options);
+  } catch (const homotopath::InvalidInput& e) {
+    // Only reachable if plan() is stricter than validate(); keep the file name in the message.
+    const std::string what = e.what();
+    const std::string prefix = e.field() + ": ";
+    throw homotopath::io::MapError(command.map == "-" ? "<stdin>" : command.map, e.field(),
+                                   what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+  }
+
+  if (trace.is_open()) {
+    trace.close();
+    if (!trace) throw UsageError(trace_file.path() + ": cannot write: " + std::strerror(errno));
+  }
+
+  // plan() verifies a success itself; checking again keeps exit code 0 honest.
+  bool verified = false;
+  if (result.success()) {
+    const homotopath::PathCheck check = homotopath::check_path(map.problem, result.path);
+    verified = check.ok;
+    if (!verified)
+      std::cerr << "homotopath: warning: the planner reported success but the path fails the "
+                   "check: "
+                << path_check_message(check) << "\n";
+  }
+
+  // Every file is complete before the first is renamed into place, and standard
+  // output comes last, so that a failure leaves no output behind.
+  const auto t_write = std::chrono::steady_clock::now();
+  const std::string result_text = homotopath::io::result_to_json(result);
+  if (!output.to_stdout()) output.write(result_text);
+  if (csv.wanted()) {
+    std::ostringstream csv_text;
+    homotopath::io::write_path_csv(csv_text, result);
+    csv.write(csv_text.str());
+  }
+  write_pictures(map.problem, &result, map.parameters, png, svg);
+  for (OutputFile* file : {&output, &csv, &png, &svg, &trace_file}) file->commit();
+  if (output.to_stdout()) output.write(result_text);
+  if (command.verbose) print_phases("reading the map", read_ms, result, ms_since(t_write));
+
+  std::cerr << "homotopath: " << (result.success() ? "success" : "failed") << " ("
+            << homotopath::to_string(result.reason) << "), length " << format_short(result.length)
+            << ", " << result.stats.steps << " steps";
+  if (result.legs > 1) std::cerr << " in " << result.legs << " legs";
+  std::cerr << ", " << format_short(result.stats.time_ms) << " ms";
+  if (!result.success() && !result.detail.empty()) std::cerr << ": " << result.detail;
+  std::cerr << "\n";
+  return verified ? kExitSuccess : kExitNoPath;
+}
+
+// ---- validate ---------------------------------------------------------------
+
+struct ValidateCommand {
+  std::string map, result;
+};
+
+int run_validate(const ValidateCommand& command) {
+  if (command.map == "-" && command.result == "-")
+    throw UsageError("validate: the map and the path cannot both be standard input");
+  const homotopath::io::MapFile map = homotopath::io::read_map(command.map);
+  const std::vector<homotopath::Vec2d> path = homotopath::io::read_path_file(command.result);
+  const homotopath::PathCheck check = homotopath::check_path(map.problem, path);
+  if (!check.ok) {
+    std::cerr << command.result << ": path invalid: " << path_check_message(check) << "\n";
+    return kExitNoPath;
+  }
+  std::cout << command.result << ": path valid: " << path.size() << " points, length "
+            << format_short(homotopath::path_length(path)) << ", min clearance "
+            << format_short(check.min_clearance) << "\n";
+  return kExitSuccess;
+}
+
+// ---- render -----------------------------------------------------------------
+
+struct RenderCommand {
+  std::string map, result, png, svg;
+};
+
+int run_render(const RenderCommand& command) {
+  OutputFile png("--png", command.png, ".png", false);
+  OutputFile svg("--svg", command.svg, ".svg", false);
+  if (!png.wanted() && !svg.wanted())
+    throw UsageError("render: give --png PIC.png and/or --svg PIC.svg");
+  require_distinct({&png, &svg});
+  require_pictures_available(png, svg);
+  if (command.map == "-" && command.result == "-")
+    throw UsageError("render: the map and the result cannot both be standard input");
+  const homotopath::io::MapFile map = homotopath::io::read_map(command.map);
+  if (command.result.empty()) {
+    write_pictures(map.problem, nullptr, map.parameters, png, svg);
+    png.commit();
+    svg.commit();
+    return kExitSuccess;
+  }
+  homotopath::PlanResult result = homotopath::io::read_result_file(command.result, map.parameters);
+  // The picture shows what the path really is in this map, whatever the file claims.
+  const homotopath::PathCheck check = homotopath::check_path(map.problem, result.path);
+  if (result.success() && !check.ok)
+    std::cerr << "homotopath: warning: " << command.result
+              << " says success but the path is invalid: " << path_check_message(check) << "\n";
+  if (check.ok) {
+    result.reason = homotopath::PlanReason::goal_reached;
+  } else if (result.success() || (check.starts_at_start && check.ends_at_goal)) {
+    // A complete path that fails the check collides or leaves the bounds.
+    result.reason = homotopath::PlanReason::collision;
+    result.detail = path_check_message(check);
+  }
+  result.min_clearance = check.min_clearance;
+  result.normalisation = homotopath::normalisation_for(map.problem);
+  // Parameters from a result file are another program's word: fall back to the map's
+  // when they do not pass the checks the planner applies.
+  try {
+    homotopath::validate(map.problem, result.parameters);
+  } catch (const homotopath::InvalidInput& e) {
+    std::cerr << "homotopath: warning: " << command.result << ": parameters." << e.what()
+              << "; drawing the map's planner parameters\n";
+    result.parameters = map.parameters;
+  }
+  result.model = homotopath::obstacle_models(map.problem, result.parameters);
+  write_pictures(map.problem, &result, result.parameters, png, svg);
+  png.commit();
+  svg.commit();
+  return kExitSuccess;
+}
+
+// ---- generate ---------------------------------------------------------------
+
+struct GenerateCommand {
+  int count = 0;
+  std::string seed;  // parsed here: CLI11 would wrap "-1" around to 2^64 - 1
+  double r_min = 0.002;
+  double r_max = 0.05;
+  std::string output;
+};
+
+int run_generate_random_circles(const GenerateCommand& command) {
+  OutputFile output("--output", command.output.empty() ? "-" : command.output, ".json", true);
+  if (command.count < 0 || command.count > kMaxGeneratorCount)
+    throw UsageError("--count: must be in [0, " + std::to_string(kMaxGeneratorCount) + "]");
+  if (!(command.r_min > 0) || !(command.r_min <= kMaxGeneratorRadius))
+    throw UsageError("--rmin: must be in (0, " + format_short(kMaxGeneratorRadius) + "]");
+  if (!(command.r_max >= command.r_min) || !(command.r_max <= kMaxGeneratorRadius))
+    throw UsageError("--rmax: must be in [rmin, " + format_short(kMaxGeneratorRadius) + "]");
+  const bool seed_is_digits = !command.seed.empty() && command.seed.size() <= 20 &&
+                              command.seed.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long seed =
+      seed_is_digits ? std::strtoull(command.seed.c_str(), nullptr, 10) : 0;
+  if (!seed_is_digits || errno == ERANGE)
+    throw UsageError("--seed: must be an integer in [0, 2^64), got '" + command.seed + "'");
+  homotopath::RandomCirclesOptions options;
+  options.count = command.count;
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.r_min = command.r_min;
+  options.r_max = command.r_max;
+  homotopath::Problem problem;
+  try {
+    problem = homotopath::random_circles(options);
+  } catch (const homotopath::InvalidInput& e) {
+    throw UsageError("--" + std::string(e.what()));
+  }
+  output.write(homotopath::io::map_to_json(problem));
+  output.commit();
+  return kExitSuccess;
+}
+
+// ---- command line -----------------------------------------------------------
+
+const char* const kExitCodesHelp =
+    "Exit codes:\n"
+    "  0  path found and verified (validate: the path is valid)\n"
+    "  1  no path found; the result says why (validate: the path is invalid, and why)\n"
+    "  2  invalid input or usage; the message names the file, field or option\n";
+
+std::string planner_keys_help() {
+  std::string text = "Planner keys for --set key=value (default; meaning):\n";
+  for (const homotopath::io::PlannerKeyHelp& key : homotopath::io::planner_key_help()) {
+    std::string line = "  " + key.name + "=" + key.default_value;
+    if (line.size() < 28) line.resize(28, ' ');
+    text += line + " " + key.meaning + "\n";
+  }
+  return text;
+}
+
+const char* const kSubcommands[] = {"plan", "validate", "render", "generate"};
+const char* const kGenerators[] = {"random-circles"};
+
+// CLI11 answers an unknown subcommand with "A subcommand is required": name it
+// instead. Returns true when `word` is one of `names`.
+template <std::size_t N>
+bool is_one_of(const std::string& word, const char* const (&names)[N]) {
+  for (const char* name : names)
+    if (word == name) return true;
+  return false;
+}
+
+template <std::size_t N>
+std::string list_of(const char* const (&names)[N]) {
+  std::string text;
+  for (std::size_t i = 0; i < N; ++i)
+    text += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(names[i]);
+  return text;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"homotopath: robot path planning by homotopy continuation (EHPPM)", "homotopath"};
+  app.set_version_flag("--version", "homotopath " HOMOTOPATH_VERSION);
+  app.require_subcommand(1);
+  app.footer(kExitCodesHelp);
+
+  PlanCommand plan_command;
+  CLI::App* plan = app.add_subcommand("plan",
+                                      "Plan a path on a map; the result JSON goes to -o "
+                                      "or standard output");
+  plan->add_option("map", plan_command.map, "Map file (JSON); - reads standard input")->required();
+  plan->add_option("-o,--output", plan_command.output, "Result file (.json); default stdout");
+  plan->add_option("--csv", plan_command.csv, "Path as CSV, x,y,lambda (.csv)");
+  plan->add_option("--png", plan_command.png, "Picture (.png)");
+  plan->add_option("--svg", plan_command.svg, "Picture (.svg)");
+  plan->add_option("--trace", plan_command.trace, "One CSV row per tracking step (.csv)");
+  plan->add_option("--set", plan_command.overrides, "Override a planner key: key=value (below)")
+      ->take_all()
+      ->allow_extra_args(false);
+  plan->add_option("--start", plan_command.start, "Start X Y instead of the map's")
+      ->expected(2)
+      ->type_name("X Y");
+  plan->add_option("--goal", plan_command.goal, "Goal X Y instead of the map's")
+      ->expected(2)
+      ->type_name("X Y");
+  plan->add_option("--robot-radius", plan_command.robot_radius,
+                   "Robot radius instead of the map's");
+  plan->add_option("--time-limit", plan_command.time_limit,
+                   "Wall-clock limit in seconds; 0 or above 1e6: none (max_steps still applies)")
+      ->capture_default_str();
+  plan->add_flag("-v,--verbose", plan_command.verbose,
+                 "Each phase (reading, validation, model, route search, widening, tracking, "
+                 "exact check, writing) with its time on stderr");
+  plan->footer(planner_keys_help() + "\n" + kExitCodesHelp);
+
+  ValidateCommand validate_command;
+  CLI::App* validate = app.add_subcommand("validate", "Check a path file exactly against a map");
+  validate->add_option("map", validate_command.map, "Map file (JSON)")->required();
+  validate
+      ->add_option("path", validate_command.result,
+                   "Result file (JSON, any planner), JSON array [[x, y], ...] or CSV x,y rows")
+      ->required();
+  validate->footer(kExitCodesHelp);
+
+  RenderCommand render_command;
+  CLI::App* render = app.add_subcommand("render", "Draw a map and optionally a result's path");
+  render->add_option("map", render_command.map, "Map file (JSON)")->required();
+  render->add_option("result", render_command.result, "Result file (JSON)");
+  render->add_option("--png", render_command.png, "Picture (.png)");
+  render->add_option("--svg", render_command.svg, "Picture (.svg)");
+
+  GenerateCommand generate_command;
+  CLI::App* generate = app.add_subcommand("generate", "Generate a map");
+  generate->require_subcommand(1);
+  CLI::App* random_circles = generate->add_subcommand(
+      "random-circles", "Circles with uniform centres and radii in the unit square (Sec. VII-D)");
+  random_circles->add_option("--count", generate_command.count, "Number of circles")->required();
+  random_circles->add_option("--seed", generate_command.seed, "Random seed")->required();
+  random_circles->add_option("--rmin", generate_command.r_min, "Smallest radius")
+      ->capture_default_str();
+  random_circles->add_option("--rmax", generate_command.r_max, "Largest radius")
+      ->capture_default_str();
+  random_circles->add_option("-o,--output", generate_command.output,
+                             "Map file (.json); default stdout");
+
+  // The first word names the subcommand ("help" prints the help), and the word after
+  // "generate" the generator; an unknown one is named.
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    if (word == "help") {
+      if (argc >= 3 && is_one_of(argv[2], kSubcommands)) {
+        std::cout << app.get_subcommand(argv[2])->help();
+      } else {
+        std::cout << app.help();
+      }
+      return kExitSuccess;
+    }
+    if (!is_one_of(word, kSubcommands)) {
+      std::cerr << "homotopath: error: unknown subcommand '" << word << "' (expected "
+                << list_of(kSubcommands) << ", or help)\nRun with --help for more information.\n";
+      return kExitInvalid;
+    }
+    if (word == "generate" && argc >= 3 && argv[2][0] != '-' && !is_one_of(argv[2], kGenerators)) {
+      std::cerr << "homotopath: error: unknown generator '" << argv[2] << "' (expected "
+                << list_of(kGenerators) << ")\n";
+      return kExitInvalid;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitSuccess : kExitInvalid;
+  }
+
+  if (plan->parsed()) {
+    plan_command.robot_radius_given = plan->count("--robot-radius") > 0;
+    return run_plan(plan_command);
+  }
+  if (validate->parsed()) return run_validate(validate_command);
+  if (render->parsed()) return run_render(render_command);
+  if (random_circles->parsed()) return run_generate_random_circles(generate_command);
+  std::cerr << app.help();
+  return kExitInvalid;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Nothing escapes: every failure is a message and exit code 2.
+  try {
+    return run(argc, argv);
+  } catch (const homotopath::io::MapError& e) {
+    std::cerr << "homotopath: error: " << e.what() << "\n";
+  } catch (const UsageError& e) {
+    std::cerr << "homotopath: error: " << e.what() << "\n";
+  } catch (const std::bad_alloc&) {
+    std::cerr << "homotopath: error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "homotopath: error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "homotopath: error: unexpected failure\n";
+  }
+  return kExitInvalid;
+}

@@ -1,0 +1,373 @@
+#include "homotopath/bug2.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "geometry/map_frame.hpp"
+#include "homotopath/path_check.hpp"
+#include "homotopath/planner.hpp"
+#include "planner/deadline.hpp"
+
+namespace homotopath {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Sphere tracing along the m-line stops this close (times the offset) to the obstacles:
+// below the followed level, so that leaving the boundary always makes progress.
+constexpr double kHitLevel = 0.1;
+// A boundary chord must keep this much of the offset (its sagitta eats the rest).
+constexpr double kChordKeep = 0.25;
+// Successive boundary tangents may turn at most this much (cosine of 20 degrees).
+constexpr double kMinTangentCosine = 0.9397;
+
+double map_size(const Problem& p) {
+  if (p.bounds)
+    return std::max(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y);
+  double lo_x = std::min(p.start.x, p.goal.x), hi_x = std::max(p.start.x, p.goal.x);
+  double lo_y = std::min(p.start.y, p.goal.y), hi_y = std::max(p.start.y, p.goal.y);
+  for (const Obstacle& o : p.obstacles) {
+    const double r = o.shape == ObstacleShape::circle ? o.radius : 0.5 * norm(o.size);
+    lo_x = std::min(lo_x, o.center.x - r);
+    hi_x = std::max(hi_x, o.center.x + r);
+    lo_y = std::min(lo_y, o.center.y - r);
+    hi_y = std::max(hi_y, o.center.y + r);
+  }
+  return std::max(hi_x - lo_x, hi_y - lo_y);
+}
+
+// The free space as a distance field: f(p) = the smallest of the obstacles' true
+// distances minus the robot radius and, with bounds, the distance to the box's sides
+// plus the offset (so that the followed level f = offset runs along the box sides).
+// Terms: obstacle i >= 0; the box sides kFirstSide (x min), -3 (x max), -4 (y min),
+// -5 (y max), each its own term so that the box corners are corners between two terms.
+constexpr long kFirstSide = -2;
+
+class World {
+ public:
+  World(const Problem& p, double offset) : problem_(p), offset_(offset) {}
+
+  // The smallest obstacle term and its index (-1 without obstacles).
+  double obstacle_field(Vec2d q, long* which = nullptr) const {
+    double best = kInfinity;
+    long arg = -1;
+    for (std::size_t i = 0; i < problem_.obstacles.size(); ++i) {
+      const double d = point_distance(q, problem_.obstacles[i]) - problem_.robot_radius;
+      if (d < best) {
+        best = d;
+        arg = static_cast<long>(i);
+      }
+    }
+    if (which) *which = arg;
+    return best;
+  }
+
+  // The unit gradient of term `which` at q (outward from the obstacle).
+  Vec2d gradient(Vec2d q, long which) const {
+    if (which <= kFirstSide) {
+      const Vec2d n[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      return n[kFirstSide - which];
+    }
+    if (which < 0) return {0, 0};
+    const Obstacle& o = problem_.obstacles[static_cast<std::size_t>(which)];
+    if (o.shape == ObstacleShape::circle) {
+      const Vec2d r = q - o.center;
+      const double len = norm(r);
+      return len > 0 ? (r * (1 / len)) : Vec2d{1, 0};
+    }
+    // Outside a convex shape the distance is C1 with a unit gradient: central differences.
+    const double h = 1e-4 * offset_;
+    const Vec2d g{point_distance({q.x + h, q.y}, o) - point_distance({q.x - h, q.y}, o),
+                  point_distance({q.x, q.y + h}, o) - point_distance({q.x, q.y - h}, o)};
+    const double len = norm(g);
+    return len > 0 ? (g * (1 / len)) : Vec2d{1, 0};
+  }
+
+  // The exact clearance of segment [a, b] from the inflated obstacles.
+  double chord_clearance(Vec2d a, Vec2d b) const {
+    double best = kInfinity;
+    for (const Obstacle& o : problem_.obstacles)
+      best = std::min(best, segment_distance(a, b, o) - problem_.robot_radius);
+    return best;
+  }
+
+  bool inside_bounds(Vec2d q) const {
+    if (!problem_.bounds) return true;
+    const Bounds& b = *problem_.bounds;
+    return q.x >= b.min.x && q.x <= b.max.x && q.y >= b.min.y && q.y <= b.max.y;
+  }
+
+  Vec2d clamp_to_bounds(Vec2d q) const {
+    if (!problem_.bounds) return q;
+    const Bounds& b = *problem_.bounds;
+    return {std::clamp(q.x, b.min.x, b.max.x), std::clamp(q.y, b.min.y, b.max.y)};
+  }
+
+  // The two smallest terms of f at q: (value, which); which == -1 when absent.
+  struct Terms {
+    double v1 = kInfinity, v2 = kInfinity;
+    long k1 = -1, k2 = -1;
+  };
+  Terms terms(Vec2d q) const {
+    Terms t;
+    auto consider = [&t](double v, long k) {
+      if (v < t.v1) {
+        t.v2 = t.v1;
+        t.k2 = t.k1;
+        t.v1 = v;
+        t.k1 = k;
+      } else if (v < t.v2) {
+        t.v2 = v;
+        t.k2 = k;
+      }
+    };
+    for (std::size_t i = 0; i < problem_.obstacles.size(); ++i)
+      consider(point_distance(q, problem_.obstacles[i]) - problem_.robot_radius,
+               static_cast<long>(i));
+    if (problem_.bounds) {
+      const Bounds& b = *problem_.bounds;
+      const double side[4] = {q.x - b.min.x, b.max.x - q.x, q.y - b.min.y, b.max.y - q.y};
+      for (long i = 0; i < 4; ++i) consider(side[i] + offset_, kFirstSide - i);
+    }
+    return t;
+  }
+
+  // Moves q onto the level f = offset: along the gradient of the smallest term, or, where
+  // two terms are both at or below the level (a concave corner of the union), onto the
+  // intersection of their levels by a 2x2 Newton step.
+  Vec2d project(Vec2d q) const {
+    const double tol = 1e-3 * offset_;
+    for (int i = 0; i < 40; ++i) {
+      const Terms t = terms(q);
+      if (t.k1 == -1) break;
+      if (std::abs(t.v1 - offset_) < tol && t.v2 > offset_ - tol) break;
+      const Vec2d g1 = gradient(q, t.k1);
+      if (t.k2 != -1 && t.v2 < offset_ + tol) {
+        const Vec2d g2 = gradient(q, t.k2);
+        const double det = cross(g1, g2);
+        if (std::abs(det) > 1e-6) {
+          const double r1 = offset_ - t.v1, r2 = offset_ - t.v2;
+          q = q + Vec2d{(r1 * g2.y - r2 * g1.y) / det, (g1.x * r2 - g2.x * r1) / det};
+          continue;
+        }
+      }
+      q = q - (g1 * (t.v1 - offset_));
+    }
+    return clamp_to_bounds(q);
+  }
+
+  Vec2d field_gradient(Vec2d q) const { return gradient(q, terms(q).k1); }
+  double smallest_term(Vec2d q) const { return terms(q).v1; }
+
+  // Directions for the walk at q (on the level): along the boundary of the smallest
+  // term, with the obstacle on the chosen side; when a second term is within `reach`
+  // (at a concave corner of the two), also along that one, the one leading away from the other
+  // first.
+  int tangents(Vec2d q, bool obstacle_on_left, double reach, Vec2d out[2]) const {
+    auto along = [obstacle_on_left](Vec2d g) {
+      return obstacle_on_left ? Vec2d{-g.y, g.x} : Vec2d{g.y, -g.x};
+    };
+    const Terms t = terms(q);
+    const Vec2d g1 = gradient(q, t.k1);
+    out[0] = along(g1);
+    if (t.k2 == -1 || t.v2 > offset_ + reach) return 1;
+    const Vec2d g2 = gradient(q, t.k2);
+    out[1] = along(g2);
+    if (dot(out[1], g1) > dot(out[0], g2)) std::swap(out[0], out[1]);
+    return 2;
+  }
+
+ private:
+  const Problem& problem_;
+  double offset_;
+};
+
+}  // namespace
+
+const char* to_string(Bug2Status status) {
+  switch (status) {
+    case Bug2Status::goal_reached: return "goal_reached";
+    case Bug2Status::trapped: return "trapped";
+    case Bug2Status::step_limit: return "step_limit";
+    case Bug2Status::time_limit: return "time_limit";
+    case Bug2Status::check_failed: return "check_failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Bug2 on a validated problem in its frame (map_frame.hpp).
+Bug2Result bug2_in_frame(const Problem& problem, const Bug2Options& options) {
+  const Clock::time_point begin = Clock::now();
+  // A huge limit means none: no overflow in the time point (deadline.hpp).
+  const detail::Deadline deadline(begin, options.time_limit_s);
+
+  const double size = map_size(problem);
+  const double offset = options.relative_offset * size;
+  const double max_step = options.relative_max_step * size;
+  const double min_step = 1e-2 * offset;
+  const World world(problem, offset);
+  const Vec2d start = problem.start, goal = problem.goal;
+  const Vec2d mline = goal - start;
+  const double mline_len2 = dot(mline, mline);
+
+  Bug2Result result;
+  result.path.push_back(start);
+  auto push = [&](Vec2d q) {
+    const Vec2d& last = result.path.back();
+    if (q.x != last.x || q.y != last.y) result.path.push_back(q);
+  };
+  auto finish = [&](Bug2Status status, std::string detail) {
+    result.status = status;
+    result.detail = std::move(detail);
+    if (status == Bug2Status::goal_reached) {
+      push(goal);
+      const PathCheck check = check_path(problem, result.path);
+      if (!check.ok) {
+        result.status = Bug2Status::check_failed;
+        result.detail = "the Bug2 polyline failed the exact check: " + check.message;
+      }
+    }
+    result.length = path_length(result.path);
+    result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    return result;
+  };
+
+  Vec2d q = start;
+  for (;;) {
+    // Along the m-line by sphere tracing: f is the exact distance to the union.
+    const Vec2d to_goal = goal - q;
+    const double remaining = norm(to_goal);
+    const Vec2d u = to_goal * (1 / remaining);
+    double s = 0;
+    bool hit = false;
+    for (long it = 0; it < 1000000; ++it) {
+      const double f = world.obstacle_field(q + (u * s));
+      if (f - kHitLevel * offset <= 1e-3 * offset) {
+        hit = true;
+        break;
+      }
+      s += f - kHitLevel * offset;
+      if (s >= remaining) break;
+    }
+    if (!hit) return finish(Bug2Status::goal_reached, "");
+    const Vec2d hit_point = q + (u * s);
+    push(hit_point);
+    // An obstacle just short of the goal: the rest of the way may still be free.
+    if (world.chord_clearance(hit_point, goal) >= 0) return finish(Bug2Status::goal_reached, "");
+    ++result.hits;
+    const double hit_distance = norm(goal - hit_point);
+
+    // Follow the boundary of the union until the m-line is met closer to the goal.
+    Vec2d p = world.project(hit_point);
+    if (world.chord_clearance(hit_point, p) < 0)
+      return finish(Bug2Status::check_failed, "the projection onto the boundary collided");
+    push(p);
+    const Vec2d first = p;
+    bool away = false;
+    double h = max_step;
+    bool left = false;
+    while (!left) {
+      if (++result.boundary_steps > options.max_boundary_steps)
+        return finish(Bug2Status::step_limit, "the boundary-step budget ran out");
+      if ((result.boundary_steps & 63) == 0 &&
+          (deadline.passed() || (options.should_stop && options.should_stop())))
+        return finish(Bug2Status::time_limit, "the time budget ran out");
+      const World::Terms at_p = world.terms(p);
+      Vec2d directions[2];
+      const int n_directions =
+          world.tangents(p, options.obstacle_on_left, 0.05 * offset, directions);
+      Vec2d next{};
+      bool accepted = false;
+      while (!accepted) {
+        for (int d = 0; d < n_directions && !accepted; ++d) {
+          const Vec2d t = directions[d];
+          next = world.project(p + (t * h));
+          const double clearance = world.chord_clearance(p, next);
+          Vec2d tn[2];
+          world.tangents(next, options.obstacle_on_left, 0, tn);
+          // The chord's midpoint must not lie out in free space: that would be a jump
+          // across a gap to another part of the boundary.
+          const double chord = norm(next - p);
+          bool on_boundary =
+              world.smallest_term((p + next) * 0.5) - offset <= 0.05 * chord + 2e-3 * offset;
+          // Forward along t (a projection may land behind p), and no sharp turn.
+          const bool forward = dot((next - p), t) > 0.5 * chord;
+          const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h && forward;
+          // Stay on the same piece of boundary, or turn at a corner with a term that is
+          // already at the level here: no hopping across a narrow gap.
+          const World::Terms at_next = world.terms(next);
+          const double near_level = 1.05 * offset;
+          const bool same_piece = at_next.k1 == at_p.k1 ||
+                                  (at_next.k1 == at_p.k2 && at_p.v2 <= near_level) ||
+                                  (at_next.k2 == at_p.k1 && at_next.v2 <= near_level);
+          on_boundary = on_boundary && same_piece;
+          accepted = clearance >= kChordKeep * offset && smooth && on_boundary;
+          if (!accepted && h < min_step && clearance >= 0 && on_boundary && forward &&
+              chord > 0.1 * h && world.inside_bounds(next))
+            accepted = true;
+        }
+        if (accepted) break;
+        if (h < min_step)
+          return finish(Bug2Status::check_failed, "no collision-free boundary step");
+        h *= 0.5;
+      }
+      // Leave where the chord crosses the m-line closer to the goal, heading into free space.
+      const double side_p = cross(mline, (p - start)), side_n = cross(mline, (next - start));
+      if ((side_p < 0) != (side_n < 0) || side_n == 0) {
+        const double w = side_p == side_n ? 1.0 : side_p / (side_p - side_n);
+        const Vec2d x = p + ((next - p) * w);
+        const double tau = dot((x - start), mline) / mline_len2;
+        const Vec2d towards = goal - x;
+        if (tau >= 0 && tau <= 1 && norm(towards) < hit_distance - offset &&
+            dot(world.field_gradient(x), towards) > 0) {
+          push(x);
+          q = x;
+          left = true;
+          continue;
+        }
+      }
+      // Trapped: back at the hit point after having left its neighbourhood.
+      away = away || norm(p - first) > 10 * offset;
+      if (away && (point_segment_distance(first, p, next) < 2 * offset ||
+                   point_segment_distance(hit_point, p, next) < 2 * offset)) {
+        push(next);
+        return finish(Bug2Status::trapped, "the boundary walk came back to hit point " +
+                                               std::to_string(result.hits) +
+                                               ": the goal is not reachable");
+      }
+      push(next);
+      p = next;
+      h = std::min(1.5 * h, max_step);
+    }
+  }
+}
+
+}  // namespace
+
+Bug2Result bug2(const Problem& problem, const Bug2Options& options) {
+  validate(problem, PlannerParameters{});
+  const detail::MapFrame frame = detail::frame_for(problem);
+  if (frame.identity) return bug2_in_frame(problem, options);
+  // A map the frame moves walks there; its polyline comes back in world units with the
+  // world's start and goal, and is checked again against the world's shapes.
+  Bug2Result result = bug2_in_frame(detail::to_frame(problem, frame), options);
+  result.length = path_length(result.path) / frame.scale;
+  for (Vec2d& v : result.path) v = frame.to_world(v);
+  if (!result.path.empty()) result.path.front() = problem.start;
+  if (result.success()) {
+    result.path.back() = problem.goal;
+    const PathCheck check = check_path(problem, result.path);
+    if (!check.ok) {
+      result.status = Bug2Status::check_failed;
+      result.detail = "the Bug2 polyline failed the exact check: " + check.message;
+    }
+  }
+  return result;
+}
+
+}  // namespace homotopath

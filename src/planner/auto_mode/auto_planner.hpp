@@ -1,0 +1,16 @@
+// Internal: auto mode's part of the entry point (its strategy: planner/strategy.hpp).
+#pragma once
+
+#include "homotopath/planner.hpp"
+#include "planner/deadline.hpp"
+
+namespace homotopath {
+
+/// The largest distance by which a rectangle's model sticks out of the inflated
+/// rectangle, over all rectangles; 0 without any. Auto mode keeps its route 1.5 times
+/// that far from the inflated obstacles.
+/// With a deadline that passes, what it found so far.
+double model_protrusion(const Problem& problem, const std::vector<ModelObstacle>& model,
+                        const detail::Deadline* deadline = nullptr);
+
+}  // namespace homotopath
