@@ -3,8 +3,8 @@
 # Usage: scripts/install-deps.sh [--test]   (--test adds the test-suite tools)
 set -euo pipefail
 
-packages=(build-essential cmake pkg-config nlohmann-json3-dev libcli11-dev libcairo2-dev
-          libgtest-dev libbenchmark-dev)
+packages=(build-essential cmake pkg-config nlohmann-json3-dev libyaml-cpp-dev libpng-dev
+          libcli11-dev libcairo2-dev libgtest-dev libbenchmark-dev)
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(python3 clang libclang-rt-dev clang-format
              gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm

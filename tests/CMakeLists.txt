@@ -37,8 +37,9 @@ function(homotopath_add_tests label)
 endfunction()
 
 homotopath_add_tests(unit ${unit_sources})
+find_package(PNG REQUIRED)
 target_link_libraries(homotopath_unit_tests PRIVATE homotopath::homotopath homotopath::maps
-                      homotopath::baselines homotopath::io)
+                      homotopath::baselines homotopath::io PNG::PNG)
 if(TARGET homotopath::render)
   target_link_libraries(homotopath_unit_tests PRIVATE homotopath::render)
   target_compile_definitions(homotopath_unit_tests PRIVATE HOMOTOPATH_HAVE_RENDER=1)
