@@ -49,11 +49,11 @@ cmake --build build-asan -j"$jobs"
   LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   ctest --output-on-failure -j"$jobs" -L '^(unit|suite|cli|ompl)$' -LE '^(export|comparison)$')
 
-echo "== fuzzing the map parser for ${fuzz_seconds} s"
+echo "== fuzzing the map and grid parsers for ${fuzz_seconds} s each"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DHOMOTOPATH_BUILD_FUZZ=ON -DHOMOTOPATH_BUILD_TESTS=ON -DHOMOTOPATH_BUILD_BENCH=OFF \
   -DHOMOTOPATH_BUILD_CLI=OFF -DHOMOTOPATH_FUZZ_SECONDS="$fuzz_seconds"
-cmake --build build-fuzz -j"$jobs" --target fuzz_map_parser
+cmake --build build-fuzz -j"$jobs" --target fuzz_map_parser fuzz_grid_parser
 (cd build-fuzz && ctest --output-on-failure -L fuzz)
 
 echo "== benchmark smoke run (every benchmark, minimal time, success counters checked)"

@@ -194,14 +194,17 @@ GridImage parse_pgm(const std::string& bytes, const std::string& source) {
   image.height = static_cast<int>(height);
   image.channels = 1;
   const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  // A raster too short for its header is refused before the pixels are allocated: one or
+  // two bytes a sample in P5, a digit and a separator in P2 (the last needs none).
+  const std::size_t start = binary ? header.raster_start() : header.position();
+  const std::size_t sample_bytes = binary ? (maxval > 255 ? 2 : 1) : 2;
+  const std::size_t raster_bytes = bytes.size() - std::min(start, bytes.size());
+  if (raster_bytes + (binary ? 0 : 1) < count * sample_bytes)
+    throw MapError(source, "",
+                   "the PGM raster is shorter than " + std::to_string(width) + " x " +
+                       std::to_string(height) + " pixels");
   image.pixels.resize(count);
   if (binary) {
-    const std::size_t start = header.raster_start();
-    const std::size_t sample_bytes = maxval > 255 ? 2 : 1;
-    if (bytes.size() - std::min(start, bytes.size()) < count * sample_bytes)
-      throw MapError(source, "",
-                     "the PGM raster is shorter than " + std::to_string(width) + " x " +
-                         std::to_string(height) + " pixels");
     const auto* raster = reinterpret_cast<const unsigned char*>(bytes.data() + start);
     for (std::size_t i = 0; i < count; ++i) {
       const long long sample =
@@ -226,15 +229,18 @@ GridImage parse_pgm(const std::string& bytes, const std::string& source) {
   return image;
 }
 
-GridImage read_grid_image(const std::string& path) {
-  // A PGM of the largest size with 16-bit samples, plus its header.
-  const std::size_t limit = 2 * limits::max_grid_cells + 4096;
-  const std::string bytes = read_bytes(path, "", limit, path);
+GridImage parse_grid_image(const std::string& bytes, const std::string& source) {
   if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0)
-    return parse_png(bytes, path);
+    return parse_png(bytes, source);
   if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
-    return parse_pgm(bytes, path);
-  throw MapError(path, "", "not a PGM (P5, P2) or PNG image");
+    return parse_pgm(bytes, source);
+  throw MapError(source, "", "not a PGM (P5, P2) or PNG image");
+}
+
+GridImage read_grid_image(const std::string& path) {
+  // A P2 PGM of the largest size takes two bytes a pixel or more, plus its header.
+  const std::size_t limit = 8 * limits::max_grid_cells + 4096;
+  return parse_grid_image(read_bytes(path, "", limit, path), path);
 }
 
 GridMetadata parse_grid_metadata(const std::string& text, const std::string& source,

@@ -78,6 +78,8 @@ GridMetadata parse_grid_metadata(const std::string& text, const std::string& sou
 /// Reads a PGM (P5 or P2, any maxval up to 65535, scaled to 8 bits) or PNG image (any
 /// colour type; palettes expanded, 16-bit samples reduced to 8). Throws MapError.
 GridImage read_grid_image(const std::string& path);
+/// The same on bytes in memory (`source` names it in messages). Throws MapError.
+GridImage parse_grid_image(const std::string& bytes, const std::string& source = "<image>");
 /// A PGM image from bytes in memory (`source` names it in messages). Throws MapError.
 GridImage parse_pgm(const std::string& bytes, const std::string& source = "<pgm>");
 
