@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -265,11 +266,30 @@ struct Layout {
   double to_y(double y) const { return plot_y + plot_h - (y - view.y0) * scale; }
 };
 
+// The four corners of a grid in world units.
+std::array<Vec2d, 4> grid_corners(const GridRaster& g) {
+  const double c = std::cos(g.yaw), s = std::sin(g.yaw);
+  const double w = g.width * g.resolution, h = g.height * g.resolution;
+  const auto at = [&](double u, double v) {
+    return Vec2d{g.origin.x + c * u - s * v, g.origin.y + s * u + c * v};
+  };
+  return {at(0, 0), at(w, 0), at(w, h), at(0, h)};
+}
+
+bool drawable(const GridRaster* g) {
+  return g && g->width > 0 && g->height > 0 && g->resolution > 0 &&
+         g->cells.size() == static_cast<std::size_t>(g->width) * g->height;
+}
+
 Box view_box(const Problem& problem, const PlanResult* result,
-             const std::vector<ModelObstacle>& models) {
+             const std::vector<ModelObstacle>& models, const GridRaster* grid) {
   Box box;
   const Bounds* bounds = usable_bounds(problem);
-  if (bounds) {
+  if (drawable(grid)) {
+    for (Vec2d p : grid_corners(*grid)) box.add(p);
+    box.add(problem.start);
+    box.add(problem.goal);
+  } else if (bounds) {
     box.add(bounds->min);
     box.add(bounds->max);
   } else {
@@ -364,7 +384,7 @@ Layout make_layout(const Problem& problem, const PlanResult* result,
   const Font stats_font{13.5 * u};
   const Font detail_font{12 * u};
 
-  L.view = view_box(problem, result, models);
+  L.view = view_box(problem, result, models, options.grid);
   L.tick_len = 5 * u;
   L.tick_gap = 4 * u;
 
@@ -497,6 +517,54 @@ void add_obstacle(cairo_t* cr, const Layout& L, const Obstacle& o) {
     add_circle(cr, L, o.center, o.radius);
   else
     add_polygon(cr, L, rectangle_corners(o));
+}
+
+// Grey levels of occupancy values: free white, occupied dark, unknown light grey.
+std::uint8_t grid_shade(std::int8_t v) {
+  if (v < 0) return 215;
+  const int occupied = std::min<int>(v, 100);
+  return static_cast<std::uint8_t>(255 - occupied * 190 / 100);
+}
+
+void draw_grid_raster(cairo_t* cr, const Layout& L, const GridRaster& g) {
+  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height));
+  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) return;
+  cairo_surface_flush(image.get());
+  unsigned char* data = cairo_image_surface_get_data(image.get());
+  const int stride = cairo_image_surface_get_stride(image.get());
+  for (int y = 0; y < g.height; ++y) {
+    // The image's first row is the grid's top row.
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(g.height - 1 - y) *
+                                                            stride);
+    const std::int8_t* cells = g.cells.data() + static_cast<std::size_t>(y) * g.width;
+    for (int x = 0; x < g.width; ++x) {
+      const std::uint32_t v = grid_shade(cells[x]);
+      row[x] = (v << 16) | (v << 8) | v;
+    }
+  }
+  cairo_surface_mark_dirty(image.get());
+  cairo_save(cr);
+  // Device <- world (y up) <- grid (rotated by yaw, cells of `resolution`) <- image rows.
+  cairo_translate(cr, L.to_x(g.origin.x), L.to_y(g.origin.y));
+  cairo_scale(cr, L.scale, -L.scale);
+  cairo_rotate(cr, g.yaw);
+  cairo_scale(cr, g.resolution, g.resolution);
+  cairo_translate(cr, 0, g.height);
+  cairo_scale(cr, 1, -1);
+  cairo_set_source_surface(cr, image.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_rectangle(cr, 0, 0, g.width, g.height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+// The rectangles a grid's cells were merged into: thin outlines over the image.
+void draw_obstacle_outlines(cairo_t* cr, const Layout& L, const Problem& problem) {
+  cairo_new_path(cr);
+  for (const Obstacle& o : problem.obstacles) add_obstacle(cr, L, o);
+  set_colour(cr, kObstacleEdge);
+  cairo_set_line_width(cr, 0.4 * L.unit);
+  cairo_stroke(cr);
 }
 
 void draw_obstacles(cairo_t* cr, const Layout& L, const Problem& problem) {
@@ -804,7 +872,12 @@ void draw_figure(cairo_t* cr, const Layout& L, const Problem& problem, const Pla
     cairo_fill(cr);
   }
   draw_grid(cr, L);
-  draw_obstacles(cr, L, problem);
+  if (drawable(options.grid)) {
+    draw_grid_raster(cr, L, *options.grid);
+    draw_obstacle_outlines(cr, L, problem);
+  } else {
+    draw_obstacles(cr, L, problem);
+  }
   if (options.show_model) draw_models(cr, L, models);
   if (bounds) {
     const Bounds& b = *bounds;
