@@ -20,6 +20,13 @@ set(HOMOTOPATH_PLANNER_SOURCES
   ${_homotopath_root}/src/planner/paper_mode.cpp
   ${_homotopath_root}/src/geometry/shortest_path.cpp
   ${_homotopath_root}/src/planner/auto_mode/auto_planner.cpp
+  ${_homotopath_root}/src/planner/auto_mode/route_tracing.cpp
+  ${_homotopath_root}/src/planner/auto_mode/leg.cpp
+  ${_homotopath_root}/src/planner/auto_mode/polyline.cpp
+  ${_homotopath_root}/src/planner/auto_mode/repulsions.cpp
+  ${_homotopath_root}/src/planner/auto_mode/leg_tracking.cpp
+  ${_homotopath_root}/src/planner/auto_mode/blends.cpp
+  ${_homotopath_root}/src/planner/auto_mode/model_protrusion.cpp
   ${_homotopath_root}/src/planner/auto_mode/route_clearance.cpp
   ${_homotopath_root}/src/geometry/path_check_near.cpp
   ${_homotopath_root}/src/scratch/scratch_memory.cpp

@@ -1,5 +1,9 @@
-// Internal: auto mode's part of the entry point (its strategy: planner/strategy.hpp).
+// Internal: what the entry point (planner.cpp) takes from auto mode besides
+// plan_auto_mode() (planner/strategy.hpp): the rectangles' model protrusion, which sets
+// the route's room. Defined in model_protrusion.cpp.
 #pragma once
+
+#include <vector>
 
 #include "homotopath/planner.hpp"
 #include "planner/deadline.hpp"

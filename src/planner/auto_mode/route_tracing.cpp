@@ -1,0 +1,297 @@
+// Auto mode's plan as a whole: the routes tried (the exact shortest path, widened; then
+// a route with clearance everywhere), each traced leg by leg. A route is split into
+// legs where it bends, where a leg detours or is crowded, and where a leg fails (an
+// intermediate target); the legs' curves are then joined with blends
+// (docs/auto-mode.md, §§ 1, 5 and 7).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "homotopath/barrier.hpp"
+#include "planner/auto_mode/auto_planner_class.hpp"
+#include "planner/auto_mode/route_clearance.hpp"
+#include "scratch/scratch_paths.hpp"
+
+namespace homotopath::auto_mode {
+
+namespace {
+
+// A second route is tried only when it is at most this much longer than the shortest
+// path: a longer one would make a path far from the shortest.
+constexpr double kSecondRouteLength = 1.25;
+
+// Legs split this many times are not split again (their budget is the widest).
+constexpr int kMaxSplitDepth = 8;
+
+// A leg with more obstacles than this within its length budget is split before it is
+// traced: crowded legs often fail (3 of 76 legs with more than 64 obstacles reached
+// their target), a failed leg is the costliest part of a plan, and the fit is cubic in
+// the obstacles. Larger limits give longer paths with larger turns, and slower plans,
+// with the same maps solved (docs/auto-mode.md, § 5).
+constexpr std::size_t kMaxLegObstacles = 8;
+
+// A leg's trace stops after this many steps (most take 15-40) when there is a fallback:
+// a split, or for a straight stretch the weak field. A curve that creeps along an
+// obstacle at a tiny radius costs more than the fallback; a smaller cap changes more
+// paths for no gain (docs/auto-mode.md, § 5, "Step cap").
+constexpr long kStepsBeforeFallback = 400;
+
+// A leg whose route is this many times as long as its chord is split before it is
+// traced, as it would be after failing: such legs seldom reach their target (28 of 757
+// attempts over the suite and held-out maps), and their failures take a tenth of all
+// tracking steps (docs/auto-mode.md, § 5).
+constexpr double kMostRouteDetour = 1.5;
+
+// A stretch of the route still to trace, and how many splits made it.
+struct PendingLeg {
+  Polyline route;
+  int depth = 0;
+};
+// Legs to trace, the next one at the back.
+using LegQueue = ScratchVector<PendingLeg>;
+
+// Puts the leg's two halves first in line: split at route vertex `corner`, or when that
+// is 0 at the middle of the route (an intermediate target).
+void split_leg(LegQueue& todo, const PendingLeg& leg, std::size_t corner) {
+  if (corner > 0) {
+    const auto at = leg.route.begin() + static_cast<long>(corner);
+    todo.push_back({{at, leg.route.end()}, leg.depth + 1});
+    todo.push_back({{leg.route.begin(), at + 1}, leg.depth + 1});
+    return;
+  }
+  std::size_t before = 0;
+  const Vec2d mid = point_at_fraction(leg.route, 0.5, before);
+  PendingLeg first{{leg.route.begin(), leg.route.begin() + static_cast<long>(before) + 1},
+                   leg.depth + 1};
+  first.route.push_back(mid);
+  PendingLeg second{{mid}, leg.depth + 1};
+  second.route.insert(second.route.end(), leg.route.begin() + static_cast<long>(before) + 1,
+                      leg.route.end());
+  todo.push_back(std::move(second));
+  todo.push_back(std::move(first));
+}
+
+// Splits a leg that one curve seldom follows before it is traced; false when the leg is
+// to be traced. A whole route that strays from its chord (by more than a tenth of it, at
+// a vertex in its middle 70 %) is split there: both halves are nearer straight. Only the
+// whole route: splitting deeper legs so is faster but loses a suite map
+// (docs/auto-mode.md, § 5). A leg whose route detours (kMostRouteDetour) is split at its
+// middle.
+bool split_before_tracing(LegQueue& todo, const PendingLeg& leg) {
+  if (leg.depth == 0) {
+    const std::size_t corner = farthest_from_chord(leg.route);
+    if (corner > 0) {
+      split_leg(todo, leg, corner);
+      return true;
+    }
+  }
+  if (path_length(leg.route) > kMostRouteDetour * norm(leg.route.back() - leg.route.front())) {
+    split_leg(todo, leg, 0);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void AutoPlanner::run() {
+  std::vector<PhaseTime>& phases = result_.stats.phases;
+  ShortestPathOptions exact_options;
+  exact_options.deadline = deadline_.at();
+  if (deadline_.stop()) exact_options.should_stop = *deadline_.stop();
+  // The exact shortest path decides whether a path exists at all.
+  auto t_phase = Clock::now();
+  const ShortestPath exact = shortest_path(problem_, exact_options);
+  t_phase = detail::add_phase_time(phases, "route search", t_phase);
+  if (exact.timed_out) {
+    report_time_limit("route search", "before the shortest path was known");
+    return;
+  }
+  if (!exact.exists) {
+    report_no_path();
+    return;
+  }
+  // Its polyline hugs the obstacles; the legs want room, c0 where the free space
+  // has it. The route must also keep out of the rectangles' models, which stick
+  // out of the inflated rectangles, most at the corners of thin walls: 1.5 times
+  // the largest protrusion.
+  const double c0 = parameters_.clearance / normalisation_.scale;  // world units
+  const double floor = 1.5 * model_protrusion_;
+  const double room = std::max(c0, floor);
+  const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room, deadline_);
+  t_phase = detail::add_phase_time(phases, "widening", t_phase);
+  if (out_of_time()) {
+    report_time_limit("widening", "the route was found and widened");
+    return;
+  }
+  const bool traced = trace_route(widened, "exact route, widened");
+  detail::add_phase_time(phases, "tracking", t_phase);
+  if (traced || result_.reason == PlanReason::time_limit) return;
+  trace_route_with_clearance(exact_options, exact.length, room, floor);
+}
+
+void AutoPlanner::report_time_limit(const char* phase, const std::string& what) {
+  result_.reason = PlanReason::time_limit;
+  result_.detail = detail::out_of_time(phase, what);
+}
+
+void AutoPlanner::report_no_path() {
+  result_.reason = PlanReason::no_path_exists;
+  result_.barrier = find_barrier(problem_);
+  result_.detail = result_.barrier.empty()
+                       ? "the free space does not connect start and goal (the shortest path "
+                         "search found none, but no barrier of overlapping obstacles was found)"
+                       : "the free space does not connect start and goal: " +
+                             std::to_string(result_.barrier.size()) +
+                             " overlapping shapes wall one off from the other (barrier)";
+}
+
+// The second try: the shortest route that keeps `room` (or a quarter or a twentieth of
+// it, never less than `floor`) everywhere, when one exists and is not much longer: it
+// may take another gap, with more room on both sides.
+void AutoPlanner::trace_route_with_clearance(const ShortestPathOptions& exact_options,
+                                             double exact_length, double room, double floor) {
+  std::vector<PhaseTime>& phases = result_.stats.phases;
+  double last = -1;
+  for (const double fraction : {1.0, 0.25, 0.05}) {
+    const double clearance = std::max(room * fraction, floor);
+    if (out_of_time()) {
+      report_time_limit("route search", "the first route failed");
+      return;
+    }
+    if (clearance == last) break;
+    last = clearance;
+    ShortestPathOptions search = exact_options;
+    search.extra_clearance = clearance;
+    auto t_phase = Clock::now();
+    const ShortestPath wide = shortest_path(problem_, search);
+    t_phase = detail::add_phase_time(phases, "route search", t_phase);
+    if (wide.timed_out) {
+      report_time_limit("route search", "the first route failed; searching a route with clearance");
+      return;
+    }
+    if (!wide.exists || wide.length > kSecondRouteLength * exact_length) continue;
+    trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
+    detail::add_phase_time(phases, "tracking", t_phase);
+    return;
+  }
+}
+
+// Traces `route` leg by leg; on success fills the result's path. A whole route that
+// bends is split first at its corner; legs that fail are split at the middle of their
+// route (an intermediate target).
+bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
+  LegQueue todo;
+  todo.push_back({Polyline(route.begin(), route.end()), 0});
+  ScratchVector<LegOutcome> done;
+  while (!todo.empty()) {
+    if (out_of_time()) {
+      report_time_limit("tracking", what + ": after " + std::to_string(done.size()) + " legs");
+      return false;
+    }
+    PendingLeg leg = std::move(todo.back());
+    todo.pop_back();
+    const bool splittable = leg.depth < kMaxSplitDepth && leg.route.size() > 2;
+    if (splittable && split_before_tracing(todo, leg)) continue;
+    std::optional<LegOutcome> traced = trace_leg_of_route(leg.route, leg.depth, splittable);
+    if (!traced) {  // too crowded to trace
+      split_leg(todo, leg, 0);
+      continue;
+    }
+    count_attempt(what, done.size(), leg.depth, *traced);
+    // success: the curve reached the target and passed the exact check.
+    if (traced->status == TrackStatus::success) {
+      done.push_back(std::move(*traced));
+      continue;
+    }
+    if (!splittable) {
+      report_leg_failure(what, done.size(), leg.depth, *traced);
+      return false;
+    }
+    split_leg(todo, leg, 0);
+  }
+  join_legs(done);
+  return true;
+}
+
+std::optional<LegOutcome> AutoPlanner::trace_leg_of_route(const Polyline& route, int depth,
+                                                          bool splittable) const {
+  const bool straight = route.size() <= 2;
+  // Legs that may still be split must stay close to the route's length; the
+  // last ones may wander more.
+  const double detour = depth < kMaxSplitDepth ? 1.08 : 3.0;
+  Leg leg = make_leg(route, detour,
+                     splittable ? kMaxLegObstacles : std::numeric_limits<std::size_t>::max());
+  if (splittable && leg.obstacles.size() > kMaxLegObstacles) return std::nullopt;
+  if (splittable || straight) leg.max_steps = kStepsBeforeFallback;
+  LegOutcome outcome = choose_repulsions_and_track(leg, false);
+  if (!passes_exact_check(outcome) && straight) {
+    // A straight stretch of the route: a weak field keeps the curve on it.
+    outcome = choose_repulsions_and_track(make_leg(route, 3.0), true);
+    passes_exact_check(outcome);
+  }
+  return outcome;
+}
+
+bool AutoPlanner::passes_exact_check(LegOutcome& outcome) const {
+  if (outcome.status != TrackStatus::success) return false;
+  if (near_path().path_is_clear(outcome.path)) return true;
+  outcome.status = TrackStatus::collision;
+  return false;
+}
+
+// Notes the attempt and adds its tracking counts to the plan's.
+void AutoPlanner::count_attempt(const std::string& what, std::size_t legs_done, int depth,
+                                const LegOutcome& outcome) {
+  const bool reached = outcome.status == TrackStatus::success;
+  note(what + ": leg " + std::to_string(legs_done) + " depth " + std::to_string(depth),
+       reached ? PlanReason::goal_reached : reason_for(outcome.status), outcome.stats);
+  result_.stats.steps += outcome.stats.steps;
+  result_.stats.newton_iterations += outcome.stats.newton_iterations;
+  result_.stats.reversals += outcome.stats.reversals;
+  result_.stats.rotations += outcome.stats.rotations;
+}
+
+// A leg that cannot be split failed: the plan fails with its reason and its curve.
+void AutoPlanner::report_leg_failure(const std::string& what, std::size_t legs_done, int depth,
+                                     const LegOutcome& outcome) {
+  result_.reason = reason_for(outcome.status);
+  result_.detail =
+      outcome.status == TrackStatus::time_limit
+          ? detail::out_of_time("tracking", what + ": in leg " + std::to_string(legs_done))
+          : what + ": a leg failed after " + std::to_string(depth) + " splits";
+  result_.path.assign(outcome.path.begin(), outcome.path.end());
+  result_.lambda.assign(outcome.lambda.begin(), outcome.lambda.end());
+}
+
+// Joins the legs into the result's path, each corner at a shared target rounded off.
+void AutoPlanner::join_legs(ScratchVector<LegOutcome>& legs) {
+  for (std::size_t i = 1; i < legs.size(); ++i) smooth_join(legs[i - 1], legs[i]);
+  result_.path.clear();
+  result_.lambda.clear();
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const std::size_t skip = i == 0 ? 0 : 1;  // the shared target
+    result_.path.insert(result_.path.end(), legs[i].path.begin() + static_cast<long>(skip),
+                        legs[i].path.end());
+    result_.lambda.insert(result_.lambda.end(), legs[i].lambda.begin() + static_cast<long>(skip),
+                          legs[i].lambda.end());
+  }
+  result_.path.front() = problem_.start;
+  result_.path.back() = problem_.goal;
+  result_.legs = static_cast<long>(legs.size());
+  result_.reason = PlanReason::goal_reached;
+  result_.detail.clear();
+}
+
+void AutoPlanner::note(const std::string& what, PlanReason reason, const PlanStats& stats) {
+  PlanAttempt attempt;
+  attempt.what = what;
+  attempt.reason = reason;
+  attempt.steps = stats.steps;
+  attempt.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin_).count();
+  result_.attempts.push_back(attempt);
+}
+
+}  // namespace homotopath::auto_mode
