@@ -81,8 +81,8 @@ class OmegaCoefficients {
     }
   }
   double operator()(std::size_t j, Vec2d q) const {
-    const double lam = (q.y + m1_ * q.x) / (1 + m1_);
-    return 1 / obstacles_[j].ob(q) - inv_ob_b_[j] - (1 - lam) * (inv_ob_a_[j] - inv_ob_b_[j]);
+    const double lambda = (q.y + m1_ * q.x) / (1 + m1_);  // eq. 30
+    return 1 / obstacles_[j].ob(q) - inv_ob_b_[j] - (1 - lambda) * (inv_ob_a_[j] - inv_ob_b_[j]);
   }
 
  private:
@@ -134,11 +134,11 @@ void add_normal_equations(const RepulsionFit& fit, const ScratchVector<std::size
       row[c] = coefficients_at_q[fitted[c]];
       row_norm_squared += row[c] * row[c];
     }
-    const double w = 1 / std::sqrt(row_norm_squared + 1e-300);
+    const double weight = 1 / std::sqrt(row_norm_squared + 1e-300);
     for (std::size_t r = 0; r < unknowns; ++r) {
-      normal_rhs[r] += w * w * row[r] * rhs;
+      normal_rhs[r] += weight * weight * row[r] * rhs;
       for (std::size_t c = 0; c < unknowns; ++c)
-        normal_matrix[r * unknowns + c] += w * w * row[r] * row[c];
+        normal_matrix[r * unknowns + c] += weight * weight * row[r] * row[c];
     }
   }
 }

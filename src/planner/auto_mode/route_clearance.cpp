@@ -1,3 +1,6 @@
+// widen_route() and robot_clearance() (route_clearance.hpp): the route's points moved
+// up the clearance's gradient, with the obstacles near each point found in a grid of
+// their holding circles.
 #include "planner/auto_mode/route_clearance.hpp"
 
 #include <algorithm>
@@ -17,17 +20,17 @@ using Prepared = detail::ScratchVector<PreparedObstacle>;
 
 double bounds_clearance(const Problem& problem, Vec2d p) {
   if (!problem.bounds) return std::numeric_limits<double>::infinity();
-  const Bounds& b = *problem.bounds;
-  return std::min({p.x - b.min.x, b.max.x - p.x, p.y - b.min.y, b.max.y - p.y});
+  const Bounds& bounds = *problem.bounds;
+  return std::min({p.x - bounds.min.x, bounds.max.x - p.x, p.y - bounds.min.y, bounds.max.y - p.y});
 }
 
 // The clearance at p among a few obstacles (indices) and the bounds.
 double clearance_among(const Problem& problem, const Prepared& obstacles,
                        const detail::ScratchVector<std::size_t>& near, Vec2d p) {
-  double c = bounds_clearance(problem, p);
+  double clearance = bounds_clearance(problem, p);
   for (const std::size_t k : near)
-    c = std::min(c, point_distance(p, obstacles[k]) - problem.robot_radius);
-  return c;
+    clearance = std::min(clearance, point_distance(p, obstacles[k]) - problem.robot_radius);
+  return clearance;
 }
 
 // The radius of a circle about the obstacle's centre that holds it.
@@ -109,53 +112,41 @@ bool segment_is_free(const Problem& problem, const Prepared& obstacles, Vec2d a,
   return bounds_clearance(problem, a) >= 0 && bounds_clearance(problem, b) >= 0;
 }
 
-}  // namespace
-
-double robot_clearance(const Problem& problem, Vec2d p) {
-  double c = bounds_clearance(problem, p);
-  for (const Obstacle& o : problem.obstacles)
-    c = std::min(c, point_distance(p, o) - problem.robot_radius);
-  return c;
+// `point` moved up the clearance's gradient (forward differences) towards `target`
+// clearance, at most four steps, each halved until it gains; the obstacles `near` are
+// all that can be nearest.
+Vec2d moved_up_clearance(const Problem& problem, const Prepared& prepared,
+                         const detail::ScratchVector<std::size_t>& near, Vec2d point,
+                         double target) {
+  double clearance = clearance_among(problem, prepared, near, point);
+  const double h = 1e-4 * target;  // the difference step
+  for (int iteration = 0; iteration < 4 && clearance < target; ++iteration) {
+    const Vec2d gradient{
+        clearance_among(problem, prepared, near, {point.x + h, point.y}) - clearance,
+        clearance_among(problem, prepared, near, {point.x, point.y + h}) - clearance};
+    const double gradient_norm = norm(gradient);
+    if (!(gradient_norm > 0)) break;
+    bool moved = false;
+    for (double step = target - clearance; step > 1e-3 * target; step /= 2) {
+      const Vec2d candidate = point + gradient * (step / gradient_norm);
+      const double candidate_clearance = clearance_among(problem, prepared, near, candidate);
+      if (candidate_clearance > clearance) {
+        point = candidate;
+        clearance = candidate_clearance;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+  return point;
 }
 
-std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>& route,
-                               double target, const detail::Deadline& deadline) {
-  std::vector<Vec2d> out = route;
-  if (route.size() < 3 || !(target > 0)) return out;
-  // A point moves about `target`: obstacles farther than 3 target cannot become the
-  // nearest one below `target`.
-  BoxGrid bins = holding_circle_grid(problem);
-  NearbyObstacles nearby(problem, bins, 3 * target, target);
-  const Prepared prepared(problem.obstacles.begin(), problem.obstacles.end());
-  detail::DeadlinePoll poll(deadline, 16);
-  for (std::size_t i = 1; i + 1 < out.size(); ++i) {
-    if (poll.passed()) break;
-    Vec2d v = out[i];
-    const detail::ScratchVector<std::size_t>& near = nearby.around(v);
-    double c = clearance_among(problem, prepared, near, v);
-    // Up the clearance's gradient (forward differences), with halving steps.
-    const double h = 1e-4 * target;
-    for (int iteration = 0; iteration < 4 && c < target; ++iteration) {
-      const Vec2d g{clearance_among(problem, prepared, near, {v.x + h, v.y}) - c,
-                    clearance_among(problem, prepared, near, {v.x, v.y + h}) - c};
-      const double gn = norm(g);
-      if (!(gn > 0)) break;
-      bool moved = false;
-      for (double s = target - c; s > 1e-3 * target; s /= 2) {
-        const Vec2d q = v + g * (s / gn);
-        const double cq = clearance_among(problem, prepared, near, q);
-        if (cq > c) {
-          v = q;
-          c = cq;
-          moved = true;
-          break;
-        }
-      }
-      if (!moved) break;
-    }
-    out[i] = v;
-  }
-  // Keep the original points around any segment the moves made collide.
+// Puts back the original points around any segment of `out` that the moves made
+// collide, until no moved segment collides.
+void restore_blocked_segments(const Problem& problem, const Prepared& prepared, BoxGrid& bins,
+                              const std::vector<Vec2d>& route, double target,
+                              std::vector<Vec2d>& out) {
   NearbyObstacles blockers(problem, bins, 0, 4 * target);
   for (bool changed = true; changed;) {
     changed = false;
@@ -172,6 +163,32 @@ std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>&
         }
     }
   }
+}
+
+}  // namespace
+
+double robot_clearance(const Problem& problem, Vec2d p) {
+  double clearance = bounds_clearance(problem, p);
+  for (const Obstacle& o : problem.obstacles)
+    clearance = std::min(clearance, point_distance(p, o) - problem.robot_radius);
+  return clearance;
+}
+
+std::vector<Vec2d> widen_route(const Problem& problem, const std::vector<Vec2d>& route,
+                               double target, const detail::Deadline& deadline) {
+  std::vector<Vec2d> out = route;
+  if (route.size() < 3 || !(target > 0)) return out;
+  // A point moves about `target`: obstacles farther than 3 target cannot become the
+  // nearest one below `target`.
+  BoxGrid bins = holding_circle_grid(problem);
+  NearbyObstacles nearby(problem, bins, 3 * target, target);
+  const Prepared prepared(problem.obstacles.begin(), problem.obstacles.end());
+  detail::DeadlinePoll poll(deadline, 16);
+  for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+    if (poll.passed()) break;
+    out[i] = moved_up_clearance(problem, prepared, nearby.around(out[i]), out[i], target);
+  }
+  restore_blocked_segments(problem, prepared, bins, route, target, out);
   return out;
 }
 

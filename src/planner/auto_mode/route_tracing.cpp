@@ -102,9 +102,9 @@ void AutoPlanner::run() {
   exact_options.deadline = deadline_.at();
   if (deadline_.stop()) exact_options.should_stop = *deadline_.stop();
   // The exact shortest path decides whether a path exists at all.
-  auto t_phase = Clock::now();
+  auto phase_start = Clock::now();
   const ShortestPath exact = shortest_path(problem_, exact_options);
-  t_phase = detail::add_phase_time(phases, "route search", t_phase);
+  phase_start = detail::add_phase_time(phases, "route search", phase_start);
   if (exact.timed_out) {
     report_time_limit("route search", "before the shortest path was known");
     return;
@@ -113,21 +113,21 @@ void AutoPlanner::run() {
     report_no_path();
     return;
   }
-  // Its polyline hugs the obstacles; the legs want room, c0 where the free space
-  // has it. The route must also keep out of the rectangles' models, which stick
+  // Its polyline hugs the obstacles; the legs want room, `clearance` where the free
+  // space has it. The route must also keep out of the rectangles' models, which stick
   // out of the inflated rectangles, most at the corners of thin walls: 1.5 times
   // the largest protrusion.
-  const double c0 = parameters_.clearance / normalisation_.scale;  // world units
+  const double clearance = parameters_.clearance / normalisation_.scale;  // world units
   const double floor = 1.5 * model_protrusion_;
-  const double room = std::max(c0, floor);
+  const double room = std::max(clearance, floor);
   const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room, deadline_);
-  t_phase = detail::add_phase_time(phases, "widening", t_phase);
+  phase_start = detail::add_phase_time(phases, "widening", phase_start);
   if (out_of_time()) {
     report_time_limit("widening", "the route was found and widened");
     return;
   }
   const bool traced = trace_route(widened, "exact route, widened");
-  detail::add_phase_time(phases, "tracking", t_phase);
+  detail::add_phase_time(phases, "tracking", phase_start);
   if (traced || result_.reason == PlanReason::time_limit) return;
   trace_route_with_clearance(exact_options, exact.length, room, floor);
 }
@@ -165,16 +165,16 @@ void AutoPlanner::trace_route_with_clearance(const ShortestPathOptions& exact_op
     last = clearance;
     ShortestPathOptions search = exact_options;
     search.extra_clearance = clearance;
-    auto t_phase = Clock::now();
+    auto phase_start = Clock::now();
     const ShortestPath wide = shortest_path(problem_, search);
-    t_phase = detail::add_phase_time(phases, "route search", t_phase);
+    phase_start = detail::add_phase_time(phases, "route search", phase_start);
     if (wide.timed_out) {
       report_time_limit("route search", "the first route failed; searching a route with clearance");
       return;
     }
     if (!wide.exists || wide.length > kSecondRouteLength * exact_length) continue;
     trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
-    detail::add_phase_time(phases, "tracking", t_phase);
+    detail::add_phase_time(phases, "tracking", phase_start);
     return;
   }
 }
