@@ -18,7 +18,7 @@ namespace {
 // tried again at half the radius (TrackerOptions::max_turn_deg). With the largest radius
 // below, the turn limit shortens chords only where the curve bends: paths turn little
 // and straight stretches still take few steps (a 30-degree limit with a radius of 0.05
-// took up to twice the steps and turned nearly twice as much: docs/auto-mode.md, § 4,
+// takes up to twice the steps and turns nearly twice as much: docs/auto-mode.md, § 4,
 // "Why 0.2 and 15°").
 constexpr double kMaxTurnDeg = 15;
 
