@@ -554,7 +554,10 @@ TEST_F(Cli, PlanHelpListsEveryPlannerKeyWithItsDefaultAndTheExitCodes) {
     EXPECT_FALSE(key.meaning.empty()) << key.name;
     EXPECT_TRUE(has(r.out, "  " + key.name + "=" + key.default_value + " ")) << key.name << "\n"
                                                                              << r.out;
-    EXPECT_TRUE(has(r.out, key.meaning)) << key.name;
+    EXPECT_TRUE(has(
+        r.out, key.meaning + " [" + key.range + (key.unit.empty() ? "" : ", " + key.unit) + "]\n"))
+        << key.name << "\n"
+        << r.out;
   }
   // The defaults are PlannerParameters{}'s.
   EXPECT_TRUE(has(r.out, "max_steps=100000 ")) << r.out;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "homotopath/bug2.hpp"
@@ -15,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "homotopath/ompl/adapter.hpp"
+#include "homotopath/parameter_table.hpp"
 #include "independent_assertions.hpp"
 #endif
 
@@ -256,6 +258,71 @@ TEST(OmplAdapter, EhppmPlansWithParametersChangedAfterSetup) {
             paper.success());
   EXPECT_EQ(planner->last_result().parameters.mode, PlannerMode::paper);
   expect_same_result(planner->last_result(), paper);
+}
+
+// Every planner key of kPlannerKeys is an OMPL parameter of its name, its sweep the
+// range suggestion; setParam() changes the planner's parameters and refuses values the
+// key cannot hold.
+TEST(OmplAdapter, EhppmDeclaresEveryPlannerKey) {
+  EhppmOnMap t("paper-indoor-2");
+  auto& planner = t.planner;
+  const PlannerParameters defaults{};
+  for (const PlannerKey& key : kPlannerKeys) {
+    SCOPED_TRACE(key.name);
+    ASSERT_TRUE(planner->params().hasParam(key.name));
+    const std::string range = planner->params()[key.name].getRangeSuggestion();
+    std::string value;  // the new value as text
+    switch (key.kind) {
+      case PlannerKeyKind::number: {
+        double low = 0, step = 0, high = 0;
+        ASSERT_EQ(std::sscanf(range.c_str(), "%lf:%lf:%lf", &low, &step, &high), 3) << range;
+        EXPECT_EQ(low, key.sweep.low);
+        EXPECT_EQ(step, key.sweep.step);
+        EXPECT_EQ(high, key.sweep.high);
+        value = "0.03125";
+        ASSERT_TRUE(planner->params().setParam(key.name, value));
+        EXPECT_EQ(planner->parameters().*key.number, 0.03125);
+        break;
+      }
+      case PlannerKeyKind::integer: {
+        long long low = 0, step = 0, high = 0;
+        ASSERT_EQ(std::sscanf(range.c_str(), "%lld:%lld:%lld", &low, &step, &high), 3) << range;
+        EXPECT_EQ(low, static_cast<long long>(key.sweep.low));
+        EXPECT_EQ(high, static_cast<long long>(key.sweep.high));
+        ASSERT_TRUE(planner->params().setParam(key.name, "7"));
+        EXPECT_EQ(key.integer_value(planner->parameters()), 7);
+        if (key.int_member != nullptr) {  // beyond an int: refused, the value kept
+          EXPECT_FALSE(planner->params().setParam(key.name, "3000000000"));
+          EXPECT_EQ(key.integer_value(planner->parameters()), 7);
+        }
+        break;
+      }
+      case PlannerKeyKind::boolean:
+        EXPECT_EQ(range, "0,1");
+        ASSERT_TRUE(planner->params().setParam(key.name, defaults.*key.boolean ? "0" : "1"));
+        EXPECT_NE(planner->parameters().*key.boolean, defaults.*key.boolean);
+        break;
+      case PlannerKeyKind::choice: {
+        std::string choices;
+        for (std::size_t i = 0; i < key.choice_count; ++i)
+          choices += std::string(i == 0 ? "" : ",") + key.choices[i];
+        EXPECT_EQ(range, choices);
+        const int other = (key.get_choice(defaults) + 1) % static_cast<int>(key.choice_count);
+        ASSERT_TRUE(planner->params().setParam(key.name, key.choices[other]));
+        EXPECT_EQ(key.get_choice(planner->parameters()), other);
+        EXPECT_FALSE(planner->params().setParam(key.name, "neither"));
+        EXPECT_EQ(key.get_choice(planner->parameters()), other);
+        std::string read;
+        ASSERT_TRUE(planner->params().getParam(key.name, read));
+        EXPECT_EQ(read, key.choices[other]);
+        break;
+      }
+    }
+  }
+  // The adapter's own: the time budget, and the mode as a flag.
+  EXPECT_TRUE(planner->params().hasParam("time_limit"));
+  EXPECT_TRUE(planner->params().setParam("paper_mode", "0"));
+  EXPECT_EQ(planner->parameters().mode, PlannerMode::automatic);
 }
 
 // Once the problem's solutions are cleared (as OMPL's harness does before every run), the

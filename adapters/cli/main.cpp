@@ -497,12 +497,16 @@ const char* const kExitCodesHelp =
     "  1  no path found; the result says why (validate: the path is invalid, and why)\n"
     "  2  invalid input or usage; the message names the file, field or option\n";
 
+// One line per key of kPlannerKeys (homotopath/parameter_table.hpp).
 std::string planner_keys_help() {
-  std::string text = "Planner keys for --set key=value (default; meaning):\n";
+  std::string text =
+      "Planner keys for --set key=value (default; meaning [values, unit]); lengths are in\n"
+      "normalised units, where the map's box is the unit square:\n";
   for (const homotopath::io::PlannerKeyHelp& key : homotopath::io::planner_key_help()) {
     std::string line = "  " + key.name + "=" + key.default_value;
     if (line.size() < 28) line.resize(28, ' ');
-    text += line + " " + key.meaning + "\n";
+    text += line + " " + key.meaning + " [" + key.range + (key.unit.empty() ? "" : ", ") +
+            key.unit + "]\n";
   }
   return text;
 }

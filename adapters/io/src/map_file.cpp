@@ -21,6 +21,7 @@
 #include <sstream>
 #include <utility>
 
+#include "homotopath/parameter_table.hpp"
 #include "homotopath/path_check.hpp"
 
 namespace homotopath::io {
@@ -670,32 +671,8 @@ class Reader {
   std::string source_;
 };
 
-// ---- planner keys: one table for map files, --set and result files --------
-
-enum class KeyKind { number, integer, boolean, choice };
-
-struct PlannerKey {
-  const char* name;
-  KeyKind kind;
-};
-
-constexpr PlannerKey kPlannerKeys[] = {
-    {"mode", KeyKind::choice},
-    {"m1", KeyKind::number},
-    {"m2", KeyKind::number},
-    {"r0", KeyKind::number},
-    {"delta", KeyKind::number},
-    {"tolerance", KeyKind::number},
-    {"max_newton", KeyKind::integer},
-    {"rotation_deg", KeyKind::number},
-    {"variable_radius", KeyKind::boolean},
-    {"eta", KeyKind::integer},
-    {"max_steps", KeyKind::integer},
-    {"rectangle_model", KeyKind::choice},
-    {"reversal_angle_deg", KeyKind::number},
-    {"workspace_margin", KeyKind::number},
-    {"clearance", KeyKind::number},
-};
+// ---- planner keys: kPlannerKeys (parameter_table.hpp) for map files, --set and
+// result files ---------------------------------------------------------------------
 
 const std::vector<std::string>& planner_key_names() {
   static const std::vector<std::string> names = [] {
@@ -706,63 +683,41 @@ const std::vector<std::string>& planner_key_names() {
   return names;
 }
 
-const PlannerKey* find_planner_key(const std::string& name) {
-  for (const PlannerKey& key : kPlannerKeys)
-    if (name == key.name) return &key;
-  return nullptr;
+// "\"auto\" or \"paper\"": a choice key's choices for messages.
+std::string quoted_choices(const PlannerKey& key) {
+  std::string text;
+  for (std::size_t i = 0; i < key.choice_count; ++i)
+    text += std::string(i == 0                      ? ""
+                        : i + 1 == key.choice_count ? " or "
+                                                    : ", ") +
+            "\"" + key.choices[i] + "\"";
+  return text;
 }
 
 // Sets one planner key from a JSON value; `field` names it in messages.
 void apply_planner_key(PlannerParameters& parameters, const std::string& name, const Json& value,
                        const Reader& reader, const std::string& field) {
-  if (name == "mode") {
-    const std::string mode = reader.text(value, field);
-    if (mode == "auto") {
-      parameters.mode = PlannerMode::automatic;
-    } else if (mode == "paper") {
-      parameters.mode = PlannerMode::paper;
-    } else {
-      reader.fail(field, "unknown mode '" + mode + "' (expected \"auto\" or \"paper\")");
-    }
-  } else if (name == "m1") {
-    parameters.m1 = reader.number(value, field);
-  } else if (name == "m2") {
-    parameters.m2 = reader.number(value, field);
-  } else if (name == "r0") {
-    parameters.r0 = reader.number(value, field);
-  } else if (name == "delta") {
-    parameters.delta = reader.number(value, field);
-  } else if (name == "tolerance") {
-    parameters.tolerance = reader.number(value, field);
-  } else if (name == "max_newton") {
-    parameters.max_newton = static_cast<int>(reader.integer(value, field, INT_MIN, INT_MAX));
-  } else if (name == "rotation_deg") {
-    parameters.rotation_deg = reader.number(value, field);
-  } else if (name == "variable_radius") {
-    parameters.variable_radius = reader.boolean(value, field);
-  } else if (name == "eta") {
-    parameters.eta = static_cast<int>(reader.integer(value, field, INT_MIN, INT_MAX));
-  } else if (name == "max_steps") {
-    parameters.max_steps = static_cast<long>(reader.integer(
-        value, field, std::numeric_limits<long>::min(), std::numeric_limits<long>::max()));
-  } else if (name == "rectangle_model") {
-    const std::string model = reader.text(value, field);
-    if (model == "contain") {
-      parameters.rectangle_model = RectangleModel::contain;
-    } else if (model == "paper") {
-      parameters.rectangle_model = RectangleModel::paper;
-    } else {
-      reader.fail(field,
-                  "unknown rectangle model '" + model + "' (expected \"contain\" or \"paper\")");
-    }
-  } else if (name == "reversal_angle_deg") {
-    parameters.reversal_angle_deg = reader.number(value, field);
-  } else if (name == "workspace_margin") {
-    parameters.workspace_margin = reader.number(value, field);
-  } else if (name == "clearance") {
-    parameters.clearance = reader.number(value, field);
-  } else {
+  const PlannerKey* key = find_planner_key(name);
+  if (key == nullptr)
     reader.fail(field, unknown_key_message(name, planner_key_names(), "planner key"));
+  switch (key->kind) {
+    case PlannerKeyKind::number: parameters.*key->number = reader.number(value, field); break;
+    case PlannerKeyKind::integer:
+      key->set_integer(parameters,
+                       reader.integer(value, field, key->integer_lowest(), key->integer_highest()));
+      break;
+    case PlannerKeyKind::boolean: parameters.*key->boolean = reader.boolean(value, field); break;
+    case PlannerKeyKind::choice: {
+      const std::string choice = reader.text(value, field);
+      if (!key->choose(parameters, choice)) {
+        // "rectangle_model" is "rectangle model" in the message.
+        std::string what = key->name;
+        std::replace(what.begin(), what.end(), '_', ' ');
+        reader.fail(
+            field, "unknown " + what + " '" + choice + "' (expected " + quoted_choices(*key) + ")");
+      }
+      break;
+    }
   }
 }
 
@@ -771,21 +726,19 @@ enum class EtaOutput { as_set, resolved };
 
 Json planner_to_json(const PlannerParameters& parameters, EtaOutput eta_output) {
   Json planner = Json::object();
-  planner["mode"] = to_string(parameters.mode);
-  planner["m1"] = parameters.m1;
-  planner["m2"] = parameters.m2;
-  planner["r0"] = parameters.r0;
-  planner["delta"] = parameters.delta;
-  planner["tolerance"] = parameters.tolerance;
-  planner["max_newton"] = parameters.max_newton;
-  planner["rotation_deg"] = parameters.rotation_deg;
-  planner["variable_radius"] = parameters.variable_radius;
-  planner["eta"] = eta_output == EtaOutput::resolved ? parameters.resolved_eta() : parameters.eta;
-  planner["max_steps"] = parameters.max_steps;
-  planner["rectangle_model"] = to_string(parameters.rectangle_model);
-  planner["reversal_angle_deg"] = parameters.reversal_angle_deg;
-  planner["workspace_margin"] = parameters.workspace_margin;
-  planner["clearance"] = parameters.clearance;
+  for (const PlannerKey& key : kPlannerKeys) {
+    Json& value = planner[key.name];
+    switch (key.kind) {
+      case PlannerKeyKind::number: value = parameters.*key.number; break;
+      case PlannerKeyKind::integer:
+        value = eta_output == EtaOutput::resolved && key.int_member == &PlannerParameters::eta
+                    ? parameters.resolved_eta()
+                    : key.integer_value(parameters);
+        break;
+      case PlannerKeyKind::boolean: value = parameters.*key.boolean; break;
+      case PlannerKeyKind::choice: value = key.choice_name(parameters); break;
+    }
+  }
   return planner;
 }
 
@@ -1082,13 +1035,13 @@ void set_parameter(PlannerParameters& parameters, const std::string& assignment)
 
   Json value;
   switch (planner_key->kind) {
-    case KeyKind::choice:
+    case PlannerKeyKind::choice:
       if (text.size() > limits::max_map_string_bytes)
         reader.fail(
             field, "longer than " + byte_count_text(limits::max_map_string_bytes) + " (the limit)");
       value = text;
       break;
-    case KeyKind::boolean:
+    case PlannerKeyKind::boolean:
       if (text == "true" || text == "1") {
         value = true;
       } else if (text == "false" || text == "0") {
@@ -1097,17 +1050,18 @@ void set_parameter(PlannerParameters& parameters, const std::string& assignment)
         reader.fail(field, "expected true, false, 1 or 0, got " + quoted_excerpt(text));
       }
       break;
-    case KeyKind::number:
-    case KeyKind::integer: {
+    case PlannerKeyKind::number:
+    case PlannerKeyKind::integer: {
       // Decimal only: "0x10" (which strtod reads as 16), "inf" and "nan" are refused.
       double number_value = 0;
       const Decimal status = read_decimal(text, number_value);
       if (status == Decimal::out_of_range)
         reader.fail(field, "number out of range: " + quoted_excerpt(text));
       if (status != Decimal::ok)
-        reader.fail(field, std::string("expected ") +
-                               (planner_key->kind == KeyKind::integer ? "an integer" : "a number") +
-                               " in decimal, got " + quoted_excerpt(text));
+        reader.fail(field,
+                    std::string("expected ") +
+                        (planner_key->kind == PlannerKeyKind::integer ? "an integer" : "a number") +
+                        " in decimal, got " + quoted_excerpt(text));
       value = number_value;
       break;
     }
@@ -1309,42 +1263,59 @@ long count_or(const Json* value, long fallback) {
 
 }  // namespace
 
+namespace {
+
+// A planner key's value as `--set` takes it (auto, 1, 1e-06, true): numbers in at most
+// 6 significant digits when that reads back as the same number, otherwise in 17.
+std::string planner_value_text(const PlannerKey& key, const PlannerParameters& parameters) {
+  switch (key.kind) {
+    case PlannerKeyKind::number: {
+      const double value = parameters.*key.number;
+      const std::string text = short_number(value);
+      return std::strtod(text.c_str(), nullptr) == value ? text : format_number(value);
+    }
+    case PlannerKeyKind::integer: return std::to_string(key.integer_value(parameters));
+    case PlannerKeyKind::boolean: return parameters.*key.boolean ? "true" : "false";
+    case PlannerKeyKind::choice: return key.choice_name(parameters);
+  }
+  return "";
+}
+
+// " text |" for a Markdown table row, with '|' (which would end the cell) escaped.
+std::string markdown_cell(const std::string& text) {
+  std::string cell = text.empty() ? "" : " ";
+  for (const char ch : text) {
+    if (ch == '|') cell += '\\';
+    cell += ch;
+  }
+  return cell + " |";
+}
+
+}  // namespace
+
 const std::vector<PlannerKeyHelp>& planner_key_help() {
   static const std::vector<PlannerKeyHelp> help = [] {
-    const std::pair<const char*, const char*> meanings[] = {
-        {"mode", "auto (route, automatic repulsions, adaptive steps) or paper"},
-        {"m1", "slope of the line L1 through the goal (eq. 9); must differ from m2"},
-        {"m2", "slope of the line L2 through the goal (eq. 10)"},
-        {"r0", "initial sphere radius (normalised units)"},
-        {"delta", "eq. 37: the variable radius stays in [r0, delta*r0] (paper mode)"},
-        {"tolerance", "err of eq. 26 on |HS| (paper mode)"},
-        {"max_newton", "Newton iterations per corrector run, >= 1 (paper mode)"},
-        {"rotation_deg", "theta of the reversal correction (eq. 34), in (0, 180)"},
-        {"variable_radius", "eq. 37 with the centre shift of eq. 38; false keeps r = r0"},
-        {"eta", "super-ellipse sharpness of eq. 6, in [1, 32]; 0: the mode's default"},
-        {"max_steps", "sphere steps before the trace ends with max_steps"},
-        {"rectangle_model", "contain (contains the inflated rectangle) or paper (eq. 6)"},
-        {"reversal_angle_deg", "angle under which a corrected point is a reversal (eq. 28)"},
-        {"workspace_margin", "paper mode without bounds: how far the curve may leave the box"},
-        {"clearance", "auto mode: room the route keeps from obstacles (normalised units)"},
-    };
-    const Json defaults = planner_to_json(PlannerParameters{}, EtaOutput::as_set);
+    const PlannerParameters defaults{};
     std::vector<PlannerKeyHelp> result;
-    for (const PlannerKey& key : kPlannerKeys) {
-      std::string meaning;
-      for (const auto& [name, text] : meanings)
-        if (std::strcmp(name, key.name) == 0) meaning = text;
-      // As one would write it after --set: auto, 1, 1e-06, true.
-      const Json& value = defaults.at(key.name);
-      const std::string default_value = value.is_string() ? value.get<std::string>()
-                                        : value.is_number_float()
-                                            ? short_number(value.get<double>())
-                                            : value.dump();
-      result.push_back({key.name, default_value, meaning});
-    }
+    for (const PlannerKey& key : kPlannerKeys)
+      result.push_back({key.name, planner_value_text(key, defaults), key.doc, key.unit, key.range});
     return result;
   }();
   return help;
+}
+
+std::string planner_keys_markdown() {
+  std::string text = "| key | default | unit | values | meaning |\n|---|---|---|---|---|\n";
+  for (const PlannerKeyHelp& key : planner_key_help()) {
+    // The default as a map file writes it: strings in quotes.
+    const PlannerKey* table_key = find_planner_key(key.name);
+    const std::string default_value = table_key->kind == PlannerKeyKind::choice
+                                          ? "`\"" + key.default_value + "\"`"
+                                          : key.default_value;
+    text += "|" + markdown_cell("`" + key.name + "`") + markdown_cell(default_value) +
+            markdown_cell(key.unit) + markdown_cell(key.range) + markdown_cell(key.meaning) + "\n";
+  }
+  return text;
 }
 
 std::vector<Vec2d> read_path_file(const std::string& path) {

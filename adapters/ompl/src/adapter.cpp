@@ -9,8 +9,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
+#include "homotopath/parameter_table.hpp"
 #include "homotopath/path_check.hpp"
 
 // OMPL's log macros name ompl::msg unqualified, which inside homotopath::ompl would mean
@@ -190,6 +193,29 @@ void require_plane(const ob::SpaceInformationPtr& si, const char* who) {
   const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si->getStateSpace().get());
   if (!space || space->getDimension() != 2)
     throw ::ompl::Exception(who, "needs a 2-D RealVectorStateSpace");
+}
+
+// OMPL's range suggestion for a key: "low:step:high" from its sweep, the choices
+// "a,b" or "0,1" for a boolean.
+std::string range_suggestion(const PlannerKey& key) {
+  char text[96];
+  switch (key.kind) {
+    case PlannerKeyKind::number:
+      std::snprintf(text, sizeof text, "%g:%g:%g", key.sweep.low, key.sweep.step, key.sweep.high);
+      return text;
+    case PlannerKeyKind::integer:
+      std::snprintf(text, sizeof text, "%lld:%lld:%lld", static_cast<long long>(key.sweep.low),
+                    static_cast<long long>(key.sweep.step), static_cast<long long>(key.sweep.high));
+      return text;
+    case PlannerKeyKind::boolean: return "0,1";
+    case PlannerKeyKind::choice: {
+      std::string choices;
+      for (std::size_t i = 0; i < key.choice_count; ++i)
+        choices += std::string(i == 0 ? "" : ",") + key.choices[i];
+      return choices;
+    }
+  }
+  return "";
 }
 
 }  // namespace
@@ -433,18 +459,45 @@ EHPPM::EHPPM(const ob::SpaceInformationPtr& si, Problem world, PlannerParameters
   declareParam<bool>("paper_mode", this, &EHPPM::setPaperMode, &EHPPM::getPaperMode, "0,1");
   declareParam<double>("time_limit", this, &EHPPM::setTimeLimit, &EHPPM::getTimeLimit,
                        "0.001:0.001:600.");
-  declareParam<double>("m1", this, &EHPPM::setM1, &EHPPM::getM1, "-20.:0.5:20.");
-  declareParam<double>("m2", this, &EHPPM::setM2, &EHPPM::getM2, "-20.:0.5:20.");
-  declareParam<double>("r0", this, &EHPPM::setR0, &EHPPM::getR0, "0.0001:0.0001:0.5");
-  declareParam<double>("delta", this, &EHPPM::setDelta, &EHPPM::getDelta, "1.:0.5:10.");
-  declareParam<double>("tolerance", this, &EHPPM::setTolerance, &EHPPM::getTolerance,
-                       "1e-12:1e-7:1e-2");
-  declareParam<int>("max_newton", this, &EHPPM::setMaxNewton, &EHPPM::getMaxNewton, "1:1:200");
-  declareParam<int>("eta", this, &EHPPM::setEta, &EHPPM::getEta, "1:1:32");
-  declareParam<double>("clearance", this, &EHPPM::setClearance, &EHPPM::getClearance,
-                       "0.:0.001:0.1");
-  declareParam<long>("max_steps", this, &EHPPM::setMaxSteps, &EHPPM::getMaxSteps,
-                     "1:1000:10000000");
+  // Every planner key under its map-file name, with its sweep as the range suggestion.
+  // A value the key cannot hold throws std::invalid_argument, which makes setParam() false.
+  for (const PlannerKey& key : kPlannerKeys) {
+    const PlannerKey* k = &key;
+    switch (key.kind) {
+      case PlannerKeyKind::number:
+        params_.declareParam<double>(
+            key.name, [this, k](double v) { set_parameter(parameters_.*k->number, v); },
+            [this, k] { return parameters_.*k->number; });
+        break;
+      case PlannerKeyKind::integer:
+        params_.declareParam<long long>(
+            key.name,
+            [this, k](long long v) {
+              if (v < k->integer_lowest() || v > k->integer_highest())
+                throw std::invalid_argument(std::string(k->name) + ": out of range");
+              k->set_integer(parameters_, v);
+              prepared_.reset();
+            },
+            [this, k] { return k->integer_value(parameters_); });
+        break;
+      case PlannerKeyKind::boolean:
+        params_.declareParam<bool>(
+            key.name, [this, k](bool v) { set_parameter(parameters_.*k->boolean, v); },
+            [this, k] { return parameters_.*k->boolean; });
+        break;
+      case PlannerKeyKind::choice:
+        params_.declareParam<std::string>(
+            key.name,
+            [this, k](const std::string& v) {
+              if (!k->choose(parameters_, v))
+                throw std::invalid_argument(std::string(k->name) + ": unknown choice '" + v + "'");
+              prepared_.reset();
+            },
+            [this, k] { return std::string(k->choice_name(parameters_)); });
+        break;
+    }
+    params_[key.name].setRangeSuggestion(range_suggestion(key));
+  }
 }
 
 EHPPM::~EHPPM() {

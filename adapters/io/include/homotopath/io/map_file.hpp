@@ -105,12 +105,16 @@ std::string map_to_json(const Problem& problem, const PlannerParameters* paramet
 /// "min_clearance" is null when there are no obstacles.
 std::string result_to_json(const PlanResult& result);
 
-/// A planner key's name, its default (PlannerParameters{}'s, written as `--set` takes
-/// it: "auto", "1", "1e-06", "true") and what it means, for help texts.
+/// A planner key of kPlannerKeys (homotopath/parameter_table.hpp) for help texts: its
+/// name, its default (PlannerParameters{}'s, written as `--set` takes it: "auto", "1",
+/// "1e-06", "true"), what it means, its unit ("" for none) and the values it takes.
 struct PlannerKeyHelp {
-  std::string name, default_value, meaning;
+  std::string name, default_value, meaning, unit, range;
 };
 const std::vector<PlannerKeyHelp>& planner_key_help();
+/// README's table of planner keys: one Markdown row per key of planner_key_help(), the
+/// default as a map file writes it.
+std::string planner_keys_markdown();
 
 /// The path in a path file, whatever wrote it: a result file (ours or another
 /// planner's: only its "path" is read, other fields are ignored), a bare JSON array
