@@ -90,6 +90,10 @@ TEST(ParameterTable, EveryMemberIsInTheTableExactlyOnce) {
     SCOPED_TRACE(key.name);
     EXPECT_TRUE(names.insert(key.name).second) << "listed twice";
     EXPECT_EQ(homotopath::find_planner_key(key.name), &key);
+    const int access_fields = (key.number != nullptr) + (key.int_member != nullptr) +
+                              (key.long_member != nullptr) + (key.boolean != nullptr) +
+                              (key.set_choice != nullptr);
+    EXPECT_EQ(access_fields, 1);
     PlannerParameters k{};
     set_unusual(key, k);
     // Setting the key changes exactly one member, and no other key changes that one.

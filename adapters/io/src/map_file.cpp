@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -1260,10 +1259,6 @@ long count_or(const Json* value, long fallback) {
     return fallback;
   return static_cast<long>(number_value);
 }
-
-}  // namespace
-
-namespace {
 
 // A planner key's value as `--set` takes it (auto, 1, 1e-06, true): numbers in at most
 // 6 significant digits when that reads back as the same number, otherwise in 17.
