@@ -12,7 +12,7 @@ set(HOMOTOPATH_CORE_SOURCES
   ${_homotopath_root}/src/core/sphere_tracker.cpp)
 
 # homotopath: the host planner on top of the core (normalisation, obstacle models, auto
-# mode, the exact check).
+# mode, the exact check, occupancy grids).
 set(HOMOTOPATH_PLANNER_SOURCES
   ${_homotopath_root}/src/planner/problem.cpp
   ${_homotopath_root}/src/geometry/path_check.cpp
@@ -24,7 +24,9 @@ set(HOMOTOPATH_PLANNER_SOURCES
   ${_homotopath_root}/src/geometry/path_check_near.cpp
   ${_homotopath_root}/src/scratch/scratch_memory.cpp
   ${_homotopath_root}/src/geometry/map_frame.cpp
-  ${_homotopath_root}/src/geometry/barrier.cpp)
+  ${_homotopath_root}/src/geometry/barrier.cpp
+  ${_homotopath_root}/src/grid/occupancy_grid.cpp
+  ${_homotopath_root}/src/grid/grid_path_check.cpp)
 
 # homotopath_maps: the seeded map generators and the test suites built from them.
 set(HOMOTOPATH_MAPS_SOURCES
