@@ -250,6 +250,56 @@ TEST(OccupancyGrid, SpeckleRemovalCountsBlobsAndCells) {
   EXPECT_EQ(m.removed_cells, 5u);
 }
 
+// The span fill against a plain 8-connected breadth-first labelling, on random grids.
+TEST(OccupancyGrid, SpeckleMatchesACellByCellFill) {
+  SplitMix64 rng(77);
+  std::size_t removed_total = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const int width = static_cast<int>(rng.uniform(1, 50));
+    const int height = static_cast<int>(rng.uniform(1, 50));
+    const OccupancyGrid g = random_grid(rng, width, height, rng.uniform(0.05, 0.5));
+    GridOptions o;
+    o.min_obstacle_cells = static_cast<std::size_t>(rng.uniform(2, 30));
+    const GridModel m = model_grid(g, o);
+    std::vector<int> label(g.cells.size(), -1);
+    std::vector<std::uint8_t> expected(g.cells.size(), 0);
+    std::size_t blobs = 0, cells = 0;
+    for (std::size_t k = 0; k < g.cells.size(); ++k)
+      expected[k] = g.cells[k] < 0 || g.cells[k] >= 65;
+    for (std::size_t k = 0; k < g.cells.size(); ++k) {
+      if (!expected[k] || label[k] >= 0) continue;
+      std::vector<std::size_t> queue{k};
+      label[k] = static_cast<int>(k);
+      bool edge = false;
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        const int x = static_cast<int>(queue[q] % width), y = static_cast<int>(queue[q] / width);
+        edge = edge || x == 0 || y == 0 || x == width - 1 || y == height - 1;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+            const std::size_t n = static_cast<std::size_t>(ny) * width + nx;
+            if (expected[n] && label[n] < 0) {
+              label[n] = static_cast<int>(k);
+              queue.push_back(n);
+            }
+          }
+      }
+      if (!edge && queue.size() < o.min_obstacle_cells) {
+        ++blobs;
+        cells += queue.size();
+        for (const std::size_t n : queue) expected[n] = 2;  // removed, cleared below
+      }
+    }
+    for (std::uint8_t& e : expected) e = e == 1;
+    ASSERT_EQ(m.blocked, expected) << "trial " << trial;
+    EXPECT_EQ(m.removed_blobs, blobs);
+    EXPECT_EQ(m.removed_cells, cells);
+    removed_total += blobs;
+  }
+  EXPECT_GT(removed_total, 100u);
+}
+
 TEST(OccupancyGrid, SpeckleOnTheOfficeFloor) {
   detail::OfficeFloorOptions f;
   const GridModel clean = model_grid(detail::office_floor(f));

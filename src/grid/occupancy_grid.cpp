@@ -26,40 +26,49 @@ std::string short_number(double v) {
 constexpr double kMaxOriginCells = 4294967296.0;
 constexpr double kMinResolution = 1e-100, kMaxResolution = 1e100;
 
-// Flood fill over the 8-connected blobs of blocked cells: a blob of fewer than
-// `min_cells` cells that does not touch the grid's edge becomes free. Visited cells are
-// marked 2 and set back to 1 at the end, so the fill needs no mask of its own; its stack
-// and the list of a blob's first cells are its only memory.
+// Flood fill over the 8-connected blobs of blocked cells, a span of a row at a time: a
+// blob of fewer than `min_cells` cells that does not touch the grid's edge becomes free.
+// Visited cells are marked 2 and set back to 1 at the end, so the fill needs no mask of
+// its own; its memory is a stack of seeds (one per span found next to a filled one) and
+// the spans of the blob's first min_cells cells, to clear them.
 void remove_speckle(GridModel& m, std::size_t min_cells) {
   const std::size_t w = static_cast<std::size_t>(m.width), h = static_cast<std::size_t>(m.height);
-  std::vector<std::uint32_t> stack, blob;
-  for (std::size_t start = 0; start < m.blocked.size(); ++start) {
-    if (m.blocked[start] != 1) continue;
-    m.blocked[start] = 2;
-    stack.assign(1, static_cast<std::uint32_t>(start));
-    blob.clear();
+  std::uint8_t* const cells = m.blocked.data();
+  struct Span {
+    std::size_t start, length;
+  };
+  std::vector<std::size_t> seeds;
+  std::vector<Span> spans;
+  for (std::size_t first = 0; first < m.blocked.size(); ++first) {
+    if (cells[first] != 1) continue;
+    seeds.assign(1, first);
+    spans.clear();
     std::size_t size = 0;
     bool touches_edge = false;
-    while (!stack.empty()) {
-      const std::size_t k = stack.back();
-      stack.pop_back();
-      ++size;
-      if (blob.size() < min_cells) blob.push_back(static_cast<std::uint32_t>(k));
-      const std::size_t x = k % w, y = k / w;
-      if (x == 0 || y == 0 || x + 1 == w || y + 1 == h) touches_edge = true;
-      const std::size_t x_lo = x > 0 ? x - 1 : x, x_hi = x + 1 < w ? x + 1 : x;
-      const std::size_t y_lo = y > 0 ? y - 1 : y, y_hi = y + 1 < h ? y + 1 : y;
-      for (std::size_t ny = y_lo; ny <= y_hi; ++ny)
-        for (std::size_t nx = x_lo; nx <= x_hi; ++nx) {
-          const std::size_t n = ny * w + nx;
-          if (m.blocked[n] == 1) {
-            m.blocked[n] = 2;
-            stack.push_back(static_cast<std::uint32_t>(n));
-          }
-        }
+    while (!seeds.empty()) {
+      const std::size_t k = seeds.back();
+      seeds.pop_back();
+      if (cells[k] != 1) continue;  // filled since it was pushed
+      const std::size_t y = k / w;
+      std::uint8_t* const row = cells + y * w;
+      std::size_t x0 = k - y * w, x1 = x0 + 1;
+      while (x0 > 0 && row[x0 - 1] == 1) --x0;
+      while (x1 < w && row[x1] == 1) ++x1;
+      std::fill(row + x0, row + x1, std::uint8_t{2});
+      if (size < min_cells) spans.push_back({y * w + x0, x1 - x0});
+      size += x1 - x0;
+      if (x0 == 0 || x1 == w || y == 0 || y + 1 == h) touches_edge = true;
+      // The rows below and above, over the span widened by one (diagonal neighbours).
+      const std::size_t lo = x0 > 0 ? x0 - 1 : 0, hi = x1 < w ? x1 + 1 : w;
+      for (const std::size_t ny : {y - 1, y + 1}) {
+        if (ny >= h) continue;  // y - 1 wraps round at y = 0
+        const std::uint8_t* const next = cells + ny * w;
+        for (std::size_t x = lo; x < hi; ++x)
+          if (next[x] == 1 && (x == lo || next[x - 1] != 1)) seeds.push_back(ny * w + x);
+      }
     }
     if (size < min_cells && !touches_edge) {
-      for (const std::uint32_t k : blob) m.blocked[k] = 0;
+      for (const Span& s : spans) std::fill_n(cells + s.start, s.length, std::uint8_t{0});
       ++m.removed_blobs;
       m.removed_cells += size;
     }
