@@ -95,8 +95,9 @@ void BM_GridModel(benchmark::State& state) {
   std::size_t obstacles = 0;
   for (auto _ : state) {
     model = model_grid(grid, options);
-    obstacles = grid_obstacles(model).size();
-    benchmark::DoNotOptimize(obstacles);
+    const std::vector<Obstacle> world = grid_obstacles(model);
+    benchmark::DoNotOptimize(world.data());
+    obstacles = world.size();
   }
   state.counters["blocked_cells"] = static_cast<double>(model.blocked_cells);
   state.counters["rectangles"] = static_cast<double>(model.rectangles.size());
@@ -128,11 +129,35 @@ void BM_GridCheck(benchmark::State& state) {
   GridPathCheck check;
   for (auto _ : state) {
     check = check_path_on_grid(model, path, 0.2);
-    benchmark::DoNotOptimize(check.min_clearance);
+    benchmark::DoNotOptimize(check.message.data());
   }
   state.counters["segments"] = static_cast<double>(path.size() - 1);
 }
 BENCHMARK(BM_GridCheck)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
+
+// A plan across the 1000 x 1000 floor, rotated, from near one corner to near the other
+// (auto mode; modelling, plan and grid check included).
+void BM_GridPlan(benchmark::State& state) {
+  OccupancyGrid grid = floor_of_side(1000);
+  grid.yaw = 0.3;
+  GridOptions options;
+  options.min_obstacle_cells = 10;
+  const GridModel model = model_grid(grid, options);
+  const Vec2d start = model.to_world(detail::free_cell_near(model, {50, 50}, 0.3));
+  const Vec2d goal = model.to_world(detail::free_cell_near(model, {950, 930}, 0.3));
+  PlanOptions plan_options;
+  plan_options.time_limit_s = 10;
+  GridPlan p;
+  for (auto _ : state) {
+    p = plan(grid, options, start, goal, 0.2, {}, plan_options);
+    benchmark::DoNotOptimize(p.result.path.data());
+  }
+  state.counters["success"] = p.result.success() && p.grid_check.ok ? 1 : 0;
+  state.counters["rectangles"] = static_cast<double>(p.rectangles);
+  state.counters["legs"] = static_cast<double>(p.result.legs);
+  state.counters["length_m"] = p.result.length;
+}
+BENCHMARK(BM_GridPlan)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace homotopath

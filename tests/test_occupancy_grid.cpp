@@ -647,6 +647,38 @@ TEST(OccupancyGrid, PlanOnTwoRoomsPassesBothChecks) {
   }
 }
 
+// Across the 1000 x 1000 office floor (rotated and shifted, speckle removed): rooms,
+// doors and furniture, 600 rectangles; both checks pass with the same clearance.
+TEST(OccupancyGrid, PlanAcrossTheOfficeFloor) {
+  detail::OfficeFloorOptions f;
+  f.speckles = 200;
+  OccupancyGrid g = detail::office_floor(f);
+  g.yaw = 0.3;
+  g.origin = {-20, 35};
+  GridOptions o;
+  o.min_obstacle_cells = 10;
+  const GridModel m = model_grid(g, o);
+  // Free cells near the floor's opposite corners.
+  const Vec2d start = m.to_world(detail::free_cell_near(m, {50, 50}, 0.3));
+  const Vec2d goal = m.to_world(detail::free_cell_near(m, {950, 930}, 0.3));
+  const double radius = 0.2;
+  ASSERT_TRUE(check_path_on_grid(m, {start}, 0.3).ok);
+  ASSERT_TRUE(check_path_on_grid(m, {goal}, 0.3).ok);
+  PlanOptions po;
+  po.time_limit_s = 0;  // no budget: the sanitizer builds run this too
+  const GridPlan p = plan(g, o, start, goal, radius, {}, po);
+  std::printf(
+      "office floor: %s, %zu blocked cells, %zu rectangles, %zu speckle blobs removed, "
+      "length %.2f, %ld legs, clearance %.4f, plan %.0f ms\n",
+      to_string(p.result.reason), p.blocked_cells, p.rectangles, p.removed_blobs, p.result.length,
+      p.result.legs, p.grid_check.min_clearance, p.result.stats.time_ms);
+  ASSERT_TRUE(p.result.success()) << p.result.detail;
+  EXPECT_TRUE(p.grid_check.ok) << p.grid_check.message;
+  const PathCheck rectangles = check_path(grid_problem(m, start, goal, radius), p.result.path);
+  EXPECT_TRUE(rectangles.ok) << rectangles.message;
+  EXPECT_NEAR(rectangles.min_clearance, p.grid_check.min_clearance, 1e-9);
+}
+
 // The planner's check against the rectangles and the grid's check against the cells
 // give the same verdict and clearance on random polylines in the rooms.
 TEST(OccupancyGrid, RectangleCheckAgreesWithGridCheck) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 
 #include "homotopath/occupancy_grid.hpp"
 
@@ -90,6 +91,22 @@ inline OccupancyGrid office_floor(const OfficeFloorOptions& o = {}) {
     if (g.cells[k] == 0) g.cells[k] = 100;
   }
   return g;
+}
+
+/// The centre (grid coordinates) of the free cell nearest to `cell`, scanning squares of
+/// growing size around it, whose centre keeps more than `clearance` (world units) from
+/// every blocked cell and the outside; `cell` itself when the grid has none.
+inline Vec2d free_cell_near(const GridModel& m, Vec2d cell, double clearance) {
+  const int cx = static_cast<int>(cell.x), cy = static_cast<int>(cell.y);
+  for (int d = 0; d < std::max(m.width, m.height); ++d)
+    for (int y = cy - d; y <= cy + d; ++y)
+      for (int x = cx - d; x <= cx + d; ++x) {
+        if (std::max(std::abs(x - cx), std::abs(y - cy)) != d) continue;
+        if (x < 0 || y < 0 || x >= m.width || y >= m.height) continue;
+        const Vec2d p{x + 0.5, y + 0.5};
+        if (check_path_on_grid(m, {m.to_world(p)}, clearance).ok) return p;
+      }
+  return cell;
 }
 
 }  // namespace homotopath::detail
