@@ -84,7 +84,7 @@ struct GridModel {
   std::size_t removed_cells = 0;  ///< cells of those blobs
   /// Disjoint rectangles whose union is exactly the blocked cells: runs of blocked
   /// cells along each row, a run joined to the rectangle above it when both span the
-  /// same columns. Ordered by their top row, then by x0.
+  /// same columns. Ordered by the row after their last (y1), then by x0.
   std::vector<CellRectangle> rectangles;
 
   bool is_blocked(int x, int y) const {
@@ -144,6 +144,17 @@ GridPathCheck check_path_on_grid(const GridModel& model, const std::vector<Vec2d
 GridPathCheck check_path_on_grid(const OccupancyGrid& grid, const GridOptions& options,
                                  const std::vector<Vec2d>& path, double robot_radius);
 
+/// What plan() on a grid gives.
+struct GridPlan {
+  PlanResult result;
+  std::size_t blocked_cells = 0;
+  std::size_t rectangles = 0;  ///< GridModel::rectangles (the problem adds four walls)
+  std::size_t removed_blobs = 0, removed_cells = 0;
+  GridPathCheck grid_check;  ///< on a success of homotopath::plan(); default otherwise
+  double model_ms = 0;       ///< model_grid(), the start's and goal's checks, grid_problem()
+  double grid_check_ms = 0;  ///< check_path_on_grid() of the result
+};
+
 /// Plans on a grid: model_grid(), grid_problem() and homotopath::plan() with the
 /// parameters and options, then check_path_on_grid() on a success; a success that fails
 /// it becomes PlanReason::collision with the check's message (the rectangles cover the
@@ -152,15 +163,6 @@ GridPathCheck check_path_on_grid(const OccupancyGrid& grid, const GridOptions& o
 /// grid or options, and for a start or goal ("start", "goal") within robot_radius of a
 /// blocked cell or of the outside. The time budget covers homotopath::plan(); the grid's
 /// modelling and the final check come on top (GridPlan reports their times).
-struct GridPlan {
-  PlanResult result;
-  std::size_t blocked_cells = 0;
-  std::size_t rectangles = 0;  ///< GridModel::rectangles (the problem adds four walls)
-  std::size_t removed_blobs = 0, removed_cells = 0;
-  GridPathCheck grid_check;  ///< on a success of homotopath::plan(); default otherwise
-  double model_ms = 0;       ///< model_grid() and grid_problem()
-  double grid_check_ms = 0;  ///< check_path_on_grid() of the result
-};
 GridPlan plan(const OccupancyGrid& grid, const GridOptions& options, Vec2d start, Vec2d goal,
               double robot_radius, const PlannerParameters& parameters = {},
               const PlanOptions& plan_options = {});
