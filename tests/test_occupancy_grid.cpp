@@ -203,6 +203,29 @@ TEST(OccupancyGrid, OfficeFloorNeedsFewRectangles) {
   EXPECT_EQ(area, m.blocked_cells);
 }
 
+// A checkerboard needs a rectangle per blocked cell: beyond kMaxGridRectangles the
+// problem is refused, naming the cells.
+TEST(OccupancyGrid, TooManyRectanglesAreRefused) {
+  OccupancyGrid g = empty_grid(1500, 1500, 0.05);
+  for (int y = 0; y < 1500; ++y)
+    for (int x = y % 2; x < 1500; x += 2) set(g, x, y, 100);
+  const GridModel m = model_grid(g);
+  EXPECT_EQ(m.rectangles.size(), 1125000u);
+  try {
+    grid_obstacles(m);
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "cells");
+    EXPECT_NE(std::string(e.what()).find("1125000 rectangles"), std::string::npos) << e.what();
+  }
+  try {
+    plan(g, {}, {0.025, 0.075}, {0.075, 0.025}, 0);  // free cells (0, 1) and (1, 0)
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "cells") << e.what();
+  }
+}
+
 // Blobs, 8-connected: a single cell, a diagonal pair (one blob of 2), an L of 3, a
 // block of 4, and a single cell on the grid's edge, which is kept.
 TEST(OccupancyGrid, SpeckleRemovalCountsBlobsAndCells) {
