@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "homotopath/occupancy_grid.hpp"
@@ -115,8 +116,11 @@ Nearest nearest_blocked_in_band(const GridModel& m, Vec2d a, Vec2d b, double ban
     const int col_lo = static_cast<int>(std::clamp(std::ceil(x_lo), 0.0, width));
     const int col_hi = static_cast<int>(std::clamp(std::floor(x_hi), -1.0, width - 1));
     const std::uint8_t* row = m.blocked.data() + static_cast<std::size_t>(j) * m.width;
+    // memchr skips the free cells (the mask holds 0 and 1) many at a time.
     for (int i = col_lo; i <= col_hi; ++i) {
-      if (row[i] == 0) continue;
+      const void* next = std::memchr(row + i, 1, static_cast<std::size_t>(col_hi - i + 1));
+      if (!next) break;
+      i = static_cast<int>(static_cast<const std::uint8_t*>(next) - row);
       const double d = segment_cell_distance(a, b, i, j);
       if (d < best.distance) best = {d, i, j};
     }
