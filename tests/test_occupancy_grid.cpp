@@ -135,6 +135,10 @@ TEST(OccupancyGrid, BlockedCellsFollowTheThresholdAndUnknown) {
   m = model_grid(g, o);
   EXPECT_EQ(m.blocked, (std::vector<std::uint8_t>{0, 1, 1, 1, 0}));
   EXPECT_EQ(m.blocked_cells, 3u);
+  EXPECT_EQ(blocked_mask(g, o), m.blocked);
+  EXPECT_EQ(blocked_mask(g), (std::vector<std::uint8_t>{0, 0, 1, 1, 1}));
+  g.cells[0] = 127;
+  EXPECT_THROW(blocked_mask(g), InvalidInput);
 }
 
 // Every cell is blocked exactly when some rectangle covers it, and then by exactly one;
@@ -247,6 +251,7 @@ TEST(OccupancyGrid, SpeckleRemovalCountsBlobsAndCells) {
   EXPECT_EQ(model_grid(g, o).removed_cells, 0u);
   o.min_obstacle_cells = 2;
   GridModel m = model_grid(g, o);
+  EXPECT_EQ(blocked_mask(g, o), m.blocked);
   EXPECT_EQ(m.removed_blobs, 1u);
   EXPECT_EQ(m.removed_cells, 1u);
   EXPECT_FALSE(m.is_blocked(2, 2));

@@ -61,6 +61,11 @@ inline constexpr std::size_t kMaxGridRectangles = 1000000;
 /// occupied_threshold outside 1..100.
 void validate_grid(const OccupancyGrid& grid, const GridOptions& options = {});
 
+/// The blocked cells, 1 for blocked and 0 for free, as OccupancyGrid::cells: occupied
+/// cells, unknown ones unless unknown_is_free, less the speckle min_obstacle_cells
+/// removes (GridModel::blocked). Validates first; throws InvalidInput only.
+std::vector<std::uint8_t> blocked_mask(const OccupancyGrid& grid, const GridOptions& options = {});
+
 /// A blocked cell's rectangle in grid coordinates: the cells x0 <= x < x1, y0 <= y < y1.
 struct CellRectangle {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;

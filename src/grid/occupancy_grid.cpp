@@ -180,7 +180,10 @@ Vec2d GridModel::to_grid(Vec2d p) const {
   return {(c * dx + s * dy) / resolution, (c * dy - s * dx) / resolution};
 }
 
-GridModel model_grid(const OccupancyGrid& grid, const GridOptions& options) {
+namespace {
+
+// The model without its rectangles: the grid's frame and the blocked cells.
+GridModel blocked_model(const OccupancyGrid& grid, const GridOptions& options) {
   validate_grid(grid, options);
   GridModel m;
   m.width = grid.width;
@@ -198,6 +201,17 @@ GridModel model_grid(const OccupancyGrid& grid, const GridOptions& options) {
   // Every blob has at least one cell: fewer than 0 or 1 cells removes nothing.
   if (options.min_obstacle_cells > 1) remove_speckle(m, options.min_obstacle_cells);
   m.blocked_cells = static_cast<std::size_t>(std::count(m.blocked.begin(), m.blocked.end(), 1));
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> blocked_mask(const OccupancyGrid& grid, const GridOptions& options) {
+  return blocked_model(grid, options).blocked;
+}
+
+GridModel model_grid(const OccupancyGrid& grid, const GridOptions& options) {
+  GridModel m = blocked_model(grid, options);
   m.rectangles = cover_with_rectangles(m);
   return m;
 }
