@@ -56,8 +56,9 @@ inline constexpr std::size_t kMaxGridRectangles = 1000000;
 /// Throws InvalidInput naming the field ("width", "height", "cells", "cells[12]",
 /// "resolution", "origin[0]", "origin[1]", "yaw", "occupied_threshold") for: width or
 /// height <= 0 or above kMaxGridSide, width * height above kMaxGridCells, cells.size() !=
-/// width * height, a cell value outside -1..100, resolution <= 0 or not finite, origin or
-/// yaw not finite, a grid whose world extent exceeds the library's range (1e300), and
+/// width * height, a cell value outside -1..100, a resolution that is not finite or
+/// outside [1e-100, 1e100], an origin or yaw that is not finite, an origin more than
+/// 2^32 cells from (0, 0) (the cells' corners would lose their place to rounding), and
 /// occupied_threshold outside 1..100.
 void validate_grid(const OccupancyGrid& grid, const GridOptions& options = {});
 
