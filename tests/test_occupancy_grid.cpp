@@ -89,7 +89,7 @@ TEST(OccupancyGrid, BadInputNamesTheField) {
   EXPECT_EQ(field_of(g), "cells[5]");
   g.cells[5] = -2;
   EXPECT_EQ(field_of(g), "cells[5]");
-  for (const double r : {0.0, -0.05, std::nan(""), kInf, 1e-200}) {
+  for (const double r : {0.0, -0.05, std::nan(""), kInf, 1e-200, 1e101}) {
     g = good;
     g.resolution = r;
     EXPECT_EQ(field_of(g), "resolution") << r;
