@@ -15,10 +15,14 @@ set(HOMOTOPATH_CORE_SOURCES
 # mode, the exact check).
 set(HOMOTOPATH_PLANNER_SOURCES
   ${_homotopath_root}/src/planner/problem.cpp
+  ${_homotopath_root}/src/geometry/distance.cpp
   ${_homotopath_root}/src/geometry/path_check.cpp
   ${_homotopath_root}/src/planner/planner.cpp
   ${_homotopath_root}/src/planner/paper_mode.cpp
   ${_homotopath_root}/src/geometry/shortest_path.cpp
+  ${_homotopath_root}/src/geometry/tangent_graph.cpp
+  ${_homotopath_root}/src/geometry/tangent_graph_search.cpp
+  ${_homotopath_root}/src/geometry/shadow_pruning.cpp
   ${_homotopath_root}/src/planner/auto_mode/auto_planner.cpp
   ${_homotopath_root}/src/planner/auto_mode/route_clearance.cpp
   ${_homotopath_root}/src/geometry/path_check_near.cpp

@@ -1,7 +1,8 @@
 // Internal: a uniform grid over the axis-aligned boxes of items (obstacles), each item
 // listed in every cell its box touches, for "which items may be near this point, this
 // segment, this box" without a scan of them all. Used by the route search
-// (shortest_path.cpp) and by the route's widening (route_clearance.cpp). No I/O.
+// (shortest_path.cpp, tangent_graph*.cpp) and by the route's widening
+// (route_clearance.cpp). No I/O.
 #pragma once
 
 #include <algorithm>

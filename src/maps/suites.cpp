@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "homotopath/generators.hpp"
-#include "homotopath/path_check.hpp"
+#include "homotopath/distance.hpp"
 
 namespace homotopath {
 namespace {
