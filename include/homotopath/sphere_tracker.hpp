@@ -256,6 +256,25 @@ class SphereTracker {
   void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
   void accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance, int iterations);
+  // The corrector's accepted point, H there, its clearance (chord rule) and the Newton
+  // updates of the run that found it (for the adaptive radius).
+  struct CorrectedPoint {
+    Point3<T> point{};
+    HomotopyValue<T> value{};
+    T clearance{};
+    int iterations = 0;
+  };
+  // How the corrector with radius halvings ended: a point, the sphere reaching B, or no
+  // point (a paper step failed, or the adaptive radius fell below r_min).
+  enum class Correction : std::uint8_t { corrected, reached_goal, failed };
+  // The steps of step(): the adaptive radius held to the free space (false when it
+  // falls below r_min), the corrector with radius halvings, the status an accepted
+  // point x leaves (left_workspace, collision, closed_curve or tracking), and the
+  // record handed back.
+  bool fit_radius_to_free_space();
+  Correction correct_or_shrink(StepRecord<T>& rec, CorrectedPoint& corrected);
+  TrackStatus status_after(const Point3<T>& x) const;
+  TrackStatus end_step(const StepRecord<T>& rec, StepRecord<T>* record) const;
 
   const HomotopySystem<T>* system_;
   TrackerOptions<T> options_;

@@ -200,151 +200,210 @@ const char* to_string(Bug2Status status) {
 
 namespace {
 
-// Bug2 on a validated problem in its frame (map_frame.hpp).
-Bug2Result bug2_in_frame(const Problem& problem, const Bug2Options& options) {
-  const Clock::time_point begin = Clock::now();
-  // A huge limit means none: no overflow in the time point (deadline.hpp).
-  const detail::Deadline deadline(begin, options.time_limit_s);
+// Bug2 on a validated problem in its frame (map_frame.hpp): along the m-line until an
+// obstacle is hit, then along the boundary of the union until the m-line is met closer
+// to the goal, and again, until the goal, a return to the hit point (trapped) or a
+// budget ends the walk.
+class Bug2Walk {
+ public:
+  Bug2Walk(const Problem& problem, const Bug2Options& options)
+      : problem_(problem),
+        options_(options),
+        begin_(Clock::now()),
+        // A huge limit means none: no overflow in the time point (deadline.hpp).
+        deadline_(begin_, options.time_limit_s),
+        offset_(options.relative_offset * map_size(problem)),
+        max_step_(options.relative_max_step * map_size(problem)),
+        min_step_(1e-2 * offset_),
+        world_(problem, offset_),
+        start_(problem.start),
+        goal_(problem.goal),
+        mline_(goal_ - start_),
+        mline_len2_(dot(mline_, mline_)) {
+    result_.path.push_back(start_);
+  }
 
-  const double size = map_size(problem);
-  const double offset = options.relative_offset * size;
-  const double max_step = options.relative_max_step * size;
-  const double min_step = 1e-2 * offset;
-  const World world(problem, offset);
-  const Vec2d start = problem.start, goal = problem.goal;
-  const Vec2d mline = goal - start;
-  const double mline_len2 = dot(mline, mline);
+  Bug2Result run() {
+    Vec2d q = start_;
+    for (;;) {
+      Vec2d hit_point{};
+      if (!march_to_obstacle(q, hit_point)) return finish(Bug2Status::goal_reached, "");
+      push(hit_point);
+      // An obstacle just short of the goal: the rest of the way may still be free.
+      if (world_.chord_clearance(hit_point, goal_) >= 0)
+        return finish(Bug2Status::goal_reached, "");
+      ++result_.hits;
+      if (!follow_boundary(hit_point, q)) return result_;
+    }
+  }
 
-  Bug2Result result;
-  result.path.push_back(start);
-  auto push = [&](Vec2d q) {
-    const Vec2d& last = result.path.back();
-    if (q.x != last.x || q.y != last.y) result.path.push_back(q);
-  };
-  auto finish = [&](Bug2Status status, std::string detail) {
-    result.status = status;
-    result.detail = std::move(detail);
+ private:
+  void push(Vec2d q) {
+    const Vec2d& last = result_.path.back();
+    if (q.x != last.x || q.y != last.y) result_.path.push_back(q);
+  }
+
+  // The walk's result with its status, detail, length and time; a success ends at the
+  // goal and has passed the exact check.
+  Bug2Result finish(Bug2Status status, std::string detail) {
+    end(status, std::move(detail));
+    return result_;
+  }
+  // finish() for the steps inside the walk: false, "the walk has ended".
+  bool end(Bug2Status status, std::string detail) {
+    result_.status = status;
+    result_.detail = std::move(detail);
     if (status == Bug2Status::goal_reached) {
-      push(goal);
-      const PathCheck check = check_path(problem, result.path);
+      push(goal_);
+      const PathCheck check = check_path(problem_, result_.path);
       if (!check.ok) {
-        result.status = Bug2Status::check_failed;
-        result.detail = "the Bug2 polyline failed the exact check: " + check.message;
+        result_.status = Bug2Status::check_failed;
+        result_.detail = "the Bug2 polyline failed the exact check: " + check.message;
       }
     }
-    result.length = path_length(result.path);
-    result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
-    return result;
-  };
+    result_.length = path_length(result_.path);
+    result_.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin_).count();
+    return false;
+  }
 
-  Vec2d q = start;
-  for (;;) {
-    // Along the m-line by sphere tracing: f is the exact distance to the union.
-    const Vec2d to_goal = goal - q;
+  // Along the m-line from q by sphere tracing (f is the exact distance to the union):
+  // the point where it comes within kHitLevel of the offset, or false when the goal is
+  // reached first.
+  bool march_to_obstacle(Vec2d q, Vec2d& hit_point) const {
+    const Vec2d to_goal = goal_ - q;
     const double remaining = norm(to_goal);
     const Vec2d u = to_goal * (1 / remaining);
     double s = 0;
     bool hit = false;
     for (long it = 0; it < 1000000; ++it) {
-      const double f = world.obstacle_field(q + (u * s));
-      if (f - kHitLevel * offset <= 1e-3 * offset) {
+      const double f = world_.obstacle_field(q + (u * s));
+      if (f - kHitLevel * offset_ <= 1e-3 * offset_) {
         hit = true;
         break;
       }
-      s += f - kHitLevel * offset;
+      s += f - kHitLevel * offset_;
       if (s >= remaining) break;
     }
-    if (!hit) return finish(Bug2Status::goal_reached, "");
-    const Vec2d hit_point = q + (u * s);
-    push(hit_point);
-    // An obstacle just short of the goal: the rest of the way may still be free.
-    if (world.chord_clearance(hit_point, goal) >= 0) return finish(Bug2Status::goal_reached, "");
-    ++result.hits;
-    const double hit_distance = norm(goal - hit_point);
+    if (!hit) return false;
+    hit_point = q + (u * s);
+    return true;
+  }
 
-    // Follow the boundary of the union until the m-line is met closer to the goal.
-    Vec2d p = world.project(hit_point);
-    if (world.chord_clearance(hit_point, p) < 0)
-      return finish(Bug2Status::check_failed, "the projection onto the boundary collided");
+  // Follows the boundary of the union from the hit point until the m-line is met closer
+  // to the goal (true, `leave_point` where), or the walk ends (false).
+  bool follow_boundary(Vec2d hit_point, Vec2d& leave_point) {
+    const double hit_distance = norm(goal_ - hit_point);
+    Vec2d p = world_.project(hit_point);
+    if (world_.chord_clearance(hit_point, p) < 0)
+      return end(Bug2Status::check_failed, "the projection onto the boundary collided");
     push(p);
     const Vec2d first = p;
     bool away = false;
-    double h = max_step;
-    bool left = false;
-    while (!left) {
-      if (++result.boundary_steps > options.max_boundary_steps)
-        return finish(Bug2Status::step_limit, "the boundary-step budget ran out");
-      if ((result.boundary_steps & 63) == 0 &&
-          (deadline.passed() || (options.should_stop && options.should_stop())))
-        return finish(Bug2Status::time_limit, "the time budget ran out");
-      const World::Terms at_p = world.terms(p);
-      Vec2d directions[2];
-      const int n_directions =
-          world.tangents(p, options.obstacle_on_left, 0.05 * offset, directions);
+    double h = max_step_;
+    for (;;) {
+      if (++result_.boundary_steps > options_.max_boundary_steps)
+        return end(Bug2Status::step_limit, "the boundary-step budget ran out");
+      if ((result_.boundary_steps & 63) == 0 &&
+          (deadline_.passed() || (options_.should_stop && options_.should_stop())))
+        return end(Bug2Status::time_limit, "the time budget ran out");
       Vec2d next{};
-      bool accepted = false;
-      while (!accepted) {
-        for (int d = 0; d < n_directions && !accepted; ++d) {
-          const Vec2d t = directions[d];
-          next = world.project(p + (t * h));
-          const double clearance = world.chord_clearance(p, next);
-          Vec2d tn[2];
-          world.tangents(next, options.obstacle_on_left, 0, tn);
-          // The chord's midpoint must not lie out in free space: that would be a jump
-          // across a gap to another part of the boundary.
-          const double chord = norm(next - p);
-          bool on_boundary =
-              world.smallest_term((p + next) * 0.5) - offset <= 0.05 * chord + 2e-3 * offset;
-          // Forward along t (a projection may land behind p), and no sharp turn.
-          const bool forward = dot((next - p), t) > 0.5 * chord;
-          const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h && forward;
-          // Stay on the same piece of boundary, or turn at a corner with a term that is
-          // already at the level here: no hopping across a narrow gap.
-          const World::Terms at_next = world.terms(next);
-          const double near_level = 1.05 * offset;
-          const bool same_piece = at_next.k1 == at_p.k1 ||
-                                  (at_next.k1 == at_p.k2 && at_p.v2 <= near_level) ||
-                                  (at_next.k2 == at_p.k1 && at_next.v2 <= near_level);
-          on_boundary = on_boundary && same_piece;
-          accepted = clearance >= kChordKeep * offset && smooth && on_boundary;
-          if (!accepted && h < min_step && clearance >= 0 && on_boundary && forward &&
-              chord > 0.1 * h && world.inside_bounds(next))
-            accepted = true;
-        }
-        if (accepted) break;
-        if (h < min_step)
-          return finish(Bug2Status::check_failed, "no collision-free boundary step");
-        h *= 0.5;
-      }
-      // Leave where the chord crosses the m-line closer to the goal, heading into free space.
-      const double side_p = cross(mline, (p - start)), side_n = cross(mline, (next - start));
-      if ((side_p < 0) != (side_n < 0) || side_n == 0) {
-        const double w = side_p == side_n ? 1.0 : side_p / (side_p - side_n);
-        const Vec2d x = p + ((next - p) * w);
-        const double tau = dot((x - start), mline) / mline_len2;
-        const Vec2d towards = goal - x;
-        if (tau >= 0 && tau <= 1 && norm(towards) < hit_distance - offset &&
-            dot(world.field_gradient(x), towards) > 0) {
-          push(x);
-          q = x;
-          left = true;
-          continue;
-        }
+      if (!boundary_step(p, h, next))
+        return end(Bug2Status::check_failed, "no collision-free boundary step");
+      if (leaves_at_mline(p, next, hit_distance, leave_point)) {
+        push(leave_point);
+        return true;
       }
       // Trapped: back at the hit point after having left its neighbourhood.
-      away = away || norm(p - first) > 10 * offset;
-      if (away && (point_segment_distance(first, p, next) < 2 * offset ||
-                   point_segment_distance(hit_point, p, next) < 2 * offset)) {
+      away = away || norm(p - first) > 10 * offset_;
+      if (away && (point_segment_distance(first, p, next) < 2 * offset_ ||
+                   point_segment_distance(hit_point, p, next) < 2 * offset_)) {
         push(next);
-        return finish(Bug2Status::trapped, "the boundary walk came back to hit point " +
-                                               std::to_string(result.hits) +
-                                               ": the goal is not reachable");
+        return end(Bug2Status::trapped, "the boundary walk came back to hit point " +
+                                            std::to_string(result_.hits) +
+                                            ": the goal is not reachable");
       }
       push(next);
       p = next;
-      h = std::min(1.5 * h, max_step);
+      h = std::min(1.5 * h, max_step_);
     }
   }
+
+  // The next boundary point from p: a step of h along one of the boundary's directions
+  // there, h halving until one is accepted; false when none is at the smallest step.
+  bool boundary_step(Vec2d p, double& h, Vec2d& next) const {
+    const World::Terms at_p = world_.terms(p);
+    Vec2d directions[2];
+    const int n_directions =
+        world_.tangents(p, options_.obstacle_on_left, 0.05 * offset_, directions);
+    for (;;) {
+      for (int d = 0; d < n_directions; ++d)
+        if (step_accepted(p, directions[d], h, at_p, next)) return true;
+      if (h < min_step_) return false;
+      h *= 0.5;
+    }
+  }
+
+  // A step of h from p along t, projected onto the level (`next`): accepted when its
+  // chord keeps kChordKeep of the offset, runs forward and smoothly, and stays on the
+  // boundary, or below the smallest step, when it is merely free, forward and on it.
+  bool step_accepted(Vec2d p, Vec2d t, double h, const World::Terms& at_p, Vec2d& next) const {
+    next = world_.project(p + (t * h));
+    const double clearance = world_.chord_clearance(p, next);
+    Vec2d tn[2];
+    world_.tangents(next, options_.obstacle_on_left, 0, tn);
+    // The chord's midpoint must not lie out in free space: that would be a jump
+    // across a gap to another part of the boundary.
+    const double chord = norm(next - p);
+    bool on_boundary =
+        world_.smallest_term((p + next) * 0.5) - offset_ <= 0.05 * chord + 2e-3 * offset_;
+    // Forward along t (a projection may land behind p), and no sharp turn.
+    const bool forward = dot((next - p), t) > 0.5 * chord;
+    const bool smooth = dot(t, tn[0]) >= kMinTangentCosine && chord > 0.25 * h && forward;
+    // Stay on the same piece of boundary, or turn at a corner with a term that is
+    // already at the level here: no hopping across a narrow gap.
+    const World::Terms at_next = world_.terms(next);
+    const double near_level = 1.05 * offset_;
+    const bool same_piece = at_next.k1 == at_p.k1 ||
+                            (at_next.k1 == at_p.k2 && at_p.v2 <= near_level) ||
+                            (at_next.k2 == at_p.k1 && at_next.v2 <= near_level);
+    on_boundary = on_boundary && same_piece;
+    if (clearance >= kChordKeep * offset_ && smooth && on_boundary) return true;
+    return h < min_step_ && clearance >= 0 && on_boundary && forward && chord > 0.1 * h &&
+           world_.inside_bounds(next);
+  }
+
+  // Where the chord p -> next crosses the m-line closer to the goal than the hit point
+  // (by more than the offset), heading into free space: the walk leaves there.
+  bool leaves_at_mline(Vec2d p, Vec2d next, double hit_distance, Vec2d& leave_point) const {
+    const double side_p = cross(mline_, (p - start_)), side_n = cross(mline_, (next - start_));
+    if (!((side_p < 0) != (side_n < 0) || side_n == 0)) return false;
+    const double w = side_p == side_n ? 1.0 : side_p / (side_p - side_n);
+    const Vec2d x = p + ((next - p) * w);
+    const double tau = dot((x - start_), mline_) / mline_len2_;
+    const Vec2d towards = goal_ - x;
+    if (!(tau >= 0 && tau <= 1 && norm(towards) < hit_distance - offset_ &&
+          dot(world_.field_gradient(x), towards) > 0))
+      return false;
+    leave_point = x;
+    return true;
+  }
+
+  const Problem& problem_;
+  const Bug2Options& options_;
+  const Clock::time_point begin_;
+  const detail::Deadline deadline_;
+  const double offset_;
+  const double max_step_;
+  const double min_step_;
+  const World world_;
+  const Vec2d start_, goal_;
+  const Vec2d mline_;
+  const double mline_len2_;
+  Bug2Result result_;
+};
+
+Bug2Result bug2_in_frame(const Problem& problem, const Bug2Options& options) {
+  return Bug2Walk(problem, options).run();
 }
 
 }  // namespace

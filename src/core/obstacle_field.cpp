@@ -62,6 +62,51 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
   }
 }
 
+// The circles' part of W and its gradient (eq. 5): d(p/C)/dx = -2 p (x - x_i) / C^2. One
+// division per obstacle; the arrays are contiguous and the reduction is declared so the
+// loop vectorises.
+template <class T>
+FieldValue<T> circle_terms(const CircleBuffer<T>& circles, std::size_t n, T x, T y) {
+  T w = 0, wx = 0, wy = 0;
+  const T* __restrict cx = circles.cx;
+  const T* __restrict cy = circles.cy;
+  const T* __restrict r2 = circles.radius_sq;
+  const T* __restrict p = circles.repulsion;
+#pragma omp simd reduction(+ : w, wx, wy)
+  for (std::size_t i = 0; i < n; ++i) {
+    const T dx = x - cx[i];
+    const T dy = y - cy[i];
+    const T inv = T(1) / (dx * dx + dy * dy - r2[i]);
+    const T term = p[i] * inv;
+    const T g = T(-2) * term * inv;
+    w += term;
+    wx += g * dx;
+    wy += g * dy;
+  }
+  return {w, wx, wy};
+}
+
+// super_ellipse_terms() for the chunk [begin, begin + n), with eta fixed at compile time
+// for the common values (4 and 8 rational, 1 to 3 as eq. 6).
+template <class T>
+void super_ellipse_chunk(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n, int eta,
+                         bool rational, T x, T y, T* term, T* gx, T* gy) {
+  if (rational) {
+    switch (eta) {
+      case 4: super_ellipse_terms<T, 4, true>(e, begin, n, eta, x, y, term, gx, gy); break;
+      case 8: super_ellipse_terms<T, 8, true>(e, begin, n, eta, x, y, term, gx, gy); break;
+      default: super_ellipse_terms<T, 0, true>(e, begin, n, eta, x, y, term, gx, gy); break;
+    }
+    return;
+  }
+  switch (eta) {
+    case 1: super_ellipse_terms<T, 1, false>(e, begin, n, eta, x, y, term, gx, gy); break;
+    case 2: super_ellipse_terms<T, 2, false>(e, begin, n, eta, x, y, term, gx, gy); break;
+    case 3: super_ellipse_terms<T, 3, false>(e, begin, n, eta, x, y, term, gx, gy); break;
+    default: super_ellipse_terms<T, 0, false>(e, begin, n, eta, x, y, term, gx, gy); break;
+  }
+}
+
 // The scaled rotated coordinates u/alpha and v/beta of super-ellipse i at (x, y) (eq. 6).
 template <class T>
 struct ScaledCoordinates {
@@ -113,67 +158,19 @@ bool ObstacleField<T>::add_super_ellipse(T cx, T cy, T alpha, T beta, T cos_psi,
 
 template <class T>
 FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
-  T w = 0, wx = 0, wy = 0;
-  {
-    // Circles, eq. 5: d(p/C)/dx = -2 p (x - x_i) / C^2. One division per obstacle;
-    // the arrays are contiguous and the reduction is declared so the loop vectorises.
-    const T* __restrict cx = circles_.cx;
-    const T* __restrict cy = circles_.cy;
-    const T* __restrict r2 = circles_.radius_sq;
-    const T* __restrict p = circles_.repulsion;
-    const std::size_t n = circle_count_;
-#pragma omp simd reduction(+ : w, wx, wy)
+  const FieldValue<T> from_circles = circle_terms(circles_, circle_count_, x, y);
+  T w = from_circles.w, wx = from_circles.dw_dx, wy = from_circles.dw_dy;
+  // Super-ellipses (eq. 6) in chunks: the terms are computed by a vectorised loop,
+  // then added in index order, so the sums are the same as those of a plain loop.
+  constexpr std::size_t kChunk = 32;
+  T term[kChunk], gx[kChunk], gy[kChunk];
+  for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
+    const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
+    super_ellipse_chunk(ellipses_, begin, n, eta_, rational_, x, y, term, gx, gy);
     for (std::size_t i = 0; i < n; ++i) {
-      const T dx = x - cx[i];
-      const T dy = y - cy[i];
-      const T inv = T(1) / (dx * dx + dy * dy - r2[i]);
-      const T term = p[i] * inv;
-      const T g = T(-2) * term * inv;
-      w += term;
-      wx += g * dx;
-      wy += g * dy;
-    }
-  }
-  {
-    // Super-ellipses (eq. 6) in chunks: the terms are computed by a vectorised loop,
-    // then added in index order, so the sums are the same as those of a plain loop.
-    constexpr std::size_t kChunk = 32;
-    T term[kChunk], gx[kChunk], gy[kChunk];
-    for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
-      const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
-      if (rational_) {
-        switch (eta_) {
-          case 4:
-            super_ellipse_terms<T, 4, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          case 8:
-            super_ellipse_terms<T, 8, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          default:
-            super_ellipse_terms<T, 0, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-        }
-      } else {
-        switch (eta_) {
-          case 1:
-            super_ellipse_terms<T, 1, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          case 2:
-            super_ellipse_terms<T, 2, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          case 3:
-            super_ellipse_terms<T, 3, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          default:
-            super_ellipse_terms<T, 0, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-        }
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        w += term[i];
-        wx += gx[i];
-        wy += gy[i];
-      }
+      w += term[i];
+      wx += gx[i];
+      wy += gy[i];
     }
   }
   return {w, wx, wy};

@@ -325,8 +325,8 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
   if (has_refused_point_) {
     // The retry after a refusal, at half the radius: on an arc the point half as far
     // lies at half the angle between the tangent and the refused point's chord, so the
-    // predictor takes the mean of the two directions instead of the tangent (rooms:
-    // 5 % fewer Newton updates; docs/auto-mode.md, § 4).
+    // predictor takes the mean of the two directions instead of the tangent, nearer the
+    // curve, so Newton needs fewer updates (docs/auto-mode.md, § 4).
     const Point3<T> d = refused_point_ - s.centre;
     const T ld = norm(d);
     if (ld > T(0)) {
@@ -380,24 +380,11 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   StepRecord<T> rec;
   rec.step = s.steps;
   rec.mu = s.mu;
-  const bool adaptive = options_.step_control == StepControl::adaptive;
-  if (adaptive) {
-    // The sphere (or with the chord rule, the chord to the next point) must stay inside
-    // the free space, so that neither the accepted point nor the chord to it can cross
-    // an obstacle.
-    const T room = chord_rule() ? options_.chord_reach * s.clearance
-                                : options_.clearance_fraction *
-                                      system_->field().clearance(s.point.x, s.point.y);
-    // A NaN clearance ends the trace below (the radius turns NaN) instead of leaving
-    // the radius unbounded.
-    if (!(room >= s.radius)) s.radius = room;
-    if (!(s.radius >= options_.r_min)) {
-      s.status = TrackStatus::step_size_too_small;
-      rec.centre = s.centre;
-      rec.radius = s.radius;
-      if (record) *record = rec;
-      return s.status;
-    }
+  if (options_.step_control == StepControl::adaptive && !fit_radius_to_free_space()) {
+    s.status = TrackStatus::step_size_too_small;
+    rec.centre = s.centre;
+    rec.radius = s.radius;
+    return end_step(rec, record);
   }
   // The path ends when the sphere reaches B.
   const bool at_goal = may_finish_at_goal();
@@ -405,17 +392,52 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
   rec.radius = s.radius;
   if (at_goal) {
     finish_at_goal(rec);
-    if (record) *record = rec;
-    return s.status;
+    return end_step(rec, record);
   }
 
-  Point3<T> x{};
-  HomotopyValue<T> vx{};  // H at x, from the corrector's last evaluation
-  T cx{};                 // chord rule: the clearance at x
-  int iterations = 0;     // of the corrector run that succeeded, for the adaptive radius
-  bool ok = correct_with_rotations(rec, x, vx, cx, iterations);
+  CorrectedPoint corrected;
+  const Correction outcome = correct_or_shrink(rec, corrected);
+  s.shrinks += rec.shrinks;
+  s.newton_iterations += rec.newton_iterations;
+  s.rotations += rec.rotations;
+  if (outcome == Correction::reached_goal) return end_step(rec, record);
+  if (rec.reversal) ++s.reversals;
+  if (outcome == Correction::failed) {
+    s.status = options_.step_control == StepControl::adaptive ? TrackStatus::step_size_too_small
+                                                              : TrackStatus::corrector_failed;
+    return end_step(rec, record);
+  }
+
+  rec.point = corrected.point;
+  rec.accepted = true;
+  accept(corrected.point, corrected.value, corrected.clearance, corrected.iterations);
+  if (s.status == TrackStatus::tracking) s.status = status_after(corrected.point);
+  return end_step(rec, record);
+}
+
+template <class T>
+bool SphereTracker<T>::fit_radius_to_free_space() {
+  TrackerState<T>& s = state_;
+  // The sphere (or with the chord rule, the chord to the next point) must stay inside
+  // the free space, so that neither the accepted point nor the chord to it can cross
+  // an obstacle.
+  const T room =
+      chord_rule() ? options_.chord_reach * s.clearance
+                   : options_.clearance_fraction * system_->field().clearance(s.point.x, s.point.y);
+  // A NaN clearance ends the trace below (the radius turns NaN) instead of leaving
+  // the radius unbounded.
+  if (!(room >= s.radius)) s.radius = room;
+  return s.radius >= options_.r_min;
+}
+
+template <class T>
+typename SphereTracker<T>::Correction SphereTracker<T>::correct_or_shrink(
+    StepRecord<T>& rec, CorrectedPoint& corrected) {
+  TrackerState<T>& s = state_;
+  bool ok = correct_with_rotations(rec, corrected.point, corrected.value, corrected.clearance,
+                                   corrected.iterations);
   // Adaptive: halve the radius and try again from the same point.
-  while (!ok && adaptive) {
+  while (!ok && options_.step_control == StepControl::adaptive) {
     s.radius *= T(0.5);
     ++rec.shrinks;
     if (!(s.radius >= options_.r_min)) break;
@@ -423,39 +445,29 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
     rec.radius = s.radius;
     if (reached) {
       finish_at_goal(rec);
-      s.newton_iterations += rec.newton_iterations;
-      s.rotations += rec.rotations;
-      s.shrinks += rec.shrinks;
-      if (record) *record = rec;
-      return s.status;
+      return Correction::reached_goal;
     }
-    ok = correct_with_rotations(rec, x, vx, cx, iterations);
+    ok = correct_with_rotations(rec, corrected.point, corrected.value, corrected.clearance,
+                                corrected.iterations);
   }
-  s.shrinks += rec.shrinks;
-  s.newton_iterations += rec.newton_iterations;
-  s.rotations += rec.rotations;
-  if (rec.reversal) ++s.reversals;
-  if (!ok) {
-    s.status = adaptive ? TrackStatus::step_size_too_small : TrackStatus::corrector_failed;
-    if (record) *record = rec;
-    return s.status;
-  }
+  return ok ? Correction::corrected : Correction::failed;
+}
 
-  rec.point = x;
-  rec.accepted = true;
-  accept(x, vx, cx, iterations);
-  if (s.status == TrackStatus::tracking) {
-    const Point3<T> start = system_->start_point();
-    if (!workspace_.contains(x.x, x.y)) {
-      s.status = TrackStatus::left_workspace;
-    } else if (!chords_stay_free() && system_->field().first_containing(x.x, x.y).inside) {
-      s.status = TrackStatus::collision;
-    } else if (s.steps > 2 && norm(x - start) < s.radius) {
-      s.status = TrackStatus::closed_curve;
-    }
-  }
+template <class T>
+TrackStatus SphereTracker<T>::status_after(const Point3<T>& x) const {
+  const TrackerState<T>& s = state_;
+  const Point3<T> start = system_->start_point();
+  if (!workspace_.contains(x.x, x.y)) return TrackStatus::left_workspace;
+  if (!chords_stay_free() && system_->field().first_containing(x.x, x.y).inside)
+    return TrackStatus::collision;
+  if (s.steps > 2 && norm(x - start) < s.radius) return TrackStatus::closed_curve;
+  return TrackStatus::tracking;
+}
+
+template <class T>
+TrackStatus SphereTracker<T>::end_step(const StepRecord<T>& rec, StepRecord<T>* record) const {
   if (record) *record = rec;
-  return s.status;
+  return state_.status;
 }
 
 template struct NewtonCorrector<float>;

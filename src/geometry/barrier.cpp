@@ -227,14 +227,169 @@ int crossings(Vec2d p, Vec2d q, Vec2d s, Vec2d g) {
   return u >= 0 && u <= 1 ? 1 : 0;
 }
 
-struct Edge {
-  int to;
+// A link between two nodes of the overlap graph (obstacles, then the sides of the
+// bounds): the node it leads to, whether the piece of the closed curve along it crosses
+// the segment start -> goal (parity), and the witness the two shapes share.
+struct Link {
+  int next;
   int parity;
   Vec2d witness;
 };
 
+// The overlap graph: each node's links, both ways.
+struct OverlapGraph {
+  std::vector<std::vector<Link>> adjacent;
+  void add(int u, int v, int parity, Vec2d w) {
+    adjacent[static_cast<std::size_t>(u)].push_back({v, parity, w});
+    adjacent[static_cast<std::size_t>(v)].push_back({u, parity, w});
+  }
+};
+
+constexpr BoundsSide kSideOrder[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
+                                      BoundsSide::top};
+
+// The links between overlapping shapes, the candidate pairs from a uniform grid of their
+// boxes (cells of about twice the mean box, at most 2048 a side).
+void link_overlapping_shapes(const std::vector<Shape>& shapes, Vec2d s, Vec2d g,
+                             OverlapGraph& graph) {
+  const std::size_t n = shapes.size();
+  Vec2d lo = shapes[0].lo, hi = shapes[0].hi;
+  double mean = 0;
+  for (const Shape& shape : shapes) {
+    lo = {std::min(lo.x, shape.lo.x), std::min(lo.y, shape.lo.y)};
+    hi = {std::max(hi.x, shape.hi.x), std::max(hi.y, shape.hi.y)};
+    mean += std::max(shape.hi.x - shape.lo.x, shape.hi.y - shape.lo.y);
+  }
+  mean /= static_cast<double>(n);
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  const double cell = std::max({2 * mean, extent / 2048, 1e-300});
+  const auto index = [&](double v, double origin) {
+    return static_cast<std::int64_t>(std::floor((v - origin) / cell));
+  };
+  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  const std::int64_t columns = index(hi.x, lo.x) + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Shape& shape = shapes[i];
+    for (std::int64_t cy = index(shape.lo.y, lo.y); cy <= index(shape.hi.y, lo.y); ++cy)
+      for (std::int64_t cx = index(shape.lo.x, lo.x); cx <= index(shape.hi.x, lo.x); ++cx)
+        grid[cy * columns + cx].push_back(static_cast<int>(i));
+  }
+  for (const auto& [key, members] : grid) {
+    const std::int64_t cx = key % columns, cy = key / columns;
+    for (std::size_t x = 0; x < members.size(); ++x)
+      for (std::size_t y = x + 1; y < members.size(); ++y) {
+        const Shape &a = shapes[static_cast<std::size_t>(members[x])],
+                    &b = shapes[static_cast<std::size_t>(members[y])];
+        if (a.lo.x > b.hi.x || b.lo.x > a.hi.x || a.lo.y > b.hi.y || b.lo.y > a.hi.y) continue;
+        // Each pair once: in the cell of its boxes' common lower corner.
+        if (index(std::max(a.lo.x, b.lo.x), lo.x) != cx ||
+            index(std::max(a.lo.y, b.lo.y), lo.y) != cy)
+          continue;
+        Vec2d w;
+        if (!overlap_witness(a, b, w)) continue;
+        graph.add(members[x], members[y],
+                  (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2, w);
+      }
+  }
+}
+
+// The four sides of the bounds (nodes n .. n + 3), linked round the corners, and the
+// links of the shapes that reach beyond a side.
+void link_bounds_sides(const std::vector<Shape>& shapes, const Bounds& bounds, Vec2d s, Vec2d g,
+                       OverlapGraph& graph) {
+  const std::size_t n = shapes.size();
+  // Adjacent sides meet round the corner, outside the bounds: no crossing.
+  const Vec2d corners[4] = {
+      bounds.min, {bounds.max.x, bounds.min.y}, bounds.max, {bounds.min.x, bounds.max.y}};
+  for (int k = 0; k < 4; ++k)
+    graph.add(static_cast<int>(n) + k, static_cast<int>(n) + (k + 1) % 4, 0, corners[k]);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 4; ++k) {
+      Vec2d w;
+      if (side_witness(shapes[i], bounds, kSideOrder[k], w))
+        graph.add(static_cast<int>(i), static_cast<int>(n) + k,
+                  crossings(shapes[i].center, w, s, g), w);
+    }
+}
+
+// A spanning forest of the graph, each node's parity from its root (breadth first).
+struct Forest {
+  std::vector<int> parity, parent, depth;
+  std::vector<Vec2d> parent_witness;
+  explicit Forest(std::size_t nodes)
+      : parity(nodes, -1), parent(nodes, -1), depth(nodes, 0), parent_witness(nodes) {}
+};
+
+// The barrier closed by the link u -> v of odd parity: the tree path from u up to the
+// common ancestor, down to v, and the link back; witness i joins links i and i + 1.
+Barrier barrier_of_cycle(const Forest& forest, int u, const Link& link, std::size_t obstacles) {
+  std::vector<int> from_u{u}, from_v{link.next};
+  std::vector<Vec2d> up_u, up_v;
+  int a = u, b = link.next;
+  while (a != b) {
+    if (forest.depth[static_cast<std::size_t>(a)] >= forest.depth[static_cast<std::size_t>(b)]) {
+      up_u.push_back(forest.parent_witness[static_cast<std::size_t>(a)]);
+      a = forest.parent[static_cast<std::size_t>(a)];
+      from_u.push_back(a);
+    } else {
+      up_v.push_back(forest.parent_witness[static_cast<std::size_t>(b)]);
+      b = forest.parent[static_cast<std::size_t>(b)];
+      from_v.push_back(b);
+    }
+  }
+  Barrier barrier;
+  const auto add_link = [&](int node, Vec2d w) {
+    BarrierLink barrier_link;
+    if (node < static_cast<int>(obstacles))
+      barrier_link.obstacle = node;
+    else
+      barrier_link.side = kSideOrder[node - static_cast<int>(obstacles)];
+    barrier_link.witness = w;
+    barrier.push_back(barrier_link);
+  };
+  for (std::size_t i = 0; i + 1 < from_u.size(); ++i) add_link(from_u[i], up_u[i]);
+  // The ancestor, then down to v: from_v reversed.
+  for (std::size_t i = from_v.size(); i-- > 1;) add_link(from_v[i], up_v[i - 1]);
+  add_link(link.next, link.witness);
+  return barrier;
+}
+
+// The first odd cycle the breadth-first forest meets, as a barrier; empty when every
+// cycle is even.
+Barrier first_odd_cycle(const OverlapGraph& graph, std::size_t obstacles) {
+  const int nodes = static_cast<int>(graph.adjacent.size());
+  Forest forest(graph.adjacent.size());
+  for (int root = 0; root < nodes; ++root) {
+    if (forest.parity[static_cast<std::size_t>(root)] >= 0) continue;
+    forest.parity[static_cast<std::size_t>(root)] = 0;
+    std::deque<int> queue{root};
+    while (!queue.empty()) {
+      const int u = queue.front();
+      queue.pop_front();
+      for (const Link& link : graph.adjacent[static_cast<std::size_t>(u)]) {
+        const std::size_t v = static_cast<std::size_t>(link.next);
+        const int pv = forest.parity[static_cast<std::size_t>(u)] ^ link.parity;
+        if (forest.parity[v] < 0) {
+          forest.parity[v] = pv;
+          forest.parent[v] = u;
+          forest.parent_witness[v] = link.witness;
+          forest.depth[v] = forest.depth[static_cast<std::size_t>(u)] + 1;
+          queue.push_back(link.next);
+          continue;
+        }
+        if (forest.parity[v] == pv) continue;
+        return barrier_of_cycle(forest, u, link, obstacles);
+      }
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
+// The overlap graph of the inflated obstacles and the sides of the bounds, each link
+// with the parity of its crossings of start -> goal: an edge that closes an odd cycle of
+// a spanning forest gives a closed curve that separates start from goal.
 Barrier find_barrier(const Problem& problem) {
   const std::size_t n = problem.obstacles.size();
   std::vector<Shape> shapes;
@@ -242,135 +397,12 @@ Barrier find_barrier(const Problem& problem) {
   for (const Obstacle& o : problem.obstacles) shapes.push_back(shape_of(o, problem.robot_radius));
   // Nodes: the obstacles, then the four sides of the bounds.
   const int sides = problem.bounds ? 4 : 0;
-  const int nodes = static_cast<int>(n) + sides;
-  std::vector<std::vector<Edge>> adjacent(static_cast<std::size_t>(nodes));
-  const Vec2d s = problem.start, g = problem.goal;
-  const auto add_edge = [&](int u, int v, int parity, Vec2d w) {
-    adjacent[static_cast<std::size_t>(u)].push_back({v, parity, w});
-    adjacent[static_cast<std::size_t>(v)].push_back({u, parity, w});
-  };
-
-  // Candidate pairs from a uniform grid of the shapes' boxes.
-  if (n > 1) {
-    Vec2d lo = shapes[0].lo, hi = shapes[0].hi;
-    double mean = 0;
-    for (const Shape& sh : shapes) {
-      lo = {std::min(lo.x, sh.lo.x), std::min(lo.y, sh.lo.y)};
-      hi = {std::max(hi.x, sh.hi.x), std::max(hi.y, sh.hi.y)};
-      mean += std::max(sh.hi.x - sh.lo.x, sh.hi.y - sh.lo.y);
-    }
-    mean /= static_cast<double>(n);
-    const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
-    // Cells of about twice the mean box, at most 2048 a side.
-    const double cell = std::max({2 * mean, extent / 2048, 1e-300});
-    const auto index = [&](double v, double origin) {
-      return static_cast<std::int64_t>(std::floor((v - origin) / cell));
-    };
-    std::unordered_map<std::int64_t, std::vector<int>> grid;
-    const std::int64_t columns = index(hi.x, lo.x) + 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Shape& sh = shapes[i];
-      for (std::int64_t cy = index(sh.lo.y, lo.y); cy <= index(sh.hi.y, lo.y); ++cy)
-        for (std::int64_t cx = index(sh.lo.x, lo.x); cx <= index(sh.hi.x, lo.x); ++cx)
-          grid[cy * columns + cx].push_back(static_cast<int>(i));
-    }
-    for (const auto& [key, members] : grid) {
-      const std::int64_t cx = key % columns, cy = key / columns;
-      for (std::size_t x = 0; x < members.size(); ++x)
-        for (std::size_t y = x + 1; y < members.size(); ++y) {
-          const Shape &a = shapes[static_cast<std::size_t>(members[x])],
-                      &b = shapes[static_cast<std::size_t>(members[y])];
-          if (a.lo.x > b.hi.x || b.lo.x > a.hi.x || a.lo.y > b.hi.y || b.lo.y > a.hi.y) continue;
-          // Each pair once: in the cell of its boxes' common lower corner.
-          if (index(std::max(a.lo.x, b.lo.x), lo.x) != cx ||
-              index(std::max(a.lo.y, b.lo.y), lo.y) != cy)
-            continue;
-          Vec2d w;
-          if (!overlap_witness(a, b, w)) continue;
-          add_edge(members[x], members[y],
-                   (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2, w);
-        }
-    }
-  }
-  if (problem.bounds) {
-    const Bounds& b = *problem.bounds;
-    const BoundsSide order[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
-                                 BoundsSide::top};
-    // Adjacent sides meet round the corner, outside the bounds: no crossing.
-    const Vec2d corners[4] = {b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}};
-    for (int k = 0; k < 4; ++k)
-      add_edge(static_cast<int>(n) + k, static_cast<int>(n) + (k + 1) % 4, 0, corners[k]);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 4; ++k) {
-        Vec2d w;
-        if (side_witness(shapes[i], b, order[k], w))
-          add_edge(static_cast<int>(i), static_cast<int>(n) + k,
-                   crossings(shapes[i].center, w, s, g), w);
-      }
-  }
-
-  // A spanning forest with each node's parity from its root; an edge that closes an
-  // odd cycle is a barrier: the two tree paths to their common ancestor and the edge.
-  std::vector<int> parity(static_cast<std::size_t>(nodes), -1), parent(parity.size(), -1),
-      depth(parity.size(), 0);
-  std::vector<Vec2d> parent_witness(parity.size());
-  for (int root = 0; root < nodes; ++root) {
-    if (parity[static_cast<std::size_t>(root)] >= 0) continue;
-    parity[static_cast<std::size_t>(root)] = 0;
-    std::deque<int> queue{root};
-    while (!queue.empty()) {
-      const int u = queue.front();
-      queue.pop_front();
-      for (const Edge& e : adjacent[static_cast<std::size_t>(u)]) {
-        const std::size_t v = static_cast<std::size_t>(e.to);
-        const int pv = parity[static_cast<std::size_t>(u)] ^ e.parity;
-        if (parity[v] < 0) {
-          parity[v] = pv;
-          parent[v] = u;
-          parent_witness[v] = e.witness;
-          depth[v] = depth[static_cast<std::size_t>(u)] + 1;
-          queue.push_back(e.to);
-          continue;
-        }
-        if (parity[v] == pv) continue;
-        // Odd: u .. ancestor .. v, then the edge (v, u).
-        std::vector<int> from_u{u}, from_v{e.to};
-        std::vector<Vec2d> up_u, up_v;
-        int a = u, b = e.to;
-        while (a != b) {
-          if (depth[static_cast<std::size_t>(a)] >= depth[static_cast<std::size_t>(b)]) {
-            up_u.push_back(parent_witness[static_cast<std::size_t>(a)]);
-            a = parent[static_cast<std::size_t>(a)];
-            from_u.push_back(a);
-          } else {
-            up_v.push_back(parent_witness[static_cast<std::size_t>(b)]);
-            b = parent[static_cast<std::size_t>(b)];
-            from_v.push_back(b);
-          }
-        }
-        // Cycle: u -> ... -> ancestor -> ... -> v -> u; witness i joins links i, i+1.
-        Barrier barrier;
-        const auto link = [&](int node, Vec2d w) {
-          BarrierLink l;
-          if (node < static_cast<int>(n)) {
-            l.obstacle = node;
-          } else {
-            const BoundsSide order[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
-                                         BoundsSide::top};
-            l.side = order[node - static_cast<int>(n)];
-          }
-          l.witness = w;
-          barrier.push_back(l);
-        };
-        for (std::size_t i = 0; i + 1 < from_u.size(); ++i) link(from_u[i], up_u[i]);
-        // The ancestor, then down to v: from_v reversed.
-        for (std::size_t i = from_v.size(); i-- > 1;) link(from_v[i], up_v[i - 1]);
-        link(e.to, e.witness);
-        return barrier;
-      }
-    }
-  }
-  return {};
+  OverlapGraph graph;
+  graph.adjacent.resize(n + static_cast<std::size_t>(sides));
+  if (n > 1) link_overlapping_shapes(shapes, problem.start, problem.goal, graph);
+  if (problem.bounds)
+    link_bounds_sides(shapes, *problem.bounds, problem.start, problem.goal, graph);
+  return first_odd_cycle(graph, n);
 }
 
 }  // namespace homotopath

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "homotopath/generators.hpp"
 #include "homotopath/distance.hpp"
+#include "homotopath/generators.hpp"
 
 namespace homotopath {
 namespace {
@@ -204,11 +204,74 @@ Doorway add_wall_with_doorway(Problem& p, bool horizontal, double across, double
   return {horizontal ? Vec2d{door_mid, across} : Vec2d{across, door_mid}, door_width};
 }
 
+constexpr double kRoomsSide = 20, kRoomsRobot = 0.25;
+
+/// The four outer walls of the rooms' square, `t` thick.
+void add_outer_walls(Problem& p, double t) {
+  constexpr double kSide = kRoomsSide;
+  p.obstacles.push_back(wall(true, t / 2, 0, kSide, t));
+  p.obstacles.push_back(wall(true, kSide - t / 2, 0, kSide, t));
+  p.obstacles.push_back(wall(false, t / 2, 0, kSide, t));
+  p.obstacles.push_back(wall(false, kSide - t / 2, 0, kSide, t));
+}
+
+/// The inner walls of layout 0 (one wall), 1 (two parallel walls) or 2 (a full wall and
+/// a second from it to an outer wall, a T), each with a doorway (in `doors`); the
+/// layout's name.
+const char* add_inner_walls(Problem& p, int layout, bool horizontal, double t,
+                            std::vector<Doorway>& doors, SplitMix64& rng) {
+  constexpr double kSide = kRoomsSide;
+  const auto door_width = [&] { return rng.uniform(0.9, 1.5); };
+  if (layout == 0) {
+    doors.push_back(
+        add_wall_with_doorway(p, horizontal, rng.uniform(7, 13), 0, kSide, t, door_width(), rng));
+    return "one inner wall";
+  }
+  if (layout == 1) {
+    doors.push_back(
+        add_wall_with_doorway(p, horizontal, rng.uniform(5, 8), 0, kSide, t, door_width(), rng));
+    doors.push_back(
+        add_wall_with_doorway(p, horizontal, rng.uniform(12, 15), 0, kSide, t, door_width(), rng));
+    return "two parallel walls";
+  }
+  const double first = rng.uniform(7, 13), second = rng.uniform(6, 14);
+  // The first wall's doorway stays clear of the junction with the second.
+  doors.push_back(
+      add_wall_with_doorway(p, horizontal, first, 0, kSide, t, door_width(), rng, second));
+  const bool low_side = rng.uniform(0, 1) < 0.5;
+  const double from = low_side ? 0 : first, to_wall = low_side ? first : kSide;
+  doors.push_back(
+      add_wall_with_doorway(p, !horizontal, second, from, to_wall, t, door_width(), rng));
+  return "T walls";
+}
+
+/// 5 to 14 pieces of furniture (circles and rotated rectangles) inside the outer walls,
+/// none plugging a doorway; the count drawn.
+int add_furniture(Problem& p, const std::vector<Doorway>& doors, double t, SplitMix64& rng) {
+  constexpr double kSide = kRoomsSide, kRobot = kRoomsRobot;
+  const int furniture = uniform_int(rng, 5, 14);
+  for (int placed = 0, tries = 0; placed < furniture && tries < 1000; ++tries) {
+    const Vec2d c{rng.uniform(t + 0.3, kSide - t - 0.3), rng.uniform(t + 0.3, kSide - t - 0.3)};
+    Obstacle piece = rng.uniform(0, 1) < 0.4
+                         ? Obstacle::circle(c, rng.uniform(0.2, 0.5))
+                         : Obstacle::rectangle(c, {rng.uniform(0.5, 2.0), rng.uniform(0.4, 1.0)},
+                                               rng.uniform(0, 180));
+    // Furniture never plugs a doorway: the doorway's centre keeps a wide margin.
+    bool clear = true;
+    for (const Doorway& door : doors)
+      if (point_distance(door.center, piece) < 0.5 * door.width + 2 * kRobot + 0.5) clear = false;
+    if (!clear) continue;
+    p.obstacles.push_back(piece);
+    ++placed;
+  }
+  return furniture;
+}
+
 /// A 20 m square with outer walls; one inner wall, two parallel inner walls, or a full
 /// wall with a second one from it to an outer wall (a T); one doorway per inner wall;
 /// 5 to 14 pieces of furniture kept out of the doorways; robot radius 0.25.
 SuiteMap rooms(std::uint64_t seed) {
-  constexpr double kSide = 20, kRobot = 0.25;
+  constexpr double kSide = kRoomsSide, kRobot = kRoomsRobot;
   SplitMix64 rng(seed);
   SuiteMap m;
   for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
@@ -217,53 +280,13 @@ SuiteMap rooms(std::uint64_t seed) {
     p.robot_radius = kRobot;
     p.bounds = Bounds{{0, 0}, {kSide, kSide}};
     const double t = rng.uniform(0.1, 0.25);  // wall thickness
-    p.obstacles.push_back(wall(true, t / 2, 0, kSide, t));
-    p.obstacles.push_back(wall(true, kSide - t / 2, 0, kSide, t));
-    p.obstacles.push_back(wall(false, t / 2, 0, kSide, t));
-    p.obstacles.push_back(wall(false, kSide - t / 2, 0, kSide, t));
+    add_outer_walls(p, t);
 
     std::vector<Doorway> doors;
     const bool horizontal = rng.uniform(0, 1) < 0.5;
     const int layout = uniform_int(rng, 0, 2);
-    const auto door_width = [&] { return rng.uniform(0.9, 1.5); };
-    const char* layout_name = "";
-    if (layout == 0) {
-      layout_name = "one inner wall";
-      doors.push_back(
-          add_wall_with_doorway(p, horizontal, rng.uniform(7, 13), 0, kSide, t, door_width(), rng));
-    } else if (layout == 1) {
-      layout_name = "two parallel walls";
-      doors.push_back(
-          add_wall_with_doorway(p, horizontal, rng.uniform(5, 8), 0, kSide, t, door_width(), rng));
-      doors.push_back(add_wall_with_doorway(p, horizontal, rng.uniform(12, 15), 0, kSide, t,
-                                            door_width(), rng));
-    } else {
-      layout_name = "T walls";
-      const double first = rng.uniform(7, 13), second = rng.uniform(6, 14);
-      // The first wall's doorway stays clear of the junction with the second.
-      doors.push_back(
-          add_wall_with_doorway(p, horizontal, first, 0, kSide, t, door_width(), rng, second));
-      const bool low_side = rng.uniform(0, 1) < 0.5;
-      const double from = low_side ? 0 : first, to = low_side ? first : kSide;
-      doors.push_back(
-          add_wall_with_doorway(p, !horizontal, second, from, to, t, door_width(), rng));
-    }
-
-    const int furniture = uniform_int(rng, 5, 14);
-    for (int placed = 0, tries = 0; placed < furniture && tries < 1000; ++tries) {
-      const Vec2d c{rng.uniform(t + 0.3, kSide - t - 0.3), rng.uniform(t + 0.3, kSide - t - 0.3)};
-      Obstacle o = rng.uniform(0, 1) < 0.4
-                       ? Obstacle::circle(c, rng.uniform(0.2, 0.5))
-                       : Obstacle::rectangle(c, {rng.uniform(0.5, 2.0), rng.uniform(0.4, 1.0)},
-                                             rng.uniform(0, 180));
-      // Furniture never plugs a doorway: the doorway's centre keeps a wide margin.
-      bool clear = true;
-      for (const Doorway& d : doors)
-        if (point_distance(d.center, o) < 0.5 * d.width + 2 * kRobot + 0.5) clear = false;
-      if (!clear) continue;
-      p.obstacles.push_back(o);
-      ++placed;
-    }
+    const char* layout_name = add_inner_walls(p, layout, horizontal, t, doors, rng);
+    const int furniture = add_furniture(p, doors, t, rng);
     if (place_start_and_goal(p, kRoomsMinStartGoalDistance, rng)) {
       m.description = std::string(layout_name) +
                       (horizontal ? " (horizontal), " : " (vertical), ") +
@@ -276,18 +299,22 @@ SuiteMap rooms(std::uint64_t seed) {
 
 // --- corridors ------------------------------------------------------------------------
 
-/// A grid maze (randomised depth-first search, then a few walls opened to make loops)
-/// with corridors 1 to 2 m wide, walls merged into runs; start in the left column,
-/// goal in the right column.
-SuiteMap maze(std::uint64_t seed) {
-  constexpr double kRobot = 0.25;
-  SplitMix64 rng(seed);
-  const int cols = uniform_int(rng, 4, 9), rows = uniform_int(rng, 4, 9);
-  const double corridor = rng.uniform(1.0, 2.0), t = rng.uniform(0.1, 0.2);
-  const double pitch = corridor + t;
-  // open_east[i][j]: no wall between cell (i, j) and (i + 1, j); open_north likewise.
-  std::vector<std::vector<bool>> open_east(cols, std::vector<bool>(rows, false));
-  std::vector<std::vector<bool>> open_north(cols, std::vector<bool>(rows, false));
+// A maze's open walls: open_east[i][j] when no wall stands between cell (i, j) and
+// (i + 1, j), open_north[i][j] likewise between (i, j) and (i, j + 1).
+struct MazeWalls {
+  int cols = 0, rows = 0;
+  std::vector<std::vector<bool>> open_east, open_north;
+  MazeWalls(int columns, int row_count)
+      : cols(columns),
+        rows(row_count),
+        open_east(columns, std::vector<bool>(row_count, false)),
+        open_north(columns, std::vector<bool>(row_count, false)) {}
+};
+
+/// A spanning tree of the cells by randomised depth-first search from (0, 0): every
+/// cell reachable from every other by exactly one way.
+void carve_tree(MazeWalls& walls, SplitMix64& rng) {
+  const int cols = walls.cols, rows = walls.rows;
   std::vector<std::vector<bool>> visited(cols, std::vector<bool>(rows, false));
   std::vector<std::pair<int, int>> stack{{0, 0}};
   visited[0][0] = true;
@@ -306,51 +333,80 @@ SuiteMap maze(std::uint64_t seed) {
     }
     const auto [a, b] = next[uniform_int(rng, 0, n - 1)];
     if (a != i)
-      open_east[std::min(a, i)][j] = true;
+      walls.open_east[std::min(a, i)][j] = true;
     else
-      open_north[i][std::min(b, j)] = true;
+      walls.open_north[i][std::min(b, j)] = true;
     visited[a][b] = true;
     stack.push_back({a, b});
   }
-  const double loop_share = rng.uniform(0, 0.15);
-  for (int i = 0; i < cols; ++i)
-    for (int j = 0; j < rows; ++j) {
-      if (i + 1 < cols && rng.uniform(0, 1) < loop_share) open_east[i][j] = true;
-      if (j + 1 < rows && rng.uniform(0, 1) < loop_share) open_north[i][j] = true;
+}
+
+/// Each inner wall opened with probability `loop_share`: loops, so that there is more
+/// than one way.
+void open_loops(MazeWalls& walls, double loop_share, SplitMix64& rng) {
+  for (int i = 0; i < walls.cols; ++i)
+    for (int j = 0; j < walls.rows; ++j) {
+      if (i + 1 < walls.cols && rng.uniform(0, 1) < loop_share) walls.open_east[i][j] = true;
+      if (j + 1 < walls.rows && rng.uniform(0, 1) < loop_share) walls.open_north[i][j] = true;
     }
+}
+
+/// The closed walls as rectangles, runs of closed edges merged: vertical wall lines
+/// x = i * pitch + t / 2, then horizontal ones; a closed edge spans its cell plus a joint.
+void add_maze_walls(const MazeWalls& walls, double pitch, double t, Problem& p) {
+  const int cols = walls.cols, rows = walls.rows;
+  for (int i = 0; i <= cols; ++i) {
+    for (int j = 0; j < rows;) {
+      const auto closed = [&](int jj) {
+        return i == 0 || i == cols || !walls.open_east[i - 1][jj];
+      };
+      if (!closed(j)) {
+        ++j;
+        continue;
+      }
+      int last = j;
+      while (last + 1 < rows && closed(last + 1)) ++last;
+      p.obstacles.push_back(wall(false, i * pitch + t / 2, j * pitch, (last + 1) * pitch + t, t));
+      j = last + 1;
+    }
+  }
+  for (int j = 0; j <= rows; ++j) {
+    for (int i = 0; i < cols;) {
+      const auto closed = [&](int ii) {
+        return j == 0 || j == rows || !walls.open_north[ii][j - 1];
+      };
+      if (!closed(i)) {
+        ++i;
+        continue;
+      }
+      int last = i;
+      while (last + 1 < cols && closed(last + 1)) ++last;
+      p.obstacles.push_back(wall(true, j * pitch + t / 2, i * pitch, (last + 1) * pitch + t, t));
+      i = last + 1;
+    }
+  }
+}
+
+/// A grid maze (randomised depth-first search, then a few walls opened to make loops)
+/// with corridors 1 to 2 m wide, walls merged into runs; start in the left column,
+/// goal in the right column.
+SuiteMap maze(std::uint64_t seed) {
+  constexpr double kRobot = 0.25;
+  SplitMix64 rng(seed);
+  const int cols = uniform_int(rng, 4, 9), rows = uniform_int(rng, 4, 9);
+  const double corridor = rng.uniform(1.0, 2.0), t = rng.uniform(0.1, 0.2);
+  const double pitch = corridor + t;
+  MazeWalls walls(cols, rows);
+  carve_tree(walls, rng);
+  const double loop_share = rng.uniform(0, 0.15);
+  open_loops(walls, loop_share, rng);
 
   SuiteMap m;
   Problem& p = m.problem;
   p.robot_radius = kRobot;
   const double width = cols * pitch + t, height = rows * pitch + t;
   p.bounds = Bounds{{0, 0}, {width, height}};
-  // Vertical wall lines x = i * pitch + t / 2; a closed edge spans its cell plus a joint.
-  for (int i = 0; i <= cols; ++i) {
-    for (int j = 0; j < rows;) {
-      const auto closed = [&](int jj) { return i == 0 || i == cols || !open_east[i - 1][jj]; };
-      if (!closed(j)) {
-        ++j;
-        continue;
-      }
-      int k = j;
-      while (k + 1 < rows && closed(k + 1)) ++k;
-      p.obstacles.push_back(wall(false, i * pitch + t / 2, j * pitch, (k + 1) * pitch + t, t));
-      j = k + 1;
-    }
-  }
-  for (int j = 0; j <= rows; ++j) {
-    for (int i = 0; i < cols;) {
-      const auto closed = [&](int ii) { return j == 0 || j == rows || !open_north[ii][j - 1]; };
-      if (!closed(i)) {
-        ++i;
-        continue;
-      }
-      int k = i;
-      while (k + 1 < cols && closed(k + 1)) ++k;
-      p.obstacles.push_back(wall(true, j * pitch + t / 2, i * pitch, (k + 1) * pitch + t, t));
-      i = k + 1;
-    }
-  }
+  add_maze_walls(walls, pitch, t, p);
   const auto cell_centre = [&](int i, int j) {
     return Vec2d{i * pitch + t + corridor / 2, j * pitch + t + corridor / 2};
   };
