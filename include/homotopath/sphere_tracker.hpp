@@ -110,7 +110,9 @@ struct Workspace {
 /// without dividing by the determinant, so it stays defined at turning points.
 template <class T>
 struct EulerPredictor {
-  static Point3<T> tangent(const HomotopyValue<T>& v, T sg) { return cross(v.dh1, v.dh2) * (-sg); }
+  static Point3<T> tangent(const HomotopyValue<T>& value, T sg) {
+    return cross(value.dh1, value.dh2) * (-sg);
+  }
   /// p = c + r t/|t| (eq. 24).
   static Point3<T> predict(const Point3<T>& centre, T radius, const Point3<T>& unit_tangent) {
     return centre + unit_tangent * radius;
@@ -232,7 +234,7 @@ class SphereTracker {
     return options_.max_turn_deg > T(0) && options_.step_control == StepControl::adaptive &&
            radius > T(8) * options_.r_min;
   }
-  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v, T cos_turn,
+  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& value, T cos_turn,
                          T cos_half_turn) const;
   bool turns_from_last_chord(T bx, T by, T lb, T cos_turn) const;
   // B lies in the sphere and the chord to it keeps to the turn limit (else the
@@ -251,11 +253,11 @@ class SphereTracker {
   // Chord rule: the point x and the chord to it keep outside every model; c2 is the
   // clearance at x.
   bool chord_stays_free(const Point3<T>& x, T& c2) const;
-  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx, T& clearance,
-                              int& iterations);
+  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& value_at_x,
+                              T& clearance, int& iterations);
   void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
-  void accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance, int iterations);
+  void accept(const Point3<T>& x, const HomotopyValue<T>& value, T clearance, int iterations);
   // The corrector's accepted point, H there, its clearance (chord rule) and the Newton
   // updates of the run that found it (for the adaptive radius).
   struct CorrectedPoint {

@@ -24,17 +24,21 @@ constexpr double kChordKeep = 0.25;
 // Successive boundary tangents may turn at most this much (cosine of 20 degrees).
 constexpr double kMinTangentCosine = 0.9397;
 
-double map_size(const Problem& p) {
-  if (p.bounds)
-    return std::max(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y);
-  double lo_x = std::min(p.start.x, p.goal.x), hi_x = std::max(p.start.x, p.goal.x);
-  double lo_y = std::min(p.start.y, p.goal.y), hi_y = std::max(p.start.y, p.goal.y);
-  for (const Obstacle& o : p.obstacles) {
-    const double r = o.shape == ObstacleShape::circle ? o.radius : 0.5 * norm(o.size);
-    lo_x = std::min(lo_x, o.center.x - r);
-    hi_x = std::max(hi_x, o.center.x + r);
-    lo_y = std::min(lo_y, o.center.y - r);
-    hi_y = std::max(hi_y, o.center.y + r);
+double map_size(const Problem& problem) {
+  if (problem.bounds)
+    return std::max(problem.bounds->max.x - problem.bounds->min.x,
+                    problem.bounds->max.y - problem.bounds->min.y);
+  double lo_x = std::min(problem.start.x, problem.goal.x),
+         hi_x = std::max(problem.start.x, problem.goal.x);
+  double lo_y = std::min(problem.start.y, problem.goal.y),
+         hi_y = std::max(problem.start.y, problem.goal.y);
+  for (const Obstacle& obstacle : problem.obstacles) {
+    const double r =
+        obstacle.shape == ObstacleShape::circle ? obstacle.radius : 0.5 * norm(obstacle.size);
+    lo_x = std::min(lo_x, obstacle.center.x - r);
+    hi_x = std::max(hi_x, obstacle.center.x + r);
+    lo_y = std::min(lo_y, obstacle.center.y - r);
+    hi_y = std::max(hi_y, obstacle.center.y + r);
   }
   return std::max(hi_x - lo_x, hi_y - lo_y);
 }
@@ -48,7 +52,7 @@ constexpr long kFirstSide = -2;
 
 class World {
  public:
-  World(const Problem& p, double offset) : problem_(p), offset_(offset) {}
+  World(const Problem& problem, double offset) : problem_(problem), offset_(offset) {}
 
   // The smallest obstacle term and its index (-1 without obstacles).
   double obstacle_field(Vec2d q, long* which = nullptr) const {
@@ -72,16 +76,17 @@ class World {
       return n[kFirstSide - which];
     }
     if (which < 0) return {0, 0};
-    const Obstacle& o = problem_.obstacles[static_cast<std::size_t>(which)];
-    if (o.shape == ObstacleShape::circle) {
-      const Vec2d r = q - o.center;
+    const Obstacle& obstacle = problem_.obstacles[static_cast<std::size_t>(which)];
+    if (obstacle.shape == ObstacleShape::circle) {
+      const Vec2d r = q - obstacle.center;
       const double len = norm(r);
       return len > 0 ? (r * (1 / len)) : Vec2d{1, 0};
     }
     // Outside a convex shape the distance is C1 with a unit gradient: central differences.
     const double h = 1e-4 * offset_;
-    const Vec2d g{point_distance({q.x + h, q.y}, o) - point_distance({q.x - h, q.y}, o),
-                  point_distance({q.x, q.y + h}, o) - point_distance({q.x, q.y - h}, o)};
+    const Vec2d g{
+        point_distance({q.x + h, q.y}, obstacle) - point_distance({q.x - h, q.y}, obstacle),
+        point_distance({q.x, q.y + h}, obstacle) - point_distance({q.x, q.y - h}, obstacle)};
     const double len = norm(g);
     return len > 0 ? (g * (1 / len)) : Vec2d{1, 0};
   }
@@ -89,21 +94,22 @@ class World {
   // The exact clearance of segment [a, b] from the inflated obstacles.
   double chord_clearance(Vec2d a, Vec2d b) const {
     double best = kInfinity;
-    for (const Obstacle& o : problem_.obstacles)
-      best = std::min(best, segment_distance(a, b, o) - problem_.robot_radius);
+    for (const Obstacle& obstacle : problem_.obstacles)
+      best = std::min(best, segment_distance(a, b, obstacle) - problem_.robot_radius);
     return best;
   }
 
   bool inside_bounds(Vec2d q) const {
     if (!problem_.bounds) return true;
-    const Bounds& b = *problem_.bounds;
-    return q.x >= b.min.x && q.x <= b.max.x && q.y >= b.min.y && q.y <= b.max.y;
+    const Bounds& bounds = *problem_.bounds;
+    return q.x >= bounds.min.x && q.x <= bounds.max.x && q.y >= bounds.min.y && q.y <= bounds.max.y;
   }
 
   Vec2d clamp_to_bounds(Vec2d q) const {
     if (!problem_.bounds) return q;
-    const Bounds& b = *problem_.bounds;
-    return {std::clamp(q.x, b.min.x, b.max.x), std::clamp(q.y, b.min.y, b.max.y)};
+    const Bounds& bounds = *problem_.bounds;
+    return {std::clamp(q.x, bounds.min.x, bounds.max.x),
+            std::clamp(q.y, bounds.min.y, bounds.max.y)};
   }
 
   // The two smallest terms of f at q: (value, which); which == -1 when absent.
@@ -112,27 +118,28 @@ class World {
     long k1 = -1, k2 = -1;
   };
   Terms terms(Vec2d q) const {
-    Terms t;
-    auto consider = [&t](double v, long k) {
-      if (v < t.v1) {
-        t.v2 = t.v1;
-        t.k2 = t.k1;
-        t.v1 = v;
-        t.k1 = k;
-      } else if (v < t.v2) {
-        t.v2 = v;
-        t.k2 = k;
+    Terms smallest;
+    auto consider = [&smallest](double v, long k) {
+      if (v < smallest.v1) {
+        smallest.v2 = smallest.v1;
+        smallest.k2 = smallest.k1;
+        smallest.v1 = v;
+        smallest.k1 = k;
+      } else if (v < smallest.v2) {
+        smallest.v2 = v;
+        smallest.k2 = k;
       }
     };
     for (std::size_t i = 0; i < problem_.obstacles.size(); ++i)
       consider(point_distance(q, problem_.obstacles[i]) - problem_.robot_radius,
                static_cast<long>(i));
     if (problem_.bounds) {
-      const Bounds& b = *problem_.bounds;
-      const double side[4] = {q.x - b.min.x, b.max.x - q.x, q.y - b.min.y, b.max.y - q.y};
+      const Bounds& bounds = *problem_.bounds;
+      const double side[4] = {q.x - bounds.min.x, bounds.max.x - q.x, q.y - bounds.min.y,
+                              bounds.max.y - q.y};
       for (long i = 0; i < 4; ++i) consider(side[i] + offset_, kFirstSide - i);
     }
-    return t;
+    return smallest;
   }
 
   // Moves q onto the level f = offset: along the gradient of the smallest term, or, where
@@ -141,20 +148,20 @@ class World {
   Vec2d project(Vec2d q) const {
     const double tol = 1e-3 * offset_;
     for (int i = 0; i < 40; ++i) {
-      const Terms t = terms(q);
-      if (t.k1 == -1) break;
-      if (std::abs(t.v1 - offset_) < tol && t.v2 > offset_ - tol) break;
-      const Vec2d g1 = gradient(q, t.k1);
-      if (t.k2 != -1 && t.v2 < offset_ + tol) {
-        const Vec2d g2 = gradient(q, t.k2);
+      const Terms smallest = terms(q);
+      if (smallest.k1 == -1) break;
+      if (std::abs(smallest.v1 - offset_) < tol && smallest.v2 > offset_ - tol) break;
+      const Vec2d g1 = gradient(q, smallest.k1);
+      if (smallest.k2 != -1 && smallest.v2 < offset_ + tol) {
+        const Vec2d g2 = gradient(q, smallest.k2);
         const double det = cross(g1, g2);
         if (std::abs(det) > 1e-6) {
-          const double r1 = offset_ - t.v1, r2 = offset_ - t.v2;
+          const double r1 = offset_ - smallest.v1, r2 = offset_ - smallest.v2;
           q = q + Vec2d{(r1 * g2.y - r2 * g1.y) / det, (g1.x * r2 - g2.x * r1) / det};
           continue;
         }
       }
-      q = q - (g1 * (t.v1 - offset_));
+      q = q - (g1 * (smallest.v1 - offset_));
     }
     return clamp_to_bounds(q);
   }
@@ -170,11 +177,11 @@ class World {
     auto along = [obstacle_on_left](Vec2d g) {
       return obstacle_on_left ? Vec2d{-g.y, g.x} : Vec2d{g.y, -g.x};
     };
-    const Terms t = terms(q);
-    const Vec2d g1 = gradient(q, t.k1);
+    const Terms smallest = terms(q);
+    const Vec2d g1 = gradient(q, smallest.k1);
     out[0] = along(g1);
-    if (t.k2 == -1 || t.v2 > offset_ + reach) return 1;
-    const Vec2d g2 = gradient(q, t.k2);
+    if (smallest.k2 == -1 || smallest.v2 > offset_ + reach) return 1;
+    const Vec2d g2 = gradient(q, smallest.k2);
     out[1] = along(g2);
     if (dot(out[1], g1) > dot(out[0], g2)) std::swap(out[0], out[1]);
     return 2;

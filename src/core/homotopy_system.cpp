@@ -18,14 +18,14 @@ HomotopySystem<T>::HomotopySystem(const ObstacleField<T>& field, Vec2<T> start, 
 template <class T>
 HomotopyValue<T> HomotopySystem<T>::evaluate(const Point3<T>& p) const {
   const T a = goal_.x, b = goal_.y;
-  const FieldValue<T> f = field_->evaluate(p.x, p.y);
+  const FieldValue<T> field_value = field_->evaluate(p.x, p.y);
   const T s = T(1) - p.lambda;
-  HomotopyValue<T> v;
-  v.h1 = -p.y - m1_ * p.x + (b + m1_ * a) - s * f1a_;
-  v.h2 = -p.y - m2_ * p.x + (b + m2_ * a) + f.w - q_ - s * f2a_;
-  v.dh1 = {-m1_, T(-1), f1a_};
-  v.dh2 = {-m2_ + f.dw_dx, T(-1) + f.dw_dy, f2a_};
-  return v;
+  HomotopyValue<T> value;
+  value.h1 = -p.y - m1_ * p.x + (b + m1_ * a) - s * f1a_;
+  value.h2 = -p.y - m2_ * p.x + (b + m2_ * a) + field_value.w - q_ - s * f2a_;
+  value.dh1 = {-m1_, T(-1), f1a_};
+  value.dh2 = {-m2_ + field_value.dw_dx, T(-1) + field_value.dw_dy, f2a_};
+  return value;
 }
 
 template class HomotopySystem<float>;

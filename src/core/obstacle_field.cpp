@@ -17,18 +17,18 @@ namespace {
 // fixes eta at compile time so that the loop vectorises and the powers unroll; the
 // operations and so the results are those of the run-time loop (Eta == 0).
 template <class T, int Eta, bool Rational>
-inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n,
-                                int eta, T x, T y, T* __restrict term, T* __restrict gx,
-                                T* __restrict gy) {
+inline void super_ellipse_terms(const SuperEllipseBuffer<T>& ellipses, std::size_t begin,
+                                std::size_t n, int eta, T x, T y, T* __restrict term,
+                                T* __restrict gx, T* __restrict gy) {
   const int k_eta = Eta > 0 ? Eta : eta;
   const T two_eta = T(2 * k_eta);
-  const T* __restrict ex = e.cx + begin;
-  const T* __restrict ey = e.cy + begin;
-  const T* __restrict ec = e.cos_psi + begin;
-  const T* __restrict es = e.sin_psi + begin;
-  const T* __restrict ea = e.inv_alpha + begin;
-  const T* __restrict eb = e.inv_beta + begin;
-  const T* __restrict ep = e.repulsion + begin;
+  const T* __restrict ex = ellipses.cx + begin;
+  const T* __restrict ey = ellipses.cy + begin;
+  const T* __restrict ec = ellipses.cos_psi + begin;
+  const T* __restrict es = ellipses.sin_psi + begin;
+  const T* __restrict ea = ellipses.inv_alpha + begin;
+  const T* __restrict eb = ellipses.inv_beta + begin;
+  const T* __restrict ep = ellipses.repulsion + begin;
 #pragma omp simd
   for (std::size_t i = 0; i < n; ++i) {
     const T dx = x - ex[i];
@@ -39,12 +39,12 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
     // branch rounds as it always did).
     T t, g, dr_du, dr_dv;
     if constexpr (Rational) {
-      const RationalSuperEllipse<T> r(su, sv, k_eta);
-      const T inv = T(1) / r.numerator;
-      t = ep[i] * r.denominator * inv;
+      const RationalSuperEllipse<T> rational(su, sv, k_eta);
+      const T inv = T(1) / rational.numerator;
+      t = ep[i] * rational.denominator * inv;
       g = -ep[i] * inv * inv;  // d(p / R)/da = g ga
-      dr_du = r.ga * ea[i];
-      dr_dv = r.gb * eb[i];
+      dr_du = rational.ga * ea[i];
+      dr_dv = rational.gb * eb[i];
     } else {
       T u_odd, u_even, v_odd, v_even;
       odd_even_powers(su, k_eta, u_odd, u_even);
@@ -89,21 +89,21 @@ FieldValue<T> circle_terms(const CircleBuffer<T>& circles, std::size_t n, T x, T
 // super_ellipse_terms() for the chunk [begin, begin + n), with eta fixed at compile time
 // for the common values (4 and 8 rational, 1 to 3 as eq. 6).
 template <class T>
-void super_ellipse_chunk(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n, int eta,
-                         bool rational, T x, T y, T* term, T* gx, T* gy) {
+void super_ellipse_chunk(const SuperEllipseBuffer<T>& ellipses, std::size_t begin, std::size_t n,
+                         int eta, bool rational, T x, T y, T* term, T* gx, T* gy) {
   if (rational) {
     switch (eta) {
-      case 4: super_ellipse_terms<T, 4, true>(e, begin, n, eta, x, y, term, gx, gy); break;
-      case 8: super_ellipse_terms<T, 8, true>(e, begin, n, eta, x, y, term, gx, gy); break;
-      default: super_ellipse_terms<T, 0, true>(e, begin, n, eta, x, y, term, gx, gy); break;
+      case 4: super_ellipse_terms<T, 4, true>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+      case 8: super_ellipse_terms<T, 8, true>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+      default: super_ellipse_terms<T, 0, true>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
     }
     return;
   }
   switch (eta) {
-    case 1: super_ellipse_terms<T, 1, false>(e, begin, n, eta, x, y, term, gx, gy); break;
-    case 2: super_ellipse_terms<T, 2, false>(e, begin, n, eta, x, y, term, gx, gy); break;
-    case 3: super_ellipse_terms<T, 3, false>(e, begin, n, eta, x, y, term, gx, gy); break;
-    default: super_ellipse_terms<T, 0, false>(e, begin, n, eta, x, y, term, gx, gy); break;
+    case 1: super_ellipse_terms<T, 1, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    case 2: super_ellipse_terms<T, 2, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    case 3: super_ellipse_terms<T, 3, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    default: super_ellipse_terms<T, 0, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
   }
 }
 
@@ -111,11 +111,11 @@ void super_ellipse_chunk(const SuperEllipseBuffer<T>& e, std::size_t begin, std:
 template <class T>
 struct ScaledCoordinates {
   T a, b;
-  ScaledCoordinates(const SuperEllipseBuffer<T>& e, std::size_t i, T x, T y) {
-    const T dx = x - e.cx[i];
-    const T dy = y - e.cy[i];
-    a = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
-    b = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
+  ScaledCoordinates(const SuperEllipseBuffer<T>& ellipses, std::size_t i, T x, T y) {
+    const T dx = x - ellipses.cx[i];
+    const T dy = y - ellipses.cy[i];
+    a = (dx * ellipses.cos_psi[i] + dy * ellipses.sin_psi[i]) * ellipses.inv_alpha[i];
+    b = (-dx * ellipses.sin_psi[i] + dy * ellipses.cos_psi[i]) * ellipses.inv_beta[i];
   }
 };
 
@@ -185,11 +185,11 @@ T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
 
 template <class T>
 T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
-  const ScaledCoordinates<T> q(ellipses_, i, x, y);
-  if (rational_) return RationalSuperEllipse<T>(q.a, q.b, eta_).value();
+  const ScaledCoordinates<T> scaled(ellipses_, i, x, y);
+  if (rational_) return RationalSuperEllipse<T>(scaled.a, scaled.b, eta_).value();
   T u_odd, u_even, v_odd, v_even;
-  odd_even_powers(q.a, eta_, u_odd, u_even);
-  odd_even_powers(q.b, eta_, v_odd, v_even);
+  odd_even_powers(scaled.a, eta_, u_odd, u_even);
+  odd_even_powers(scaled.b, eta_, v_odd, v_even);
   return u_even + v_even - T(1);
 }
 

@@ -24,52 +24,54 @@ const char* to_string(TrackStatus status) {
 namespace {
 
 template <class T, class StopEarly>
-CorrectorResult<T> newton_correct(const NewtonCorrector<T>& nc, const HomotopySystem<T>& system,
-                                  const Point3<T>& centre, T radius, const Point3<T>& guess,
-                                  StopEarly&& stop_early) {
-  const T relative_tolerance = nc.relative_tolerance, tolerance = nc.tolerance;
-  const int max_iterations = nc.max_iterations;
-  const bool scale_sphere = nc.scale_sphere;
-  CorrectorResult<T> r;
+CorrectorResult<T> newton_correct(const NewtonCorrector<T>& corrector,
+                                  const HomotopySystem<T>& system, const Point3<T>& centre,
+                                  T radius, const Point3<T>& guess, StopEarly&& stop_early) {
+  const T relative_tolerance = corrector.relative_tolerance, tolerance = corrector.tolerance;
+  const int max_iterations = corrector.max_iterations;
+  const bool scale_sphere = corrector.scale_sphere;
+  CorrectorResult<T> result;
   Point3<T> x = guess;
   const T relative = relative_tolerance * radius;
   const T tol = relative_tolerance > T(0) && relative < tolerance ? relative : tolerance;
   T previous_res = std::numeric_limits<T>::infinity();
   for (int j = 0;; ++j) {
-    const HomotopyValue<T> v = system.evaluate(x);
+    const HomotopyValue<T> value = system.evaluate(x);
     const Point3<T> s = x - centre;
     // Scaled, S / (2r) ~ |x - c| - r near the sphere, with Jacobian row (x - c) / r.
     const T sphere_scale = scale_sphere ? T(1) / (T(2) * radius) : T(1);
     const T sphere = (dot(s, s) - radius * radius) * sphere_scale;
-    const T res = std::sqrt(v.h1 * v.h1 + v.h2 * v.h2 + sphere * sphere);
-    r.point = x;
-    r.iterations = j;
-    r.residual = res;
-    r.value = v;
-    if (!std::isfinite(res)) return r;
+    const T res = std::sqrt(value.h1 * value.h1 + value.h2 * value.h2 + sphere * sphere);
+    result.point = x;
+    result.iterations = j;
+    result.residual = res;
+    result.value = value;
+    if (!std::isfinite(res)) return result;
     if (res < tol) {
-      r.converged = true;
-      return r;
+      result.converged = true;
+      return result;
     }
-    if (j == max_iterations) return r;
+    if (j == max_iterations) return result;
     // An update that shrank the residual by less than `contraction` is not converging
     // as Newton does near its root: give up now instead of after max_iterations.
-    if (nc.contraction > T(0) && j >= 1 && res > nc.contraction * previous_res) return r;
+    if (corrector.contraction > T(0) && j >= 1 && res > corrector.contraction * previous_res)
+      return result;
     previous_res = res;
-    if (j >= 1 && stop_early(x, v, res)) {
-      r.stopped_early = true;
-      return r;
+    if (j >= 1 && stop_early(x, value, res)) {
+      result.stopped_early = true;
+      return result;
     }
     // Rows a, b, c of the 3x3 Jacobian of HS; its inverse has columns
     // (b x c, c x a, a x b) / det.
-    const Point3<T>& a = v.dh1;
-    const Point3<T>& b = v.dh2;
+    const Point3<T>& a = value.dh1;
+    const Point3<T>& b = value.dh2;
     const Point3<T> c = s * (T(2) * sphere_scale);
     const Point3<T> bc = cross(b, c);
     const T det = dot(a, bc);
     const T scale = norm(a) * norm(b) * norm(c);
-    if (!(std::fabs(det) > scale * T(1e-13))) return r;
-    const Point3<T> step = (bc * v.h1 + cross(c, a) * v.h2 + cross(a, b) * sphere) * (T(1) / det);
+    if (!(std::fabs(det) > scale * T(1e-13))) return result;
+    const Point3<T> step =
+        (bc * value.h1 + cross(c, a) * value.h2 + cross(a, b) * sphere) * (T(1) / det);
     x = x - step;
   }
 }
@@ -133,13 +135,13 @@ void SphereTracker<T>::reset() {
   state_.point = a;
   state_.centre = a;
   state_.radius = options_.r0;
-  const HomotopyValue<T> v = system_->evaluate(a);
+  const HomotopyValue<T> value = system_->evaluate(a);
   // The paper orients the tangent by sg (eq. 20). An obstacle near the start can
   // flip the determinant's sign and send the curve to lambda < 0; adaptive step
   // control instead orients it so that lambda grows at the start, and keeps that
   // orientation by continuity (the cross product is continuous along the curve).
   orientation_ = system_->sg();
-  Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
+  Point3<T> t = EulerPredictor<T>::tangent(value, orientation_);
   if (options_.step_control == StepControl::adaptive && t.lambda < T(0)) {
     orientation_ = -orientation_;
     t = t * T(-1);
@@ -172,11 +174,11 @@ Point3<T> SphereTracker<T>::back_normal() const {
 
 template <class T>
 bool SphereTracker<T>::chord_stays_free(const Point3<T>& x, T& c2) const {
-  const TrackerState<T>& s = state_;
+  const TrackerState<T>& current = state_;
   c2 = system_->field().clearance(x.x, x.y);
   if (!(c2 > T(0))) return false;
-  const T dx = x.x - s.point.x, dy = x.y - s.point.y;
-  const T reach = options_.clearance_fraction * (s.clearance + c2);
+  const T dx = x.x - current.point.x, dy = x.y - current.point.y;
+  const T reach = options_.clearance_fraction * (current.clearance + c2);
   return dx * dx + dy * dy < reach * reach;
 }
 
@@ -187,46 +189,47 @@ bool SphereTracker<T>::attempt(const Point3<T>& guess, StepRecord<T>& rec, Point
   // chord turns by early_turn_factor times the limit will be refused once it converges.
   constexpr T kEarlyTurnResidual = T(0.3);
   const bool early_turns = options_.early_turn_factor > T(0);
-  const CorrectorResult<T> c = newton_correct(
+  const CorrectorResult<T> result = newton_correct(
       corrector_, *system_, state_.centre, state_.radius, guess,
-      [this, early_turns](const Point3<T>& x, const HomotopyValue<T>& v, T residual) {
+      [this, early_turns](const Point3<T>& x, const HomotopyValue<T>& iterate_value, T residual) {
         return early_turns && residual < kEarlyTurnResidual * state_.radius &&
-               turns_too_sharply(x, v, cos_turn_early_, cos_half_turn_early_);
+               turns_too_sharply(x, iterate_value, cos_turn_early_, cos_half_turn_early_);
       });
-  rec.newton_iterations += c.iterations;
+  rec.newton_iterations += result.iterations;
   // A point refused for its turn or its chord lies on (or, stopped early, near) the curve
   // one radius away: the retry at half the radius aims between it and the tangent.
   const auto refuse = [&](bool& flag) {
     flag = true;
-    refused_point_ = c.point;
+    refused_point_ = result.point;
     has_refused_point_ = true;
     return false;
   };
-  if (c.stopped_early) return refuse(rec.too_sharp);
-  if (!c.converged) return false;
-  if (reversal_guard_.is_reversal(state_.centre, c.point, back_normal())) {
+  if (result.stopped_early) return refuse(rec.too_sharp);
+  if (!result.converged) return false;
+  if (reversal_guard_.is_reversal(state_.centre, result.point, back_normal())) {
     rec.reversal = true;
     return false;
   }
-  if (turns_too_sharply(c.point, c.value, cos_turn_, cos_half_turn_)) return refuse(rec.too_sharp);
-  if (chord_rule() && !chord_stays_free(c.point, clearance)) return refuse(rec.too_close);
-  out = c.point;
-  value = c.value;
+  if (turns_too_sharply(result.point, result.value, cos_turn_, cos_half_turn_))
+    return refuse(rec.too_sharp);
+  if (chord_rule() && !chord_stays_free(result.point, clearance)) return refuse(rec.too_close);
+  out = result.point;
+  value = result.value;
   return true;
 }
 
 template <class T>
-bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v, T cos_turn,
-                                         T cos_half_turn) const {
-  const TrackerState<T>& s = state_;
-  if (!turn_limit_applies(s.radius)) return false;
-  const T bx = x.x - s.point.x, by = x.y - s.point.y;
+bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& value,
+                                         T cos_turn, T cos_half_turn) const {
+  const TrackerState<T>& current = state_;
+  if (!turn_limit_applies(current.radius)) return false;
+  const T bx = x.x - current.point.x, by = x.y - current.point.y;
   const T lb = std::sqrt(bx * bx + by * by);
   if (!(lb > T(0))) return false;
   // The chord against the curve's tangent at its end: on an arc that angle is half the
   // turn to the next chord of the same length, so a chord longer than the curve's bend
   // allows is refused before a short one has to turn sharply after it.
-  const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
+  const Point3<T> t = EulerPredictor<T>::tangent(value, orientation_);
   const T lt = std::sqrt(t.x * t.x + t.y * t.y);
   if (lt > T(0) && (bx * t.x + by * t.y) < cos_half_turn * lb * lt) return true;
   return turns_from_last_chord(bx, by, lb, cos_turn);
@@ -234,9 +237,9 @@ bool SphereTracker<T>::turns_too_sharply(const Point3<T>& x, const HomotopyValue
 
 template <class T>
 bool SphereTracker<T>::turns_from_last_chord(T bx, T by, T lb, T cos_turn) const {
-  const TrackerState<T>& s = state_;
-  if (!s.has_previous) return false;
-  const T ax = s.point.x - s.previous.x, ay = s.point.y - s.previous.y;
+  const TrackerState<T>& current = state_;
+  if (!current.has_previous) return false;
+  const T ax = current.point.x - current.previous.x, ay = current.point.y - current.previous.y;
   const T la = std::sqrt(ax * ax + ay * ay);
   if (!(la > T(0))) return false;
   return (ax * bx + ay * by) < cos_turn * la * lb;
@@ -244,16 +247,16 @@ bool SphereTracker<T>::turns_from_last_chord(T bx, T by, T lb, T cos_turn) const
 
 template <class T>
 bool SphereTracker<T>::may_finish_at_goal() {
-  TrackerState<T>& s = state_;
+  TrackerState<T>& current = state_;
   const Point3<T> goal = system_->goal_point();
-  const T d = norm(goal - s.centre);
-  if (!(d <= s.radius)) return false;
+  const T d = norm(goal - current.centre);
+  if (!(d <= current.radius)) return false;
   // Chord rule: the chord to B keeps off the models too.
   if (chord_rule()) {
-    const T gx = goal.x - s.point.x, gy = goal.y - s.point.y;
-    const T reach = options_.clearance_fraction * (s.clearance + goal_clearance_);
+    const T gx = goal.x - current.point.x, gy = goal.y - current.point.y;
+    const T reach = options_.clearance_fraction * (current.clearance + goal_clearance_);
     if (!(gx * gx + gy * gy < reach * reach)) {
-      s.radius = T(0.5) * d;
+      current.radius = T(0.5) * d;
       return false;
     }
   }
@@ -261,18 +264,18 @@ bool SphereTracker<T>::may_finish_at_goal() {
   // curve's last direction (the curve bends just before B) is shrunk to half the
   // distance, so the last chords follow the bend.
   if (!turn_limit_applies(T(0.5) * d)) return true;
-  const T bx = goal.x - s.point.x, by = goal.y - s.point.y;
+  const T bx = goal.x - current.point.x, by = goal.y - current.point.y;
   const T lb = std::sqrt(bx * bx + by * by);
   if (!(lb > T(0)) || !turns_from_last_chord(bx, by, lb, cos_turn_)) return true;
-  s.radius = T(0.5) * d;
+  current.radius = T(0.5) * d;
   return false;
 }
 
 template <class T>
-void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance,
+void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& value, T clearance,
                               int iterations) {
-  TrackerState<T>& s = state_;
-  const Point3<T> t = EulerPredictor<T>::tangent(v, orientation_);
+  TrackerState<T>& current = state_;
+  const Point3<T> t = EulerPredictor<T>::tangent(value, orientation_);
   const T len = norm(t);
   Point3<T> centre = x;
   T r_new;
@@ -281,58 +284,60 @@ void SphereTracker<T>::accept(const Point3<T>& x, const HomotopyValue<T>& v, T c
     // is applied before the next prediction.
     const int its = iterations;
     const T factor = its <= 2 ? options_.growth : its <= 4 ? T(1) : T(0.7);
-    r_new = std::fmin(options_.r_max, s.radius * factor);
+    r_new = std::fmin(options_.r_max, current.radius * factor);
   } else {
-    r_new = radius_policy_.next(s.mu, t.lambda);
+    r_new = radius_policy_.next(current.mu, t.lambda);
     // Eq. 38: move the centre along the last chord by the change of radius.
-    const Point3<T> chord = x - s.point;
+    const Point3<T> chord = x - current.point;
     const T chord_len = norm(chord);
     if (radius_policy_.variable && chord_len > T(0))
-      centre = x + chord * ((r_new - s.radius) / chord_len);
+      centre = x + chord * ((r_new - current.radius) / chord_len);
   }
-  s.previous = s.point;
-  s.has_previous = true;
-  s.point = x;
-  s.centre = centre;
-  s.radius = r_new;
-  s.clearance = clearance;
-  s.mu = t.lambda;
+  current.previous = current.point;
+  current.has_previous = true;
+  current.point = x;
+  current.centre = centre;
+  current.radius = r_new;
+  current.clearance = clearance;
+  current.mu = t.lambda;
   if (!(len > T(0)) || !std::isfinite(len)) {
-    s.status = TrackStatus::singular_point;
+    current.status = TrackStatus::singular_point;
     return;
   }
-  s.unit_tangent = t * (T(1) / len);
+  current.unit_tangent = t * (T(1) / len);
 }
 
 template <class T>
 void SphereTracker<T>::finish_at_goal(StepRecord<T>& rec) {
-  TrackerState<T>& s = state_;
+  TrackerState<T>& current = state_;
   const Point3<T> goal = system_->goal_point();
   rec.predictor = goal;
   rec.point = goal;
   rec.accepted = true;
-  s.previous = s.point;
-  s.has_previous = true;
-  s.point = goal;
-  s.status = TrackStatus::success;
+  current.previous = current.point;
+  current.has_previous = true;
+  current.point = goal;
+  current.status = TrackStatus::success;
 }
 
 template <class T>
 bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
-                                              HomotopyValue<T>& vx, T& clearance, int& iterations) {
-  const TrackerState<T>& s = state_;
-  Point3<T> predictor = EulerPredictor<T>::predict(s.centre, s.radius, s.unit_tangent);
+                                              HomotopyValue<T>& value_at_x, T& clearance,
+                                              int& iterations) {
+  const TrackerState<T>& current = state_;
+  Point3<T> predictor =
+      EulerPredictor<T>::predict(current.centre, current.radius, current.unit_tangent);
   if (has_refused_point_) {
     // The retry after a refusal, at half the radius: on an arc the point half as far
     // lies at half the angle between the tangent and the refused point's chord, so the
     // predictor takes the mean of the two directions instead of the tangent, nearer the
     // curve, so Newton needs fewer updates (docs/auto-mode.md, § 4).
-    const Point3<T> d = refused_point_ - s.centre;
+    const Point3<T> d = refused_point_ - current.centre;
     const T ld = norm(d);
     if (ld > T(0)) {
-      const Point3<T> bent = s.unit_tangent + d * (T(1) / ld);
+      const Point3<T> bent = current.unit_tangent + d * (T(1) / ld);
       const T lb = norm(bent);
-      if (lb > T(0)) predictor = s.centre + bent * (s.radius / lb);
+      if (lb > T(0)) predictor = current.centre + bent * (current.radius / lb);
     }
     has_refused_point_ = false;
   }
@@ -340,7 +345,7 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
   const int before = rec.newton_iterations;
   const bool sharp_before = rec.too_sharp, close_before = rec.too_close;
   rec.too_sharp = rec.too_close = false;
-  bool ok = attempt(predictor, rec, x, vx, clearance);
+  bool ok = attempt(predictor, rec, x, value_at_x, clearance);
   const bool refused = rec.too_sharp || rec.too_close;
   rec.too_sharp = rec.too_sharp || sharp_before;
   rec.too_close = rec.too_close || close_before;
@@ -357,12 +362,13 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
   for (int k = 0; !ok && k < 2; ++k) {
     const T angle = k == 0 ? -theta : theta;
     const T ca = std::cos(angle), sa = std::sin(angle);
-    const T dx = predictor.x - s.centre.x;
-    const T dy = predictor.y - s.centre.y;
-    Point3<T> rotated{s.centre.x + ca * dx - sa * dy, s.centre.y + sa * dx + ca * dy, T(0)};
+    const T dx = predictor.x - current.centre.x;
+    const T dy = predictor.y - current.centre.y;
+    Point3<T> rotated{current.centre.x + ca * dx - sa * dy, current.centre.y + sa * dx + ca * dy,
+                      T(0)};
     rotated.lambda = system_->lambda_on_plane(rotated.x, rotated.y);
     ++rec.rotations;
-    ok = attempt(rotated, rec, x, vx, clearance);
+    ok = attempt(rotated, rec, x, value_at_x, clearance);
   }
   iterations = rec.newton_iterations - before;
   return ok;
@@ -370,26 +376,26 @@ bool SphereTracker<T>::correct_with_rotations(StepRecord<T>& rec, Point3<T>& x,
 
 template <class T>
 TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
-  TrackerState<T>& s = state_;
+  TrackerState<T>& current = state_;
   if (record) *record = StepRecord<T>{};  // step == 0: no step was taken
-  if (s.status != TrackStatus::tracking) return s.status;
-  if (s.steps >= options_.max_steps) return s.status = TrackStatus::max_steps;
-  ++s.steps;
+  if (current.status != TrackStatus::tracking) return current.status;
+  if (current.steps >= options_.max_steps) return current.status = TrackStatus::max_steps;
+  ++current.steps;
 
   has_refused_point_ = false;
   StepRecord<T> rec;
-  rec.step = s.steps;
-  rec.mu = s.mu;
+  rec.step = current.steps;
+  rec.mu = current.mu;
   if (options_.step_control == StepControl::adaptive && !fit_radius_to_free_space()) {
-    s.status = TrackStatus::step_size_too_small;
-    rec.centre = s.centre;
-    rec.radius = s.radius;
+    current.status = TrackStatus::step_size_too_small;
+    rec.centre = current.centre;
+    rec.radius = current.radius;
     return end_step(rec, record);
   }
   // The path ends when the sphere reaches B.
   const bool at_goal = may_finish_at_goal();
-  rec.centre = s.centre;
-  rec.radius = s.radius;
+  rec.centre = current.centre;
+  rec.radius = current.radius;
   if (at_goal) {
     finish_at_goal(rec);
     return end_step(rec, record);
@@ -397,52 +403,53 @@ TrackStatus SphereTracker<T>::step(StepRecord<T>* record) {
 
   CorrectedPoint corrected;
   const Correction outcome = correct_or_shrink(rec, corrected);
-  s.shrinks += rec.shrinks;
-  s.newton_iterations += rec.newton_iterations;
-  s.rotations += rec.rotations;
+  current.shrinks += rec.shrinks;
+  current.newton_iterations += rec.newton_iterations;
+  current.rotations += rec.rotations;
   if (outcome == Correction::reached_goal) return end_step(rec, record);
-  if (rec.reversal) ++s.reversals;
+  if (rec.reversal) ++current.reversals;
   if (outcome == Correction::failed) {
-    s.status = options_.step_control == StepControl::adaptive ? TrackStatus::step_size_too_small
-                                                              : TrackStatus::corrector_failed;
+    current.status = options_.step_control == StepControl::adaptive
+                         ? TrackStatus::step_size_too_small
+                         : TrackStatus::corrector_failed;
     return end_step(rec, record);
   }
 
   rec.point = corrected.point;
   rec.accepted = true;
   accept(corrected.point, corrected.value, corrected.clearance, corrected.iterations);
-  if (s.status == TrackStatus::tracking) s.status = status_after(corrected.point);
+  if (current.status == TrackStatus::tracking) current.status = status_after(corrected.point);
   return end_step(rec, record);
 }
 
 template <class T>
 bool SphereTracker<T>::fit_radius_to_free_space() {
-  TrackerState<T>& s = state_;
+  TrackerState<T>& current = state_;
   // The sphere (or with the chord rule, the chord to the next point) must stay inside
   // the free space, so that neither the accepted point nor the chord to it can cross
   // an obstacle.
-  const T room =
-      chord_rule() ? options_.chord_reach * s.clearance
-                   : options_.clearance_fraction * system_->field().clearance(s.point.x, s.point.y);
+  const T room = chord_rule() ? options_.chord_reach * current.clearance
+                              : options_.clearance_fraction *
+                                    system_->field().clearance(current.point.x, current.point.y);
   // A NaN clearance ends the trace below (the radius turns NaN) instead of leaving
   // the radius unbounded.
-  if (!(room >= s.radius)) s.radius = room;
-  return s.radius >= options_.r_min;
+  if (!(room >= current.radius)) current.radius = room;
+  return current.radius >= options_.r_min;
 }
 
 template <class T>
 typename SphereTracker<T>::Correction SphereTracker<T>::correct_or_shrink(
     StepRecord<T>& rec, CorrectedPoint& corrected) {
-  TrackerState<T>& s = state_;
+  TrackerState<T>& current = state_;
   bool ok = correct_with_rotations(rec, corrected.point, corrected.value, corrected.clearance,
                                    corrected.iterations);
   // Adaptive: halve the radius and try again from the same point.
   while (!ok && options_.step_control == StepControl::adaptive) {
-    s.radius *= T(0.5);
+    current.radius *= T(0.5);
     ++rec.shrinks;
-    if (!(s.radius >= options_.r_min)) break;
+    if (!(current.radius >= options_.r_min)) break;
     const bool reached = may_finish_at_goal();
-    rec.radius = s.radius;
+    rec.radius = current.radius;
     if (reached) {
       finish_at_goal(rec);
       return Correction::reached_goal;
@@ -455,12 +462,12 @@ typename SphereTracker<T>::Correction SphereTracker<T>::correct_or_shrink(
 
 template <class T>
 TrackStatus SphereTracker<T>::status_after(const Point3<T>& x) const {
-  const TrackerState<T>& s = state_;
+  const TrackerState<T>& current = state_;
   const Point3<T> start = system_->start_point();
   if (!workspace_.contains(x.x, x.y)) return TrackStatus::left_workspace;
   if (!chords_stay_free() && system_->field().first_containing(x.x, x.y).inside)
     return TrackStatus::collision;
-  if (s.steps > 2 && norm(x - start) < s.radius) return TrackStatus::closed_curve;
+  if (current.steps > 2 && norm(x - start) < current.radius) return TrackStatus::closed_curve;
   return TrackStatus::tracking;
 }
 

@@ -34,30 +34,31 @@ struct Shape {
   Vec2d lo{}, hi{};  // bounding box of the inflated shape
 };
 
-Shape shape_of(const Obstacle& o, double robot_radius) {
-  Shape s;
-  s.center = o.center;
-  if (o.shape == ObstacleShape::circle) {
-    s.grow = o.radius + robot_radius;
-    s.lo = {o.center.x - s.grow, o.center.y - s.grow};
-    s.hi = {o.center.x + s.grow, o.center.y + s.grow};
-    return s;
+Shape shape_of(const Obstacle& obstacle, double robot_radius) {
+  Shape shape;
+  shape.center = obstacle.center;
+  if (obstacle.shape == ObstacleShape::circle) {
+    shape.grow = obstacle.radius + robot_radius;
+    shape.lo = {obstacle.center.x - shape.grow, obstacle.center.y - shape.grow};
+    shape.hi = {obstacle.center.x + shape.grow, obstacle.center.y + shape.grow};
+    return shape;
   }
-  s.point = false;
-  s.grow = robot_radius;
-  const double psi = o.angle_deg * kPi / 180, c = std::cos(psi), n = std::sin(psi);
-  const double hw = o.size.x / 2, hh = o.size.y / 2;
+  shape.point = false;
+  shape.grow = robot_radius;
+  const double psi = obstacle.angle_deg * kPi / 180, c = std::cos(psi), n = std::sin(psi);
+  const double hw = obstacle.size.x / 2, hh = obstacle.size.y / 2;
   // The corners in the rectangle's frame, counter-clockwise.
   const double uu[4] = {hw, hw, -hw, -hw}, vv[4] = {-hh, hh, hh, -hh};
-  s.lo = s.hi = o.center;
+  shape.lo = shape.hi = obstacle.center;
   for (int k = 0; k < 4; ++k) {
-    s.corner[k] = {o.center.x + c * uu[k] - n * vv[k], o.center.y + n * uu[k] + c * vv[k]};
-    s.lo = {std::min(s.lo.x, s.corner[k].x), std::min(s.lo.y, s.corner[k].y)};
-    s.hi = {std::max(s.hi.x, s.corner[k].x), std::max(s.hi.y, s.corner[k].y)};
+    shape.corner[k] = {obstacle.center.x + c * uu[k] - n * vv[k],
+                       obstacle.center.y + n * uu[k] + c * vv[k]};
+    shape.lo = {std::min(shape.lo.x, shape.corner[k].x), std::min(shape.lo.y, shape.corner[k].y)};
+    shape.hi = {std::max(shape.hi.x, shape.corner[k].x), std::max(shape.hi.y, shape.corner[k].y)};
   }
-  s.lo = {s.lo.x - s.grow, s.lo.y - s.grow};
-  s.hi = {s.hi.x + s.grow, s.hi.y + s.grow};
-  return s;
+  shape.lo = {shape.lo.x - shape.grow, shape.lo.y - shape.grow};
+  shape.hi = {shape.hi.x + shape.grow, shape.hi.y + shape.grow};
+  return shape;
 }
 
 double orient(Vec2d a, Vec2d b, Vec2d p) {
@@ -78,13 +79,13 @@ bool inside_quad(const std::array<Vec2d, 4>& q, Vec2d p) {
 }
 
 // The closest point of a shape's core to p.
-Vec2d closest_in_core(const Shape& s, Vec2d p) {
-  if (s.point) return s.center;
-  if (inside_quad(s.corner, p)) return p;
-  Vec2d best = s.corner[0];
+Vec2d closest_in_core(const Shape& shape, Vec2d p) {
+  if (shape.point) return shape.center;
+  if (inside_quad(shape.corner, p)) return p;
+  Vec2d best = shape.corner[0];
   double best_d = norm(p - best);
   for (int k = 0; k < 4; ++k) {
-    const Vec2d q = closest_on_segment(p, s.corner[k], s.corner[(k + 1) % 4]);
+    const Vec2d q = closest_on_segment(p, shape.corner[k], shape.corner[(k + 1) % 4]);
     const double d = norm(p - q);
     if (d < best_d) {
       best_d = d;
@@ -113,18 +114,18 @@ std::vector<Vec2d> clip(const std::array<Vec2d, 4>& a, const std::array<Vec2d, 4
 
 // The closest points of two cores (a in s, b in t); where the cores share points, a and b
 // are one such point.
-void closest_cores(const Shape& s, const Shape& t, Vec2d& a, Vec2d& b) {
-  if (s.point && t.point) {
-    a = s.center;
-    b = t.center;
-  } else if (s.point) {
-    a = s.center;
-    b = closest_in_core(t, a);
-  } else if (t.point) {
-    b = t.center;
-    a = closest_in_core(s, b);
+void closest_cores(const Shape& one, const Shape& other, Vec2d& a, Vec2d& b) {
+  if (one.point && other.point) {
+    a = one.center;
+    b = other.center;
+  } else if (one.point) {
+    a = one.center;
+    b = closest_in_core(other, a);
+  } else if (other.point) {
+    b = other.center;
+    a = closest_in_core(one, b);
   } else {
-    const std::vector<Vec2d> common = clip(s.corner, t.corner);
+    const std::vector<Vec2d> common = clip(one.corner, other.corner);
     if (!common.empty()) {
       Vec2d m{0, 0};
       for (const Vec2d& p : common) m = m + p;
@@ -133,37 +134,37 @@ void closest_cores(const Shape& s, const Shape& t, Vec2d& a, Vec2d& b) {
     }
     double best = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4; ++k) {
-      const Vec2d qa = closest_in_core(t, s.corner[k]);
-      if (norm(qa - s.corner[k]) < best) {
-        best = norm(qa - s.corner[k]);
-        a = s.corner[k];
+      const Vec2d qa = closest_in_core(other, one.corner[k]);
+      if (norm(qa - one.corner[k]) < best) {
+        best = norm(qa - one.corner[k]);
+        a = one.corner[k];
         b = qa;
       }
-      const Vec2d qb = closest_in_core(s, t.corner[k]);
-      if (norm(qb - t.corner[k]) < best) {
-        best = norm(qb - t.corner[k]);
+      const Vec2d qb = closest_in_core(one, other.corner[k]);
+      if (norm(qb - other.corner[k]) < best) {
+        best = norm(qb - other.corner[k]);
         a = qb;
-        b = t.corner[k];
+        b = other.corner[k];
       }
     }
   }
 }
 
 // A point strictly inside both inflated shapes, or false when they do not overlap.
-bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
+bool overlap_witness(const Shape& one, const Shape& other, Vec2d& w) {
   Vec2d a, b;
-  closest_cores(s, t, a, b);
+  closest_cores(one, other, a, b);
   const double d = norm(b - a);
-  if (!(d < s.grow + t.grow) && !(d == 0 && s.grow + t.grow == 0)) return false;
-  if (s.grow > 0 && t.grow > 0) {
+  if (!(d < one.grow + other.grow) && !(d == 0 && one.grow + other.grow == 0)) return false;
+  if (one.grow > 0 && other.grow > 0) {
     // Within grow of each core, strictly: d s.grow / (s.grow + t.grow) < s.grow.
-    w = a + (b - a) * (s.grow / (s.grow + t.grow));
+    w = a + (b - a) * (one.grow / (one.grow + other.grow));
     return true;
   }
-  if (s.grow == 0 && t.grow == 0) {
+  if (one.grow == 0 && other.grow == 0) {
     // Two bare rectangles: the common polygon must have an interior; its vertices'
     // mean lies in it.
-    const std::vector<Vec2d> common = clip(s.corner, t.corner);
+    const std::vector<Vec2d> common = clip(one.corner, other.corner);
     double area = 0;
     for (std::size_t i = 0; i < common.size(); ++i)
       area += cross(common[i], common[(i + 1) % common.size()]);
@@ -171,14 +172,14 @@ bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
     Vec2d m{0, 0};
     for (const Vec2d& p : common) m = m + p;
     w = m * (1.0 / static_cast<double>(common.size()));
-    return inside_quad(s.corner, w) && inside_quad(t.corner, w);
+    return inside_quad(one.corner, w) && inside_quad(other.corner, w);
   }
   // One bare rectangle (grow 0) and a grown core: from the rectangle's closest point
   // towards its centre, staying within the other's grow.
-  const bool s_bare = s.grow == 0;
-  const Shape& bare = s_bare ? s : t;
+  const bool s_bare = one.grow == 0;
+  const Shape& bare = s_bare ? one : other;
   const Vec2d on_bare = s_bare ? a : b;
-  const double room = (s_bare ? t.grow : s.grow) - d;
+  const double room = (s_bare ? other.grow : one.grow) - d;
   const double to_center = norm(bare.center - on_bare);
   const double step = to_center > 0 ? std::min(0.5, 0.5 * room / to_center) : 0;
   w = on_bare + (bare.center - on_bare) * step;
@@ -186,7 +187,7 @@ bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
 }
 
 // A point strictly inside the shape and strictly beyond the side of the bounds.
-bool side_witness(const Shape& s, const Bounds& bounds, BoundsSide side, Vec2d& w) {
+bool side_witness(const Shape& shape, const Bounds& bounds, BoundsSide side, Vec2d& w) {
   // The shape's extreme point towards the side, and how far beyond the side it is.
   Vec2d dir;
   double limit;
@@ -196,21 +197,21 @@ bool side_witness(const Shape& s, const Bounds& bounds, BoundsSide side, Vec2d& 
     case BoundsSide::right: dir = {1, 0}, limit = bounds.max.x; break;
     default: dir = {0, 1}, limit = bounds.max.y; break;
   }
-  Vec2d extreme = s.center;
-  if (!s.point)
-    for (const Vec2d& c : s.corner)
+  Vec2d extreme = shape.center;
+  if (!shape.point)
+    for (const Vec2d& c : shape.corner)
       if (dot(c, dir) > dot(extreme, dir)) extreme = c;
-  extreme = extreme + dir * s.grow;
+  extreme = extreme + dir * shape.grow;
   const double beyond = dot(extreme, dir) - limit;
   if (!(beyond > 0)) return false;
-  const double center_beyond = dot(s.center, dir) - limit;
+  const double center_beyond = dot(shape.center, dir) - limit;
   if (center_beyond > 0) {
-    w = s.center;
+    w = shape.center;
     return true;
   }
   // Half way from the extreme point to the side, towards the centre: inside, beyond.
   const double t = 0.5 * beyond / (beyond - center_beyond);
-  w = extreme + (s.center - extreme) * t;
+  w = extreme + (shape.center - extreme) * t;
   return dot(w, dir) > limit;
 }
 
@@ -394,7 +395,8 @@ Barrier find_barrier(const Problem& problem) {
   const std::size_t n = problem.obstacles.size();
   std::vector<Shape> shapes;
   shapes.reserve(n);
-  for (const Obstacle& o : problem.obstacles) shapes.push_back(shape_of(o, problem.robot_radius));
+  for (const Obstacle& obstacle : problem.obstacles)
+    shapes.push_back(shape_of(obstacle, problem.robot_radius));
   // Nodes: the obstacles, then the four sides of the bounds.
   const int sides = problem.bounds ? 4 : 0;
   OverlapGraph graph;

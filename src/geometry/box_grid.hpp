@@ -25,9 +25,9 @@ struct AxisBox {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
-  void include(const AxisBox& b) {
-    include(b.lo);
-    include(b.hi);
+  void include(const AxisBox& other) {
+    include(other.lo);
+    include(other.hi);
   }
   AxisBox padded(double margin) const {
     return {{lo.x - margin, lo.y - margin}, {hi.x + margin, hi.y + margin}};
@@ -51,7 +51,7 @@ class BoxGrid {
     // at least half the items' mean side keep it to about nine.
     if (!boxes.empty()) {
       double sides = 0;
-      for (const AxisBox& b : boxes) sides += (b.hi.x - b.lo.x) + (b.hi.y - b.lo.y);
+      for (const AxisBox& box : boxes) sides += (box.hi.x - box.lo.x) + (box.hi.y - box.lo.y);
       const double mean_side = sides / (2.0 * static_cast<double>(boxes.size()));
       if (std::isfinite(mean_side)) cell_size_ = std::max(cell_size_, 0.5 * mean_side);
     }
@@ -171,18 +171,18 @@ class BoxGrid {
     cell_begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
     for (std::size_t k = 0; k < cells_of_.size(); ++k) {
       if (!listed(k)) continue;
-      const CellRange& r = cells_of_[k];
-      for (int y = r.y0; y <= r.y1; ++y)
-        for (int x = r.x0; x <= r.x1; ++x) ++cell_begin_[cell_index(x, y) + 1];
+      const CellRange& cells = cells_of_[k];
+      for (int y = cells.y0; y <= cells.y1; ++y)
+        for (int x = cells.x0; x <= cells.x1; ++x) ++cell_begin_[cell_index(x, y) + 1];
     }
     for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
     items_.resize(cell_begin_.back());
     fill_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
     for (std::size_t k = 0; k < cells_of_.size(); ++k) {
       if (!listed(k)) continue;
-      const CellRange& r = cells_of_[k];
-      for (int y = r.y0; y <= r.y1; ++y)
-        for (int x = r.x0; x <= r.x1; ++x)
+      const CellRange& cells = cells_of_[k];
+      for (int y = cells.y0; y <= cells.y1; ++y)
+        for (int x = cells.x0; x <= cells.x1; ++x)
           items_[fill_[cell_index(x, y)]++] = static_cast<std::uint32_t>(k);
     }
   }

@@ -16,47 +16,51 @@ void FrameBox::include(Vec2d p) {
   hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
 }
 
-void FrameBox::include(const FrameBox& b) {
-  if (b.empty()) return;
-  include(b.lo);
-  include(b.hi);
+void FrameBox::include(const FrameBox& other) {
+  if (other.empty()) return;
+  include(other.lo);
+  include(other.hi);
 }
 
 namespace {
 
 // An obstacle's width grown by the robot: a circle's diameter, a rectangle's shorter side.
-double inflated_width(const Obstacle& o, double robot_radius) {
-  return (o.shape == ObstacleShape::circle ? 2 * o.radius : std::min(o.size.x, o.size.y)) +
+double inflated_width(const Obstacle& obstacle, double robot_radius) {
+  return (obstacle.shape == ObstacleShape::circle ? 2 * obstacle.radius
+                                                  : std::min(obstacle.size.x, obstacle.size.y)) +
          2 * robot_radius;
 }
 
 }  // namespace
 
-MapExtent map_extent(const Problem& p) {
-  MapExtent e;
-  e.smallest_length = e.thinnest_obstacle = std::numeric_limits<double>::infinity();
-  if (p.robot_radius > 0) e.smallest_length = p.robot_radius;
-  if (p.bounds) {
-    e.box.include(p.bounds->min);
-    e.box.include(p.bounds->max);
+MapExtent map_extent(const Problem& problem) {
+  MapExtent extent;
+  extent.smallest_length = extent.thinnest_obstacle = std::numeric_limits<double>::infinity();
+  if (problem.robot_radius > 0) extent.smallest_length = problem.robot_radius;
+  if (problem.bounds) {
+    extent.box.include(problem.bounds->min);
+    extent.box.include(problem.bounds->max);
   }
-  for (const Obstacle& o : p.obstacles) {
-    const bool circle = o.shape == ObstacleShape::circle;
+  for (const Obstacle& obstacle : problem.obstacles) {
+    const bool circle = obstacle.shape == ObstacleShape::circle;
     // A rectangle's half-diagonal is at most (w + h) / 2: no root, no overflow.
-    const double reach = (circle ? o.radius : 0.5 * (o.size.x + o.size.y)) + p.robot_radius;
-    e.box.include(Vec2d{o.center.x - reach, o.center.y - reach});
-    e.box.include(Vec2d{o.center.x + reach, o.center.y + reach});
-    e.smallest_length =
-        std::min(e.smallest_length, circle ? o.radius : std::min(o.size.x, o.size.y));
-    e.thinnest_obstacle = std::min(e.thinnest_obstacle, inflated_width(o, p.robot_radius));
+    const double reach = (circle ? obstacle.radius : 0.5 * (obstacle.size.x + obstacle.size.y)) +
+                         problem.robot_radius;
+    extent.box.include(Vec2d{obstacle.center.x - reach, obstacle.center.y - reach});
+    extent.box.include(Vec2d{obstacle.center.x + reach, obstacle.center.y + reach});
+    extent.smallest_length =
+        std::min(extent.smallest_length,
+                 circle ? obstacle.radius : std::min(obstacle.size.x, obstacle.size.y));
+    extent.thinnest_obstacle =
+        std::min(extent.thinnest_obstacle, inflated_width(obstacle, problem.robot_radius));
   }
-  return e;
+  return extent;
 }
 
-FrameBox box_with_endpoints(const MapExtent& extent, const Problem& p) {
+FrameBox box_with_endpoints(const MapExtent& extent, const Problem& problem) {
   FrameBox box = extent.box;
-  box.include(p.start);
-  box.include(p.goal);
+  box.include(problem.start);
+  box.include(problem.goal);
   return box;
 }
 
@@ -75,44 +79,46 @@ bool comfortable(const FrameBox& box, double size) {
 }  // namespace
 
 MapFrame frame_for(const FrameBox& box) {
-  MapFrame f;
-  if (box.empty()) return f;
+  MapFrame frame;
+  if (box.empty()) return frame;
   const double size = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
-  if (!(size > 0) || comfortable(box, size)) return f;
+  if (!(size > 0) || comfortable(box, size)) return frame;
   int k = 0;
   std::frexp(size, &k);  // size < 2^k
   const double unit = std::ldexp(1.0, k);
-  f.identity = false;
-  f.scale = std::ldexp(1.0, -k);
+  frame.identity = false;
+  frame.scale = std::ldexp(1.0, -k);
   // Multiples of 2^k: the shift is exact for the box's coordinates.
-  f.offset = {std::floor(box.lo.x / unit) * unit, std::floor(box.lo.y / unit) * unit};
-  return f;
+  frame.offset = {std::floor(box.lo.x / unit) * unit, std::floor(box.lo.y / unit) * unit};
+  return frame;
 }
 
-MapFrame frame_for(const Problem& p) {
-  return frame_for(box_with_endpoints(map_extent(p), p));
+MapFrame frame_for(const Problem& problem) {
+  return frame_for(box_with_endpoints(map_extent(problem), problem));
 }
 
-Problem to_frame(const Problem& p, const MapFrame& f) {
-  if (f.identity) return p;
-  Problem q = p;
-  q.start = f.to_frame(p.start);
-  q.goal = f.to_frame(p.goal);
-  q.robot_radius = p.robot_radius * f.scale;
-  if (p.bounds) q.bounds = Bounds{f.to_frame(p.bounds->min), f.to_frame(p.bounds->max)};
-  for (Obstacle& o : q.obstacles) {
-    o.center = f.to_frame(o.center);
-    o.radius *= f.scale;
-    o.size = o.size * f.scale;
+Problem to_frame(const Problem& problem, const MapFrame& frame) {
+  if (frame.identity) return problem;
+  Problem in_frame = problem;
+  in_frame.start = frame.to_frame(problem.start);
+  in_frame.goal = frame.to_frame(problem.goal);
+  in_frame.robot_radius = problem.robot_radius * frame.scale;
+  if (problem.bounds)
+    in_frame.bounds =
+        Bounds{frame.to_frame(problem.bounds->min), frame.to_frame(problem.bounds->max)};
+  for (Obstacle& obstacle : in_frame.obstacles) {
+    obstacle.center = frame.to_frame(obstacle.center);
+    obstacle.radius *= frame.scale;
+    obstacle.size = obstacle.size * frame.scale;
   }
-  return q;
+  return in_frame;
 }
 
-std::vector<Vec2d> to_frame(const std::vector<Vec2d>& path, const MapFrame& f) {
-  if (f.identity) return path;
+std::vector<Vec2d> to_frame(const std::vector<Vec2d>& path, const MapFrame& frame) {
+  if (frame.identity) return path;
   std::vector<Vec2d> out;
   out.reserve(path.size());
-  for (const Vec2d& v : path) out.push_back(f.to_frame(v));
+  for (const Vec2d& v : path) out.push_back(frame.to_frame(v));
   return out;
 }
 
@@ -146,51 +152,54 @@ void require_length(double v, double size, const std::string& field) {
 
 }  // namespace
 
-MapExtent require_supported_range(const Problem& p) {
-  if (p.bounds) {
-    require_point(p.bounds->min, "bounds.min");
-    require_point(p.bounds->max, "bounds.max");
+MapExtent require_supported_range(const Problem& problem) {
+  if (problem.bounds) {
+    require_point(problem.bounds->min, "bounds.min");
+    require_point(problem.bounds->max, "bounds.max");
   }
-  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
-    const Obstacle& o = p.obstacles[i];
-    if (!(std::fabs(o.center.x) <= kLargestMagnitude && std::fabs(o.center.y) <= kLargestMagnitude))
-      require_point(o.center, "obstacles[" + std::to_string(i) + "].center");
+  for (std::size_t i = 0; i < problem.obstacles.size(); ++i) {
+    const Obstacle& obstacle = problem.obstacles[i];
+    if (!(std::fabs(obstacle.center.x) <= kLargestMagnitude &&
+          std::fabs(obstacle.center.y) <= kLargestMagnitude))
+      require_point(obstacle.center, "obstacles[" + std::to_string(i) + "].center");
   }
-  const MapExtent extent = map_extent(p);
+  const MapExtent extent = map_extent(problem);
   const double size = size_of(extent.box);
-  require_length(p.robot_radius, size, "robot_radius");
-  if (p.bounds)
-    require_length(std::min(p.bounds->max.x - p.bounds->min.x, p.bounds->max.y - p.bounds->min.y),
+  require_length(problem.robot_radius, size, "robot_radius");
+  if (problem.bounds)
+    require_length(std::min(problem.bounds->max.x - problem.bounds->min.x,
+                            problem.bounds->max.y - problem.bounds->min.y),
                    size, "bounds");
-  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
-    const Obstacle& o = p.obstacles[i];
+  for (std::size_t i = 0; i < problem.obstacles.size(); ++i) {
+    const Obstacle& obstacle = problem.obstacles[i];
     // The field names are made only for an obstacle that fails: a valid map makes no
     // strings.
     const auto name = [i](const char* part) {
       return "obstacles[" + std::to_string(i) + "]." + part;
     };
-    if (o.shape == ObstacleShape::circle) {
-      if (!length_ok(o.radius, size)) require_length(o.radius, size, name("radius"));
+    if (obstacle.shape == ObstacleShape::circle) {
+      if (!length_ok(obstacle.radius, size)) require_length(obstacle.radius, size, name("radius"));
     } else {
-      if (!length_ok(o.size.x, size)) require_length(o.size.x, size, name("size[0]"));
-      if (!length_ok(o.size.y, size)) require_length(o.size.y, size, name("size[1]"));
+      if (!length_ok(obstacle.size.x, size)) require_length(obstacle.size.x, size, name("size[0]"));
+      if (!length_ok(obstacle.size.y, size)) require_length(obstacle.size.y, size, name("size[1]"));
     }
-    if (!(inflated_width(o, p.robot_radius) >= kThinnestRelativeObstacle * size))
-      throw InvalidInput(name(o.shape == ObstacleShape::circle ? "radius"
-                              : o.size.x <= o.size.y           ? "size[0]"
-                                                               : "size[1]"),
+    if (!(inflated_width(obstacle, problem.robot_radius) >= kThinnestRelativeObstacle * size))
+      throw InvalidInput(name(obstacle.shape == ObstacleShape::circle ? "radius"
+                              : obstacle.size.x <= obstacle.size.y    ? "size[0]"
+                                                                      : "size[1]"),
                          "the obstacle, inflated by the robot radius, is thinner than 1e-7 of "
                          "the map's size, the planner's resolution");
   }
   return extent;
 }
 
-FrameBox require_supported_query(const Problem& p, const MapExtent& extent) {
-  require_point(p.start, "start");
-  require_point(p.goal, "goal");
-  const FrameBox box = box_with_endpoints(extent, p);
+FrameBox require_supported_query(const Problem& problem, const MapExtent& extent) {
+  require_point(problem.start, "start");
+  require_point(problem.goal, "goal");
+  const FrameBox box = box_with_endpoints(extent, problem);
   const double size = size_of(box);
-  const double apart = std::max(std::fabs(p.goal.x - p.start.x), std::fabs(p.goal.y - p.start.y));
+  const double apart = std::max(std::fabs(problem.goal.x - problem.start.x),
+                                std::fabs(problem.goal.y - problem.start.y));
   if (!(apart >= kSmallestRelativeLength * size))
     throw InvalidInput("goal",
                        "lies closer to the start than 1e-150 of the map's size, the "

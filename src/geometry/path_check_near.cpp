@@ -20,8 +20,9 @@ AxisBox run_box(const Path& path, std::size_t first, std::size_t last) {
   return box;
 }
 
-bool boxes_meet(const AxisBox& a, const AxisBox& b) {
-  return !(a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y);
+bool boxes_meet(const AxisBox& first, const AxisBox& second) {
+  return !(first.hi.x < second.lo.x || second.hi.x < first.lo.x || first.hi.y < second.lo.y ||
+           second.hi.y < first.lo.y);
 }
 
 }  // namespace
@@ -31,10 +32,12 @@ NearPathChecks::NearPathChecks(const Problem& problem) : problem_(problem) {
   whole_map_ = false;
   AxisBox extent;
   holding_.reserve(problem.obstacles.size());
-  for (const Obstacle& o : problem.obstacles) {
-    const double r =
-        o.shape == ObstacleShape::circle ? o.radius : 0.5 * std::hypot(o.size.x, o.size.y);
-    holding_.push_back({{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}});
+  for (const Obstacle& obstacle : problem.obstacles) {
+    const double r = obstacle.shape == ObstacleShape::circle
+                         ? obstacle.radius
+                         : 0.5 * std::hypot(obstacle.size.x, obstacle.size.y);
+    holding_.push_back({{obstacle.center.x - r, obstacle.center.y - r},
+                        {obstacle.center.x + r, obstacle.center.y + r}});
     extent.include(holding_.back());
   }
   grid_ = BoxGrid(holding_, extent, 1.0, 1024);
@@ -94,15 +97,15 @@ PathCheck NearPathChecks::check_path(const std::vector<Vec2d>& path) {
   const double margin =
       problem_.robot_radius + 0.02 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
   select_near(path, margin);
-  PathCheck c = homotopath::check_path(near_, path);
+  PathCheck check = homotopath::check_path(near_, path);
   // Every obstacle left out is farther than `margin` from every segment: none is nearer
   // than the nearest found when that one is within the margin. A failed check is worked
   // out on the whole map, for its message's obstacle index.
-  const double nearest = c.min_clearance + problem_.robot_radius;
-  if (!c.collision_free || !(nearest <= margin)) return homotopath::check_path(problem_, path);
-  if (c.closest_obstacle >= 0)
-    c.closest_obstacle = selected_[static_cast<std::size_t>(c.closest_obstacle)];
-  return c;
+  const double nearest = check.min_clearance + problem_.robot_radius;
+  if (!check.collision_free || !(nearest <= margin)) return homotopath::check_path(problem_, path);
+  if (check.closest_obstacle >= 0)
+    check.closest_obstacle = selected_[static_cast<std::size_t>(check.closest_obstacle)];
+  return check;
 }
 
 PathCheck check_path_near(const Problem& problem, const std::vector<Vec2d>& path) {

@@ -245,9 +245,9 @@ bool ShortestPathSolver::rest_of_grid_in_shadows(int cx, int cy, int r, bool& ev
   return all_shadowed;
 }
 
-double ShortestPathSolver::box_distance(const Box& b, Vec2d p) {
-  const double dx = std::max({b.lo.x - p.x, 0.0, p.x - b.hi.x});
-  const double dy = std::max({b.lo.y - p.y, 0.0, p.y - b.hi.y});
+double ShortestPathSolver::box_distance(const Box& box, Vec2d p) {
+  const double dx = std::max({box.lo.x - p.x, 0.0, p.x - box.hi.x});
+  const double dy = std::max({box.lo.y - p.y, 0.0, p.y - box.hi.y});
   return std::hypot(dx, dy);
 }
 
@@ -271,9 +271,9 @@ bool ShortestPathSolver::in_a_viewer_shadow(Vec2d a, Vec2d b) const {
   const auto& bucket =
       shadow_buckets_[side]
                      [static_cast<std::size_t>(theta / kTwoPi * kShadowBuckets) % kShadowBuckets];
-  for (const ShadowRange& r : bucket) {
-    if (r.reach > reach) break;
-    if (wrapped(theta - r.begin) <= r.span) return true;
+  for (const ShadowRange& range : bucket) {
+    if (range.reach > reach) break;
+    if (wrapped(theta - range.begin) <= range.span) return true;
   }
   return false;
 }

@@ -68,8 +68,9 @@ bool ShortestPathSolver::prepare() {
                   kMaxGridCells);
   circle_of_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Obstacle& o = problem_.obstacles[k];
-    circle_of_[k] = {o.center, o.shape == ObstacleShape::circle ? o.radius + inflation_ : 0};
+    const Obstacle& obstacle = problem_.obstacles[k];
+    circle_of_[k] = {obstacle.center,
+                     obstacle.shape == ObstacleShape::circle ? obstacle.radius + inflation_ : 0};
   }
   active_.assign(n, 0);
   round_of_.assign(n, 0);
@@ -125,21 +126,22 @@ ShortestPath ShortestPathSolver::solve() {
   return result;
 }
 
-InflatedObstacle ShortestPathSolver::inflated(const Obstacle& o, double inflation) {
-  InflatedObstacle io;
-  io.shape = &o;
-  io.prepared = PreparedObstacle(o);
-  io.inflation = inflation;
-  if (o.shape == ObstacleShape::circle) {
-    const double r = o.radius + inflation;
-    io.box = {{o.center.x - r, o.center.y - r}, {o.center.x + r, o.center.y + r}};
+InflatedObstacle ShortestPathSolver::inflated(const Obstacle& obstacle, double inflation) {
+  InflatedObstacle result;
+  result.shape = &obstacle;
+  result.prepared = PreparedObstacle(obstacle);
+  result.inflation = inflation;
+  if (obstacle.shape == ObstacleShape::circle) {
+    const double r = obstacle.radius + inflation;
+    result.box = {{obstacle.center.x - r, obstacle.center.y - r},
+                  {obstacle.center.x + r, obstacle.center.y + r}};
   } else {
-    io.frame = RectangleFrame(o);
+    result.frame = RectangleFrame(obstacle);
     for (int su = -1; su <= 1; su += 2)
-      for (int sv = -1; sv <= 1; sv += 2) io.box.include(io.frame.corner(su, sv));
-    io.box = io.box.padded(inflation);
+      for (int sv = -1; sv <= 1; sv += 2) result.box.include(result.frame.corner(su, sv));
+    result.box = result.box.padded(inflation);
   }
-  return io;
+  return result;
 }
 
 // The obstacles' boxes, padded: the grid lists an obstacle in the cells of its box.
@@ -147,7 +149,7 @@ ScratchVector<Box> ShortestPathSolver::padded_boxes(
     const ScratchVector<InflatedObstacle>& obstacles, double pad) {
   ScratchVector<Box> boxes;
   boxes.reserve(obstacles.size());
-  for (const InflatedObstacle& o : obstacles) boxes.push_back(o.box.padded(pad));
+  for (const InflatedObstacle& obstacle : obstacles) boxes.push_back(obstacle.box.padded(pad));
   return boxes;
 }
 
@@ -160,14 +162,14 @@ Box ShortestPathSolver::map_extent(const Problem& problem,
     extent.include(problem.bounds->min);
     extent.include(problem.bounds->max);
   }
-  for (const InflatedObstacle& o : obstacles) extent.include(o.box);
+  for (const InflatedObstacle& obstacle : obstacles) extent.include(obstacle.box);
   return extent;
 }
 
 double ShortestPathSolver::map_size(const Problem& problem,
                                     const ScratchVector<InflatedObstacle>& obstacles) {
-  const Box e = map_extent(problem, obstacles);
-  return std::max(e.hi.x - e.lo.x, e.hi.y - e.lo.y);
+  const Box extent = map_extent(problem, obstacles);
+  return std::max(extent.hi.x - extent.lo.x, extent.hi.y - extent.lo.y);
 }
 
 // Activates the inactive obstacles the segment enters; true if there was one.
@@ -213,10 +215,10 @@ bool ShortestPathSolver::small_cluster(std::uint32_t first) {
 
 // The inactive obstacles whose inflated shapes overlap obstacle k's (cluster_near_).
 const ScratchVector<std::uint32_t>& ShortestPathSolver::inactive_overlapping(std::uint32_t k) {
-  const InflatedObstacle& ok = obstacles_[k];
+  const InflatedObstacle& obstacle = obstacles_[k];
   ScratchVector<std::uint32_t>& near = cluster_near_;
   near.clear();
-  grid_.for_each_in_box(ok.box.padded(ok.inflation), [&](std::uint32_t j) {
+  grid_.for_each_in_box(obstacle.box.padded(obstacle.inflation), [&](std::uint32_t j) {
     if (!active_[j] && inflated_overlap(k, j)) near.push_back(j);
   });
   return near;
@@ -255,22 +257,24 @@ void ShortestPathSolver::activate_with_cluster(std::uint32_t first) {
 // Whether the inflated obstacles k and j overlap (a circle's centre within reach
 // of the other shape; for two rectangles, a corner of one inside the other).
 bool ShortestPathSolver::inflated_overlap(std::uint32_t k, std::uint32_t j) const {
-  const InflatedObstacle& a = obstacles_[k];
-  const InflatedObstacle& b = obstacles_[j];
-  const Obstacle& sa = *a.shape;
-  const Obstacle& sb = *b.shape;
-  if (sa.shape == ObstacleShape::circle)
-    return point_distance(sa.center, b.prepared) < sa.radius + a.inflation + b.inflation;
-  if (sb.shape == ObstacleShape::circle)
-    return point_distance(sb.center, a.prepared) < sb.radius + a.inflation + b.inflation;
-  const RectangleFrame &fa = a.frame, &fb = b.frame;
+  const InflatedObstacle& first = obstacles_[k];
+  const InflatedObstacle& second = obstacles_[j];
+  const Obstacle& first_shape = *first.shape;
+  const Obstacle& second_shape = *second.shape;
+  if (first_shape.shape == ObstacleShape::circle)
+    return point_distance(first_shape.center, second.prepared) <
+           first_shape.radius + first.inflation + second.inflation;
+  if (second_shape.shape == ObstacleShape::circle)
+    return point_distance(second_shape.center, first.prepared) <
+           second_shape.radius + first.inflation + second.inflation;
+  const RectangleFrame &fa = first.frame, &fb = second.frame;
   for (int su = -1; su <= 1; su += 2)
     for (int sv = -1; sv <= 1; sv += 2)
-      if (point_distance(fa.corner(su, sv), b.prepared) < a.inflation + b.inflation ||
-          point_distance(fb.corner(su, sv), a.prepared) < a.inflation + b.inflation)
+      if (point_distance(fa.corner(su, sv), second.prepared) < first.inflation + second.inflation ||
+          point_distance(fb.corner(su, sv), first.prepared) < first.inflation + second.inflation)
         return true;
-  return segment_enters(fa.corner(1, 1), fa.corner(-1, -1), j, -a.inflation) ||
-         segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -a.inflation);
+  return segment_enters(fa.corner(1, 1), fa.corner(-1, -1), j, -first.inflation) ||
+         segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -first.inflation);
 }
 
 // Activates the inactive obstacles that the path found enters (its segments or
@@ -279,13 +283,13 @@ bool ShortestPathSolver::activate_blockers_of_route() {
   bool found = false;
   ScratchVector<std::pair<double, double>> ranges;
   for (const std::uint32_t index : route_edges()) {
-    const Edge& e = edges_[index];
-    if (e.disc < 0) {
-      found |= activate_blockers_of_segment(nodes_[e.from].position, nodes_[e.to].position);
+    const Edge& edge = edges_[index];
+    if (edge.disc < 0) {
+      found |= activate_blockers_of_segment(nodes_[edge.from].position, nodes_[edge.to].position);
       continue;
     }
-    const Disc& disc = discs_[static_cast<std::size_t>(e.disc)];
-    const double begin = nodes_[e.from].angle, span = e.length / disc.radius;
+    const Disc& disc = discs_[static_cast<std::size_t>(edge.disc)];
+    const double begin = nodes_[edge.from].angle, span = edge.length / disc.radius;
     ScratchVector<std::uint32_t> blockers;
     for_each_near(disc, [&](std::uint32_t k) {
       if (active_[k]) return;

@@ -95,12 +95,12 @@ struct RectangleFrame {
   double half_width = 0, half_height = 0;
 
   RectangleFrame() = default;
-  explicit RectangleFrame(const Obstacle& o)
-      : center(o.center),
-        axis_u(unit_at(o.angle_deg * kPi / 180)),
+  explicit RectangleFrame(const Obstacle& obstacle)
+      : center(obstacle.center),
+        axis_u(unit_at(obstacle.angle_deg * kPi / 180)),
         axis_v{-axis_u.y, axis_u.x},
-        half_width(o.size.x / 2),
-        half_height(o.size.y / 2) {}
+        half_width(obstacle.size.x / 2),
+        half_height(obstacle.size.y / 2) {}
   // The corner on the sides sign_u, sign_v (each +1 or -1).
   Vec2d corner(int sign_u, int sign_v) const {
     return center + ((axis_u * (sign_u * half_width)) + (axis_v * (sign_v * half_height)));
@@ -113,7 +113,8 @@ struct SegmentProbe {
   Vec2d a, b, ab;
   double length_squared;
 
-  SegmentProbe(Vec2d from, Vec2d to) : a(from), b(to), ab(to - from), length_squared(dot(ab, ab)) {}
+  SegmentProbe(Vec2d from, Vec2d end)
+      : a(from), b(end), ab(end - from), length_squared(dot(ab, ab)) {}
   bool within(Vec2d p, double reach) const {
     if (!(reach > 0)) return false;
     const Vec2d ap = p - a;
@@ -288,7 +289,7 @@ class ShortestPathSolver {
 
   // shortest_path.cpp: the inflated obstacles and the rounds of the growing active set.
   bool prepare();
-  static InflatedObstacle inflated(const Obstacle& o, double inflation);
+  static InflatedObstacle inflated(const Obstacle& obstacle, double inflation);
   static ScratchVector<Box> padded_boxes(const ScratchVector<InflatedObstacle>& obstacles,
                                          double pad);
   static Box map_extent(const Problem& problem, const ScratchVector<InflatedObstacle>& obstacles);
@@ -306,8 +307,8 @@ class ShortestPathSolver {
   // The tests every part asks often, here so that every file inlines them.
   bool inside_bounds(Vec2d p) const {
     if (!problem_.bounds) return true;
-    const Bounds& b = *problem_.bounds;
-    return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y;
+    const Bounds& bounds = *problem_.bounds;
+    return p.x >= bounds.min.x && p.x <= bounds.max.x && p.y >= bounds.min.y && p.y <= bounds.max.y;
   }
 
   // Strictly inside the inflated obstacle k, deeper than `slack`.
@@ -326,10 +327,11 @@ class ShortestPathSolver {
   bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
     return segment_within(a, b, obstacles_[k].prepared, obstacles_[k].inflation - slack);
   }
-  bool segment_enters(const SegmentProbe& s, std::size_t k, double slack) const {
-    const PreparedObstacle& o = obstacles_[k].prepared;
-    if (o.circle) return s.within(o.center, o.radius + obstacles_[k].inflation - slack);
-    return segment_enters(s.a, s.b, k, slack);
+  bool segment_enters(const SegmentProbe& probe, std::size_t k, double slack) const {
+    const PreparedObstacle& prepared = obstacles_[k].prepared;
+    if (prepared.circle)
+      return probe.within(prepared.center, prepared.radius + obstacles_[k].inflation - slack);
+    return segment_enters(probe.a, probe.b, k, slack);
   }
 
   // The segment enters some active inflated obstacle (any, with `every_obstacle`)
@@ -375,7 +377,7 @@ class ShortestPathSolver {
   std::uint32_t tangent_node(std::size_t j, Vec2d normal);
   void attach(std::uint32_t n, std::uint32_t edge);
   bool segment_is_free_now(Vec2d a, Vec2d b);
-  bool tangent_is_free_now(Vec2d p, Vec2d q, const Disc& a, const Disc& b);
+  bool tangent_is_free_now(Vec2d p, Vec2d q, const Disc& from_disc, const Disc& to_disc);
   void add_segment(std::uint32_t a, std::uint32_t b);
   void set_leave_sense(std::uint32_t n, std::uint32_t other);
   void add_tangents(std::uint32_t endpoint, std::size_t j);
@@ -403,7 +405,7 @@ class ShortestPathSolver {
   Ring ring_at(int cx, int cy, int r) const;
   double grid_x(int x) const;
   double grid_y(int y) const;
-  static double box_distance(const Box& b, Vec2d p);
+  static double box_distance(const Box& box, Vec2d p);
   void add_to_buckets(int side, const ShadowRange& range);
   static void add_range(ScratchVector<std::pair<double, double>>& ranges, double begin,
                         double span);

@@ -138,31 +138,31 @@ void ShortestPathSolver::build_discs() {
       timed_out_ = true;
       return;
     }
-    const Obstacle& o = *obstacles_[k].shape;
+    const Obstacle& obstacle = *obstacles_[k].shape;
     first_disc_[k] = static_cast<std::uint32_t>(discs_.size());
-    if (o.shape == ObstacleShape::circle) {
-      Disc d;
-      d.center = o.center;
-      d.radius = o.radius + inflation_;
-      d.obstacle = k;
-      discs_.push_back(d);
+    if (obstacle.shape == ObstacleShape::circle) {
+      Disc disc;
+      disc.center = obstacle.center;
+      disc.radius = obstacle.radius + inflation_;
+      disc.obstacle = k;
+      discs_.push_back(disc);
       continue;
     }
-    const RectangleFrame& f = obstacles_[k].frame;
-    const double frame_angle = o.angle_deg * kPi / 180;
+    const RectangleFrame& frame = obstacles_[k].frame;
+    const double frame_angle = obstacle.angle_deg * kPi / 180;
     // Corners ccw from (+u, +v); each one's outer quarter starts a quarter turn later.
     const int signs[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
     for (int c = 0; c < 4; ++c) {
-      Disc d;
-      d.center = f.corner(signs[c][0], signs[c][1]);
-      d.radius = inflation_;
-      d.obstacle = k;
-      d.arc_begin = wrapped(frame_angle + c * kPi / 2);
-      d.arc_span = kPi / 2;
-      d.quarter_first = unit_at(d.arc_begin);
-      d.quarter_second = unit_at(d.arc_begin + kPi / 2);
-      d.outward = unit_at(frame_angle + c * kPi / 2 + kPi / 4);
-      discs_.push_back(d);
+      Disc disc;
+      disc.center = frame.corner(signs[c][0], signs[c][1]);
+      disc.radius = inflation_;
+      disc.obstacle = k;
+      disc.arc_begin = wrapped(frame_angle + c * kPi / 2);
+      disc.arc_span = kPi / 2;
+      disc.quarter_first = unit_at(disc.arc_begin);
+      disc.quarter_second = unit_at(disc.arc_begin + kPi / 2);
+      disc.outward = unit_at(frame_angle + c * kPi / 2 + kPi / 4);
+      discs_.push_back(disc);
     }
   }
   if (on_disc_.size() < discs_.size()) on_disc_.resize(discs_.size());
@@ -180,15 +180,15 @@ void ShortestPathSolver::build_discs() {
 // on a large map (lazy_discs_) when the search first needs them, as most discs of such
 // a map lie where the search never goes. A disc's nodes come after it is built.
 void ShortestPathSolver::ensure_built(std::size_t i) {
-  Disc& d = discs_[i];
-  if (d.built) return;
-  d.built = true;
-  if (d.radius > 0) {
-    find_blocked_arcs(d);
-  } else if (point_is_free(d.center)) {
-    d.point_node = add_hub(d.center, static_cast<std::int32_t>(i));
+  Disc& disc = discs_[i];
+  if (disc.built) return;
+  disc.built = true;
+  if (disc.radius > 0) {
+    find_blocked_arcs(disc);
+  } else if (point_is_free(disc.center)) {
+    disc.point_node = add_hub(disc.center, static_cast<std::int32_t>(i));
   } else {
-    d.fully_blocked = true;
+    disc.fully_blocked = true;
   }
 }
 
@@ -224,9 +224,10 @@ void ShortestPathSolver::index_blocked(Disc& disc) const {
 // Whether the direction lies in one of the disc's shrunk blocked ranges.
 bool ShortestPathSolver::deep_in_a_blocked_range(const Disc& disc, Vec2d normal) {
   const auto cross = [](Vec2d a, Vec2d b) { return a.x * b.y - a.y * b.x; };
-  for (const Disc::Sector& r : disc.deep_blocked) {
-    const bool inside = r.wide ? !(cross(r.last, normal) >= 0 && cross(normal, r.first) >= 0)
-                               : cross(r.first, normal) > 0 && cross(normal, r.last) > 0;
+  for (const Disc::Sector& sector : disc.deep_blocked) {
+    const bool inside = sector.wide
+                            ? !(cross(sector.last, normal) >= 0 && cross(normal, sector.first) >= 0)
+                            : cross(sector.first, normal) > 0 && cross(normal, sector.last) > 0;
     if (inside) return true;
   }
   return false;
@@ -236,25 +237,26 @@ bool ShortestPathSolver::deep_in_a_blocked_range(const Disc& disc, Vec2d normal)
 // k's boundary and test the middle of every piece. True when all of it is inside.
 bool ShortestPathSolver::add_blocked_ranges(const Disc& disc, std::size_t k,
                                             ScratchVector<std::pair<double, double>>& ranges) {
-  const Obstacle& o = *obstacles_[k].shape;
+  const Obstacle& obstacle = *obstacles_[k].shape;
   const double inflation = obstacles_[k].inflation;
   if (point_distance(disc.center, obstacles_[k].prepared) >= disc.radius + inflation - tolerance_)
     return false;
   ScratchVector<double>& cuts = cuts_;
   cuts.clear();
-  if (o.shape == ObstacleShape::circle) {
-    add_circle_crossings(disc.center, disc.radius, o.center, o.radius + inflation, cuts);
+  if (obstacle.shape == ObstacleShape::circle) {
+    add_circle_crossings(disc.center, disc.radius, obstacle.center, obstacle.radius + inflation,
+                         cuts);
   } else {
-    const RectangleFrame& f = obstacles_[k].frame;
-    const double side_u = f.half_width + inflation, side_v = f.half_height + inflation;
+    const RectangleFrame& frame = obstacles_[k].frame;
+    const double side_u = frame.half_width + inflation, side_v = frame.half_height + inflation;
     for (int s = -1; s <= 1; s += 2) {
-      add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_u * (s * side_u))), f.axis_v,
-                         cuts);
-      add_line_crossings(disc.center, disc.radius, (f.center + (f.axis_v * (s * side_v))), f.axis_u,
-                         cuts);
+      add_line_crossings(disc.center, disc.radius, (frame.center + (frame.axis_u * (s * side_u))),
+                         frame.axis_v, cuts);
+      add_line_crossings(disc.center, disc.radius, (frame.center + (frame.axis_v * (s * side_v))),
+                         frame.axis_u, cuts);
       for (int t = -1; t <= 1; t += 2)
         if (inflation > 0)
-          add_circle_crossings(disc.center, disc.radius, f.corner(s, t), inflation, cuts);
+          add_circle_crossings(disc.center, disc.radius, frame.corner(s, t), inflation, cuts);
     }
   }
   const auto inside_at = [&](double angle) {
@@ -338,9 +340,10 @@ bool ShortestPathSolver::segment_is_free_now(Vec2d a, Vec2d b) {
 
 // The same for a common tangent of discs a and b, tried first against the obstacles
 // that reach into them: most blocked tangents are blocked near their ends.
-bool ShortestPathSolver::tangent_is_free_now(Vec2d p, Vec2d q, const Disc& a, const Disc& b) {
+bool ShortestPathSolver::tangent_is_free_now(Vec2d p, Vec2d q, const Disc& from_disc,
+                                             const Disc& to_disc) {
   const SegmentProbe probe(p, q);
-  for (const Disc* disc : {&a, &b})
+  for (const Disc* disc : {&from_disc, &to_disc})
     for (const std::uint32_t k : disc->neighbours)
       if (segment_enters(probe, k, tolerance_)) {
         ++segments_checked_;
@@ -351,14 +354,14 @@ bool ShortestPathSolver::tangent_is_free_now(Vec2d p, Vec2d q, const Disc& a, co
 
 // Adds the segment between nodes a and b, which segment_is_free_now() accepted.
 void ShortestPathSolver::add_segment(std::uint32_t a, std::uint32_t b) {
-  Edge e;
-  e.from = a;
-  e.to = b;
-  e.checked_round = static_cast<std::uint8_t>(rounds_);
-  e.length = distance_between(nodes_[a].position, nodes_[b].position);
+  Edge segment;
+  segment.from = a;
+  segment.to = b;
+  segment.checked_round = static_cast<std::uint8_t>(rounds_);
+  segment.length = distance_between(nodes_[a].position, nodes_[b].position);
   set_leave_sense(a, b);
   set_leave_sense(b, a);
-  edges_.push_back(e);
+  edges_.push_back(segment);
   attach(a, static_cast<std::uint32_t>(edges_.size() - 1));
   attach(b, static_cast<std::uint32_t>(edges_.size() - 1));
 }
@@ -403,23 +406,24 @@ void ShortestPathSolver::add_tangents(std::uint32_t endpoint, std::size_t j) {
 void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
   ensure_built(i);
   ensure_built(j);
-  const Disc& a = discs_[i];
-  const Disc& b = discs_[j];
-  if (a.fully_blocked || b.fully_blocked) return;
-  if (a.radius == 0 && b.radius == 0) {
-    if (segment_is_free_now(a.center, b.center)) add_segment(a.point_node, b.point_node);
+  const Disc& disc_i = discs_[i];
+  const Disc& disc_j = discs_[j];
+  if (disc_i.fully_blocked || disc_j.fully_blocked) return;
+  if (disc_i.radius == 0 && disc_j.radius == 0) {
+    if (segment_is_free_now(disc_i.center, disc_j.center))
+      add_segment(disc_i.point_node, disc_j.point_node);
     return;
   }
-  const Vec2d offset = b.center - a.center;
+  const Vec2d offset = disc_j.center - disc_i.center;
   const double d = norm(offset);
   if (!(d > 0)) return;
   const Vec2d u = offset * (1 / d), v{-u.y, u.x};
   // A point disc has one tangent pair only: outer and inner coincide.
-  const int kinds = a.radius == 0 || b.radius == 0 ? 1 : 2;
+  const int kinds = disc_i.radius == 0 || disc_j.radius == 0 ? 1 : 2;
   for (int kind = 0; kind < kinds; ++kind) {
     // Outer: both touch on the normal's side; inner: b on the opposite side.
     const double b_side = kind == 0 ? 1 : -1;
-    double along = (a.radius - b_side * b.radius) / d;
+    double along = (disc_i.radius - b_side * disc_j.radius) / d;
     if (std::fabs(along) > 1) {
       if (std::fabs(along) > 1 + 1e-12) continue;  // one disc holds the other, or overlap
       along = along > 0 ? 1 : -1;
@@ -428,12 +432,13 @@ void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
     for (const double side : {-1.0, 1.0}) {
       const Vec2d normal = (u * along) + (v * (side * across));
       const Vec2d normal_b = normal * b_side;
-      const Vec2d p = a.center + (normal * a.radius), q = b.center + (normal_b * b.radius);
+      const Vec2d p = disc_i.center + (normal * disc_i.radius),
+                  q = disc_j.center + (normal_b * disc_j.radius);
       // A tangent in a shadow is blocked whatever its ends (the cheaper test first).
       if (in_a_shadow(p, q)) {
         ++segments_checked_;
       } else if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
-                 tangent_is_free_now(p, q, a, b)) {
+                 tangent_is_free_now(p, q, disc_i, disc_j)) {
         add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
       }
       if (across == 0) break;

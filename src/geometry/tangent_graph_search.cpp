@@ -122,8 +122,9 @@ bool ShortestPathSolver::segment_blocked_since(Vec2d a, Vec2d b, std::size_t aft
   span.include(b);
   for (std::size_t i = from; i < activation_order_.size(); ++i) {
     const std::uint32_t k = activation_order_[i];
-    const Box& o = obstacles_[k].box;
-    if (o.hi.x < span.lo.x || o.lo.x > span.hi.x || o.hi.y < span.lo.y || o.lo.y > span.hi.y)
+    const Box& box = obstacles_[k].box;
+    if (box.hi.x < span.lo.x || box.lo.x > span.hi.x || box.hi.y < span.lo.y ||
+        box.lo.y > span.hi.y)
       continue;
     if (segment_enters(probe, k, tolerance_)) return true;
   }
@@ -156,8 +157,8 @@ Vec2d ShortestPathSolver::polyline_point(std::uint32_t n) const {
 
 Vec2d ShortestPathSolver::clamped_to_bounds(Vec2d p) const {
   if (!problem_.bounds) return p;
-  const Bounds& b = *problem_.bounds;
-  return {std::clamp(p.x, b.min.x, b.max.x), std::clamp(p.y, b.min.y, b.max.y)};
+  const Bounds& bounds = *problem_.bounds;
+  return {std::clamp(p.x, bounds.min.x, bounds.max.x), std::clamp(p.y, bounds.min.y, bounds.max.y)};
 }
 
 // The polygon circumscribed about the arc, on a circle `margin_` outside it: each of its
@@ -198,17 +199,17 @@ void ShortestPathSolver::trace_back(ShortestPath& result) {
   ScratchVector<Vec2d> vertices{problem_.start}, polyline{problem_.start};
   std::uint32_t at = kStart;
   for (const std::uint32_t index : route) {
-    const Edge& e = edges_[index];
-    const bool forward = e.from == at;
-    const std::uint32_t next = forward ? e.to : e.from;
+    const Edge& edge = edges_[index];
+    const bool forward = edge.from == at;
+    const std::uint32_t next = forward ? edge.to : edge.from;
     const Vec2d end = polyline_point(next);
-    if (e.disc >= 0) {
-      const Disc& disc = discs_[static_cast<std::size_t>(e.disc)];
-      const double span = e.length / disc.radius;
+    if (edge.disc >= 0) {
+      const Disc& disc = discs_[static_cast<std::size_t>(edge.disc)];
+      const double span = edge.length / disc.radius;
       if (forward)
-        append_arc(disc, nodes_[e.from].angle, span, end, polyline);
+        append_arc(disc, nodes_[edge.from].angle, span, end, polyline);
       else
-        append_arc(disc, nodes_[e.to].angle, -span, end, polyline);
+        append_arc(disc, nodes_[edge.to].angle, -span, end, polyline);
     }
     const Vec2d exact = nodes_[next].position;
     const Vec2d last = vertices.back();

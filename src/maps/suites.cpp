@@ -29,8 +29,8 @@ constexpr std::array<SuiteSpec, 5> kSuites{{
 }};
 
 const SuiteSpec& spec_of(const std::string& suite) {
-  for (const SuiteSpec& s : kSuites)
-    if (suite == s.name) return s;
+  for (const SuiteSpec& spec : kSuites)
+    if (suite == spec.name) return spec;
   throw InvalidInput("suite", "unknown suite '" + suite + "'");
 }
 
@@ -57,27 +57,28 @@ double distance(Vec2d a, Vec2d b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
-double larger_side(const Bounds& b) {
-  return std::max(b.max.x - b.min.x, b.max.y - b.min.y);
+double larger_side(const Bounds& bounds) {
+  return std::max(bounds.max.x - bounds.min.x, bounds.max.y - bounds.min.y);
 }
 
 /// Free: inside the bounds and at least robot radius + margin from every true shape.
-bool is_free(const Problem& p, Vec2d q, double margin) {
-  if (p.bounds) {
-    const Bounds& b = *p.bounds;
-    if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y) return false;
+bool is_free(const Problem& problem, Vec2d q, double margin) {
+  if (problem.bounds) {
+    const Bounds& bounds = *problem.bounds;
+    if (q.x < bounds.min.x || q.x > bounds.max.x || q.y < bounds.min.y || q.y > bounds.max.y)
+      return false;
   }
-  for (const Obstacle& o : p.obstacles)
-    if (point_distance(q, o) - p.robot_radius < margin) return false;
+  for (const Obstacle& obstacle : problem.obstacles)
+    if (point_distance(q, obstacle) - problem.robot_radius < margin) return false;
   return true;
 }
 
 /// A uniformly drawn free point of the region, or false after `tries` misses.
-bool draw_free_point(const Problem& p, const Bounds& region, double margin, SplitMix64& rng,
+bool draw_free_point(const Problem& problem, const Bounds& region, double margin, SplitMix64& rng,
                      Vec2d& out, int tries = 4000) {
   for (int i = 0; i < tries; ++i) {
     const Vec2d q{rng.uniform(region.min.x, region.max.x), rng.uniform(region.min.y, region.max.y)};
-    if (is_free(p, q, margin)) {
+    if (is_free(problem, q, margin)) {
       out = q;
       return true;
     }
@@ -87,17 +88,17 @@ bool draw_free_point(const Problem& p, const Bounds& region, double margin, Spli
 
 /// Sets start and goal to free points of the bounds at least `min_distance` apart; false
 /// when the map has too little free space (the caller then redraws the obstacles).
-bool place_start_and_goal(Problem& p, double min_distance, SplitMix64& rng) {
-  const Bounds& b = *p.bounds;
-  const double margin = kSuiteEndpointMargin * larger_side(b);
+bool place_start_and_goal(Problem& problem, double min_distance, SplitMix64& rng) {
+  const Bounds& bounds = *problem.bounds;
+  const double margin = kSuiteEndpointMargin * larger_side(bounds);
   for (int attempt = 0; attempt < 50; ++attempt) {
     Vec2d start{}, goal{};
-    if (!draw_free_point(p, b, margin, rng, start)) return false;
+    if (!draw_free_point(problem, bounds, margin, rng, start)) return false;
     for (int i = 0; i < 200; ++i) {
-      if (!draw_free_point(p, b, margin, rng, goal)) return false;
+      if (!draw_free_point(problem, bounds, margin, rng, goal)) return false;
       if (distance(start, goal) >= min_distance) {
-        p.start = start;
-        p.goal = goal;
+        problem.start = start;
+        problem.goal = goal;
         return true;
       }
     }
@@ -120,12 +121,12 @@ Obstacle wall(bool horizontal, double across, double from, double to, double thi
 }
 
 /// Rotates a rectangle or circle about `pivot` by `angle_deg`.
-Obstacle rotated(Obstacle o, Vec2d pivot, double angle_deg) {
+Obstacle rotated(Obstacle obstacle, Vec2d pivot, double angle_deg) {
   const double a = angle_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
-  const Vec2d d{o.center.x - pivot.x, o.center.y - pivot.y};
-  o.center = {pivot.x + c * d.x - s * d.y, pivot.y + s * d.x + c * d.y};
-  o.angle_deg = std::fmod(o.angle_deg + angle_deg, 180.0);
-  return o;
+  const Vec2d d{obstacle.center.x - pivot.x, obstacle.center.y - pivot.y};
+  obstacle.center = {pivot.x + c * d.x - s * d.y, pivot.y + s * d.x + c * d.y};
+  obstacle.angle_deg = std::fmod(obstacle.angle_deg + angle_deg, 180.0);
+  return obstacle;
 }
 
 Vec2d rotated(Vec2d q, Vec2d pivot, double angle_deg) {
@@ -136,14 +137,14 @@ Vec2d rotated(Vec2d q, Vec2d pivot, double angle_deg) {
 
 /// The paper's protocol (Section VII-D): circle counts spread evenly over 10..200.
 SuiteMap paper_random(std::size_t index, std::uint64_t seed, std::size_t size) {
-  RandomCirclesOptions o;
-  o.count = 10 + static_cast<int>(std::lround(190.0 * static_cast<double>(index) /
-                                              static_cast<double>(size - 1)));
-  o.seed = seed;
-  SuiteMap m;
-  m.problem = random_circles(o);
-  m.description = std::to_string(o.count) + " circles, r 0.002-0.05, (0,0) to (1,1)";
-  return m;
+  RandomCirclesOptions options;
+  options.count = 10 + static_cast<int>(std::lround(190.0 * static_cast<double>(index) /
+                                                    static_cast<double>(size - 1)));
+  options.seed = seed;
+  SuiteMap entry;
+  entry.problem = random_circles(options);
+  entry.description = std::to_string(options.count) + " circles, r 0.002-0.05, (0,0) to (1,1)";
+  return entry;
 }
 
 // --- dense-overlap --------------------------------------------------------------------
@@ -153,29 +154,29 @@ SuiteMap paper_random(std::size_t index, std::uint64_t seed, std::size_t size) {
 SuiteMap dense_overlap(std::size_t index, std::uint64_t seed) {
   SplitMix64 rng(seed);
   const int count = uniform_int(rng, 20, 120);
-  RandomCirclesOptions o;
-  o.count = count;
-  o.seed = rng.next();
-  o.r_min = 0.01;
-  o.r_max = 0.08;
-  SuiteMap m;
+  RandomCirclesOptions options;
+  options.count = count;
+  options.seed = rng.next();
+  options.r_min = 0.01;
+  options.r_max = 0.08;
+  SuiteMap entry;
   if (index % 2 == 0) {
     // Every other one runs the diagonal backwards. Not the other diagonal: with the
     // paper's m1 = 1 its start lies on L1 (eq. 30 undefined), so paper mode could not run.
-    if (index % 4 == 2) std::swap(o.start, o.goal);
-    m.problem = random_circles(o);
-    m.description = std::to_string(count) + " circles, r 0.01-0.08, corner to corner";
-    return m;
+    if (index % 4 == 2) std::swap(options.start, options.goal);
+    entry.problem = random_circles(options);
+    entry.description = std::to_string(count) + " circles, r 0.01-0.08, corner to corner";
+    return entry;
   }
   for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
-    o.endpoint_clearance = 0;
-    o.start = o.goal = {-10, -10};  // far outside: no circle is redrawn for them
-    m.problem = random_circles(o);
-    if (place_start_and_goal(m.problem, 0.5, rng)) {
-      m.description = std::to_string(count) + " circles, r 0.01-0.08, random free endpoints";
-      return m;
+    options.endpoint_clearance = 0;
+    options.start = options.goal = {-10, -10};  // far outside: no circle is redrawn for them
+    entry.problem = random_circles(options);
+    if (place_start_and_goal(entry.problem, 0.5, rng)) {
+      entry.description = std::to_string(count) + " circles, r 0.01-0.08, random free endpoints";
+      return entry;
     }
-    o.seed = rng.next();
+    options.seed = rng.next();
   }
   generator_failed(indexed_name("dense-overlap", index));
 }
@@ -189,8 +190,8 @@ struct Doorway {
 
 /// A wall with one doorway: two rectangles either side of a gap of `door_width`,
 /// whose position along the wall is drawn away from the wall's ends and from `avoid`.
-Doorway add_wall_with_doorway(Problem& p, bool horizontal, double across, double from, double to,
-                              double thickness, double door_width, SplitMix64& rng,
+Doorway add_wall_with_doorway(Problem& problem, bool horizontal, double across, double from,
+                              double to, double thickness, double door_width, SplitMix64& rng,
                               double avoid = -1e9) {
   double door_from = 0;
   for (int i = 0; i < 100; ++i) {
@@ -198,8 +199,8 @@ Doorway add_wall_with_doorway(Problem& p, bool horizontal, double across, double
     const double door_mid = door_from + 0.5 * door_width;
     if (std::fabs(door_mid - avoid) > 0.5 * door_width + 1.0) break;
   }
-  p.obstacles.push_back(wall(horizontal, across, from, door_from, thickness));
-  p.obstacles.push_back(wall(horizontal, across, door_from + door_width, to, thickness));
+  problem.obstacles.push_back(wall(horizontal, across, from, door_from, thickness));
+  problem.obstacles.push_back(wall(horizontal, across, door_from + door_width, to, thickness));
   const double door_mid = door_from + 0.5 * door_width;
   return {horizontal ? Vec2d{door_mid, across} : Vec2d{across, door_mid}, door_width};
 }
@@ -207,47 +208,47 @@ Doorway add_wall_with_doorway(Problem& p, bool horizontal, double across, double
 constexpr double kRoomsSide = 20, kRoomsRobot = 0.25;
 
 /// The four outer walls of the rooms' square, `t` thick.
-void add_outer_walls(Problem& p, double t) {
+void add_outer_walls(Problem& problem, double t) {
   constexpr double kSide = kRoomsSide;
-  p.obstacles.push_back(wall(true, t / 2, 0, kSide, t));
-  p.obstacles.push_back(wall(true, kSide - t / 2, 0, kSide, t));
-  p.obstacles.push_back(wall(false, t / 2, 0, kSide, t));
-  p.obstacles.push_back(wall(false, kSide - t / 2, 0, kSide, t));
+  problem.obstacles.push_back(wall(true, t / 2, 0, kSide, t));
+  problem.obstacles.push_back(wall(true, kSide - t / 2, 0, kSide, t));
+  problem.obstacles.push_back(wall(false, t / 2, 0, kSide, t));
+  problem.obstacles.push_back(wall(false, kSide - t / 2, 0, kSide, t));
 }
 
 /// The inner walls of layout 0 (one wall), 1 (two parallel walls) or 2 (a full wall and
 /// a second from it to an outer wall, a T), each with a doorway (in `doors`); the
 /// layout's name.
-const char* add_inner_walls(Problem& p, int layout, bool horizontal, double t,
+const char* add_inner_walls(Problem& problem, int layout, bool horizontal, double t,
                             std::vector<Doorway>& doors, SplitMix64& rng) {
   constexpr double kSide = kRoomsSide;
   const auto door_width = [&] { return rng.uniform(0.9, 1.5); };
   if (layout == 0) {
-    doors.push_back(
-        add_wall_with_doorway(p, horizontal, rng.uniform(7, 13), 0, kSide, t, door_width(), rng));
+    doors.push_back(add_wall_with_doorway(problem, horizontal, rng.uniform(7, 13), 0, kSide, t,
+                                          door_width(), rng));
     return "one inner wall";
   }
   if (layout == 1) {
-    doors.push_back(
-        add_wall_with_doorway(p, horizontal, rng.uniform(5, 8), 0, kSide, t, door_width(), rng));
-    doors.push_back(
-        add_wall_with_doorway(p, horizontal, rng.uniform(12, 15), 0, kSide, t, door_width(), rng));
+    doors.push_back(add_wall_with_doorway(problem, horizontal, rng.uniform(5, 8), 0, kSide, t,
+                                          door_width(), rng));
+    doors.push_back(add_wall_with_doorway(problem, horizontal, rng.uniform(12, 15), 0, kSide, t,
+                                          door_width(), rng));
     return "two parallel walls";
   }
   const double first = rng.uniform(7, 13), second = rng.uniform(6, 14);
   // The first wall's doorway stays clear of the junction with the second.
   doors.push_back(
-      add_wall_with_doorway(p, horizontal, first, 0, kSide, t, door_width(), rng, second));
+      add_wall_with_doorway(problem, horizontal, first, 0, kSide, t, door_width(), rng, second));
   const bool low_side = rng.uniform(0, 1) < 0.5;
   const double from = low_side ? 0 : first, to_wall = low_side ? first : kSide;
   doors.push_back(
-      add_wall_with_doorway(p, !horizontal, second, from, to_wall, t, door_width(), rng));
+      add_wall_with_doorway(problem, !horizontal, second, from, to_wall, t, door_width(), rng));
   return "T walls";
 }
 
 /// 5 to 14 pieces of furniture (circles and rotated rectangles) inside the outer walls,
 /// none plugging a doorway; the count drawn.
-int add_furniture(Problem& p, const std::vector<Doorway>& doors, double t, SplitMix64& rng) {
+int add_furniture(Problem& problem, const std::vector<Doorway>& doors, double t, SplitMix64& rng) {
   constexpr double kSide = kRoomsSide, kRobot = kRoomsRobot;
   const int furniture = uniform_int(rng, 5, 14);
   for (int placed = 0, tries = 0; placed < furniture && tries < 1000; ++tries) {
@@ -261,7 +262,7 @@ int add_furniture(Problem& p, const std::vector<Doorway>& doors, double t, Split
     for (const Doorway& door : doors)
       if (point_distance(door.center, piece) < 0.5 * door.width + 2 * kRobot + 0.5) clear = false;
     if (!clear) continue;
-    p.obstacles.push_back(piece);
+    problem.obstacles.push_back(piece);
     ++placed;
   }
   return furniture;
@@ -273,25 +274,25 @@ int add_furniture(Problem& p, const std::vector<Doorway>& doors, double t, Split
 SuiteMap rooms(std::uint64_t seed) {
   constexpr double kSide = kRoomsSide, kRobot = kRoomsRobot;
   SplitMix64 rng(seed);
-  SuiteMap m;
+  SuiteMap entry;
   for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
-    Problem& p = m.problem;
-    p = Problem{};
-    p.robot_radius = kRobot;
-    p.bounds = Bounds{{0, 0}, {kSide, kSide}};
+    Problem& problem = entry.problem;
+    problem = Problem{};
+    problem.robot_radius = kRobot;
+    problem.bounds = Bounds{{0, 0}, {kSide, kSide}};
     const double t = rng.uniform(0.1, 0.25);  // wall thickness
-    add_outer_walls(p, t);
+    add_outer_walls(problem, t);
 
     std::vector<Doorway> doors;
     const bool horizontal = rng.uniform(0, 1) < 0.5;
     const int layout = uniform_int(rng, 0, 2);
-    const char* layout_name = add_inner_walls(p, layout, horizontal, t, doors, rng);
-    const int furniture = add_furniture(p, doors, t, rng);
-    if (place_start_and_goal(p, kRoomsMinStartGoalDistance, rng)) {
-      m.description = std::string(layout_name) +
-                      (horizontal ? " (horizontal), " : " (vertical), ") +
-                      std::to_string(furniture) + " pieces of furniture";
-      return m;
+    const char* layout_name = add_inner_walls(problem, layout, horizontal, t, doors, rng);
+    const int furniture = add_furniture(problem, doors, t, rng);
+    if (place_start_and_goal(problem, kRoomsMinStartGoalDistance, rng)) {
+      entry.description = std::string(layout_name) +
+                          (horizontal ? " (horizontal), " : " (vertical), ") +
+                          std::to_string(furniture) + " pieces of furniture";
+      return entry;
     }
   }
   generator_failed("rooms");
@@ -353,7 +354,7 @@ void open_loops(MazeWalls& walls, double loop_share, SplitMix64& rng) {
 
 /// The closed walls as rectangles, runs of closed edges merged: vertical wall lines
 /// x = i * pitch + t / 2, then horizontal ones; a closed edge spans its cell plus a joint.
-void add_maze_walls(const MazeWalls& walls, double pitch, double t, Problem& p) {
+void add_maze_walls(const MazeWalls& walls, double pitch, double t, Problem& problem) {
   const int cols = walls.cols, rows = walls.rows;
   for (int i = 0; i <= cols; ++i) {
     for (int j = 0; j < rows;) {
@@ -366,7 +367,8 @@ void add_maze_walls(const MazeWalls& walls, double pitch, double t, Problem& p) 
       }
       int last = j;
       while (last + 1 < rows && closed(last + 1)) ++last;
-      p.obstacles.push_back(wall(false, i * pitch + t / 2, j * pitch, (last + 1) * pitch + t, t));
+      problem.obstacles.push_back(
+          wall(false, i * pitch + t / 2, j * pitch, (last + 1) * pitch + t, t));
       j = last + 1;
     }
   }
@@ -381,7 +383,8 @@ void add_maze_walls(const MazeWalls& walls, double pitch, double t, Problem& p) 
       }
       int last = i;
       while (last + 1 < cols && closed(last + 1)) ++last;
-      p.obstacles.push_back(wall(true, j * pitch + t / 2, i * pitch, (last + 1) * pitch + t, t));
+      problem.obstacles.push_back(
+          wall(true, j * pitch + t / 2, i * pitch, (last + 1) * pitch + t, t));
       i = last + 1;
     }
   }
@@ -401,20 +404,21 @@ SuiteMap maze(std::uint64_t seed) {
   const double loop_share = rng.uniform(0, 0.15);
   open_loops(walls, loop_share, rng);
 
-  SuiteMap m;
-  Problem& p = m.problem;
-  p.robot_radius = kRobot;
+  SuiteMap entry;
+  Problem& problem = entry.problem;
+  problem.robot_radius = kRobot;
   const double width = cols * pitch + t, height = rows * pitch + t;
-  p.bounds = Bounds{{0, 0}, {width, height}};
-  add_maze_walls(walls, pitch, t, p);
+  problem.bounds = Bounds{{0, 0}, {width, height}};
+  add_maze_walls(walls, pitch, t, problem);
   const auto cell_centre = [&](int i, int j) {
     return Vec2d{i * pitch + t + corridor / 2, j * pitch + t + corridor / 2};
   };
-  p.start = cell_centre(0, uniform_int(rng, 0, rows - 1));
-  p.goal = cell_centre(cols - 1, uniform_int(rng, 0, rows - 1));
-  m.description = "maze " + std::to_string(cols) + "x" + std::to_string(rows) +
-                  format(", corridor %.2f m, %.0f%% extra openings", corridor, 100 * loop_share);
-  return m;
+  problem.start = cell_centre(0, uniform_int(rng, 0, rows - 1));
+  problem.goal = cell_centre(cols - 1, uniform_int(rng, 0, rows - 1));
+  entry.description =
+      "maze " + std::to_string(cols) + "x" + std::to_string(rows) +
+      format(", corridor %.2f m, %.0f%% extra openings", corridor, 100 * loop_share);
+  return entry;
 }
 
 /// A serpentine corridor: parallel walls joined alternately to the two long sides,
@@ -450,9 +454,9 @@ SuiteMap serpentine(std::uint64_t seed) {
   const Vec2d goal{last_x, last_exit_high ? rng.uniform(t + 0.6, height - gap - 0.6)
                                           : rng.uniform(gap + 0.6, height - t - 0.6)};
 
-  SuiteMap m;
-  Problem& p = m.problem;
-  p.robot_radius = kRobot;
+  SuiteMap entry;
+  Problem& problem = entry.problem;
+  problem.robot_radius = kRobot;
   const Vec2d pivot{width / 2, height / 2};
   Bounds box{{1e300, 1e300}, {-1e300, -1e300}};
   for (const Vec2d corner :
@@ -461,13 +465,13 @@ SuiteMap serpentine(std::uint64_t seed) {
     box.min = {std::min(box.min.x, q.x), std::min(box.min.y, q.y)};
     box.max = {std::max(box.max.x, q.x), std::max(box.max.y, q.y)};
   }
-  p.bounds = box;
-  for (const Obstacle& w : walls) p.obstacles.push_back(rotated(w, pivot, angle));
-  p.start = rotated(start, pivot, angle);
-  p.goal = rotated(goal, pivot, angle);
-  m.description = "serpentine, " + std::to_string(inner_walls + 1) + " bays" +
-                  format(", corridor %.2f m, turned %.0f deg", corridor, angle);
-  return m;
+  problem.bounds = box;
+  for (const Obstacle& piece : walls) problem.obstacles.push_back(rotated(piece, pivot, angle));
+  problem.start = rotated(start, pivot, angle);
+  problem.goal = rotated(goal, pivot, angle);
+  entry.description = "serpentine, " + std::to_string(inner_walls + 1) + " bays" +
+                      format(", corridor %.2f m, turned %.0f deg", corridor, angle);
+  return entry;
 }
 
 // --- mixed ----------------------------------------------------------------------------
@@ -478,27 +482,27 @@ SuiteMap mixed(std::uint64_t seed) {
   constexpr double kSide = 10, kRobot = 0.2;
   SplitMix64 rng(seed);
   const int count = uniform_int(rng, 10, 50);
-  SuiteMap m;
+  SuiteMap entry;
   for (int redraw = 0; redraw < kMaxRedraws; ++redraw) {
-    Problem& p = m.problem;
-    p = Problem{};
-    p.robot_radius = kRobot;
-    p.bounds = Bounds{{0, 0}, {kSide, kSide}};
+    Problem& problem = entry.problem;
+    problem = Problem{};
+    problem.robot_radius = kRobot;
+    problem.bounds = Bounds{{0, 0}, {kSide, kSide}};
     int rectangles = 0;
     for (int i = 0; i < count; ++i) {
       const Vec2d c{rng.uniform(0, kSide), rng.uniform(0, kSide)};
       if (rng.uniform(0, 1) < 0.5) {
-        p.obstacles.push_back(Obstacle::rectangle(c, {rng.uniform(0.3, 2.5), rng.uniform(0.2, 1.0)},
-                                                  rng.uniform(0, 180)));
+        problem.obstacles.push_back(Obstacle::rectangle(
+            c, {rng.uniform(0.3, 2.5), rng.uniform(0.2, 1.0)}, rng.uniform(0, 180)));
         ++rectangles;
       } else {
-        p.obstacles.push_back(Obstacle::circle(c, rng.uniform(0.2, 0.8)));
+        problem.obstacles.push_back(Obstacle::circle(c, rng.uniform(0.2, 0.8)));
       }
     }
-    if (place_start_and_goal(p, 6.0, rng)) {
-      m.description = std::to_string(rectangles) + " rectangles, " +
-                      std::to_string(count - rectangles) + " circles";
-      return m;
+    if (place_start_and_goal(problem, 6.0, rng)) {
+      entry.description = std::to_string(rectangles) + " rectangles, " +
+                          std::to_string(count - rectangles) + " circles";
+      return entry;
     }
   }
   generator_failed("mixed");
@@ -508,7 +512,7 @@ SuiteMap mixed(std::uint64_t seed) {
 
 std::vector<std::string> suite_names() {
   std::vector<std::string> names;
-  for (const SuiteSpec& s : kSuites) names.emplace_back(s.name);
+  for (const SuiteSpec& spec : kSuites) names.emplace_back(spec.name);
   return names;
 }
 
@@ -527,24 +531,24 @@ SuiteMap suite_map(const std::string& suite, std::size_t index, std::uint64_t va
                                     " maps (got " + std::to_string(index) + ")");
   // Variants draw from seeds far from the suite's own: 2^32 apart.
   const std::uint64_t seed = spec.seed_base + index + (variant << 32);
-  SuiteMap m;
+  SuiteMap entry;
   const std::string which = spec.name;
   if (which == "paper-random")
-    m = paper_random(index, seed, spec.size);
+    entry = paper_random(index, seed, spec.size);
   else if (which == "dense-overlap")
-    m = dense_overlap(index, seed);
+    entry = dense_overlap(index, seed);
   else if (which == "rooms")
-    m = rooms(seed);
+    entry = rooms(seed);
   else if (which == "corridors")
-    m = index % 2 == 0 ? maze(seed) : serpentine(seed);
+    entry = index % 2 == 0 ? maze(seed) : serpentine(seed);
   else
-    m = mixed(seed);
-  m.suite = spec.name;
-  m.name = indexed_name(spec.name, index);
-  if (variant > 0) m.name += "-v" + std::to_string(variant);
-  m.seed = seed;
-  m.problem.name = m.name;
-  return m;
+    entry = mixed(seed);
+  entry.suite = spec.name;
+  entry.name = indexed_name(spec.name, index);
+  if (variant > 0) entry.name += "-v" + std::to_string(variant);
+  entry.seed = seed;
+  entry.problem.name = entry.name;
+  return entry;
 }
 
 std::vector<SuiteMap> suite_maps(const std::string& suite) {
@@ -559,7 +563,7 @@ std::vector<SuiteMap> all_suite_maps() {
   std::vector<SuiteMap> maps;
   for (const std::string& s : suite_names()) {
     std::vector<SuiteMap> part = suite_maps(s);
-    for (SuiteMap& m : part) maps.push_back(std::move(m));
+    for (SuiteMap& entry : part) maps.push_back(std::move(entry));
   }
   return maps;
 }

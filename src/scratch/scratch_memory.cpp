@@ -29,10 +29,10 @@ void* ScratchArena::allocate(std::size_t bytes, std::size_t alignment) {
   if (bytes == 0) bytes = 1;
   for (;;) {
     if (current_ < chunks_.size()) {
-      Chunk& c = chunks_[current_];
-      const std::uintptr_t base = address(c.data.get());
+      Chunk& chunk = chunks_[current_];
+      const std::uintptr_t base = address(chunk.data.get());
       const std::uintptr_t at = (base + used_ + alignment - 1) & ~(std::uintptr_t(alignment) - 1);
-      if (at + bytes <= base + c.size) {
+      if (at + bytes <= base + chunk.size) {
         used_ = at + bytes - base;
         last_ = reinterpret_cast<unsigned char*>(at);
         return last_;
@@ -61,9 +61,9 @@ void ScratchArena::deallocate(void* p, std::size_t bytes) {
 
 bool ScratchArena::owns(const void* p) const {
   const std::uintptr_t a = address(p);
-  for (const Chunk& c : chunks_) {
-    const std::uintptr_t base = address(c.data.get());
-    if (a >= base && a < base + c.size) return true;
+  for (const Chunk& chunk : chunks_) {
+    const std::uintptr_t base = address(chunk.data.get());
+    if (a >= base && a < base + chunk.size) return true;
   }
   return false;
 }
