@@ -47,7 +47,7 @@ struct RationalSuperEllipse {
 };
 
 /// s^(1/n) for s >= 0: repeated square roots when n is a power of two (eta = 2, 4, 8,
-/// 16), several times cheaper than pow, which dominated auto mode's time in rooms.
+/// 16), several times cheaper than pow, which would dominate auto mode's time in rooms.
 template <class T>
 inline T nth_root(T s, int n) {
   if (n > 0 && (n & (n - 1)) == 0) {

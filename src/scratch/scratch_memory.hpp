@@ -7,7 +7,7 @@
 // wherever the heap has room. On a new thread whose malloc arena another thread left
 // fragmented (OMPL's benchmark runs every solve on a new thread, after planners that
 // grew and freed trees of a million nodes), they scatter over tens of megabytes, and a
-// plan ran 35-50 % slower than on a fresh heap (docs/ompl-comparison.md, "The harness's
+// plan runs 35-50 % slower than on a fresh heap (docs/ompl-comparison.md, "The harness's
 // own costs"). In one reused block they stay in cache.
 //
 // Outside a ScratchScope a ScratchVector allocates with operator new, so the code that
