@@ -255,8 +255,8 @@ struct Shadow {
   bool operator>(const Shadow& other) const { return reach > other.reach; }
 };
 
-// The rows and columns of the square of rings about the viewer's cell that the walk of
-// reachable_discs() has visited, and their part inside the grid (v: visited).
+// Ring r of reachable_discs()'s walk about the viewer's cell: its columns x0..x1 and rows
+// y0..y1 (which may lie outside the grid), and the same clamped to the grid (vx0..vy1).
 struct Ring {
   int x0, x1, y0, y1;
   int vx0, vx1, vy0, vy1;
