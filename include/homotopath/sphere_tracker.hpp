@@ -110,7 +110,9 @@ struct Workspace {
 /// without dividing by the determinant, so it stays defined at turning points.
 template <class T>
 struct EulerPredictor {
-  static Point3<T> tangent(const HomotopyValue<T>& v, T sg) { return cross(v.dh1, v.dh2) * (-sg); }
+  static Point3<T> tangent(const HomotopyValue<T>& value, T sg) {
+    return cross(value.dh1, value.dh2) * (-sg);
+  }
   /// p = c + r t/|t| (eq. 24).
   static Point3<T> predict(const Point3<T>& centre, T radius, const Point3<T>& unit_tangent) {
     return centre + unit_tangent * radius;
@@ -232,7 +234,7 @@ class SphereTracker {
     return options_.max_turn_deg > T(0) && options_.step_control == StepControl::adaptive &&
            radius > T(8) * options_.r_min;
   }
-  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& v, T cos_turn,
+  bool turns_too_sharply(const Point3<T>& x, const HomotopyValue<T>& value, T cos_turn,
                          T cos_half_turn) const;
   bool turns_from_last_chord(T bx, T by, T lb, T cos_turn) const;
   // B lies in the sphere and the chord to it keeps to the turn limit (else the
@@ -251,11 +253,30 @@ class SphereTracker {
   // Chord rule: the point x and the chord to it keep outside every model; c2 is the
   // clearance at x.
   bool chord_stays_free(const Point3<T>& x, T& c2) const;
-  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& vx, T& clearance,
-                              int& iterations);
+  bool correct_with_rotations(StepRecord<T>& rec, Point3<T>& x, HomotopyValue<T>& value_at_x,
+                              T& clearance, int& iterations);
   void finish_at_goal(StepRecord<T>& rec);
   Point3<T> back_normal() const;
-  void accept(const Point3<T>& x, const HomotopyValue<T>& v, T clearance, int iterations);
+  void accept(const Point3<T>& x, const HomotopyValue<T>& value, T clearance, int iterations);
+  // The corrector's accepted point, H there, its clearance (chord rule) and the Newton
+  // updates of the run that found it (for the adaptive radius).
+  struct CorrectedPoint {
+    Point3<T> point{};
+    HomotopyValue<T> value{};
+    T clearance{};
+    int iterations = 0;
+  };
+  // How the corrector with radius halvings ended: a point, the sphere reaching B, or no
+  // point (a paper step failed, or the adaptive radius fell below r_min).
+  enum class Correction : std::uint8_t { corrected, reached_goal, failed };
+  // The steps of step(): the adaptive radius held to the free space (false when it
+  // falls below r_min), the corrector with radius halvings, the status an accepted
+  // point x leaves (left_workspace, collision, closed_curve or tracking), and the
+  // record handed back.
+  bool fit_radius_to_free_space();
+  Correction correct_or_shrink(StepRecord<T>& rec, CorrectedPoint& corrected);
+  TrackStatus status_after(const Point3<T>& x) const;
+  TrackStatus end_step(const StepRecord<T>& rec, StepRecord<T>* record) const;
 
   const HomotopySystem<T>* system_;
   TrackerOptions<T> options_;

@@ -17,18 +17,18 @@ namespace {
 // fixes eta at compile time so that the loop vectorises and the powers unroll; the
 // operations and so the results are those of the run-time loop (Eta == 0).
 template <class T, int Eta, bool Rational>
-inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begin, std::size_t n,
-                                int eta, T x, T y, T* __restrict term, T* __restrict gx,
-                                T* __restrict gy) {
+inline void super_ellipse_terms(const SuperEllipseBuffer<T>& ellipses, std::size_t begin,
+                                std::size_t n, int eta, T x, T y, T* __restrict term,
+                                T* __restrict gx, T* __restrict gy) {
   const int k_eta = Eta > 0 ? Eta : eta;
   const T two_eta = T(2 * k_eta);
-  const T* __restrict ex = e.cx + begin;
-  const T* __restrict ey = e.cy + begin;
-  const T* __restrict ec = e.cos_psi + begin;
-  const T* __restrict es = e.sin_psi + begin;
-  const T* __restrict ea = e.inv_alpha + begin;
-  const T* __restrict eb = e.inv_beta + begin;
-  const T* __restrict ep = e.repulsion + begin;
+  const T* __restrict ex = ellipses.cx + begin;
+  const T* __restrict ey = ellipses.cy + begin;
+  const T* __restrict ec = ellipses.cos_psi + begin;
+  const T* __restrict es = ellipses.sin_psi + begin;
+  const T* __restrict ea = ellipses.inv_alpha + begin;
+  const T* __restrict eb = ellipses.inv_beta + begin;
+  const T* __restrict ep = ellipses.repulsion + begin;
 #pragma omp simd
   for (std::size_t i = 0; i < n; ++i) {
     const T dx = x - ex[i];
@@ -39,12 +39,12 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
     // branch rounds as it always did).
     T t, g, dr_du, dr_dv;
     if constexpr (Rational) {
-      const RationalSuperEllipse<T> r(su, sv, k_eta);
-      const T inv = T(1) / r.numerator;
-      t = ep[i] * r.denominator * inv;
+      const RationalSuperEllipse<T> rational(su, sv, k_eta);
+      const T inv = T(1) / rational.numerator;
+      t = ep[i] * rational.denominator * inv;
       g = -ep[i] * inv * inv;  // d(p / R)/da = g ga
-      dr_du = r.ga * ea[i];
-      dr_dv = r.gb * eb[i];
+      dr_du = rational.ga * ea[i];
+      dr_dv = rational.gb * eb[i];
     } else {
       T u_odd, u_even, v_odd, v_even;
       odd_even_powers(su, k_eta, u_odd, u_even);
@@ -62,15 +62,60 @@ inline void super_ellipse_terms(const SuperEllipseBuffer<T>& e, std::size_t begi
   }
 }
 
+// The circles' part of W and its gradient (eq. 5): d(p/C)/dx = -2 p (x - x_i) / C^2. One
+// division per obstacle; the arrays are contiguous and the reduction is declared so the
+// loop vectorises.
+template <class T>
+FieldValue<T> circle_terms(const CircleBuffer<T>& circles, std::size_t n, T x, T y) {
+  T w = 0, wx = 0, wy = 0;
+  const T* __restrict cx = circles.cx;
+  const T* __restrict cy = circles.cy;
+  const T* __restrict r2 = circles.radius_sq;
+  const T* __restrict p = circles.repulsion;
+#pragma omp simd reduction(+ : w, wx, wy)
+  for (std::size_t i = 0; i < n; ++i) {
+    const T dx = x - cx[i];
+    const T dy = y - cy[i];
+    const T inv = T(1) / (dx * dx + dy * dy - r2[i]);
+    const T term = p[i] * inv;
+    const T g = T(-2) * term * inv;
+    w += term;
+    wx += g * dx;
+    wy += g * dy;
+  }
+  return {w, wx, wy};
+}
+
+// super_ellipse_terms() for the chunk [begin, begin + n), with eta fixed at compile time
+// for the common values (4 and 8 rational, 1 to 3 as eq. 6).
+template <class T>
+void super_ellipse_chunk(const SuperEllipseBuffer<T>& ellipses, std::size_t begin, std::size_t n,
+                         int eta, bool rational, T x, T y, T* term, T* gx, T* gy) {
+  if (rational) {
+    switch (eta) {
+      case 4: super_ellipse_terms<T, 4, true>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+      case 8: super_ellipse_terms<T, 8, true>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+      default: super_ellipse_terms<T, 0, true>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    }
+    return;
+  }
+  switch (eta) {
+    case 1: super_ellipse_terms<T, 1, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    case 2: super_ellipse_terms<T, 2, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    case 3: super_ellipse_terms<T, 3, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+    default: super_ellipse_terms<T, 0, false>(ellipses, begin, n, eta, x, y, term, gx, gy); break;
+  }
+}
+
 // The scaled rotated coordinates u/alpha and v/beta of super-ellipse i at (x, y) (eq. 6).
 template <class T>
 struct ScaledCoordinates {
   T a, b;
-  ScaledCoordinates(const SuperEllipseBuffer<T>& e, std::size_t i, T x, T y) {
-    const T dx = x - e.cx[i];
-    const T dy = y - e.cy[i];
-    a = (dx * e.cos_psi[i] + dy * e.sin_psi[i]) * e.inv_alpha[i];
-    b = (-dx * e.sin_psi[i] + dy * e.cos_psi[i]) * e.inv_beta[i];
+  ScaledCoordinates(const SuperEllipseBuffer<T>& ellipses, std::size_t i, T x, T y) {
+    const T dx = x - ellipses.cx[i];
+    const T dy = y - ellipses.cy[i];
+    a = (dx * ellipses.cos_psi[i] + dy * ellipses.sin_psi[i]) * ellipses.inv_alpha[i];
+    b = (-dx * ellipses.sin_psi[i] + dy * ellipses.cos_psi[i]) * ellipses.inv_beta[i];
   }
 };
 
@@ -113,67 +158,19 @@ bool ObstacleField<T>::add_super_ellipse(T cx, T cy, T alpha, T beta, T cos_psi,
 
 template <class T>
 FieldValue<T> ObstacleField<T>::evaluate(T x, T y) const {
-  T w = 0, wx = 0, wy = 0;
-  {
-    // Circles, eq. 5: d(p/C)/dx = -2 p (x - x_i) / C^2. One division per obstacle;
-    // the arrays are contiguous and the reduction is declared so the loop vectorises.
-    const T* __restrict cx = circles_.cx;
-    const T* __restrict cy = circles_.cy;
-    const T* __restrict r2 = circles_.radius_sq;
-    const T* __restrict p = circles_.repulsion;
-    const std::size_t n = circle_count_;
-#pragma omp simd reduction(+ : w, wx, wy)
+  const FieldValue<T> from_circles = circle_terms(circles_, circle_count_, x, y);
+  T w = from_circles.w, wx = from_circles.dw_dx, wy = from_circles.dw_dy;
+  // Super-ellipses (eq. 6) in chunks: the terms are computed by a vectorised loop,
+  // then added in index order, so the sums are the same as those of a plain loop.
+  constexpr std::size_t kChunk = 32;
+  T term[kChunk], gx[kChunk], gy[kChunk];
+  for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
+    const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
+    super_ellipse_chunk(ellipses_, begin, n, eta_, rational_, x, y, term, gx, gy);
     for (std::size_t i = 0; i < n; ++i) {
-      const T dx = x - cx[i];
-      const T dy = y - cy[i];
-      const T inv = T(1) / (dx * dx + dy * dy - r2[i]);
-      const T term = p[i] * inv;
-      const T g = T(-2) * term * inv;
-      w += term;
-      wx += g * dx;
-      wy += g * dy;
-    }
-  }
-  {
-    // Super-ellipses (eq. 6) in chunks: the terms are computed by a vectorised loop,
-    // then added in index order, so the sums are the same as those of a plain loop.
-    constexpr std::size_t kChunk = 32;
-    T term[kChunk], gx[kChunk], gy[kChunk];
-    for (std::size_t begin = 0; begin < ellipse_count_; begin += kChunk) {
-      const std::size_t n = ellipse_count_ - begin < kChunk ? ellipse_count_ - begin : kChunk;
-      if (rational_) {
-        switch (eta_) {
-          case 4:
-            super_ellipse_terms<T, 4, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          case 8:
-            super_ellipse_terms<T, 8, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          default:
-            super_ellipse_terms<T, 0, true>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-        }
-      } else {
-        switch (eta_) {
-          case 1:
-            super_ellipse_terms<T, 1, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          case 2:
-            super_ellipse_terms<T, 2, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          case 3:
-            super_ellipse_terms<T, 3, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-          default:
-            super_ellipse_terms<T, 0, false>(ellipses_, begin, n, eta_, x, y, term, gx, gy);
-            break;
-        }
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        w += term[i];
-        wx += gx[i];
-        wy += gy[i];
-      }
+      w += term[i];
+      wx += gx[i];
+      wy += gy[i];
     }
   }
   return {w, wx, wy};
@@ -188,11 +185,11 @@ T ObstacleField<T>::circle_function(std::size_t i, T x, T y) const {
 
 template <class T>
 T ObstacleField<T>::super_ellipse_function(std::size_t i, T x, T y) const {
-  const ScaledCoordinates<T> q(ellipses_, i, x, y);
-  if (rational_) return RationalSuperEllipse<T>(q.a, q.b, eta_).value();
+  const ScaledCoordinates<T> scaled(ellipses_, i, x, y);
+  if (rational_) return RationalSuperEllipse<T>(scaled.a, scaled.b, eta_).value();
   T u_odd, u_even, v_odd, v_even;
-  odd_even_powers(q.a, eta_, u_odd, u_even);
-  odd_even_powers(q.b, eta_, v_odd, v_even);
+  odd_even_powers(scaled.a, eta_, u_odd, u_even);
+  odd_even_powers(scaled.b, eta_, v_odd, v_even);
   return u_even + v_even - T(1);
 }
 

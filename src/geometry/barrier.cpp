@@ -34,30 +34,31 @@ struct Shape {
   Vec2d lo{}, hi{};  // bounding box of the inflated shape
 };
 
-Shape shape_of(const Obstacle& o, double robot_radius) {
-  Shape s;
-  s.center = o.center;
-  if (o.shape == ObstacleShape::circle) {
-    s.grow = o.radius + robot_radius;
-    s.lo = {o.center.x - s.grow, o.center.y - s.grow};
-    s.hi = {o.center.x + s.grow, o.center.y + s.grow};
-    return s;
+Shape shape_of(const Obstacle& obstacle, double robot_radius) {
+  Shape shape;
+  shape.center = obstacle.center;
+  if (obstacle.shape == ObstacleShape::circle) {
+    shape.grow = obstacle.radius + robot_radius;
+    shape.lo = {obstacle.center.x - shape.grow, obstacle.center.y - shape.grow};
+    shape.hi = {obstacle.center.x + shape.grow, obstacle.center.y + shape.grow};
+    return shape;
   }
-  s.point = false;
-  s.grow = robot_radius;
-  const double psi = o.angle_deg * kPi / 180, c = std::cos(psi), n = std::sin(psi);
-  const double hw = o.size.x / 2, hh = o.size.y / 2;
+  shape.point = false;
+  shape.grow = robot_radius;
+  const double psi = obstacle.angle_deg * kPi / 180, c = std::cos(psi), n = std::sin(psi);
+  const double hw = obstacle.size.x / 2, hh = obstacle.size.y / 2;
   // The corners in the rectangle's frame, counter-clockwise.
   const double uu[4] = {hw, hw, -hw, -hw}, vv[4] = {-hh, hh, hh, -hh};
-  s.lo = s.hi = o.center;
+  shape.lo = shape.hi = obstacle.center;
   for (int k = 0; k < 4; ++k) {
-    s.corner[k] = {o.center.x + c * uu[k] - n * vv[k], o.center.y + n * uu[k] + c * vv[k]};
-    s.lo = {std::min(s.lo.x, s.corner[k].x), std::min(s.lo.y, s.corner[k].y)};
-    s.hi = {std::max(s.hi.x, s.corner[k].x), std::max(s.hi.y, s.corner[k].y)};
+    shape.corner[k] = {obstacle.center.x + c * uu[k] - n * vv[k],
+                       obstacle.center.y + n * uu[k] + c * vv[k]};
+    shape.lo = {std::min(shape.lo.x, shape.corner[k].x), std::min(shape.lo.y, shape.corner[k].y)};
+    shape.hi = {std::max(shape.hi.x, shape.corner[k].x), std::max(shape.hi.y, shape.corner[k].y)};
   }
-  s.lo = {s.lo.x - s.grow, s.lo.y - s.grow};
-  s.hi = {s.hi.x + s.grow, s.hi.y + s.grow};
-  return s;
+  shape.lo = {shape.lo.x - shape.grow, shape.lo.y - shape.grow};
+  shape.hi = {shape.hi.x + shape.grow, shape.hi.y + shape.grow};
+  return shape;
 }
 
 double orient(Vec2d a, Vec2d b, Vec2d p) {
@@ -78,13 +79,13 @@ bool inside_quad(const std::array<Vec2d, 4>& q, Vec2d p) {
 }
 
 // The closest point of a shape's core to p.
-Vec2d closest_in_core(const Shape& s, Vec2d p) {
-  if (s.point) return s.center;
-  if (inside_quad(s.corner, p)) return p;
-  Vec2d best = s.corner[0];
+Vec2d closest_in_core(const Shape& shape, Vec2d p) {
+  if (shape.point) return shape.center;
+  if (inside_quad(shape.corner, p)) return p;
+  Vec2d best = shape.corner[0];
   double best_d = norm(p - best);
   for (int k = 0; k < 4; ++k) {
-    const Vec2d q = closest_on_segment(p, s.corner[k], s.corner[(k + 1) % 4]);
+    const Vec2d q = closest_on_segment(p, shape.corner[k], shape.corner[(k + 1) % 4]);
     const double d = norm(p - q);
     if (d < best_d) {
       best_d = d;
@@ -113,18 +114,18 @@ std::vector<Vec2d> clip(const std::array<Vec2d, 4>& a, const std::array<Vec2d, 4
 
 // The closest points of two cores (a in s, b in t); where the cores share points, a and b
 // are one such point.
-void closest_cores(const Shape& s, const Shape& t, Vec2d& a, Vec2d& b) {
-  if (s.point && t.point) {
-    a = s.center;
-    b = t.center;
-  } else if (s.point) {
-    a = s.center;
-    b = closest_in_core(t, a);
-  } else if (t.point) {
-    b = t.center;
-    a = closest_in_core(s, b);
+void closest_cores(const Shape& one, const Shape& other, Vec2d& a, Vec2d& b) {
+  if (one.point && other.point) {
+    a = one.center;
+    b = other.center;
+  } else if (one.point) {
+    a = one.center;
+    b = closest_in_core(other, a);
+  } else if (other.point) {
+    b = other.center;
+    a = closest_in_core(one, b);
   } else {
-    const std::vector<Vec2d> common = clip(s.corner, t.corner);
+    const std::vector<Vec2d> common = clip(one.corner, other.corner);
     if (!common.empty()) {
       Vec2d m{0, 0};
       for (const Vec2d& p : common) m = m + p;
@@ -133,37 +134,37 @@ void closest_cores(const Shape& s, const Shape& t, Vec2d& a, Vec2d& b) {
     }
     double best = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4; ++k) {
-      const Vec2d qa = closest_in_core(t, s.corner[k]);
-      if (norm(qa - s.corner[k]) < best) {
-        best = norm(qa - s.corner[k]);
-        a = s.corner[k];
+      const Vec2d qa = closest_in_core(other, one.corner[k]);
+      if (norm(qa - one.corner[k]) < best) {
+        best = norm(qa - one.corner[k]);
+        a = one.corner[k];
         b = qa;
       }
-      const Vec2d qb = closest_in_core(s, t.corner[k]);
-      if (norm(qb - t.corner[k]) < best) {
-        best = norm(qb - t.corner[k]);
+      const Vec2d qb = closest_in_core(one, other.corner[k]);
+      if (norm(qb - other.corner[k]) < best) {
+        best = norm(qb - other.corner[k]);
         a = qb;
-        b = t.corner[k];
+        b = other.corner[k];
       }
     }
   }
 }
 
 // A point strictly inside both inflated shapes, or false when they do not overlap.
-bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
+bool overlap_witness(const Shape& one, const Shape& other, Vec2d& w) {
   Vec2d a, b;
-  closest_cores(s, t, a, b);
+  closest_cores(one, other, a, b);
   const double d = norm(b - a);
-  if (!(d < s.grow + t.grow) && !(d == 0 && s.grow + t.grow == 0)) return false;
-  if (s.grow > 0 && t.grow > 0) {
+  if (!(d < one.grow + other.grow) && !(d == 0 && one.grow + other.grow == 0)) return false;
+  if (one.grow > 0 && other.grow > 0) {
     // Within grow of each core, strictly: d s.grow / (s.grow + t.grow) < s.grow.
-    w = a + (b - a) * (s.grow / (s.grow + t.grow));
+    w = a + (b - a) * (one.grow / (one.grow + other.grow));
     return true;
   }
-  if (s.grow == 0 && t.grow == 0) {
+  if (one.grow == 0 && other.grow == 0) {
     // Two bare rectangles: the common polygon must have an interior; its vertices'
     // mean lies in it.
-    const std::vector<Vec2d> common = clip(s.corner, t.corner);
+    const std::vector<Vec2d> common = clip(one.corner, other.corner);
     double area = 0;
     for (std::size_t i = 0; i < common.size(); ++i)
       area += cross(common[i], common[(i + 1) % common.size()]);
@@ -171,14 +172,14 @@ bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
     Vec2d m{0, 0};
     for (const Vec2d& p : common) m = m + p;
     w = m * (1.0 / static_cast<double>(common.size()));
-    return inside_quad(s.corner, w) && inside_quad(t.corner, w);
+    return inside_quad(one.corner, w) && inside_quad(other.corner, w);
   }
   // One bare rectangle (grow 0) and a grown core: from the rectangle's closest point
   // towards its centre, staying within the other's grow.
-  const bool s_bare = s.grow == 0;
-  const Shape& bare = s_bare ? s : t;
+  const bool s_bare = one.grow == 0;
+  const Shape& bare = s_bare ? one : other;
   const Vec2d on_bare = s_bare ? a : b;
-  const double room = (s_bare ? t.grow : s.grow) - d;
+  const double room = (s_bare ? other.grow : one.grow) - d;
   const double to_center = norm(bare.center - on_bare);
   const double step = to_center > 0 ? std::min(0.5, 0.5 * room / to_center) : 0;
   w = on_bare + (bare.center - on_bare) * step;
@@ -186,7 +187,7 @@ bool overlap_witness(const Shape& s, const Shape& t, Vec2d& w) {
 }
 
 // A point strictly inside the shape and strictly beyond the side of the bounds.
-bool side_witness(const Shape& s, const Bounds& bounds, BoundsSide side, Vec2d& w) {
+bool side_witness(const Shape& shape, const Bounds& bounds, BoundsSide side, Vec2d& w) {
   // The shape's extreme point towards the side, and how far beyond the side it is.
   Vec2d dir;
   double limit;
@@ -196,21 +197,21 @@ bool side_witness(const Shape& s, const Bounds& bounds, BoundsSide side, Vec2d& 
     case BoundsSide::right: dir = {1, 0}, limit = bounds.max.x; break;
     default: dir = {0, 1}, limit = bounds.max.y; break;
   }
-  Vec2d extreme = s.center;
-  if (!s.point)
-    for (const Vec2d& c : s.corner)
+  Vec2d extreme = shape.center;
+  if (!shape.point)
+    for (const Vec2d& c : shape.corner)
       if (dot(c, dir) > dot(extreme, dir)) extreme = c;
-  extreme = extreme + dir * s.grow;
+  extreme = extreme + dir * shape.grow;
   const double beyond = dot(extreme, dir) - limit;
   if (!(beyond > 0)) return false;
-  const double center_beyond = dot(s.center, dir) - limit;
+  const double center_beyond = dot(shape.center, dir) - limit;
   if (center_beyond > 0) {
-    w = s.center;
+    w = shape.center;
     return true;
   }
   // Half way from the extreme point to the side, towards the centre: inside, beyond.
   const double t = 0.5 * beyond / (beyond - center_beyond);
-  w = extreme + (s.center - extreme) * t;
+  w = extreme + (shape.center - extreme) * t;
   return dot(w, dir) > limit;
 }
 
@@ -227,150 +228,183 @@ int crossings(Vec2d p, Vec2d q, Vec2d s, Vec2d g) {
   return u >= 0 && u <= 1 ? 1 : 0;
 }
 
-struct Edge {
-  int to;
+// A link between two nodes of the overlap graph (obstacles, then the sides of the
+// bounds): the node it leads to, whether the piece of the closed curve along it crosses
+// the segment start -> goal (parity), and the witness the two shapes share.
+struct Link {
+  int next;
   int parity;
   Vec2d witness;
 };
 
-}  // namespace
-
-Barrier find_barrier(const Problem& problem) {
-  const std::size_t n = problem.obstacles.size();
-  std::vector<Shape> shapes;
-  shapes.reserve(n);
-  for (const Obstacle& o : problem.obstacles) shapes.push_back(shape_of(o, problem.robot_radius));
-  // Nodes: the obstacles, then the four sides of the bounds.
-  const int sides = problem.bounds ? 4 : 0;
-  const int nodes = static_cast<int>(n) + sides;
-  std::vector<std::vector<Edge>> adjacent(static_cast<std::size_t>(nodes));
-  const Vec2d s = problem.start, g = problem.goal;
-  const auto add_edge = [&](int u, int v, int parity, Vec2d w) {
+// The overlap graph: each node's links, both ways.
+struct OverlapGraph {
+  std::vector<std::vector<Link>> adjacent;
+  void add(int u, int v, int parity, Vec2d w) {
     adjacent[static_cast<std::size_t>(u)].push_back({v, parity, w});
     adjacent[static_cast<std::size_t>(v)].push_back({u, parity, w});
-  };
-
-  // Candidate pairs from a uniform grid of the shapes' boxes.
-  if (n > 1) {
-    Vec2d lo = shapes[0].lo, hi = shapes[0].hi;
-    double mean = 0;
-    for (const Shape& sh : shapes) {
-      lo = {std::min(lo.x, sh.lo.x), std::min(lo.y, sh.lo.y)};
-      hi = {std::max(hi.x, sh.hi.x), std::max(hi.y, sh.hi.y)};
-      mean += std::max(sh.hi.x - sh.lo.x, sh.hi.y - sh.lo.y);
-    }
-    mean /= static_cast<double>(n);
-    const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
-    // Cells of about twice the mean box, at most 2048 a side.
-    const double cell = std::max({2 * mean, extent / 2048, 1e-300});
-    const auto index = [&](double v, double origin) {
-      return static_cast<std::int64_t>(std::floor((v - origin) / cell));
-    };
-    std::unordered_map<std::int64_t, std::vector<int>> grid;
-    const std::int64_t columns = index(hi.x, lo.x) + 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Shape& sh = shapes[i];
-      for (std::int64_t cy = index(sh.lo.y, lo.y); cy <= index(sh.hi.y, lo.y); ++cy)
-        for (std::int64_t cx = index(sh.lo.x, lo.x); cx <= index(sh.hi.x, lo.x); ++cx)
-          grid[cy * columns + cx].push_back(static_cast<int>(i));
-    }
-    for (const auto& [key, members] : grid) {
-      const std::int64_t cx = key % columns, cy = key / columns;
-      for (std::size_t x = 0; x < members.size(); ++x)
-        for (std::size_t y = x + 1; y < members.size(); ++y) {
-          const Shape &a = shapes[static_cast<std::size_t>(members[x])],
-                      &b = shapes[static_cast<std::size_t>(members[y])];
-          if (a.lo.x > b.hi.x || b.lo.x > a.hi.x || a.lo.y > b.hi.y || b.lo.y > a.hi.y) continue;
-          // Each pair once: in the cell of its boxes' common lower corner.
-          if (index(std::max(a.lo.x, b.lo.x), lo.x) != cx ||
-              index(std::max(a.lo.y, b.lo.y), lo.y) != cy)
-            continue;
-          Vec2d w;
-          if (!overlap_witness(a, b, w)) continue;
-          add_edge(members[x], members[y],
-                   (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2, w);
-        }
-    }
   }
-  if (problem.bounds) {
-    const Bounds& b = *problem.bounds;
-    const BoundsSide order[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
-                                 BoundsSide::top};
-    // Adjacent sides meet round the corner, outside the bounds: no crossing.
-    const Vec2d corners[4] = {b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}};
-    for (int k = 0; k < 4; ++k)
-      add_edge(static_cast<int>(n) + k, static_cast<int>(n) + (k + 1) % 4, 0, corners[k]);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 4; ++k) {
+};
+
+constexpr BoundsSide kSideOrder[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
+                                      BoundsSide::top};
+
+// The links between overlapping shapes, the candidate pairs from a uniform grid of their
+// boxes (cells of about twice the mean box, at most 2048 a side).
+void link_overlapping_shapes(const std::vector<Shape>& shapes, Vec2d s, Vec2d g,
+                             OverlapGraph& graph) {
+  const std::size_t n = shapes.size();
+  Vec2d lo = shapes[0].lo, hi = shapes[0].hi;
+  double mean = 0;
+  for (const Shape& shape : shapes) {
+    lo = {std::min(lo.x, shape.lo.x), std::min(lo.y, shape.lo.y)};
+    hi = {std::max(hi.x, shape.hi.x), std::max(hi.y, shape.hi.y)};
+    mean += std::max(shape.hi.x - shape.lo.x, shape.hi.y - shape.lo.y);
+  }
+  mean /= static_cast<double>(n);
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  const double cell = std::max({2 * mean, extent / 2048, 1e-300});
+  const auto index = [&](double v, double origin) {
+    return static_cast<std::int64_t>(std::floor((v - origin) / cell));
+  };
+  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  const std::int64_t columns = index(hi.x, lo.x) + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Shape& shape = shapes[i];
+    for (std::int64_t cy = index(shape.lo.y, lo.y); cy <= index(shape.hi.y, lo.y); ++cy)
+      for (std::int64_t cx = index(shape.lo.x, lo.x); cx <= index(shape.hi.x, lo.x); ++cx)
+        grid[cy * columns + cx].push_back(static_cast<int>(i));
+  }
+  for (const auto& [key, members] : grid) {
+    const std::int64_t cx = key % columns, cy = key / columns;
+    for (std::size_t x = 0; x < members.size(); ++x)
+      for (std::size_t y = x + 1; y < members.size(); ++y) {
+        const Shape &a = shapes[static_cast<std::size_t>(members[x])],
+                    &b = shapes[static_cast<std::size_t>(members[y])];
+        if (a.lo.x > b.hi.x || b.lo.x > a.hi.x || a.lo.y > b.hi.y || b.lo.y > a.hi.y) continue;
+        // Each pair once: in the cell of its boxes' common lower corner.
+        if (index(std::max(a.lo.x, b.lo.x), lo.x) != cx ||
+            index(std::max(a.lo.y, b.lo.y), lo.y) != cy)
+          continue;
         Vec2d w;
-        if (side_witness(shapes[i], b, order[k], w))
-          add_edge(static_cast<int>(i), static_cast<int>(n) + k,
-                   crossings(shapes[i].center, w, s, g), w);
+        if (!overlap_witness(a, b, w)) continue;
+        graph.add(members[x], members[y],
+                  (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2, w);
       }
   }
+}
 
-  // A spanning forest with each node's parity from its root; an edge that closes an
-  // odd cycle is a barrier: the two tree paths to their common ancestor and the edge.
-  std::vector<int> parity(static_cast<std::size_t>(nodes), -1), parent(parity.size(), -1),
-      depth(parity.size(), 0);
-  std::vector<Vec2d> parent_witness(parity.size());
+// The four sides of the bounds (nodes n .. n + 3), linked round the corners, and the
+// links of the shapes that reach beyond a side.
+void link_bounds_sides(const std::vector<Shape>& shapes, const Bounds& bounds, Vec2d s, Vec2d g,
+                       OverlapGraph& graph) {
+  const std::size_t n = shapes.size();
+  // Adjacent sides meet round the corner, outside the bounds: no crossing.
+  const Vec2d corners[4] = {
+      bounds.min, {bounds.max.x, bounds.min.y}, bounds.max, {bounds.min.x, bounds.max.y}};
+  for (int k = 0; k < 4; ++k)
+    graph.add(static_cast<int>(n) + k, static_cast<int>(n) + (k + 1) % 4, 0, corners[k]);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 4; ++k) {
+      Vec2d w;
+      if (side_witness(shapes[i], bounds, kSideOrder[k], w))
+        graph.add(static_cast<int>(i), static_cast<int>(n) + k,
+                  crossings(shapes[i].center, w, s, g), w);
+    }
+}
+
+// A spanning forest of the graph, each node's parity from its root (breadth first).
+struct Forest {
+  std::vector<int> parity, parent, depth;
+  std::vector<Vec2d> parent_witness;
+  explicit Forest(std::size_t nodes)
+      : parity(nodes, -1), parent(nodes, -1), depth(nodes, 0), parent_witness(nodes) {}
+};
+
+// The barrier closed by the link u -> v of odd parity: the tree path from u up to the
+// common ancestor, down to v, and the link back; witness i joins links i and i + 1.
+Barrier barrier_of_cycle(const Forest& forest, int u, const Link& link, std::size_t obstacles) {
+  std::vector<int> from_u{u}, from_v{link.next};
+  std::vector<Vec2d> up_u, up_v;
+  int a = u, b = link.next;
+  while (a != b) {
+    if (forest.depth[static_cast<std::size_t>(a)] >= forest.depth[static_cast<std::size_t>(b)]) {
+      up_u.push_back(forest.parent_witness[static_cast<std::size_t>(a)]);
+      a = forest.parent[static_cast<std::size_t>(a)];
+      from_u.push_back(a);
+    } else {
+      up_v.push_back(forest.parent_witness[static_cast<std::size_t>(b)]);
+      b = forest.parent[static_cast<std::size_t>(b)];
+      from_v.push_back(b);
+    }
+  }
+  Barrier barrier;
+  const auto add_link = [&](int node, Vec2d w) {
+    BarrierLink barrier_link;
+    if (node < static_cast<int>(obstacles))
+      barrier_link.obstacle = node;
+    else
+      barrier_link.side = kSideOrder[node - static_cast<int>(obstacles)];
+    barrier_link.witness = w;
+    barrier.push_back(barrier_link);
+  };
+  for (std::size_t i = 0; i + 1 < from_u.size(); ++i) add_link(from_u[i], up_u[i]);
+  // The ancestor, then down to v: from_v reversed.
+  for (std::size_t i = from_v.size(); i-- > 1;) add_link(from_v[i], up_v[i - 1]);
+  add_link(link.next, link.witness);
+  return barrier;
+}
+
+// The first odd cycle the breadth-first forest meets, as a barrier; empty when every
+// cycle is even.
+Barrier first_odd_cycle(const OverlapGraph& graph, std::size_t obstacles) {
+  const int nodes = static_cast<int>(graph.adjacent.size());
+  Forest forest(graph.adjacent.size());
   for (int root = 0; root < nodes; ++root) {
-    if (parity[static_cast<std::size_t>(root)] >= 0) continue;
-    parity[static_cast<std::size_t>(root)] = 0;
+    if (forest.parity[static_cast<std::size_t>(root)] >= 0) continue;
+    forest.parity[static_cast<std::size_t>(root)] = 0;
     std::deque<int> queue{root};
     while (!queue.empty()) {
       const int u = queue.front();
       queue.pop_front();
-      for (const Edge& e : adjacent[static_cast<std::size_t>(u)]) {
-        const std::size_t v = static_cast<std::size_t>(e.to);
-        const int pv = parity[static_cast<std::size_t>(u)] ^ e.parity;
-        if (parity[v] < 0) {
-          parity[v] = pv;
-          parent[v] = u;
-          parent_witness[v] = e.witness;
-          depth[v] = depth[static_cast<std::size_t>(u)] + 1;
-          queue.push_back(e.to);
+      for (const Link& link : graph.adjacent[static_cast<std::size_t>(u)]) {
+        const std::size_t v = static_cast<std::size_t>(link.next);
+        const int pv = forest.parity[static_cast<std::size_t>(u)] ^ link.parity;
+        if (forest.parity[v] < 0) {
+          forest.parity[v] = pv;
+          forest.parent[v] = u;
+          forest.parent_witness[v] = link.witness;
+          forest.depth[v] = forest.depth[static_cast<std::size_t>(u)] + 1;
+          queue.push_back(link.next);
           continue;
         }
-        if (parity[v] == pv) continue;
-        // Odd: u .. ancestor .. v, then the edge (v, u).
-        std::vector<int> from_u{u}, from_v{e.to};
-        std::vector<Vec2d> up_u, up_v;
-        int a = u, b = e.to;
-        while (a != b) {
-          if (depth[static_cast<std::size_t>(a)] >= depth[static_cast<std::size_t>(b)]) {
-            up_u.push_back(parent_witness[static_cast<std::size_t>(a)]);
-            a = parent[static_cast<std::size_t>(a)];
-            from_u.push_back(a);
-          } else {
-            up_v.push_back(parent_witness[static_cast<std::size_t>(b)]);
-            b = parent[static_cast<std::size_t>(b)];
-            from_v.push_back(b);
-          }
-        }
-        // Cycle: u -> ... -> ancestor -> ... -> v -> u; witness i joins links i, i+1.
-        Barrier barrier;
-        const auto link = [&](int node, Vec2d w) {
-          BarrierLink l;
-          if (node < static_cast<int>(n)) {
-            l.obstacle = node;
-          } else {
-            const BoundsSide order[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
-                                         BoundsSide::top};
-            l.side = order[node - static_cast<int>(n)];
-          }
-          l.witness = w;
-          barrier.push_back(l);
-        };
-        for (std::size_t i = 0; i + 1 < from_u.size(); ++i) link(from_u[i], up_u[i]);
-        // The ancestor, then down to v: from_v reversed.
-        for (std::size_t i = from_v.size(); i-- > 1;) link(from_v[i], up_v[i - 1]);
-        link(e.to, e.witness);
-        return barrier;
+        if (forest.parity[v] == pv) continue;
+        return barrier_of_cycle(forest, u, link, obstacles);
       }
     }
   }
   return {};
+}
+
+}  // namespace
+
+// The overlap graph of the inflated obstacles and the sides of the bounds, each link
+// with the parity of its crossings of start -> goal: an edge that closes an odd cycle of
+// a spanning forest gives a closed curve that separates start from goal.
+Barrier find_barrier(const Problem& problem) {
+  const std::size_t n = problem.obstacles.size();
+  std::vector<Shape> shapes;
+  shapes.reserve(n);
+  for (const Obstacle& obstacle : problem.obstacles)
+    shapes.push_back(shape_of(obstacle, problem.robot_radius));
+  // Nodes: the obstacles, then the four sides of the bounds.
+  const int sides = problem.bounds ? 4 : 0;
+  OverlapGraph graph;
+  graph.adjacent.resize(n + static_cast<std::size_t>(sides));
+  if (n > 1) link_overlapping_shapes(shapes, problem.start, problem.goal, graph);
+  if (problem.bounds)
+    link_bounds_sides(shapes, *problem.bounds, problem.start, problem.goal, graph);
+  return first_odd_cycle(graph, n);
 }
 
 }  // namespace homotopath
