@@ -85,10 +85,12 @@ TEST(GridFile, PgmRowsAreFlippedAndThresholdsFollowMapServer) {
   folder.write("room.pgm", p5(3, 2, {0, 255, 128, 89, 206, 90}));
   const std::string yaml = folder.write("room.yaml", yaml_for("room.pgm"));
   const GridFile grid = homotopath::io::read_grid_file(yaml);
-  ASSERT_EQ(grid.width, 3);
-  ASSERT_EQ(grid.height, 2);
+  ASSERT_EQ(grid.grid.width, 3);
+  ASSERT_EQ(grid.grid.height, 2);
   // Row 0 of the grid is the image's bottom row.
-  EXPECT_EQ(grid.cells, (std::vector<std::int8_t>{100, 0, -1, 100, 0, -1}));
+  EXPECT_EQ(grid.grid.cells, (std::vector<std::int8_t>{100, 0, -1, 100, 0, -1}));
+  EXPECT_EQ(grid.grid.origin.x, 1.5);
+  EXPECT_EQ(grid.grid.resolution, 0.05);
   EXPECT_EQ(grid.metadata.origin_x, 1.5);
   EXPECT_EQ(grid.metadata.origin_y, -2.0);
   EXPECT_EQ(grid.metadata.resolution, 0.05);
@@ -100,14 +102,14 @@ TEST(GridFile, ImageIsResolvedAgainstTheYamlFolderNotTheWorkingDirectory) {
   const GridFolder folder;
   folder.write("maps/images/a.pgm", p5(1, 1, {0}));
   const std::string yaml = folder.write("maps/a.yaml", yaml_for("images/a.pgm"));
-  EXPECT_EQ(homotopath::io::read_grid_file(yaml).cells, std::vector<std::int8_t>{100});
+  EXPECT_EQ(homotopath::io::read_grid_file(yaml).grid.cells, std::vector<std::int8_t>{100});
 }
 
 TEST(GridFile, NegateSwapsBlackAndWhite) {
   const GridFolder folder;
   folder.write("n.pgm", p5(2, 1, {0, 255}));
   const std::string yaml = folder.write("n.yaml", yaml_for("n.pgm", "negate: 1\n"));
-  EXPECT_EQ(homotopath::io::read_grid_file(yaml).cells, (std::vector<std::int8_t>{0, 100}));
+  EXPECT_EQ(homotopath::io::read_grid_file(yaml).grid.cells, (std::vector<std::int8_t>{0, 100}));
 }
 
 TEST(GridFile, ScaleAndRawModes) {

@@ -1,4 +1,5 @@
-// The homotopath command-line tool: plan, validate, render and generate maps.
+// The homotopath command-line tool: plan, validate, render and generate maps, and import
+// occupancy grids.
 //
 // Exit codes: 0 path found and verified (validate: the path is valid), 1 no path
 // found (validate: the path is invalid), 2 invalid input or usage.
@@ -28,7 +29,9 @@
 #include <vector>
 
 #include "homotopath/generators.hpp"
+#include "homotopath/io/grid_file.hpp"
 #include "homotopath/io/map_file.hpp"
+#include "homotopath/occupancy_grid.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/problem.hpp"
@@ -183,13 +186,19 @@ void require_pictures_available(const OutputFile& png, const OutputFile& svg) {
 }
 
 // Draws into the pictures' temporary files; commit() them afterwards.
+// `grid`: the occupancy grid the problem was modelled from, drawn under it, or null.
 void write_pictures(const homotopath::Problem& problem, const homotopath::PlanResult* result,
                     const homotopath::PlannerParameters& parameters, OutputFile& png,
-                    OutputFile& svg) {
+                    OutputFile& svg, const homotopath::OccupancyGrid* grid = nullptr) {
   require_pictures_available(png, svg);
 #ifdef HOMOTOPATH_HAVE_RENDER
   homotopath::render::RenderOptions options;
   options.parameters = parameters;
+  homotopath::render::GridRaster raster;
+  if (grid) {
+    raster = {grid->width, grid->height, grid->resolution, grid->origin, grid->yaw, grid->cells};
+    options.grid = &raster;
+  }
   // The renderer names the file it was given, the temporary one: name ours.
   const auto render_one = [&](OutputFile& picture, auto render_function) {
     if (!picture.wanted()) return;
@@ -211,6 +220,7 @@ void write_pictures(const homotopath::Problem& problem, const homotopath::PlanRe
   (void)problem;
   (void)result;
   (void)parameters;
+  (void)grid;
 #endif
 }
 
@@ -255,7 +265,91 @@ struct PlanCommand {
   bool robot_radius_given = false;  // even as ""
   std::string time_limit = "1";
   bool verbose = false;
+  // Occupancy grids only (a map_server YAML file).
+  std::string unknown, min_obstacle_cells;
 };
+
+// ---- occupancy grids ------------------------------------------------------------
+
+// A map_server YAML file (its image is read through it); anything else is a JSON map.
+bool is_grid_map(const std::string& path) {
+  const std::string extension = lower_case(std::filesystem::path(path).extension().string());
+  return extension == ".yaml" || extension == ".yml";
+}
+
+// --unknown free|occupied and --min-obstacle-cells N.
+homotopath::GridOptions grid_options(const std::string& unknown, const std::string& min_cells) {
+  homotopath::GridOptions options;
+  if (unknown == "free") {
+    options.unknown_is_free = true;
+  } else if (!unknown.empty() && unknown != "occupied") {
+    throw UsageError("--unknown: expected free or occupied, got '" + unknown + "'");
+  }
+  if (!min_cells.empty()) {
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long cells = std::strtoull(min_cells.c_str(), &end, 10);
+    if (min_cells.find_first_not_of("0123456789") != std::string::npos || *end != '\0' ||
+        errno == ERANGE || cells > homotopath::kMaxGridCells)
+      throw UsageError("--min-obstacle-cells: expected a whole number of cells in [0, " +
+                       std::to_string(homotopath::kMaxGridCells) + "], got '" + min_cells + "'");
+    options.min_obstacle_cells = static_cast<std::size_t>(cells);
+  }
+  return options;
+}
+
+void refuse_grid_options_for_json(const std::string& map, const std::string& unknown,
+                                  const std::string& min_cells) {
+  if (!unknown.empty())
+    throw UsageError("--unknown: only for occupancy grids (a map_server .yaml), not " + map);
+  if (!min_cells.empty())
+    throw UsageError("--min-obstacle-cells: only for occupancy grids (a map_server .yaml), not " +
+                     map);
+}
+
+// InvalidInput from the grid library as a MapError naming the file, and the command
+// line's option for a start or goal.
+homotopath::io::MapError grid_error(const std::string& file, const homotopath::InvalidInput& e) {
+  std::string field = e.field();
+  if (field.rfind("start", 0) == 0) field = "--start";
+  if (field.rfind("goal", 0) == 0) field = "--goal";
+  if (field == "robot_radius") field = "--robot-radius";
+  const std::string what = e.what(), prefix = e.field() + ": ";
+  return homotopath::io::MapError(file, field,
+                                  what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+}
+
+// A grid read and modelled, with the time it took.
+struct LoadedGrid {
+  homotopath::io::GridFile file;
+  homotopath::GridModel model;
+  double read_ms = 0;
+};
+
+LoadedGrid load_grid(const std::string& path, const homotopath::GridOptions& options) {
+  if (path == "-") throw UsageError("an occupancy grid cannot be read from standard input");
+  const auto t = std::chrono::steady_clock::now();
+  LoadedGrid grid;
+  grid.file = homotopath::io::read_grid_file(path);
+  try {
+    grid.model = homotopath::model_grid(grid.file.grid, options);
+  } catch (const homotopath::InvalidInput& e) {
+    throw grid_error(path, e);
+  }
+  grid.read_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  return grid;
+}
+
+std::string grid_summary(const homotopath::GridModel& model) {
+  std::string text = std::to_string(model.width) + " x " + std::to_string(model.height) +
+                     " cells, " + std::to_string(model.blocked_cells) + " blocked in " +
+                     std::to_string(model.rectangles.size()) + " rectangles";
+  if (model.removed_blobs > 0)
+    text += ", " + std::to_string(model.removed_blobs) + " speckle blobs (" +
+            std::to_string(model.removed_cells) + " cells) removed";
+  return text;
+}
 
 // --verbose: one line on stderr per phase with its time, in the order the phases ran.
 void print_phases(const std::string& read_what, double read_ms,
@@ -288,6 +382,105 @@ homotopath::Vec2d command_line_point(const std::string& option,
   return {command_line_number(option, values[0]), command_line_number(option, values[1])};
 }
 
+// --trace: the file's header now, a row per tracking step from the plan.
+void open_trace(OutputFile& trace_file, std::ofstream& trace, homotopath::PlanOptions& options) {
+  if (!trace_file.wanted()) return;
+  trace.open(trace_file.temporary(), std::ios::binary | std::ios::trunc);
+  if (!trace)
+    throw UsageError(trace_file.path() + ": cannot open for writing: " + std::strerror(errno));
+  homotopath::io::write_trace_header(trace);
+  options.on_step = [&trace](const homotopath::StepRecord<double>& record) {
+    homotopath::io::write_trace_row(trace, record);
+  };
+}
+
+void close_trace(OutputFile& trace_file, std::ofstream& trace) {
+  if (!trace.is_open()) return;
+  trace.close();
+  if (!trace) throw UsageError(trace_file.path() + ": cannot write: " + std::strerror(errno));
+}
+
+void print_plan_summary(const homotopath::PlanResult& result) {
+  std::cerr << "homotopath: " << (result.success() ? "success" : "failed") << " ("
+            << homotopath::to_string(result.reason) << "), length " << format_short(result.length)
+            << ", " << result.stats.steps << " steps";
+  if (result.legs > 1) std::cerr << " in " << result.legs << " legs";
+  std::cerr << ", " << format_short(result.stats.time_ms) << " ms";
+  if (!result.success() && !result.detail.empty()) std::cerr << ": " << result.detail;
+  std::cerr << "\n";
+}
+
+struct PlanOutputs {
+  OutputFile output, csv, png, svg, trace;
+};
+
+// plan on a map_server grid: the grid modelled once, planned, and a success checked
+// exactly against the cells (check_path_on_grid) as well as against the rectangles.
+int run_plan_on_grid(const PlanCommand& command, const homotopath::io::MapOverrides& overrides,
+                     homotopath::PlanOptions options, PlanOutputs& out) {
+  const homotopath::GridOptions grid_opts =
+      grid_options(command.unknown, command.min_obstacle_cells);
+  if (!overrides.start || !overrides.goal)
+    throw UsageError(std::string(!overrides.start ? "--start" : "--goal") +
+                     ": required with an occupancy grid (map_server's YAML has no start or goal)");
+  const double radius = overrides.robot_radius.value_or(0);
+  homotopath::PlannerParameters parameters;
+  for (const std::string& assignment : overrides.planner)
+    homotopath::io::set_parameter(parameters, assignment);
+  const LoadedGrid grid = load_grid(command.map, grid_opts);
+
+  std::ofstream trace;
+  open_trace(out.trace, trace, options);
+  homotopath::GridPlan planned;
+  try {
+    planned = homotopath::plan(grid.model, *overrides.start, *overrides.goal, radius, parameters,
+                               options);
+  } catch (const homotopath::InvalidInput& e) {
+    throw grid_error(command.map, e);
+  }
+  close_trace(out.trace, trace);
+  const homotopath::PlanResult& result = planned.result;
+  // plan() checked the path against the rectangles and the cells; check the cells again
+  // here so that exit code 0 rests on this program's own check.
+  bool verified = false;
+  if (result.success()) {
+    const homotopath::GridPathCheck check =
+        homotopath::check_path_on_grid(grid.model, result.path, radius);
+    verified = check.ok;
+    if (!verified)
+      std::cerr << "homotopath: warning: the planner reported success but the path fails the "
+                   "grid check: "
+                << check.message << "\n";
+  }
+
+  const auto t_write = std::chrono::steady_clock::now();
+  const std::string result_text =
+      homotopath::io::result_to_json(planned, grid.file.grid, command.map);
+  if (!out.output.to_stdout()) out.output.write(result_text);
+  if (out.csv.wanted()) {
+    std::ostringstream csv_text;
+    homotopath::io::write_path_csv(csv_text, result);
+    out.csv.write(csv_text.str());
+  }
+  if (out.png.wanted() || out.svg.wanted()) {
+    homotopath::Problem problem =
+        homotopath::grid_problem(grid.model, *overrides.start, *overrides.goal, radius);
+    problem.name = std::filesystem::path(command.map).filename().string();
+    write_pictures(problem, &result, parameters, out.png, out.svg, &grid.file.grid);
+  }
+  for (OutputFile* file : {&out.output, &out.csv, &out.png, &out.svg, &out.trace}) file->commit();
+  if (out.output.to_stdout()) out.output.write(result_text);
+  if (command.verbose) {
+    std::cerr << "homotopath: grid " << grid_summary(grid.model) << "; read and modelled in "
+              << format_short(grid.read_ms) << " ms\n";
+    print_phases("the start and goal checks", planned.model_ms, result, ms_since(t_write));
+    std::cerr << "homotopath: the exact check against the cells "
+              << format_short(planned.grid_check_ms) << " ms\n";
+  }
+  print_plan_summary(result);
+  return verified ? kExitSuccess : kExitNoPath;
+}
+
 int run_plan(const PlanCommand& command) {
   // Everything the command line says is checked before the map is read and planned.
   homotopath::PlanOptions options;
@@ -298,28 +491,27 @@ int run_plan(const PlanCommand& command) {
   if (!command.goal.empty()) overrides.goal = command_line_point("--goal", command.goal);
   if (command.robot_radius_given)
     overrides.robot_radius = command_line_number("--robot-radius", command.robot_radius);
-  OutputFile output("--output", command.output.empty() ? "-" : command.output, ".json", true);
-  OutputFile csv("--csv", command.csv, ".csv", false);
-  OutputFile png("--png", command.png, ".png", false);
-  OutputFile svg("--svg", command.svg, ".svg", false);
-  OutputFile trace_file("--trace", command.trace, ".csv", false);
+  PlanOutputs outputs{{"--output", command.output.empty() ? "-" : command.output, ".json", true},
+                      {"--csv", command.csv, ".csv", false},
+                      {"--png", command.png, ".png", false},
+                      {"--svg", command.svg, ".svg", false},
+                      {"--trace", command.trace, ".csv", false}};
+  OutputFile& output = outputs.output;
+  OutputFile& csv = outputs.csv;
+  OutputFile& png = outputs.png;
+  OutputFile& svg = outputs.svg;
+  OutputFile& trace_file = outputs.trace;
   require_distinct({&output, &csv, &png, &svg, &trace_file});
   require_pictures_available(png, svg);
+  if (is_grid_map(command.map)) return run_plan_on_grid(command, overrides, options, outputs);
+  refuse_grid_options_for_json(command.map, command.unknown, command.min_obstacle_cells);
 
   const auto t_read = std::chrono::steady_clock::now();
   const homotopath::io::MapFile map = homotopath::io::read_map(command.map, overrides);
   const double read_ms = ms_since(t_read);
 
   std::ofstream trace;
-  if (trace_file.wanted()) {
-    trace.open(trace_file.temporary(), std::ios::binary | std::ios::trunc);
-    if (!trace)
-      throw UsageError(trace_file.path() + ": cannot open for writing: " + std::strerror(errno));
-    homotopath::io::write_trace_header(trace);
-    options.on_step = [&trace](const homotopath::StepRecord<double>& record) {
-      homotopath::io::write_trace_row(trace, record);
-    };
-  }
+  open_trace(trace_file, trace, options);
 
   homotopath::PlanResult result;
   try {
@@ -332,10 +524,7 @@ int run_plan(const PlanCommand& command) {
                                    what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
   }
 
-  if (trace.is_open()) {
-    trace.close();
-    if (!trace) throw UsageError(trace_file.path() + ": cannot write: " + std::strerror(errno));
-  }
+  close_trace(trace_file, trace);
 
   // plan() verifies a success itself; checking again keeps exit code 0 honest.
   bool verified = false;
@@ -362,14 +551,7 @@ int run_plan(const PlanCommand& command) {
   for (OutputFile* file : {&output, &csv, &png, &svg, &trace_file}) file->commit();
   if (output.to_stdout()) output.write(result_text);
   if (command.verbose) print_phases("reading the map", read_ms, result, ms_since(t_write));
-
-  std::cerr << "homotopath: " << (result.success() ? "success" : "failed") << " ("
-            << homotopath::to_string(result.reason) << "), length " << format_short(result.length)
-            << ", " << result.stats.steps << " steps";
-  if (result.legs > 1) std::cerr << " in " << result.legs << " legs";
-  std::cerr << ", " << format_short(result.stats.time_ms) << " ms";
-  if (!result.success() && !result.detail.empty()) std::cerr << ": " << result.detail;
-  std::cerr << "\n";
+  print_plan_summary(result);
   return verified ? kExitSuccess : kExitNoPath;
 }
 
@@ -448,6 +630,50 @@ int run_render(const RenderCommand& command) {
   return kExitSuccess;
 }
 
+// ---- import-grid ------------------------------------------------------------
+
+struct ImportGridCommand {
+  std::string map, output;
+  std::vector<std::string> start, goal;
+  std::string robot_radius = "0";
+  std::string unknown, min_obstacle_cells;
+};
+
+// A map_server grid as a JSON map of its rectangles: plan it with --start and --goal
+// (and --robot-radius) when the command gave none.
+int run_import_grid(const ImportGridCommand& command) {
+  OutputFile output("--output", command.output.empty() ? "-" : command.output, ".json", true);
+  const homotopath::GridOptions options = grid_options(command.unknown, command.min_obstacle_cells);
+  if (!is_grid_map(command.map))
+    throw UsageError(command.map + ": expected a map_server YAML file (.yaml or .yml)");
+  if (command.start.empty() != command.goal.empty())
+    throw UsageError(std::string(command.start.empty() ? "--start" : "--goal") +
+                     ": give both --start and --goal, or neither");
+  const bool with_query = !command.start.empty();
+  const homotopath::Vec2d start =
+      with_query ? command_line_point("--start", command.start) : homotopath::Vec2d{};
+  const homotopath::Vec2d goal =
+      with_query ? command_line_point("--goal", command.goal) : homotopath::Vec2d{};
+  const double radius = command_line_number("--robot-radius", command.robot_radius);
+  if (!(radius >= 0) || !std::isfinite(radius))
+    throw UsageError("--robot-radius: must be a finite number >= 0");
+  const LoadedGrid grid = load_grid(command.map, options);
+  homotopath::Problem problem;
+  try {
+    problem = homotopath::grid_problem(grid.model, start, goal, radius);
+    problem.name = std::filesystem::path(command.map).filename().string();
+    if (with_query) homotopath::validate(problem, homotopath::PlannerParameters{});
+  } catch (const homotopath::InvalidInput& e) {
+    throw grid_error(command.map, e);
+  }
+  output.write(homotopath::io::map_to_json(problem, nullptr, with_query));
+  output.commit();
+  std::cerr << "homotopath: " << command.map << ": " << grid_summary(grid.model) << " ("
+            << problem.obstacles.size() - grid.model.rectangles.size()
+            << " walls round the grid added)\n";
+  return kExitSuccess;
+}
+
 // ---- generate ---------------------------------------------------------------
 
 struct GenerateCommand {
@@ -511,7 +737,7 @@ std::string planner_keys_help() {
   return text;
 }
 
-const char* const kSubcommands[] = {"plan", "validate", "render", "generate"};
+const char* const kSubcommands[] = {"plan", "validate", "render", "generate", "import-grid"};
 const char* const kGenerators[] = {"random-circles"};
 
 // CLI11 answers an unknown subcommand with "A subcommand is required": name it
@@ -541,7 +767,9 @@ int run(int argc, char** argv) {
   CLI::App* plan = app.add_subcommand("plan",
                                       "Plan a path on a map; the result JSON goes to -o "
                                       "or standard output");
-  plan->add_option("map", plan_command.map, "Map file (JSON); - reads standard input")->required();
+  plan->add_option("map", plan_command.map,
+                   "Map file (JSON; - reads standard input) or occupancy grid (map_server .yaml)")
+      ->required();
   plan->add_option("-o,--output", plan_command.output, "Result file (.json); default stdout");
   plan->add_option("--csv", plan_command.csv, "Path as CSV, x,y,lambda (.csv)");
   plan->add_option("--png", plan_command.png, "Picture (.png)");
@@ -561,6 +789,11 @@ int run(int argc, char** argv) {
   plan->add_option("--time-limit", plan_command.time_limit,
                    "Wall-clock limit in seconds; 0 or above 1e6: none (max_steps still applies)")
       ->capture_default_str();
+  plan->add_option("--unknown", plan_command.unknown,
+                   "Grid maps: unknown cells are occupied (default) or free");
+  plan->add_option("--min-obstacle-cells", plan_command.min_obstacle_cells,
+                   "Grid maps: free the blobs of blocked cells smaller than N cells (default 0: "
+                   "keep all)");
   plan->add_flag("-v,--verbose", plan_command.verbose,
                  "Each phase (reading, validation, model, route search, widening, tracking, "
                  "exact check, writing) with its time on stderr");
@@ -581,6 +814,26 @@ int run(int argc, char** argv) {
   render->add_option("result", render_command.result, "Result file (JSON)");
   render->add_option("--png", render_command.png, "Picture (.png)");
   render->add_option("--svg", render_command.svg, "Picture (.svg)");
+
+  ImportGridCommand import_command;
+  CLI::App* import_grid = app.add_subcommand(
+      "import-grid", "Model an occupancy grid (map_server .yaml) as a JSON map of rectangles");
+  import_grid->add_option("map", import_command.map, "Occupancy grid (map_server .yaml)")
+      ->required();
+  import_grid->add_option("-o,--output", import_command.output, "Map file (.json); default stdout");
+  import_grid->add_option("--start", import_command.start, "Start X Y written into the map")
+      ->expected(2)
+      ->type_name("X Y");
+  import_grid->add_option("--goal", import_command.goal, "Goal X Y written into the map")
+      ->expected(2)
+      ->type_name("X Y");
+  import_grid->add_option("--robot-radius", import_command.robot_radius, "Robot radius")
+      ->capture_default_str();
+  import_grid->add_option("--unknown", import_command.unknown,
+                          "Unknown cells are occupied (default) or free");
+  import_grid->add_option("--min-obstacle-cells", import_command.min_obstacle_cells,
+                          "Free the blobs of blocked cells smaller than N cells (default 0)");
+  import_grid->footer(kExitCodesHelp);
 
   GenerateCommand generate_command;
   CLI::App* generate = app.add_subcommand("generate", "Generate a map");
@@ -634,6 +887,7 @@ int run(int argc, char** argv) {
   if (validate->parsed()) return run_validate(validate_command);
   if (render->parsed()) return run_render(render_command);
   if (random_circles->parsed()) return run_generate_random_circles(generate_command);
+  if (import_grid->parsed()) return run_import_grid(import_command);
   std::cerr << app.help();
   return kExitInvalid;
 }

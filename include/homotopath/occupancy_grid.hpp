@@ -172,5 +172,9 @@ struct GridPlan {
 GridPlan plan(const OccupancyGrid& grid, const GridOptions& options, Vec2d start, Vec2d goal,
               double robot_radius, const PlannerParameters& parameters = {},
               const PlanOptions& plan_options = {});
+/// The same on a grid already modelled (model_grid()), for many queries on one grid;
+/// GridPlan::model_ms is then only grid_problem()'s time and the start and goal checks.
+GridPlan plan(const GridModel& model, Vec2d start, Vec2d goal, double robot_radius,
+              const PlannerParameters& parameters = {}, const PlanOptions& plan_options = {});
 
 }  // namespace homotopath

@@ -252,16 +252,14 @@ Problem grid_problem(const GridModel& m, Vec2d start, Vec2d goal, double robot_r
   return p;
 }
 
-GridPlan plan(const OccupancyGrid& grid, const GridOptions& options, Vec2d start, Vec2d goal,
-              double robot_radius, const PlannerParameters& parameters,
-              const PlanOptions& plan_options) {
+GridPlan plan(const GridModel& model, Vec2d start, Vec2d goal, double robot_radius,
+              const PlannerParameters& parameters, const PlanOptions& plan_options) {
   using Clock = std::chrono::steady_clock;
   const auto ms_since = [](Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
   };
   GridPlan out;
   auto t = Clock::now();
-  const GridModel model = model_grid(grid, options);
   if (!std::isfinite(robot_radius)) throw InvalidInput("robot_radius", "must be a finite number");
   if (robot_radius < 0) throw InvalidInput("robot_radius", "must be >= 0");
   const auto require_free = [&](Vec2d q, const char* field) {
@@ -287,6 +285,18 @@ GridPlan plan(const OccupancyGrid& grid, const GridOptions& options, Vec2d start
     out.grid_check_ms = ms_since(t);
     detail::reject_unless_grid_clear(out.result, out.grid_check);
   }
+  return out;
+}
+
+GridPlan plan(const OccupancyGrid& grid, const GridOptions& options, Vec2d start, Vec2d goal,
+              double robot_radius, const PlannerParameters& parameters,
+              const PlanOptions& plan_options) {
+  const auto t = std::chrono::steady_clock::now();
+  const GridModel model = model_grid(grid, options);
+  const double model_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  GridPlan out = plan(model, start, goal, robot_radius, parameters, plan_options);
+  out.model_ms += model_ms;
   return out;
 }
 

@@ -371,9 +371,24 @@ GridFile read_grid_file(const std::string& yaml_path) {
     // The image's own message, under the YAML file's field that named it.
     throw MapError(yaml_path, "image", e.what());
   }
-  file.width = image.width;
-  file.height = image.height;
-  file.cells = occupancy_values(image, file.metadata);
+  OccupancyGrid& grid = file.grid;
+  grid.width = image.width;
+  grid.height = image.height;
+  grid.resolution = file.metadata.resolution;
+  grid.origin = {file.metadata.origin_x, file.metadata.origin_y};
+  grid.yaw = file.metadata.origin_yaw;
+  grid.cells = occupancy_values(image, file.metadata);
+  if (file.metadata.mode == GridImageMode::raw)
+    // Raw values are the image's bytes, not occupancies: the planner cannot read them.
+    throw MapError(yaml_path, "mode",
+                   "raw images hold pixel values, not occupancies; use trinary or scale to plan");
+  try {
+    validate_grid(grid);
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what(), prefix = e.field() + ": ";
+    throw MapError(yaml_path, e.field(),
+                   what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+  }
   return file;
 }
 

@@ -786,15 +786,22 @@ void read_planner(const Json& value, PlannerParameters& parameters, const Reader
                       join_key("planner", item.key()));
 }
 
-MapFile read_map_document(const Json& document, const Reader& reader) {
+// `overrides`: a start or goal given there may be missing from the map (a map written by
+// `homotopath import-grid` without a query serves many).
+MapFile read_map_document(const Json& document, const Reader& reader,
+                          const MapOverrides& overrides) {
   reader.object(document, "");
   reader.check_keys(document, "", kMapKeys);
   MapFile map;
   Problem& problem = map.problem;
   if (const Json* name = reader.optional(document, "name"))
     problem.name = reader.text(*name, "name");
-  problem.start = reader.point(reader.required(document, "start", "", "[x, y]"), "start");
-  problem.goal = reader.point(reader.required(document, "goal", "", "[x, y]"), "goal");
+  const auto query_point = [&](const char* key, bool overridden, const char* hint) {
+    if (overridden && !reader.optional(document, key)) return Vec2d{};
+    return reader.point(reader.required(document, key, "", hint), key);
+  };
+  problem.start = query_point("start", overrides.start.has_value(), "[x, y], or --start X Y");
+  problem.goal = query_point("goal", overrides.goal.has_value(), "[x, y], or --goal X Y");
   if (const Json* radius = reader.optional(document, "robot_radius"))
     problem.robot_radius = reader.coordinate(*radius, "robot_radius");
   if (const Json* bounds = reader.optional(document, "bounds")) {
@@ -854,7 +861,7 @@ void check_override_coordinate(double value, const std::string& option) {
 MapFile read_map_with(const Json& document, const std::string& source,
                       const MapOverrides& overrides) {
   const Reader reader(source);
-  MapFile map = read_map_document(document, reader);
+  MapFile map = read_map_document(document, reader, overrides);
   if (overrides.start) {
     check_override_coordinate(overrides.start->x, "--start");
     check_override_coordinate(overrides.start->y, "--start");
@@ -1068,11 +1075,14 @@ void set_parameter(PlannerParameters& parameters, const std::string& assignment)
   apply_planner_key(parameters, key, value, reader, field);
 }
 
-std::string map_to_json(const Problem& problem, const PlannerParameters* parameters) {
+std::string map_to_json(const Problem& problem, const PlannerParameters* parameters,
+                        bool with_query) {
   Json map = Json::object();
   if (!problem.name.empty()) map["name"] = problem.name;
-  map["start"] = point_json(problem.start);
-  map["goal"] = point_json(problem.goal);
+  if (with_query) {
+    map["start"] = point_json(problem.start);
+    map["goal"] = point_json(problem.goal);
+  }
   map["robot_radius"] = problem.robot_radius;
   if (problem.bounds)
     map["bounds"] = {{"min", point_json(problem.bounds->min)},
@@ -1096,7 +1106,9 @@ std::string map_to_json(const Problem& problem, const PlannerParameters* paramet
   return to_text(map);
 }
 
-std::string result_to_json(const PlanResult& result) {
+namespace {
+
+Json result_document(const PlanResult& result) {
   Json document = Json::object();
   document["status"] = result.success() ? "success" : "failed";
   document["reason"] = to_string(result.reason);
@@ -1145,6 +1157,36 @@ std::string result_to_json(const PlanResult& result) {
   parameters["normalisation"] = {{"offset", point_json(result.normalisation.offset)},
                                  {"scale", result.normalisation.scale}};
   document["parameters"] = std::move(parameters);
+  return document;
+}
+
+}  // namespace
+
+std::string result_to_json(const PlanResult& result) {
+  return to_text(result_document(result));
+}
+
+std::string result_to_json(const GridPlan& plan, const OccupancyGrid& grid,
+                           const std::string& grid_file) {
+  Json document = result_document(plan.result);
+  Json summary = Json::object();
+  summary["file"] = grid_file;
+  summary["cells"] = {grid.width, grid.height};
+  summary["resolution"] = grid.resolution;
+  summary["origin"] = {grid.origin.x, grid.origin.y, grid.yaw};
+  summary["blocked_cells"] = plan.blocked_cells;
+  summary["rectangles"] = plan.rectangles;
+  summary["removed_blobs"] = plan.removed_blobs;
+  summary["removed_cells"] = plan.removed_cells;
+  summary["model_ms"] = plan.model_ms;
+  if (plan.result.success() || !plan.grid_check.message.empty()) {
+    // The exact check of the path against the cells themselves (check_path_on_grid).
+    summary["check"] = {{"ok", plan.grid_check.ok},
+                        {"min_clearance", plan.grid_check.min_clearance},
+                        {"message", plan.grid_check.message},
+                        {"time_ms", plan.grid_check_ms}};
+  }
+  document["grid"] = std::move(summary);
   return to_text(document);
 }
 

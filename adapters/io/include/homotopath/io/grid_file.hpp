@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "homotopath/io/map_file.hpp"
+#include "homotopath/occupancy_grid.hpp"
 
 namespace homotopath::io {
 
@@ -53,18 +54,17 @@ struct GridImage {
   std::vector<std::uint8_t> pixels;  ///< width * height * channels, row-major from the top
 };
 
-/// A grid read from a map_server YAML file: its metadata and its cells, row-major from
-/// the bottom row (nav_msgs/OccupancyGrid's layout: cells[y * width + x] is the cell whose
-/// bottom-left corner is origin + R(yaw) (x, y) resolution).
+/// A grid read from a map_server YAML file: its metadata and the grid, whose cells are
+/// the image's occupancy values with the rows flipped (nav_msgs/OccupancyGrid's layout,
+/// occupancy_grid.hpp), resolution, origin and yaw from the metadata.
 struct GridFile {
   GridMetadata metadata;
-  int width = 0, height = 0;
-  std::vector<std::int8_t> cells;
+  OccupancyGrid grid;
 };
 
-/// Reads a map_server YAML file and its image. Unknown keys, a missing or unreadable
-/// image, an image that is neither PGM nor PNG or beyond `limits`, thresholds outside
-/// [0, 1] or out of order (free_thresh must be below occupied_thresh) and a resolution
+/// Reads a map_server YAML file and its image; the grid passes validate_grid(). Unknown keys, a
+/// missing or unreadable image, an image that is neither PGM nor PNG or beyond `limits`, thresholds
+/// outside [0, 1] or out of order (free_thresh must be below occupied_thresh) and a resolution
 /// <= 0 are errors. Throws MapError.
 GridFile read_grid_file(const std::string& yaml_path);
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "homotopath/occupancy_grid.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/problem.hpp"
 
@@ -97,13 +98,21 @@ std::string short_number(double value);
 /// Applies one "key=value" override of a planner key (the CLI's --set). Throws MapError.
 void set_parameter(PlannerParameters& parameters, const std::string& assignment);
 
-/// A map file's JSON text for this problem (and parameters, when given).
-std::string map_to_json(const Problem& problem, const PlannerParameters* parameters = nullptr);
+/// A map file's JSON text for this problem (and parameters, when given). Without
+/// `with_query` the start and goal are left out: such a map is planned with --start and
+/// --goal (MapOverrides), and read_map() requires them.
+std::string map_to_json(const Problem& problem, const PlannerParameters* parameters = nullptr,
+                        bool with_query = true);
 
 /// The result file's JSON text (see README, "Result file"), plus "stats.legs" and
 /// "attempts" (auto mode). Non-finite numbers are written as null:
 /// "min_clearance" is null when there are no obstacles.
 std::string result_to_json(const PlanResult& result);
+/// The result file of a plan on an occupancy grid: result_to_json(plan.result) and a
+/// "grid" object (the file, its size, resolution and origin, its blocked cells and
+/// rectangles, the speckle removed, and the exact check against the cells).
+std::string result_to_json(const GridPlan& plan, const OccupancyGrid& grid,
+                           const std::string& grid_file);
 
 /// A planner key of kPlannerKeys (homotopath/parameter_table.hpp) for help texts: its
 /// name, its default (PlannerParameters{}'s, written as `--set` takes it: "auto", "1",
