@@ -17,7 +17,7 @@
 #include <queue>
 #include <vector>
 
-#include "homotopath/point.hpp"
+#include "homotopath/problem.hpp"
 
 namespace homotopath::bench {
 

@@ -75,6 +75,17 @@ target_include_directories(homotopath_ompl_bench PRIVATE ${PROJECT_SOURCE_DIR}/b
 target_compile_definitions(homotopath_ompl_bench PRIVATE
   HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 
+# homotopath-grid-bench: homotopath, an 8-connected A* (bench/grid_astar.hpp) and
+# RRTConnect + simplify side by side on the occupancy grids of maps/grids/.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(homotopath_grid_bench bench/grid_bench.cpp)
+set_target_properties(homotopath_grid_bench PROPERTIES OUTPUT_NAME homotopath-grid-bench)
+target_link_libraries(homotopath_grid_bench PRIVATE homotopath_ompl homotopath::io
+                      nlohmann_json::nlohmann_json homotopath_warnings)
+target_include_directories(homotopath_grid_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_compile_definitions(homotopath_grid_bench PRIVATE
+  HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+
 if(HOMOTOPATH_BUILD_TESTS)
   # The short comparison: every planner on two maps, 3 runs, 1 s; fails when any path
   # of any planner fails the exact check (check_path).
@@ -83,4 +94,9 @@ if(HOMOTOPATH_BUILD_TESTS)
             --maps ${PROJECT_SOURCE_DIR}/maps/paper-indoor-1.json,${PROJECT_SOURCE_DIR}/maps/random-circles-200.json
             --output ${CMAKE_CURRENT_BINARY_DIR}/comparison-short --check)
   set_tests_properties(ompl_comparison_short PROPERTIES LABELS "ompl;comparison" TIMEOUT 600)
+  # The grid comparison, one counted run: fails when any planner's path fails the exact
+  # check against the cells.
+  add_test(NAME grid_comparison_short
+    COMMAND homotopath_grid_bench --runs 1 --time-limit 1 --check)
+  set_tests_properties(grid_comparison_short PROPERTIES LABELS "ompl;comparison" TIMEOUT 600)
 endif()
