@@ -933,3 +933,147 @@ TEST_F(Cli, LibraryAndCliPlanAMapWithAPlannerBlockAlike) {
 }
 
 }  // namespace
+
+// ---- occupancy grids -------------------------------------------------------------
+
+// A 40 x 20 grid at 0.1 m: a wall across the middle with a door, written as a PGM and
+// a map_server YAML in the test's directory.
+class CliGrid : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    if (IsSkipped()) return;
+    std::string pgm = "P5\n40 20\n255\n";
+    for (int row = 0; row < 20; ++row)
+      for (int col = 0; col < 40; ++col) {
+        const bool wall = col >= 19 && col <= 20 && !(row >= 8 && row <= 12);
+        const bool unknown = row == 0 && col < 4;  // the top-left corner of the image
+        pgm += static_cast<char>(wall ? 0 : unknown ? 205 : 254);
+      }
+    write_file(file("room.pgm"), pgm);
+    write_file(file("room.yaml"),
+               "image: room.pgm\nresolution: 0.1\norigin: [10.0, 5.0, 0.0]\nnegate: 0\n"
+               "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  }
+  std::string yaml() const { return quote(file("room.yaml")); }
+  // Start and goal on either side of the wall (world units).
+  static std::string query() { return " --start 10.5 6 --goal 13.5 6 --robot-radius 0.15"; }
+};
+
+TEST_F(CliGrid, PlanOnAGridIsCheckedAgainstTheCells) {
+  const CliRun r = run("plan " + yaml() + query() + " -o " + quote(file("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(read_file(file("r.json")));
+  EXPECT_EQ(result["status"], "success");
+  const auto& grid = result["grid"];
+  EXPECT_EQ(grid["cells"], nlohmann::json::array({40, 20}));
+  // The wall (2 x 15 cells) and the unknown corner (4 cells).
+  EXPECT_EQ(grid["blocked_cells"], 34);
+  EXPECT_EQ(grid["check"]["ok"], true);
+  EXPECT_GT(grid["check"]["min_clearance"].get<double>(), 0);
+  // The path goes through the door: image rows 8-12 are grid rows 7-11, y 5.7-6.2, so
+  // where it crosses the wall (x 11.9-12.1) a disc of 0.15 keeps y within 5.85-6.05.
+  int in_door = 0;
+  for (const auto& p : result["path"]) {
+    const double x = p[0].get<double>(), y = p[1].get<double>();
+    if (x < 11.9 || x > 12.1) continue;
+    ++in_door;
+    EXPECT_GE(y, 5.85) << x;
+    EXPECT_LE(y, 6.05) << x;
+  }
+  EXPECT_GT(in_door, 0) << read_file(file("r.json"));
+}
+
+TEST_F(CliGrid, ImportGridWritesAMapThatPlansWithAQuery) {
+  CliRun r = run("import-grid " + yaml() + " -o " + quote(file("room.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "34 blocked in")) << r.err;
+  const auto map = nlohmann::json::parse(read_file(file("room.json")));
+  EXPECT_FALSE(map.contains("start"));
+  // Without --start and --goal the map cannot be planned...
+  r = run("plan " + quote(file("room.json")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "start")) << r.err;
+  // ...with them it can, and the path passes the grid's own check too.
+  r = run("plan " + quote(file("room.json")) + query() + " -o " + quote(file("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(read_file(file("r.json")));
+  write_file(file("path.json"), result["path"].dump());
+  r = run("validate " + quote(file("room.json")) + " " + quote(file("path.json")));
+  EXPECT_EQ(r.exit_code, 2) << "validate needs the query: " << r.err;
+}
+
+TEST_F(CliGrid, UnknownCellsAreOccupiedUnlessToldOtherwise) {
+  // A start in the unknown corner (top-left of the image: x 10.0-10.4, y 6.9-7.0).
+  const std::string corner = " --start 10.1 6.95 --goal 13.5 6 --robot-radius 0";
+  CliRun r = run("plan " + yaml() + corner);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "--start")) << r.err;
+  r = run("plan " + yaml() + corner + " --unknown free");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(CliGrid, MinObstacleCellsRemovesSpeckleAndSaysSo) {
+  // A lone occupied pixel in free space (not touching the edge).
+  std::string pgm = read_file(file("room.pgm"));
+  const std::size_t header = std::string("P5\n40 20\n255\n").size();
+  pgm[header + 5 * 40 + 30] = 0;
+  write_file(file("room.pgm"), pgm);
+  CliRun r = run("plan " + yaml() + query() + " -o " + quote(file("a.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(read_file(file("a.json")))["grid"]["blocked_cells"], 35);
+  r = run("plan " + yaml() + query() + " --min-obstacle-cells 2 -o " + quote(file("b.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto grid = nlohmann::json::parse(read_file(file("b.json")))["grid"];
+  EXPECT_EQ(grid["removed_blobs"], 1);
+  EXPECT_EQ(grid["removed_cells"], 1);
+  EXPECT_EQ(grid["blocked_cells"], 34);
+}
+
+TEST_F(CliGrid, BadGridUsageExitsWithTwoAndNamesTheOption) {
+  struct Case {
+    std::string args, expected;
+  };
+  const std::vector<Case> cases = {
+      {"plan " + yaml() + " --goal 13.5 6", "--start: required with an occupancy grid"},
+      {"plan " + yaml() + query() + " --unknown maybe", "--unknown: expected free or occupied"},
+      {"plan " + yaml() + query() + " --min-obstacle-cells -3", "--min-obstacle-cells"},
+      {"plan " + yaml() + query() + " --min-obstacle-cells 2.5", "--min-obstacle-cells"},
+      {"plan " + quote(kSmallMap) + " --unknown free", "--unknown: only for occupancy grids"},
+      {"plan " + yaml() + " --start 12 5.3 --goal 13.5 6", "--start"},  // in the wall
+      {"plan " + yaml() + " --start 1 1 --goal 13.5 6", "--start"},     // outside
+      {"plan " + yaml() + " --start 10.5 6 --goal 13.5 6 --robot-radius -1", "robot"},
+      {"import-grid " + yaml() + " --start 10.5 6", "--goal: give both"},
+      {"import-grid " + quote(kSmallMap), "expected a map_server YAML"},
+      {"plan " + quote(file("missing.yaml")) + query(), "missing.yaml"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_TRUE(has(r.err, c.expected)) << c.args << "\n" << r.err;
+  }
+}
+
+#ifdef HOMOTOPATH_HAVE_RENDER
+TEST_F(CliGrid, PictureOfAGridPlan) {
+  const CliRun r = run("plan " + yaml() + query() + " --png " + quote(file("p.png")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(is_png(file("p.png")));
+}
+#endif
+
+TEST_F(Cli, ShippedGridsPlanTheirFirstQuery) {
+  const auto queries = nlohmann::json::parse(
+      read_file(std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/grids/queries.json"));
+  const double radius = queries["robot_radius"].get<double>();
+  for (const auto& [name, entries] : queries["maps"].items()) {
+    const auto& q = entries[0];
+    const CliRun r =
+        run("plan " + quote(std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/grids/" + name) +
+            " --start " + q["start"][0].dump() + " " + q["start"][1].dump() + " --goal " +
+            q["goal"][0].dump() + " " + q["goal"][1].dump() + " --robot-radius " +
+            std::to_string(radius) + " -o " + quote(file("r.json")));
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_EQ(nlohmann::json::parse(read_file(file("r.json")))["grid"]["check"]["ok"], true);
+  }
+}
