@@ -1,5 +1,5 @@
 // Internal: the powers and roots of the super-ellipse (eq. 6), shared by the field
-// (obstacle_field.cpp) and auto mode's leg models (auto_planner.cpp). No I/O, no heap.
+// (obstacle_field.cpp) and auto mode's leg models (planner/auto_mode/leg.hpp). No I/O, no heap.
 #pragma once
 
 #include <cmath>
