@@ -14,9 +14,11 @@ set(HOMOTOPATH_CORE_SOURCES
 # homotopath: the host planner on top of the core (normalisation, obstacle models, auto
 # mode, the exact check).
 set(HOMOTOPATH_PLANNER_SOURCES
-  ${_homotopath_root}/src/planner/problem.cpp
+  ${_homotopath_root}/src/planner/validation.cpp
   ${_homotopath_root}/src/geometry/path_check.cpp
   ${_homotopath_root}/src/planner/planner.cpp
+  ${_homotopath_root}/src/planner/obstacle_models.cpp
+  ${_homotopath_root}/src/planner/names.cpp
   ${_homotopath_root}/src/planner/paper_mode.cpp
   ${_homotopath_root}/src/geometry/shortest_path.cpp
   ${_homotopath_root}/src/planner/auto_mode/auto_planner.cpp

@@ -11,56 +11,133 @@
 #include "homotopath/trace.hpp"
 #include "planner/strategy.hpp"
 
-namespace homotopath::detail {
+namespace homotopath {
+
+TrackerOptions<double> paper_tracker_options(const PlannerParameters& parameters) {
+  TrackerOptions<double> tracker;
+  tracker.r0 = parameters.r0;
+  tracker.delta = parameters.delta;
+  tracker.variable_radius = parameters.variable_radius;
+  tracker.tolerance = parameters.tolerance;
+  tracker.max_newton = parameters.max_newton;
+  tracker.rotation_deg = parameters.rotation_deg;
+  tracker.reversal_angle_deg = parameters.reversal_angle_deg;
+  tracker.max_steps = parameters.max_steps;
+  return tracker;
+}
+
+namespace detail {
+
+namespace {
+
+std::size_t circle_count(const Problem& problem) {
+  std::size_t circles = 0;
+  for (const Obstacle& obstacle : problem.obstacles)
+    circles += obstacle.shape == ObstacleShape::circle;
+  return circles;
+}
+
+// The field W (eqs. 4-6) of the context's models in normalised coordinates, in `store`.
+ObstacleField<double> normalised_field(ObstacleStore<double>& store, const PlanContext& context) {
+  const Normalisation& normalisation = context.normalisation;
+  ObstacleField<double> field = store.field(context.parameters.resolved_eta());
+  for (const ModelObstacle& model : context.model) {
+    const Vec2d c = normalisation.to_normalised(model.center);
+    if (model.shape == ObstacleShape::circle)
+      field.add_circle(c.x, c.y, model.radius * normalisation.scale, model.repulsion);
+    else
+      field.add_super_ellipse(c.x, c.y, model.alpha * normalisation.scale,
+                              model.beta * normalisation.scale, model.angle_deg * kPi / 180,
+                              model.repulsion);
+  }
+  return field;
+}
+
+// The box the curve must stay in, normalised: the bounds, or without them the box of the
+// start `a`, the goal `b` and the models' centres, grown by the workspace margin.
+Workspace<double> normalised_workspace(const PlanContext& context, Vec2d a, Vec2d b) {
+  const Normalisation& normalisation = context.normalisation;
+  if (const std::optional<Bounds>& bounds = context.problem.bounds) {
+    const Vec2d lo = normalisation.to_normalised(bounds->min),
+                hi = normalisation.to_normalised(bounds->max);
+    return {lo.x, lo.y, hi.x, hi.y};
+  }
+  // The box of start, goal and obstacles is [0, 1] x [0, h] or [0, w] x [0, 1].
+  Vec2d hi = {std::max({a.x, b.x}), std::max({a.y, b.y})};
+  for (const ModelObstacle& model : context.model) {
+    const Vec2d c = normalisation.to_normalised(model.center);
+    hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
+  }
+  hi = {std::max(hi.x, 1.0), std::max(hi.y, 1.0)};
+  const double margin = context.parameters.workspace_margin;
+  return {-margin, -margin, hi.x + margin, hi.y + margin};
+}
+
+// Traces the curve of `system` inside `workspace` into `curve` (its accepted points),
+// writing the result's stats, reason and detail; returns how the trace ended.
+TrackStatus trace_curve(const PlanContext& context, const HomotopySystem<double>& system,
+                        const Workspace<double>& workspace, std::vector<Point3<double>>& curve,
+                        PlanResult& result) {
+  SphereTracker<double> tracker(system, paper_tracker_options(context.parameters), workspace);
+  curve.reserve(256);  // a typical map's curve has 100-400 points
+  curve.push_back(tracker.state().point);
+  // A step costs at most 3 (max_newton + 1) evaluations of W per radius tried, each over
+  // every obstacle. On a map of up to 64 obstacles a clock read is a sizeable share of a
+  // step, so the clock is read every 8 steps; on larger maps at every step.
+  const long clock_stride = context.problem.obstacles.size() > 64 ? 1 : 8;
+  const TrackStatus status = trace(
+      tracker, clock_stride, [&] { return context.deadline.passed(); },
+      [&](const StepRecord<double>& record, TrackStatus after) {
+        if (record.accepted) curve.push_back(tracker.state().point);
+        if (context.options.on_step) context.options.on_step(record);
+        return after;
+      });
+  const TrackerState<double>& state = tracker.state();
+  result.stats.steps = state.steps;
+  result.stats.newton_iterations = state.newton_iterations;
+  result.stats.reversals = state.reversals;
+  result.stats.rotations = state.rotations;
+  result.reason = reason_for(status);
+  if (status == TrackStatus::time_limit)
+    result.detail = out_of_time("tracking", "stopped at step " + std::to_string(state.steps));
+  else if (status != TrackStatus::success)
+    result.detail = std::string("tracking stopped at step ") + std::to_string(state.steps) + ": " +
+                    to_string(status);
+  return status;
+}
+
+// The curve's points as the result's path, from the start exactly (to the goal exactly
+// when the trace reached it), and their lambdas.
+void write_path(const std::vector<Point3<double>>& curve, TrackStatus status,
+                const PlanContext& context, PlanResult& result) {
+  result.path.reserve(curve.size());
+  result.lambda.reserve(curve.size());
+  for (const Point3<double>& point : curve) {
+    result.path.push_back(context.normalisation.to_world({point.x, point.y}));
+    result.lambda.push_back(point.lambda);
+  }
+  if (!result.path.empty()) result.path.front() = context.problem.start;
+  if (status == TrackStatus::success) result.path.back() = context.problem.goal;
+}
+
+}  // namespace
 
 void plan_paper_mode(const PlanContext& context, PlanResult& result) {
   const Problem& problem = context.problem;
-  const PlannerParameters& parameters = context.parameters;
-  const PlanOptions& options = context.options;
-  const Deadline& deadline = context.deadline;
-  const Normalisation& nz = context.normalisation;
   auto t_phase = std::chrono::steady_clock::now();
-
-  std::size_t circles = 0;
-  for (const Obstacle& o : problem.obstacles) circles += o.shape == ObstacleShape::circle;
+  const std::size_t circles = circle_count(problem);
   ObstacleStore<double> store(circles, problem.obstacles.size() - circles);
-  ObstacleField<double> field = store.field(parameters.resolved_eta());
-  for (const ModelObstacle& m : context.model) {
-    const Vec2d c = nz.to_normalised(m.center);
-    if (m.shape == ObstacleShape::circle)
-      field.add_circle(c.x, c.y, m.radius * nz.scale, m.repulsion);
-    else
-      field.add_super_ellipse(c.x, c.y, m.alpha * nz.scale, m.beta * nz.scale,
-                              m.angle_deg * kPi / 180, m.repulsion);
-  }
-
-  const Vec2d a = nz.to_normalised(problem.start), b = nz.to_normalised(problem.goal);
-  const HomotopySystem<double> system(field, a, b, parameters.m1, parameters.m2);
-  t_phase = detail::add_phase_time(result.stats.phases, "model", t_phase);
-  if (deadline.passed()) {
+  const ObstacleField<double> field = normalised_field(store, context);
+  const Vec2d a = context.normalisation.to_normalised(problem.start),
+              b = context.normalisation.to_normalised(problem.goal);
+  const HomotopySystem<double> system(field, a, b, context.parameters.m1, context.parameters.m2);
+  t_phase = add_phase_time(result.stats.phases, "model", t_phase);
+  if (context.deadline.passed()) {
     result.reason = PlanReason::time_limit;
-    result.detail = detail::out_of_time("model");
+    result.detail = out_of_time("model");
     return;
   }
-
-  Workspace<double> ws;
-  if (problem.bounds) {
-    const Vec2d lo = nz.to_normalised(problem.bounds->min),
-                hi = nz.to_normalised(problem.bounds->max);
-    ws = {lo.x, lo.y, hi.x, hi.y};
-  } else {
-    // The box of start, goal and obstacles is [0, 1] x [0, h] or [0, w] x [0, 1].
-    Vec2d hi{0, 0};
-    hi = {std::max({a.x, b.x}), std::max({a.y, b.y})};
-    for (const ModelObstacle& m : context.model) {
-      const Vec2d c = nz.to_normalised(m.center);
-      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
-    }
-    hi = {std::max(hi.x, 1.0), std::max(hi.y, 1.0)};
-    ws = {-parameters.workspace_margin, -parameters.workspace_margin,
-          hi.x + parameters.workspace_margin, hi.y + parameters.workspace_margin};
-  }
-
+  const Workspace<double> workspace = normalised_workspace(context, a, b);
   std::vector<Point3<double>> curve;
   TrackStatus status = TrackStatus::tracking;
   if (field.first_containing(a.x, a.y).inside) {
@@ -70,43 +147,12 @@ void plan_paper_mode(const PlanContext& context, PlanResult& result) {
     result.reason = PlanReason::goal_inside_model;
     result.detail = "the goal lies inside the planning model of an obstacle";
   } else {
-    SphereTracker<double> tracker(system, paper_tracker_options(parameters), ws);
-    curve.reserve(256);  // typical maps need 100-400 steps: few reallocations
-    curve.push_back(tracker.state().point);
-    // Up to 64 obstacles the clock is read every 8 steps: a read (~25 ns) is ~10 % of a
-    // step on a small map, and every step is bounded (3 (max_newton + 1) evaluations per
-    // radius tried, each over every obstacle). Above, a step costs far more than a read:
-    // every step.
-    const long clock_stride = problem.obstacles.size() > 64 ? 1 : 8;
-    status = trace(
-        tracker, clock_stride, [&] { return deadline.passed(); },
-        [&](const StepRecord<double>& rec, TrackStatus after) {
-          if (rec.accepted) curve.push_back(tracker.state().point);
-          if (options.on_step) options.on_step(rec);
-          return after;
-        });
-    const TrackerState<double>& s = tracker.state();
-    result.stats.steps = s.steps;
-    result.stats.newton_iterations = s.newton_iterations;
-    result.stats.reversals = s.reversals;
-    result.stats.rotations = s.rotations;
-    result.reason = reason_for(status);
-    if (status == TrackStatus::time_limit)
-      result.detail = detail::out_of_time("tracking", "stopped at step " + std::to_string(s.steps));
-    else if (status != TrackStatus::success)
-      result.detail = std::string("tracking stopped at step ") + std::to_string(s.steps) + ": " +
-                      to_string(status);
-    detail::add_phase_time(result.stats.phases, "tracking", t_phase);
+    status = trace_curve(context, system, workspace, curve, result);
+    add_phase_time(result.stats.phases, "tracking", t_phase);
   }
-
-  result.path.reserve(curve.size());
-  result.lambda.reserve(curve.size());
-  for (const Point3<double>& q : curve) {
-    result.path.push_back(nz.to_world({q.x, q.y}));
-    result.lambda.push_back(q.lambda);
-  }
-  if (!result.path.empty()) result.path.front() = problem.start;
-  if (status == TrackStatus::success) result.path.back() = problem.goal;
+  write_path(curve, status, context, result);
 }
 
-}  // namespace homotopath::detail
+}  // namespace detail
+
+}  // namespace homotopath
