@@ -113,7 +113,7 @@ PlannerParameters unusual_parameters() {
   k.variable_radius = false;
   k.eta = 3;
   k.max_steps = 1234567;
-  k.rectangle_model = homotopath::RectangleModel::paper;
+  k.rectangle_model = homotopath::RectangleModel::inscribed;
   k.reversal_angle_deg = 45.5;
   k.workspace_margin = 0.25;
   k.clearance = 0.0375;
@@ -216,7 +216,7 @@ TEST(MapIo, ReadsTheReadmeExampleMap) {
   EXPECT_EQ(map.parameters.m1, 4);
   EXPECT_EQ(map.parameters.m2, 1);
   EXPECT_EQ(map.parameters.max_steps, 100000);
-  EXPECT_EQ(map.parameters.rectangle_model, homotopath::RectangleModel::paper);
+  EXPECT_EQ(map.parameters.rectangle_model, homotopath::RectangleModel::inscribed);
   EXPECT_EQ(map.parameters.reversal_angle_deg, 50);
   EXPECT_EQ(map.parameters.workspace_margin, 0.1);
 }
@@ -393,7 +393,7 @@ TEST(SetParameter, SetsEveryKindOfKey) {
   EXPECT_EQ(k.max_newton, 12);
   EXPECT_EQ(k.max_steps, 10000);
   EXPECT_EQ(k.eta, 3);
-  EXPECT_EQ(k.rectangle_model, homotopath::RectangleModel::paper);
+  EXPECT_EQ(k.rectangle_model, homotopath::RectangleModel::inscribed);
   EXPECT_EQ(k.workspace_margin, 0);
 }
 

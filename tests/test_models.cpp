@@ -68,7 +68,7 @@ TEST(ObstacleModels, PaperModelLiesInsideTheRectangle) {
   p.obstacles = {Obstacle::rectangle({0.5, 0.5}, {0.3, 0.1}, 30, 2.0),
                  Obstacle::circle({0.2, 0.8}, 0.05)};
   PlannerParameters k;
-  k.rectangle_model = RectangleModel::paper;
+  k.rectangle_model = RectangleModel::inscribed;
   const std::vector<ModelObstacle> m = obstacle_models(p, k);
   ASSERT_EQ(m.size(), 2u);
   EXPECT_DOUBLE_EQ(m[0].alpha, 0.15 + 0.01);

@@ -531,7 +531,7 @@ TEST(TrackerEndings, ExactCheckRejectsAPathThroughAClippedCorner) {
   p.goal = {1, 1};
   p.obstacles = {Obstacle::rectangle({0.5, 0.5}, {0.2, 0.3}, 30, 0.3)};
   PlannerParameters k = PlannerParameters::paper_mode();
-  k.rectangle_model = RectangleModel::paper;
+  k.rectangle_model = RectangleModel::inscribed;
   const PlanResult r = plan(p, k);
   EXPECT_FALSE(r.success());
   ASSERT_EQ(r.reason, PlanReason::collision) << to_string(r.reason) << ": " << r.detail;

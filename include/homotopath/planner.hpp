@@ -1,5 +1,6 @@
-// The EHPPM planner on a world-unit Problem: normalisation, obstacle model,
-// homotopy, spherical tracking, and exact verification of the result.
+// The EHPPM planner on a world-unit Problem: normalisation, obstacle models, homotopy,
+// spherical tracking, and the exact check of the result. plan() is the entry point;
+// PreparedWorld plans many queries on one map.
 #pragma once
 
 #include <functional>
@@ -125,15 +126,20 @@ struct PlanOptions {
   std::function<bool()> should_stop;
 };
 
-/// The semi-axes (alpha, beta) of the smallest super-ellipse of sharpness eta
-/// with equal margins, alpha = a + r + m and beta = b + r + m, that contains
-/// the rectangle of half-sizes (a, b) inflated by r (a rounded rectangle).
+/// The semi-axes (alpha, beta) of the smallest super-ellipse of eq. 6 of sharpness eta
+/// with equal margins, alpha = a + r + m and beta = b + r + m, that contains the
+/// rectangle of half-sizes (a, b) inflated by r = `inflation` (a rounded rectangle):
+/// RectangleModel::contain.
 Vec2d containing_super_ellipse(double half_width, double half_height, double inflation, int eta);
 
-/// The normalisation the planner uses for this problem.
+/// The normalisation the planner uses for this problem: its bounds, or without them the
+/// box of its start, its goal and the circles around its inflated obstacles, become a box
+/// whose longer side is 1.
 Normalisation normalisation_for(const Problem& problem);
 
-/// The obstacle models the planner builds for this problem (world units).
+/// The obstacle models the planner builds for this problem (world units): each circle
+/// inflated by the robot radius (eq. 5), each rectangle a super-ellipse (eq. 6) as
+/// parameters.rectangle_model says, with the repulsion p_i of eq. 4.
 std::vector<ModelObstacle> obstacle_models(const Problem& problem,
                                            const PlannerParameters& parameters);
 
@@ -164,7 +170,8 @@ class PreparedWorld {
  private:
   Problem world_;
   PlannerParameters parameters_;
-  // The map in the frame every plan computes in (src/map_frame.hpp), and its models.
+  // The map in the frame every plan computes in (src/geometry/map_frame.hpp), and its
+  // models.
   detail::MapExtent extent_;
   detail::MapFrame frame_;
   Problem framed_world_;

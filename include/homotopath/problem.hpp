@@ -58,15 +58,20 @@ struct Problem {
   std::vector<Obstacle> obstacles;
 };
 
+/// How the planner traces its path. Files name them "auto" and "paper".
 enum class PlannerMode {
-  automatic,  ///< "auto": no hand-set parameters (route, automatic repulsions, adaptive steps)
+  automatic,  ///< no hand-set parameters (route, automatic repulsions, adaptive steps)
   paper,      ///< the paper's method with the map's repulsions and slopes
 };
 
-/// How a rectangle becomes a super-ellipse (eq. 6).
+/// How a rectangle becomes a super-ellipse (eq. 6). Files name them "contain" and "paper".
 enum class RectangleModel {
-  contain,  ///< the smallest equal-margin super-ellipse containing the inflated rectangle
-  paper,    ///< alpha = w/2 + robot radius, beta = h/2 + robot radius: lies inside, clips corners
+  /// The smallest equal-margin super-ellipse containing the inflated rectangle
+  /// (containing_super_ellipse()).
+  contain,
+  /// The paper's semi-axes, alpha = w/2 + robot radius and beta = h/2 + robot radius: the
+  /// super-ellipse inscribed in the inflated rectangle's box, which clips its corners.
+  inscribed,
 };
 
 /// Planner parameters with the paper's values as defaults. Lengths (r0,
@@ -98,9 +103,9 @@ struct PlannerParameters {
 
   /// The paper's method with the paper's defaults.
   static PlannerParameters paper_mode() {
-    PlannerParameters k;
-    k.mode = PlannerMode::paper;
-    return k;
+    PlannerParameters parameters;
+    parameters.mode = PlannerMode::paper;
+    return parameters;
   }
 };
 

@@ -44,44 +44,27 @@ Normalisation normalisation_for(const Problem& problem) {
   return normalisation;
 }
 
+namespace detail {
+
+ValidatedQuery::ValidatedQuery(const Problem& world, const PlannerParameters& parameters,
+                               const MapFrame& frame, Problem moved,
+                               const std::vector<PreparedObstacle>* obstacles)
+    : world_(world), parameters_(parameters), frame_(frame), moved_(std::move(moved)) {
+  validate_query(framed(), parameters_, obstacles, 1 / frame_.scale);
+}
+
+}  // namespace detail
+
 namespace {
 
 using Clock = detail::Deadline::Clock;
+using detail::ValidatedQuery;
 
-// A problem in the frame it is planned in (map_frame.hpp), with the world it came from
-// and the parameters, all validated. Its map and parameters have passed validate_map()
-// and its start and goal validate_query_values() before it is made; the constructor runs
-// the last check, validate_query(), so a ValidatedQuery is a problem validate() accepts.
-class ValidatedQuery {
- public:
-  // `moved`: the problem in `frame`, or anything for the identity frame (then `world`
-  // is the problem in the frame). `obstacles`: as validate_query() takes them.
-  ValidatedQuery(const Problem& world, const PlannerParameters& parameters,
-                 const detail::MapFrame& frame, Problem moved,
-                 const std::vector<PreparedObstacle>* obstacles)
-      : world_(world), parameters_(parameters), frame_(frame), moved_(std::move(moved)) {
-    detail::validate_query(framed(), parameters_, obstacles, 1 / frame_.scale);
-  }
-
-  const Problem& world() const { return world_; }
-  const Problem& framed() const { return frame_.identity ? world_ : moved_; }
-  const PlannerParameters& parameters() const { return parameters_; }
-  const detail::MapFrame& frame() const { return frame_; }
-
- private:
-  const Problem& world_;
-  const PlannerParameters& parameters_;
-  detail::MapFrame frame_;
-  Problem moved_;
-};
-
-// Where a plan stands when its validated query reaches plan_validated(): when it began,
-// its budget, the phases run so far and the one the budget ran out in (or null).
+// When a plan began, its budget and the phases it has run so far.
 struct PlanStart {
   Clock::time_point begin;
   detail::Deadline deadline;
   std::vector<PhaseTime> phases;
-  const char* ran_out_in = nullptr;
 
   explicit PlanStart(const PlanOptions& options)
       : begin(Clock::now()), deadline(begin, options.time_limit_s, &options.should_stop) {}
@@ -143,19 +126,28 @@ void verify(const ValidatedQuery& query, const detail::Deadline& deadline, PlanR
   }
 }
 
-// The result of a plan whose budget ran out in `phase`, in world units.
-PlanResult ended_out_of_time(PlanResult& result, const char* phase, const ValidatedQuery& query,
-                             Clock::time_point begin) {
+// A result with the parameters the plan uses and the phases it has run.
+PlanResult begun_result(const ValidatedQuery& query, PlanStart& start) {
+  PlanResult result;
+  result.parameters = query.parameters();
+  result.parameters.eta = query.parameters().resolved_eta();
+  result.stats.phases = std::move(start.phases);
+  return result;
+}
+
+// `result` ended by the budget, which ran out in `phase` before a curve was traced, in
+// world units.
+PlanResult out_of_time_in(const char* phase, PlanResult result, const ValidatedQuery& query,
+                          Clock::time_point begin) {
   result.reason = PlanReason::time_limit;
   result.detail = detail::out_of_time(phase);
   to_world(result, query);
   result.stats.time_ms = elapsed_ms(begin);
-  return std::move(result);
+  return result;
 }
 
-// The plan of a validated query with its obstacle models (as many as the budget allowed
-// when start.ran_out_in is set). `known_protrusion`: auto mode's model_protrusion() of
-// the models if known, else computed here.
+// The plan of a validated query with all its obstacle models. `known_protrusion`: auto
+// mode's model_protrusion() of the models if known, else computed here.
 PlanResult plan_validated(const ValidatedQuery& query, const PlanOptions& options, PlanStart start,
                           std::vector<ModelObstacle> model,
                           std::optional<double> known_protrusion) {
@@ -164,11 +156,7 @@ PlanResult plan_validated(const ValidatedQuery& query, const PlanOptions& option
   const detail::Deadline& deadline = start.deadline;
   // The plan's working memory (scratch_memory.hpp); what it returns is std::vector.
   const detail::ScratchScope scratch;
-  PlanResult result;
-  result.parameters = parameters;
-  result.parameters.eta = parameters.resolved_eta();
-  result.stats.phases = std::move(start.phases);
-  if (start.ran_out_in) return ended_out_of_time(result, start.ran_out_in, query, start.begin);
+  PlanResult result = begun_result(query, start);
   const auto t_model = Clock::now();
   result.normalisation = normalisation_for(problem);
   result.model = std::move(model);
@@ -179,10 +167,10 @@ PlanResult plan_validated(const ValidatedQuery& query, const PlanOptions& option
     protrusion =
         known_protrusion ? *known_protrusion : model_protrusion(problem, result.model, &deadline);
     detail::add_phase_time(result.stats.phases, "model", t_model);
-    if (deadline.passed()) return ended_out_of_time(result, "model", query, start.begin);
+    if (deadline.passed()) return out_of_time_in("model", std::move(result), query, start.begin);
   }
-  const detail::PlanContext context{problem,      parameters,           options,   deadline,
-                                    result.model, result.normalisation, protrusion};
+  const detail::PlanContext context(query, options, deadline, result.model, result.normalisation,
+                                    protrusion);
   if (parameters.mode == PlannerMode::automatic)
     detail::plan_auto_mode(context, result);
   else
@@ -205,14 +193,13 @@ PlanResult plan(const Problem& problem, const PlannerParameters& parameters,
                              frame.identity ? Problem{} : detail::to_frame(problem, frame),
                              nullptr);
   const auto t_model = detail::add_phase_time(start.phases, "validation", start.begin);
-  detail::ObstacleModels models;
-  if (start.deadline.passed()) {
-    start.ran_out_in = "validation";
-  } else {
-    models = detail::obstacle_models_within(query.framed(), parameters, start.deadline);
-    detail::add_phase_time(start.phases, "model", t_model);
-    if (!models.complete) start.ran_out_in = "model";
-  }
+  if (start.deadline.passed())
+    return out_of_time_in("validation", begun_result(query, start), query, start.begin);
+  detail::ObstacleModels models =
+      detail::obstacle_models_within(query.framed(), parameters, start.deadline);
+  detail::add_phase_time(start.phases, "model", t_model);
+  if (!models.complete)
+    return out_of_time_in("model", begun_result(query, start), query, start.begin);
   return plan_validated(query, options, std::move(start), std::move(models.models), {});
 }
 
@@ -245,7 +232,8 @@ PlanResult PreparedWorld::plan(Vec2d start, Vec2d goal, const PlanOptions& optio
   }
   const ValidatedQuery query(world_query, parameters_, frame, std::move(moved), &obstacles_);
   detail::add_phase_time(plan_start.phases, "validation", plan_start.begin);
-  if (plan_start.deadline.passed()) plan_start.ran_out_in = "validation";
+  if (plan_start.deadline.passed())
+    return out_of_time_in("validation", begun_result(query, plan_start), query, plan_start.begin);
   return plan_validated(query, options, std::move(plan_start), model_, model_protrusion_);
 }
 

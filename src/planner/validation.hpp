@@ -1,5 +1,6 @@
-// Internal: validate() in two parts, for PreparedWorld, which checks the map once and
-// each query's start and goal on their own.
+// Internal: validate()'s parts (validation.cpp), for the entry point: PreparedWorld
+// checks the map once and each query's start and goal on their own, and a plan checks
+// the start and goal against the obstacles in the frame it computes in.
 #pragma once
 
 #include <vector>

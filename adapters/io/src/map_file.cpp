@@ -750,7 +750,7 @@ void apply_planner_key(PlannerParameters& parameters, const std::string& name, c
     if (model == "contain") {
       parameters.rectangle_model = RectangleModel::contain;
     } else if (model == "paper") {
-      parameters.rectangle_model = RectangleModel::paper;
+      parameters.rectangle_model = RectangleModel::inscribed;
     } else {
       reader.fail(field,
                   "unknown rectangle model '" + model + "' (expected \"contain\" or \"paper\")");
