@@ -25,22 +25,22 @@ struct Obstacle {
   /// (1e-4 for circles, 1 for rectangles, Section VII-C).
   std::optional<double> repulsion;
 
-  static Obstacle circle(Vec2d c, double r, std::optional<double> p = {}) {
-    Obstacle o;
-    o.center = c;
-    o.radius = r;
-    o.repulsion = p;
-    return o;
+  static Obstacle circle(Vec2d center, double radius, std::optional<double> repulsion = {}) {
+    Obstacle obstacle;
+    obstacle.center = center;
+    obstacle.radius = radius;
+    obstacle.repulsion = repulsion;
+    return obstacle;
   }
-  static Obstacle rectangle(Vec2d c, Vec2d size, double angle_deg = 0,
-                            std::optional<double> p = {}) {
-    Obstacle o;
-    o.shape = ObstacleShape::rectangle;
-    o.center = c;
-    o.size = size;
-    o.angle_deg = angle_deg;
-    o.repulsion = p;
-    return o;
+  static Obstacle rectangle(Vec2d center, Vec2d size, double angle_deg = 0,
+                            std::optional<double> repulsion = {}) {
+    Obstacle obstacle;
+    obstacle.shape = ObstacleShape::rectangle;
+    obstacle.center = center;
+    obstacle.size = size;
+    obstacle.angle_deg = angle_deg;
+    obstacle.repulsion = repulsion;
+    return obstacle;
   }
 };
 

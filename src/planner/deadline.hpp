@@ -67,9 +67,9 @@ inline Deadline::Clock::time_point add_phase_time(std::vector<PhaseTime>& phases
                                                   Deadline::Clock::time_point since) {
   const auto now = Deadline::Clock::now();
   const double ms = std::chrono::duration<double, std::milli>(now - since).count();
-  for (PhaseTime& p : phases)
-    if (p.phase == phase) {
-      p.ms += ms;
+  for (PhaseTime& entry : phases)
+    if (entry.phase == phase) {
+      entry.ms += ms;
       return now;
     }
   phases.push_back({phase, ms});

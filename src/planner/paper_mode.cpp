@@ -54,8 +54,8 @@ ObstacleField<double> normalised_field(ObstacleStore<double>& store, const PlanC
 }
 
 // The box the curve must stay in, normalised: the bounds, or without them the box of the
-// start `a`, the goal `b` and the models' centres, grown by the workspace margin.
-Workspace<double> normalised_workspace(const PlanContext& context, Vec2d a, Vec2d b) {
+// start, the goal and the models' centres (all normalised), grown by the workspace margin.
+Workspace<double> normalised_workspace(const PlanContext& context, Vec2d start, Vec2d goal) {
   const Normalisation& normalisation = context.normalisation;
   if (const std::optional<Bounds>& bounds = context.problem.bounds) {
     const Vec2d lo = normalisation.to_normalised(bounds->min),
@@ -63,7 +63,7 @@ Workspace<double> normalised_workspace(const PlanContext& context, Vec2d a, Vec2
     return {lo.x, lo.y, hi.x, hi.y};
   }
   // The box of start, goal and obstacles is [0, 1] x [0, h] or [0, w] x [0, 1].
-  Vec2d hi = {std::max({a.x, b.x}), std::max({a.y, b.y})};
+  Vec2d hi = {std::max({start.x, goal.x}), std::max({start.y, goal.y})};
   for (const ModelObstacle& model : context.model) {
     const Vec2d c = normalisation.to_normalised(model.center);
     hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
@@ -128,22 +128,24 @@ void plan_paper_mode(const PlanContext& context, PlanResult& result) {
   const std::size_t circles = circle_count(problem);
   ObstacleStore<double> store(circles, problem.obstacles.size() - circles);
   const ObstacleField<double> field = normalised_field(store, context);
-  const Vec2d a = context.normalisation.to_normalised(problem.start),
-              b = context.normalisation.to_normalised(problem.goal);
-  const HomotopySystem<double> system(field, a, b, context.parameters.m1, context.parameters.m2);
+  // The start and the goal in normalised coordinates: the paper's A and B.
+  const Vec2d start = context.normalisation.to_normalised(problem.start),
+              goal = context.normalisation.to_normalised(problem.goal);
+  const HomotopySystem<double> system(field, start, goal, context.parameters.m1,
+                                      context.parameters.m2);
   t_phase = add_phase_time(result.stats.phases, "model", t_phase);
   if (context.deadline.passed()) {
     result.reason = PlanReason::time_limit;
     result.detail = out_of_time("model");
     return;
   }
-  const Workspace<double> workspace = normalised_workspace(context, a, b);
+  const Workspace<double> workspace = normalised_workspace(context, start, goal);
   std::vector<Point3<double>> curve;
   TrackStatus status = TrackStatus::tracking;
-  if (field.first_containing(a.x, a.y).inside) {
+  if (field.first_containing(start.x, start.y).inside) {
     result.reason = PlanReason::start_inside_model;
     result.detail = "the start lies inside the planning model of an obstacle";
-  } else if (field.first_containing(b.x, b.y).inside) {
+  } else if (field.first_containing(goal.x, goal.y).inside) {
     result.reason = PlanReason::goal_inside_model;
     result.detail = "the goal lies inside the planning model of an obstacle";
   } else {

@@ -79,7 +79,7 @@ double elapsed_ms(Clock::time_point since) {
 void to_world(PlanResult& result, const ValidatedQuery& query) {
   const detail::MapFrame& frame = query.frame();
   if (frame.identity) return;
-  for (Vec2d& v : result.path) v = frame.to_world(v);
+  for (Vec2d& point : result.path) point = frame.to_world(point);
   if (!result.path.empty()) result.path.front() = query.world().start;
   if (result.reason == PlanReason::goal_reached) result.path.back() = query.world().goal;
   for (ModelObstacle& model : result.model) {
@@ -89,10 +89,12 @@ void to_world(PlanResult& result, const ValidatedQuery& query) {
     model.beta /= frame.scale;
   }
   for (BarrierLink& link : result.barrier) link.witness = frame.to_world(link.witness);
-  // normalised = ((world - frame.offset) frame.scale - n.offset) n.scale
-  Normalisation& n = result.normalisation;
-  n.offset = {frame.offset.x + n.offset.x / frame.scale, frame.offset.y + n.offset.y / frame.scale};
-  n.scale *= frame.scale;
+  // normalised = ((world - frame.offset) frame.scale - offset) scale
+  //            = (world - (frame.offset + offset / frame.scale)) (scale frame.scale)
+  Normalisation& normalisation = result.normalisation;
+  normalisation.offset = {frame.offset.x + normalisation.offset.x / frame.scale,
+                          frame.offset.y + normalisation.offset.y / frame.scale};
+  normalisation.scale *= frame.scale;
 }
 
 // The exact check of the world's path, its length and clearance: the plan succeeds only
