@@ -70,7 +70,8 @@ enum class RectangleModel {
   /// (containing_super_ellipse()).
   contain,
   /// The paper's semi-axes, alpha = w/2 + robot radius and beta = h/2 + robot radius: the
-  /// super-ellipse inscribed in the inflated rectangle's box, which clips its corners.
+  /// super-ellipse inscribed in the box of the inflated rectangle. The rectangle's
+  /// corners stick out of it; the exact check refuses a path through them.
   inscribed,
 };
 
