@@ -263,9 +263,9 @@ TEST(ParameterTable, ChoicesAreTheNamesToStringGives) {
   EXPECT_STREQ(homotopath::to_string(homotopath::PlannerMode::automatic), "auto");
   EXPECT_STREQ(homotopath::to_string(homotopath::PlannerMode::paper), "paper");
   ASSERT_TRUE(homotopath::find_planner_key("rectangle_model")->choose(k, "paper"));
-  EXPECT_EQ(k.rectangle_model, homotopath::RectangleModel::paper);
+  EXPECT_EQ(k.rectangle_model, homotopath::RectangleModel::inscribed);
   EXPECT_STREQ(homotopath::to_string(homotopath::RectangleModel::contain), "contain");
-  EXPECT_STREQ(homotopath::to_string(homotopath::RectangleModel::paper), "paper");
+  EXPECT_STREQ(homotopath::to_string(homotopath::RectangleModel::inscribed), "paper");
 }
 
 TEST(ParameterTable, UnknownKeysAreRefusedListingTheKnownOnes) {

@@ -25,22 +25,22 @@ struct Obstacle {
   /// (1e-4 for circles, 1 for rectangles, Section VII-C).
   std::optional<double> repulsion;
 
-  static Obstacle circle(Vec2d c, double r, std::optional<double> p = {}) {
-    Obstacle o;
-    o.center = c;
-    o.radius = r;
-    o.repulsion = p;
-    return o;
+  static Obstacle circle(Vec2d center, double radius, std::optional<double> repulsion = {}) {
+    Obstacle obstacle;
+    obstacle.center = center;
+    obstacle.radius = radius;
+    obstacle.repulsion = repulsion;
+    return obstacle;
   }
-  static Obstacle rectangle(Vec2d c, Vec2d size, double angle_deg = 0,
-                            std::optional<double> p = {}) {
-    Obstacle o;
-    o.shape = ObstacleShape::rectangle;
-    o.center = c;
-    o.size = size;
-    o.angle_deg = angle_deg;
-    o.repulsion = p;
-    return o;
+  static Obstacle rectangle(Vec2d center, Vec2d size, double angle_deg = 0,
+                            std::optional<double> repulsion = {}) {
+    Obstacle obstacle;
+    obstacle.shape = ObstacleShape::rectangle;
+    obstacle.center = center;
+    obstacle.size = size;
+    obstacle.angle_deg = angle_deg;
+    obstacle.repulsion = repulsion;
+    return obstacle;
   }
 };
 
@@ -58,15 +58,21 @@ struct Problem {
   std::vector<Obstacle> obstacles;
 };
 
+/// How the planner traces its path. Files name them "auto" and "paper".
 enum class PlannerMode {
-  automatic,  ///< "auto": no hand-set parameters (route, automatic repulsions, adaptive steps)
+  automatic,  ///< no hand-set parameters (route, automatic repulsions, adaptive steps)
   paper,      ///< the paper's method with the map's repulsions and slopes
 };
 
-/// How a rectangle becomes a super-ellipse (eq. 6).
+/// How a rectangle becomes a super-ellipse (eq. 6). Files name them "contain" and "paper".
 enum class RectangleModel {
-  contain,  ///< the smallest equal-margin super-ellipse containing the inflated rectangle
-  paper,    ///< alpha = w/2 + robot radius, beta = h/2 + robot radius: lies inside, clips corners
+  /// The smallest equal-margin super-ellipse containing the inflated rectangle
+  /// (containing_super_ellipse()).
+  contain,
+  /// The paper's semi-axes, alpha = w/2 + robot radius and beta = h/2 + robot radius: the
+  /// super-ellipse inscribed in the box of the inflated rectangle. The rectangle's
+  /// corners stick out of it; the exact check refuses a path through them.
+  inscribed,
 };
 
 /// Planner parameters with the paper's values as defaults. Lengths (r0,
@@ -98,9 +104,9 @@ struct PlannerParameters {
 
   /// The paper's method with the paper's defaults.
   static PlannerParameters paper_mode() {
-    PlannerParameters k;
-    k.mode = PlannerMode::paper;
-    return k;
+    PlannerParameters parameters;
+    parameters.mode = PlannerMode::paper;
+    return parameters;
   }
 };
 
