@@ -178,7 +178,7 @@ class PreparedWorld {
   std::vector<ModelObstacle> model_;
   std::vector<ModelObstacle> world_model_;
   std::vector<PreparedObstacle> obstacles_;
-  double model_protrusion_ = 0;  // auto mode's route floor (auto_planner.hpp)
+  double model_protrusion_ = 0;  // auto mode's route floor (auto_mode/model_protrusion.hpp)
 };
 
 }  // namespace homotopath

@@ -12,7 +12,7 @@
 #include "geometry/map_frame.hpp"
 #include "geometry/path_check_near.hpp"
 #include "homotopath/path_check.hpp"
-#include "planner/auto_mode/auto_planner.hpp"
+#include "planner/auto_mode/model_protrusion.hpp"
 #include "planner/deadline.hpp"
 #include "planner/obstacle_models.hpp"
 #include "planner/strategy.hpp"

@@ -11,9 +11,10 @@
 // each planner is made and not counted). Lengths are over the optimum.
 //
 //   homotopath-grid-bench [--maps DIR] [--runs N] [--time-limit S] [--speckle P]
-//                         [--seed N] [--check]
+//                         [--seed N] [--min-obstacle-cells N] [--check]
 // --speckle P adds a blocked cell with probability P to every free cell (seeded) and
-// keeps the query ends' surroundings free, to measure plans on noisy scans. --check
+// keeps the query ends' surroundings free, to measure plans on noisy scans;
+// --min-obstacle-cells N models the grid with that speckle removal. --check
 // exits 1 when any reported path fails the exact grid check.
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -54,6 +55,7 @@ struct Options {
   double time_limit_s = 2;
   double speckle = 0;
   unsigned seed = 1;
+  std::size_t min_obstacle_cells = 0;
   bool check = false;
 };
 
@@ -247,7 +249,9 @@ int run(const Options& opt) {
                          {e.at("goal")[0].get<double>(), e.at("goal")[1].get<double>()}});
     if (opt.speckle > 0) add_speckle(grid, opt.speckle, opt.seed, queries, radius);
     const auto t_model = Clock::now();
-    const homotopath::GridModel model = homotopath::model_grid(grid);
+    homotopath::GridOptions grid_options;
+    grid_options.min_obstacle_cells = opt.min_obstacle_cells;
+    const homotopath::GridModel model = homotopath::model_grid(grid, grid_options);
     const double model_ms = ms_since(t_model);
     const homotopath::bench::GridAStar astar(model.blocked, model.width, model.height,
                                              model.resolution, model.origin, model.yaw, radius);
@@ -272,7 +276,12 @@ int run(const Options& opt) {
   }
   // Medians over the queries: time, and length over the optimum, of each planner; the
   // time ratios of the others to homotopath's, per query.
-  std::printf("\nover %zu queries, %d counted runs each (medians):\n", rows.size(), opt.runs);
+  std::size_t solvable = 0;
+  for (const Row& row : rows) solvable += std::isfinite(row.optimum);
+  std::printf(
+      "\nover %zu queries (%zu solvable: the exact shortest path exists), %d counted runs "
+      "each (medians):\n",
+      rows.size(), solvable, opt.runs);
   for (const char* name : kPlanners) {
     std::vector<double> ms, length, ratio;
     int solved = 0;
@@ -286,9 +295,10 @@ int run(const Options& opt) {
       if (h.found > 0) ratio.push_back(median(r.ms) / median(h.ms));
     }
     std::printf(
-        "  %-11s solved %d/%zu, time %.3g ms, length/optimum %.4f, time / homotopath's "
+        "  %-11s solved %d of the %zu solvable, time %.3g ms, length/optimum %.4f, time / "
+        "homotopath's "
         "%.3g (worst query %.3g)\n",
-        name, solved, rows.size(), median(ms), median(length), median(ratio),
+        name, solved, solvable, median(ms), median(length), median(ratio),
         ratio.empty() ? std::nan("") : *std::min_element(ratio.begin(), ratio.end()));
   }
   if (check_failures > 0) std::printf("%d paths failed the exact grid check\n", check_failures);
@@ -318,11 +328,13 @@ int main(int argc, char** argv) {
       opt.speckle = std::atof(value().c_str());
     else if (a == "--seed")
       opt.seed = static_cast<unsigned>(std::atoi(value().c_str()));
+    else if (a == "--min-obstacle-cells")
+      opt.min_obstacle_cells = static_cast<std::size_t>(std::atol(value().c_str()));
     else if (a == "--check")
       opt.check = true;
     else {
       std::cerr << "usage: homotopath-grid-bench [--maps DIR] [--runs N] [--time-limit S] "
-                   "[--speckle P] [--seed N] [--check]\n";
+                   "[--speckle P] [--seed N] [--min-obstacle-cells N] [--check]\n";
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }

@@ -25,10 +25,9 @@
 //    clearance everywhere, when that route is not much longer.
 //
 // This file holds the planner's construction and the strategy's entry point; the
-// member functions are in the files of their job (auto_planner_class.hpp).
+// member functions are in the files of their job (auto_planner.hpp).
 #include "planner/auto_mode/auto_planner.hpp"
 
-#include "planner/auto_mode/auto_planner_class.hpp"
 #include "planner/strategy.hpp"
 
 namespace homotopath {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/auto_mode/auto_planner_class.hpp"
+#include "planner/auto_mode/auto_planner.hpp"
 #include "scratch/scratch_paths.hpp"
 
 namespace homotopath::auto_mode {

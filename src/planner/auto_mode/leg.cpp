@@ -5,7 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "planner/auto_mode/auto_planner_class.hpp"
+#include "planner/auto_mode/auto_planner.hpp"
 #include "scratch/scratch_paths.hpp"
 
 namespace homotopath::auto_mode {

@@ -8,7 +8,7 @@
 #include "homotopath/obstacle_store.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/trace.hpp"
-#include "planner/auto_mode/auto_planner_class.hpp"
+#include "planner/auto_mode/auto_planner.hpp"
 
 namespace homotopath::auto_mode {
 

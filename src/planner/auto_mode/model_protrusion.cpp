@@ -1,11 +1,12 @@
-// model_protrusion() (auto_planner.hpp): how far the rectangles' containing
+// model_protrusion() (model_protrusion.hpp): how far the rectangles' containing
 // super-ellipses (eq. 6 with the containing semi-axes) stick out of the inflated
 // rectangles, measured at 64 boundary points of each model.
+#include "planner/auto_mode/model_protrusion.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "homotopath/path_check.hpp"
-#include "planner/auto_mode/auto_planner.hpp"
 
 namespace homotopath {
 

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <utility>
 
-#include "planner/auto_mode/auto_planner_class.hpp"
+#include "planner/auto_mode/auto_planner.hpp"
 #include "planner/auto_mode/dense_solver.hpp"
 
 namespace homotopath::auto_mode {

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "homotopath/barrier.hpp"
-#include "planner/auto_mode/auto_planner_class.hpp"
+#include "planner/auto_mode/auto_planner.hpp"
 #include "planner/auto_mode/route_clearance.hpp"
 #include "scratch/scratch_paths.hpp"
 

@@ -190,7 +190,8 @@ class EHPPM : public ob::Planner {
     return parameters_;
   }
 
-  // Parameter accessors (declared with declareParam, so ParamSet and benchmarks see them).
+  // Parameter accessors for callers; OMPL's parameters are declared from kPlannerKeys
+  // (adapter.cpp).
   void setPaperMode(bool paper) {
     set_parameter(parameters_.mode, paper ? PlannerMode::paper : PlannerMode::automatic);
   }
