@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "geometry/map_frame.hpp"
+#include "geometry/number_text.hpp"
 #include "scratch/scratch_paths.hpp"
 
 namespace homotopath {
@@ -179,13 +180,6 @@ PathBox box_with_path(const Problem& problem, const std::vector<Vec2d>& path) {
   return with_path;
 }
 
-// A clearance for a message, in few digits.
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
 }  // namespace
 
 bool path_is_clear(const Problem& problem, const std::vector<Vec2d>& path) {
@@ -242,7 +236,7 @@ std::string failure_message(const PathCheck& check, long outside_vertex, double 
   if (!check.collision_free)
     return "segment " + std::to_string(check.closest_segment) + " cuts obstacle " +
            std::to_string(check.closest_obstacle) + " (clearance " +
-           short_number(check.min_clearance * length_to_world) + ")";
+           detail::number_text(check.min_clearance * length_to_world) + ")";
   if (!check.inside_bounds)
     return "vertex " + std::to_string(outside_vertex) + " lies outside the bounds";
   return "";

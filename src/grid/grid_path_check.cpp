@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 
+#include "geometry/number_text.hpp"
 #include "homotopath/occupancy_grid.hpp"
 
 namespace homotopath {
@@ -16,12 +17,6 @@ namespace homotopath {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
 
 double point_segment_distance_sq(Vec2d p, Vec2d a, Vec2d b) {
   const Vec2d ab = b - a, ap = p - a;
@@ -129,7 +124,7 @@ Nearest nearest_blocked_in_band(const GridModel& m, Vec2d a, Vec2d b, double ban
 }
 
 std::string point_text(Vec2d p) {
-  return "(" + short_number(p.x) + ", " + short_number(p.y) + ")";
+  return "(" + detail::number_text(p.x) + ", " + detail::number_text(p.y) + ")";
 }
 
 }  // namespace
@@ -188,8 +183,8 @@ GridPathCheck check_path_on_grid(const GridModel& m, const std::vector<Vec2d>& p
       const std::string where = cell_nearer ? "blocked cell (" + std::to_string(near.x) + ", " +
                                                   std::to_string(near.y) + ")"
                                             : "the outside of the grid";
-      out.message = what + " comes within " + short_number(d_cells * m.resolution) + " of " +
-                    where + " (robot radius " + short_number(robot_radius) + ")";
+      out.message = what + " comes within " + detail::number_text(d_cells * m.resolution) + " of " +
+                    where + " (robot radius " + detail::number_text(robot_radius) + ")";
     }
   }
   out.min_clearance = best * m.resolution - robot_radius;

@@ -9,17 +9,12 @@
 #include <cstring>
 #include <limits>
 
+#include "geometry/number_text.hpp"
 #include "grid/grid_plan.hpp"
 
 namespace homotopath {
 
 namespace {
-
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
 
 // The grid's corners must keep their place to well below a cell at the origin's
 // magnitude: 2^32 cells from (0, 0) leaves 2^-20 of a cell of rounding.
@@ -140,18 +135,20 @@ void validate_grid(const OccupancyGrid& g, const GridOptions& options) {
                                     " values, width * height = " + std::to_string(n));
   if (!std::isfinite(g.resolution)) throw InvalidInput("resolution", "must be a finite number");
   if (!(g.resolution > 0))
-    throw InvalidInput("resolution", "must be > 0 (got " + short_number(g.resolution) + ")");
+    throw InvalidInput("resolution", "must be > 0 (got " + detail::number_text(g.resolution) + ")");
   if (g.resolution < kMinResolution || g.resolution > kMaxResolution)
-    throw InvalidInput("resolution",
-                       "must be within [1e-100, 1e100] (got " + short_number(g.resolution) + ")");
+    throw InvalidInput("resolution", "must be within [1e-100, 1e100] (got " +
+                                         detail::number_text(g.resolution) + ")");
   if (!std::isfinite(g.origin.x)) throw InvalidInput("origin[0]", "must be a finite number");
   if (!std::isfinite(g.origin.y)) throw InvalidInput("origin[1]", "must be a finite number");
   const double max_origin = kMaxOriginCells * g.resolution;
   if (std::fabs(g.origin.x) > max_origin)
-    throw InvalidInput("origin[0]", "lies more than 2^32 cells (" + short_number(max_origin) +
+    throw InvalidInput("origin[0]", "lies more than 2^32 cells (" +
+                                        detail::number_text(max_origin) +
                                         ") from 0: the cells' corners would lose their place");
   if (std::fabs(g.origin.y) > max_origin)
-    throw InvalidInput("origin[1]", "lies more than 2^32 cells (" + short_number(max_origin) +
+    throw InvalidInput("origin[1]", "lies more than 2^32 cells (" +
+                                        detail::number_text(max_origin) +
                                         ") from 0: the cells' corners would lose their place");
   if (!std::isfinite(g.yaw)) throw InvalidInput("yaw", "must be a finite number");
   if (options.occupied_threshold < 1 || options.occupied_threshold > 100)

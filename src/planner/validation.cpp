@@ -7,19 +7,13 @@
 #include <cstdio>
 
 #include "geometry/map_frame.hpp"
+#include "geometry/number_text.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/problem.hpp"
 
 namespace homotopath {
 
 namespace {
-
-// A number for a message, in few digits.
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
 
 // The checks take the field's name as text or as a function that makes it: a valid map
 // builds no strings, however many obstacles it has.
@@ -43,7 +37,8 @@ void require_finite(Vec2d v, const Name& field) {
 template <class Name>
 void require_positive(double v, const Name& field) {
   require_finite(v, field);
-  if (!(v > 0)) throw InvalidInput(name_of(field), "must be > 0 (got " + short_number(v) + ")");
+  if (!(v > 0))
+    throw InvalidInput(name_of(field), "must be > 0 (got " + detail::number_text(v) + ")");
 }
 
 // The name of a field of obstacle i: obstacles[i].part.
@@ -124,7 +119,7 @@ void check_point_free(const Problem& problem, Vec2d point, const std::string& fi
     if (clearance < 0)
       throw InvalidInput(field, "lies inside obstacle " + std::to_string(i) +
                                     " inflated by the robot radius (clearance " +
-                                    short_number(clearance * length_to_world) + ")");
+                                    detail::number_text(clearance * length_to_world) + ")");
   }
 }
 
