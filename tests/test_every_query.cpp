@@ -144,12 +144,10 @@ Problem seen(const Problem& p, int view) {
   return q;
 }
 
-// The solvable views auto mode does not answer: mixed-036-v1 fails in every view (a gap
-// below 1 mm, docs/auto-mode.md), mixed-056-v1 only with start and goal swapped (its leg
-// fails with collision after 8 splits).
-const std::string kKnownFailures[] = {"mixed-036-v1 view 0", "mixed-036-v1 view 1",
-                                      "mixed-036-v1 view 2", "mixed-036-v1 view 3",
-                                      "mixed-056-v1 view 0"};
+// The solvable views auto mode does not answer: mixed-056-v1 with start and goal swapped
+// (a chord of its route, taken when a leg fails at the deepest split, fails the exact
+// check).
+const std::string kKnownFailures[] = {"mixed-056-v1 view 0"};
 
 TEST(EveryDirection, HeldOutMapsSwappedMirroredAndTransposedAreAnswered) {
   int queries = 0, solvable = 0, failed = 0;

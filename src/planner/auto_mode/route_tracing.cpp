@@ -24,6 +24,9 @@ constexpr double kSecondRouteLength = 1.25;
 
 // Legs split this many times are not split again (their budget is the widest).
 constexpr int kMaxSplitDepth = 8;
+// The depth of a chord leg: one segment of the route of a leg that failed at
+// kMaxSplitDepth, traced as the homotopy of the empty field (trace_leg_of_route()).
+constexpr int kChordDepth = kMaxSplitDepth + 1;
 
 // A leg with more obstacles than this within its length budget is split before it is
 // traced: crowded legs often fail (3 of 76 legs with more than 64 obstacles reached
@@ -206,6 +209,12 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
       done.push_back(std::move(*traced));
       continue;
     }
+    if (leg.depth == kMaxSplitDepth) {
+      // The route's segments, last first on the stack so the first is traced next.
+      for (std::size_t i = leg.route.size() - 1; i > 0; --i)
+        todo.push_back({Polyline{leg.route[i - 1], leg.route[i]}, kChordDepth});
+      continue;
+    }
     if (!splittable) {
       report_leg_failure(what, done.size(), leg.depth, *traced);
       return false;
@@ -219,6 +228,20 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
 std::optional<LegOutcome> AutoPlanner::trace_leg_of_route(const Polyline& route, int depth,
                                                           bool splittable) const {
   const bool straight = route.size() <= 2;
+  if (depth == kChordDepth) {
+    // No field fitted to the route follows it here (a passage narrower than the models
+    // of the obstacles beside it). The homotopy of the empty field (W = 0) is the line
+    // L1, which in the leg frame runs through the start: its curve is the segment
+    // itself, from lambda 0 to 1, taken exactly rather than traced (a trace would leave
+    // it by the corrector's tolerance, and the route may pass that close to an
+    // obstacle). The exact check still decides.
+    LegOutcome outcome;
+    outcome.status = TrackStatus::success;
+    outcome.path = route;
+    outcome.lambda = ScratchVector<double>{0.0, 1.0};
+    passes_exact_check(outcome);
+    return outcome;
+  }
   // Legs that may still be split must stay close to the route's length; the
   // last ones may wander more.
   const double detour = depth < kMaxSplitDepth ? 1.08 : 3.0;
