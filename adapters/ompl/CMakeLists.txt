@@ -94,8 +94,8 @@ if(HOMOTOPATH_BUILD_TESTS)
             --maps ${PROJECT_SOURCE_DIR}/maps/paper-indoor-1.json,${PROJECT_SOURCE_DIR}/maps/random-circles-200.json
             --output ${CMAKE_CURRENT_BINARY_DIR}/comparison-short --check)
   set_tests_properties(ompl_comparison_short PROPERTIES LABELS "ompl;comparison" TIMEOUT 600)
-  # The grid comparison, one counted run: fails when any planner's path fails the exact
-  # check against the cells.
+  # The grid comparison, one counted run: fails when a path of homotopath or A* fails the
+  # exact check against the cells.
   add_test(NAME grid_comparison_short
     COMMAND homotopath_grid_bench --runs 1 --time-limit 1 --check)
   set_tests_properties(grid_comparison_short PROPERTIES LABELS "ompl;comparison" TIMEOUT 600)

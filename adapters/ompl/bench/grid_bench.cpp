@@ -14,8 +14,9 @@
 //                         [--seed N] [--min-obstacle-cells N] [--check]
 // --speckle P adds a blocked cell with probability P to every free cell (seeded) and
 // keeps the query ends' surroundings free, to measure plans on noisy scans;
-// --min-obstacle-cells N models the grid with that speckle removal. --check
-// exits 1 when any reported path fails the exact grid check.
+// --min-obstacle-cells N models the grid with that speckle removal. --check exits 1
+// when a path of homotopath or A* fails the exact grid check (RRTConnect's failures,
+// from its sampled motion checks, are counted and printed).
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -234,7 +235,10 @@ int run(const Options& opt) {
   const double radius = queries_json.at("robot_radius").get<double>();
 
   std::vector<Row> rows;
-  int check_failures = 0;
+  // Paths that fail the exact grid check, by planner. RRTConnect validates motions by
+  // sampling them (every quarter cell), so its paths may cut a cell; homotopath's and
+  // A*'s may not.
+  std::map<std::string, int> check_failures;
   std::printf("%-16s %5s %9s %9s %9s | %6s %6s %6s | %6s %6s %6s | %s\n", "map", "query", "cells",
               "blocked", "rects", "h ms", "A* ms", "RRT ms", "h len", "A* len", "RRT len",
               "model ms");
@@ -270,7 +274,7 @@ int run(const Options& opt) {
                   cell("A*", true).c_str(), cell("RRTConnect", true).c_str(),
                   cell("homotopath", false).c_str(), cell("A*", false).c_str(),
                   cell("RRTConnect", false).c_str(), model_ms, read_ms);
-      for (const auto& [name, runs] : row.planners) check_failures += runs.failed_check;
+      for (const auto& [name, runs] : row.planners) check_failures[name] += runs.failed_check;
       rows.push_back(std::move(row));
     }
   }
@@ -301,8 +305,11 @@ int run(const Options& opt) {
         name, solved, solvable, median(ms), median(length), median(ratio),
         ratio.empty() ? std::nan("") : *std::min_element(ratio.begin(), ratio.end()));
   }
-  if (check_failures > 0) std::printf("%d paths failed the exact grid check\n", check_failures);
-  return opt.check && check_failures > 0 ? 1 : 0;
+  for (const auto& [name, failures] : check_failures)
+    if (failures > 0)
+      std::printf("%s: %d paths failed the exact grid check\n", name.c_str(), failures);
+  const bool defect = check_failures["homotopath"] > 0 || check_failures["A*"] > 0;
+  return opt.check && defect ? 1 : 0;
 }
 
 }  // namespace
