@@ -10,7 +10,7 @@
 
 #include "geometry/map_frame.hpp"
 #include "geometry/number_text.hpp"
-#include "scratch/scratch_paths.hpp"
+#include "geometry/scratch_paths.hpp"
 
 namespace homotopath {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scratch/scratch_paths.hpp"
+#include "geometry/scratch_paths.hpp"
 
 namespace homotopath::detail {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <optional>
 
+#include "geometry/scratch_paths.hpp"
 #include "planner/auto_mode/auto_planner.hpp"
-#include "scratch/scratch_paths.hpp"
 
 namespace homotopath::auto_mode {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "scratch/scratch_paths.hpp"
+#include "geometry/scratch_paths.hpp"
 
 namespace homotopath::auto_mode {
 

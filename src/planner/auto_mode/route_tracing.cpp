@@ -9,10 +9,10 @@
 #include <string>
 #include <utility>
 
+#include "geometry/scratch_paths.hpp"
 #include "homotopath/barrier.hpp"
 #include "planner/auto_mode/auto_planner.hpp"
 #include "planner/auto_mode/route_clearance.hpp"
-#include "scratch/scratch_paths.hpp"
 
 namespace homotopath::auto_mode {
 
