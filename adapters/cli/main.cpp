@@ -757,100 +757,104 @@ std::string list_of(const char* const (&names)[N]) {
   return text;
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"homotopath: robot path planning by homotopy continuation (EHPPM)", "homotopath"};
-  app.set_version_flag("--version", "homotopath " HOMOTOPATH_VERSION);
-  app.require_subcommand(1);
-  app.footer(kExitCodesHelp);
+// ---- the command line's subcommands: each adds its options to `app` ----------
 
-  PlanCommand plan_command;
+CLI::App* add_plan_command(CLI::App& app, PlanCommand& command) {
   CLI::App* plan = app.add_subcommand("plan",
                                       "Plan a path on a map; the result JSON goes to -o "
                                       "or standard output");
-  plan->add_option("map", plan_command.map,
+  plan->add_option("map", command.map,
                    "Map file (JSON; - reads standard input) or occupancy grid (map_server .yaml)")
       ->required();
-  plan->add_option("-o,--output", plan_command.output, "Result file (.json); default stdout");
-  plan->add_option("--csv", plan_command.csv, "Path as CSV, x,y,lambda (.csv)");
-  plan->add_option("--png", plan_command.png, "Picture (.png)");
-  plan->add_option("--svg", plan_command.svg, "Picture (.svg)");
-  plan->add_option("--trace", plan_command.trace, "One CSV row per tracking step (.csv)");
-  plan->add_option("--set", plan_command.overrides, "Override a planner key: key=value (below)")
+  plan->add_option("-o,--output", command.output, "Result file (.json); default stdout");
+  plan->add_option("--csv", command.csv, "Path as CSV, x,y,lambda (.csv)");
+  plan->add_option("--png", command.png, "Picture (.png)");
+  plan->add_option("--svg", command.svg, "Picture (.svg)");
+  plan->add_option("--trace", command.trace, "One CSV row per tracking step (.csv)");
+  plan->add_option("--set", command.overrides, "Override a planner key: key=value (below)")
       ->take_all()
       ->allow_extra_args(false);
-  plan->add_option("--start", plan_command.start, "Start X Y instead of the map's")
+  plan->add_option("--start", command.start, "Start X Y instead of the map's")
       ->expected(2)
       ->type_name("X Y");
-  plan->add_option("--goal", plan_command.goal, "Goal X Y instead of the map's")
+  plan->add_option("--goal", command.goal, "Goal X Y instead of the map's")
       ->expected(2)
       ->type_name("X Y");
-  plan->add_option("--robot-radius", plan_command.robot_radius,
-                   "Robot radius instead of the map's");
-  plan->add_option("--time-limit", plan_command.time_limit,
+  plan->add_option("--robot-radius", command.robot_radius, "Robot radius instead of the map's");
+  plan->add_option("--time-limit", command.time_limit,
                    "Wall-clock limit in seconds; 0 or above 1e6: none (max_steps still applies)")
       ->capture_default_str();
-  plan->add_option("--unknown", plan_command.unknown,
+  plan->add_option("--unknown", command.unknown,
                    "Grid maps: unknown cells are occupied (default) or free");
-  plan->add_option("--min-obstacle-cells", plan_command.min_obstacle_cells,
+  plan->add_option("--min-obstacle-cells", command.min_obstacle_cells,
                    "Grid maps: free the blobs of blocked cells smaller than N cells (default 0: "
                    "keep all)");
-  plan->add_flag("-v,--verbose", plan_command.verbose,
+  plan->add_flag("-v,--verbose", command.verbose,
                  "Each phase (reading, validation, model, route search, widening, tracking, "
                  "exact check, writing) with its time on stderr");
   plan->footer(planner_keys_help() + "\n" + kExitCodesHelp);
+  return plan;
+}
 
-  ValidateCommand validate_command;
+CLI::App* add_validate_command(CLI::App& app, ValidateCommand& command) {
   CLI::App* validate = app.add_subcommand("validate", "Check a path file exactly against a map");
-  validate->add_option("map", validate_command.map, "Map file (JSON)")->required();
+  validate->add_option("map", command.map, "Map file (JSON)")->required();
   validate
-      ->add_option("path", validate_command.result,
+      ->add_option("path", command.result,
                    "Result file (JSON, any planner), JSON array [[x, y], ...] or CSV x,y rows")
       ->required();
   validate->footer(kExitCodesHelp);
+  return validate;
+}
 
-  RenderCommand render_command;
+CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
   CLI::App* render = app.add_subcommand("render", "Draw a map and optionally a result's path");
-  render->add_option("map", render_command.map, "Map file (JSON)")->required();
-  render->add_option("result", render_command.result, "Result file (JSON)");
-  render->add_option("--png", render_command.png, "Picture (.png)");
-  render->add_option("--svg", render_command.svg, "Picture (.svg)");
+  render->add_option("map", command.map, "Map file (JSON)")->required();
+  render->add_option("result", command.result, "Result file (JSON)");
+  render->add_option("--png", command.png, "Picture (.png)");
+  render->add_option("--svg", command.svg, "Picture (.svg)");
+  return render;
+}
 
-  ImportGridCommand import_command;
+CLI::App* add_import_grid_command(CLI::App& app, ImportGridCommand& command) {
   CLI::App* import_grid = app.add_subcommand(
       "import-grid", "Model an occupancy grid (map_server .yaml) as a JSON map of rectangles");
-  import_grid->add_option("map", import_command.map, "Occupancy grid (map_server .yaml)")
-      ->required();
-  import_grid->add_option("-o,--output", import_command.output, "Map file (.json); default stdout");
-  import_grid->add_option("--start", import_command.start, "Start X Y written into the map")
+  import_grid->add_option("map", command.map, "Occupancy grid (map_server .yaml)")->required();
+  import_grid->add_option("-o,--output", command.output, "Map file (.json); default stdout");
+  import_grid->add_option("--start", command.start, "Start X Y written into the map")
       ->expected(2)
       ->type_name("X Y");
-  import_grid->add_option("--goal", import_command.goal, "Goal X Y written into the map")
+  import_grid->add_option("--goal", command.goal, "Goal X Y written into the map")
       ->expected(2)
       ->type_name("X Y");
-  import_grid->add_option("--robot-radius", import_command.robot_radius, "Robot radius")
+  import_grid->add_option("--robot-radius", command.robot_radius, "Robot radius")
       ->capture_default_str();
-  import_grid->add_option("--unknown", import_command.unknown,
+  import_grid->add_option("--unknown", command.unknown,
                           "Unknown cells are occupied (default) or free");
-  import_grid->add_option("--min-obstacle-cells", import_command.min_obstacle_cells,
+  import_grid->add_option("--min-obstacle-cells", command.min_obstacle_cells,
                           "Free the blobs of blocked cells smaller than N cells (default 0)");
   import_grid->footer(kExitCodesHelp);
+  return import_grid;
+}
 
-  GenerateCommand generate_command;
+// `generate` and its one generator; returns the generator's subcommand.
+CLI::App* add_generate_command(CLI::App& app, GenerateCommand& command) {
   CLI::App* generate = app.add_subcommand("generate", "Generate a map");
   generate->require_subcommand(1);
   CLI::App* random_circles = generate->add_subcommand(
       "random-circles", "Circles with uniform centres and radii in the unit square (Sec. VII-D)");
-  random_circles->add_option("--count", generate_command.count, "Number of circles")->required();
-  random_circles->add_option("--seed", generate_command.seed, "Random seed")->required();
-  random_circles->add_option("--rmin", generate_command.r_min, "Smallest radius")
-      ->capture_default_str();
-  random_circles->add_option("--rmax", generate_command.r_max, "Largest radius")
-      ->capture_default_str();
-  random_circles->add_option("-o,--output", generate_command.output,
-                             "Map file (.json); default stdout");
+  random_circles->add_option("--count", command.count, "Number of circles")->required();
+  random_circles->add_option("--seed", command.seed, "Random seed")->required();
+  random_circles->add_option("--rmin", command.r_min, "Smallest radius")->capture_default_str();
+  random_circles->add_option("--rmax", command.r_max, "Largest radius")->capture_default_str();
+  random_circles->add_option("-o,--output", command.output, "Map file (.json); default stdout");
+  return random_circles;
+}
 
-  // The first word names the subcommand ("help" prints the help), and the word after
-  // "generate" the generator; an unknown one is named.
+// The first word names the subcommand ("help" prints the help), and the word after
+// "generate" the generator; an unknown one is named. Returns the exit code when the
+// first words decide it, before CLI11 parses the rest.
+std::optional<int> answer_first_words(CLI::App& app, int argc, char** argv) {
   if (argc >= 2 && argv[1][0] != '-') {
     const std::string word = argv[1];
     if (word == "help") {
@@ -872,6 +876,25 @@ int run(int argc, char** argv) {
       return kExitInvalid;
     }
   }
+  return std::nullopt;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"homotopath: robot path planning by homotopy continuation (EHPPM)", "homotopath"};
+  app.set_version_flag("--version", "homotopath " HOMOTOPATH_VERSION);
+  app.require_subcommand(1);
+  app.footer(kExitCodesHelp);
+  PlanCommand plan_command;
+  ValidateCommand validate_command;
+  RenderCommand render_command;
+  ImportGridCommand import_command;
+  GenerateCommand generate_command;
+  CLI::App* plan = add_plan_command(app, plan_command);
+  CLI::App* validate = add_validate_command(app, validate_command);
+  CLI::App* render = add_render_command(app, render_command);
+  CLI::App* import_grid = add_import_grid_command(app, import_command);
+  CLI::App* random_circles = add_generate_command(app, generate_command);
+  if (const std::optional<int> code = answer_first_words(app, argc, argv)) return *code;
 
   try {
     app.parse(argc, argv);
