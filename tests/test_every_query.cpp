@@ -145,8 +145,7 @@ Problem seen(const Problem& p, int view) {
 }
 
 // The solvable views auto mode does not answer: mixed-056-v1 with start and goal swapped
-// (a chord of its route, taken when a leg fails at the deepest split, fails the exact
-// check).
+// (a straight leg of its route, which is not split, fails with collision after 4 splits).
 const std::string kKnownFailures[] = {"mixed-056-v1 view 0"};
 
 TEST(EveryDirection, HeldOutMapsSwappedMirroredAndTransposedAreAnswered) {
