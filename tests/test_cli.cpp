@@ -1054,6 +1054,28 @@ TEST_F(CliGrid, BadGridUsageExitsWithTwoAndNamesTheOption) {
   }
 }
 
+TEST_F(CliGrid, ValidateChecksAPathAgainstTheCells) {
+  CliRun r = run("plan " + yaml() + query() + " -o " + quote(file("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("validate " + yaml() + " " + quote(file("r.json")) + " --robot-radius 0.15");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "path valid against the grid's cells")) << r.out;
+  // Straight through the wall (x 11.9-12.1, below the door).
+  write_file(file("through.csv"), "10.5,5.3\n13.5,5.3\n");
+  r = run("validate " + yaml() + " " + quote(file("through.csv")));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "blocked cell")) << r.err;
+  // Through the door, but a robot of 0.3 does not fit through its 0.5 m.
+  write_file(file("door.csv"), "10.5,5.95\n13.5,5.95\n");
+  EXPECT_EQ(run("validate " + yaml() + " " + quote(file("door.csv"))).exit_code, 0);
+  EXPECT_EQ(
+      run("validate " + yaml() + " " + quote(file("door.csv")) + " --robot-radius 0.3").exit_code,
+      1);
+  EXPECT_EQ(run("validate " + quote(kSmallMap) + " " + quote(file("door.csv")) + " --unknown free")
+                .exit_code,
+            2);
+}
+
 #ifdef HOMOTOPATH_HAVE_RENDER
 TEST_F(CliGrid, PictureOfAGridPlan) {
   const CliRun r = run("plan " + yaml() + query() + " --png " + quote(file("p.png")));

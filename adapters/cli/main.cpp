@@ -559,12 +559,45 @@ int run_plan(const PlanCommand& command) {
 
 struct ValidateCommand {
   std::string map, result;
+  // Occupancy grids only (a map_server YAML file).
+  std::string robot_radius = "0", unknown, min_obstacle_cells;
+  bool robot_radius_given = false;
 };
+
+// validate on a map_server grid: the path against the blocked cells themselves
+// (check_path_on_grid); the grid has no start or goal, so the path's ends are free.
+int run_validate_on_grid(const ValidateCommand& command) {
+  const homotopath::GridOptions options = grid_options(command.unknown, command.min_obstacle_cells);
+  const double radius = command_line_number("--robot-radius", command.robot_radius);
+  if (!(radius >= 0) || !std::isfinite(radius))
+    throw UsageError("--robot-radius: must be a finite number >= 0");
+  const LoadedGrid grid = load_grid(command.map, options);
+  const std::vector<homotopath::Vec2d> path = homotopath::io::read_path_file(command.result);
+  if (path.empty()) {
+    std::cerr << command.result << ": path invalid: the path has no points\n";
+    return kExitNoPath;
+  }
+  const homotopath::GridPathCheck check = homotopath::check_path_on_grid(grid.model, path, radius);
+  if (!check.ok) {
+    std::cerr << command.result << ": path invalid against the grid's cells: " << check.message
+              << "\n";
+    return kExitNoPath;
+  }
+  std::cout << command.result << ": path valid against the grid's cells: " << path.size()
+            << " points, length " << format_short(homotopath::path_length(path))
+            << ", min clearance " << format_short(check.min_clearance) << "\n";
+  return kExitSuccess;
+}
 
 int run_validate(const ValidateCommand& command) {
   if (command.map == "-" && command.result == "-")
     throw UsageError("validate: the map and the path cannot both be standard input");
-  const homotopath::io::MapFile map = homotopath::io::read_map(command.map);
+  if (is_grid_map(command.map)) return run_validate_on_grid(command);
+  refuse_grid_options_for_json(command.map, command.unknown, command.min_obstacle_cells);
+  homotopath::io::MapOverrides overrides;
+  if (command.robot_radius_given)
+    overrides.robot_radius = command_line_number("--robot-radius", command.robot_radius);
+  const homotopath::io::MapFile map = homotopath::io::read_map(command.map, overrides);
   const std::vector<homotopath::Vec2d> path = homotopath::io::read_path_file(command.result);
   const homotopath::PathCheck check = homotopath::check_path(map.problem, path);
   if (!check.ok) {
@@ -798,11 +831,18 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommand& command) {
 
 CLI::App* add_validate_command(CLI::App& app, ValidateCommand& command) {
   CLI::App* validate = app.add_subcommand("validate", "Check a path file exactly against a map");
-  validate->add_option("map", command.map, "Map file (JSON)")->required();
+  validate->add_option("map", command.map, "Map file (JSON) or occupancy grid (map_server .yaml)")
+      ->required();
   validate
       ->add_option("path", command.result,
                    "Result file (JSON, any planner), JSON array [[x, y], ...] or CSV x,y rows")
       ->required();
+  validate->add_option("--robot-radius", command.robot_radius,
+                       "Robot radius instead of the map's (grid maps: default 0)");
+  validate->add_option("--unknown", command.unknown,
+                       "Grid maps: unknown cells are occupied (default) or free");
+  validate->add_option("--min-obstacle-cells", command.min_obstacle_cells,
+                       "Grid maps: free the blobs of blocked cells smaller than N cells");
   validate->footer(kExitCodesHelp);
   return validate;
 }
@@ -907,7 +947,10 @@ int run(int argc, char** argv) {
     plan_command.robot_radius_given = plan->count("--robot-radius") > 0;
     return run_plan(plan_command);
   }
-  if (validate->parsed()) return run_validate(validate_command);
+  if (validate->parsed()) {
+    validate_command.robot_radius_given = validate->count("--robot-radius") > 0;
+    return run_validate(validate_command);
+  }
   if (render->parsed()) return run_render(render_command);
   if (random_circles->parsed()) return run_generate_random_circles(generate_command);
   if (import_grid->parsed()) return run_import_grid(import_command);
