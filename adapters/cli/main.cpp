@@ -314,9 +314,15 @@ homotopath::io::MapError grid_error(const std::string& file, const homotopath::I
   if (field.rfind("start", 0) == 0) field = "--start";
   if (field.rfind("goal", 0) == 0) field = "--goal";
   if (field == "robot_radius") field = "--robot-radius";
-  const std::string what = e.what(), prefix = e.field() + ": ";
-  return homotopath::io::MapError(file, field,
-                                  what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+  return homotopath::io::MapError(file, field, homotopath::io::message_without_field(e));
+}
+
+// --robot-radius for a grid, which carries none: 0 unless given.
+double grid_robot_radius(const std::string& text) {
+  const double radius = command_line_number("--robot-radius", text);
+  if (!(radius >= 0) || !std::isfinite(radius))
+    throw UsageError("--robot-radius: must be a finite number >= 0");
+  return radius;
 }
 
 // A grid read and modelled, with the time it took.
@@ -518,10 +524,8 @@ int run_plan(const PlanCommand& command) {
     result = homotopath::plan(map.problem, map.parameters, options);
   } catch (const homotopath::InvalidInput& e) {
     // Only reachable if plan() is stricter than validate(); keep the file name in the message.
-    const std::string what = e.what();
-    const std::string prefix = e.field() + ": ";
     throw homotopath::io::MapError(command.map == "-" ? "<stdin>" : command.map, e.field(),
-                                   what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+                                   homotopath::io::message_without_field(e));
   }
 
   close_trace(trace_file, trace);
@@ -568,9 +572,7 @@ struct ValidateCommand {
 // (check_path_on_grid); the grid has no start or goal, so the path's ends are free.
 int run_validate_on_grid(const ValidateCommand& command) {
   const homotopath::GridOptions options = grid_options(command.unknown, command.min_obstacle_cells);
-  const double radius = command_line_number("--robot-radius", command.robot_radius);
-  if (!(radius >= 0) || !std::isfinite(radius))
-    throw UsageError("--robot-radius: must be a finite number >= 0");
+  const double radius = grid_robot_radius(command.robot_radius);
   const LoadedGrid grid = load_grid(command.map, options);
   const std::vector<homotopath::Vec2d> path = homotopath::io::read_path_file(command.result);
   if (path.empty()) {
@@ -687,9 +689,7 @@ int run_import_grid(const ImportGridCommand& command) {
       with_query ? command_line_point("--start", command.start) : homotopath::Vec2d{};
   const homotopath::Vec2d goal =
       with_query ? command_line_point("--goal", command.goal) : homotopath::Vec2d{};
-  const double radius = command_line_number("--robot-radius", command.robot_radius);
-  if (!(radius >= 0) || !std::isfinite(radius))
-    throw UsageError("--robot-radius: must be a finite number >= 0");
+  const double radius = grid_robot_radius(command.robot_radius);
   const LoadedGrid grid = load_grid(command.map, options);
   homotopath::Problem problem;
   try {
@@ -792,6 +792,15 @@ std::string list_of(const char* const (&names)[N]) {
 
 // ---- the command line's subcommands: each adds its options to `app` ----------
 
+// --unknown and --min-obstacle-cells, for the subcommands that read occupancy grids.
+void add_grid_options(CLI::App* subcommand, std::string& unknown, std::string& min_cells) {
+  subcommand->add_option("--unknown", unknown,
+                         "Grid maps: unknown cells are occupied (default) or free");
+  subcommand->add_option("--min-obstacle-cells", min_cells,
+                         "Grid maps: free the blobs of blocked cells smaller than N cells "
+                         "(default 0: keep all)");
+}
+
 CLI::App* add_plan_command(CLI::App& app, PlanCommand& command) {
   CLI::App* plan = app.add_subcommand("plan",
                                       "Plan a path on a map; the result JSON goes to -o "
@@ -817,11 +826,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommand& command) {
   plan->add_option("--time-limit", command.time_limit,
                    "Wall-clock limit in seconds; 0 or above 1e6: none (max_steps still applies)")
       ->capture_default_str();
-  plan->add_option("--unknown", command.unknown,
-                   "Grid maps: unknown cells are occupied (default) or free");
-  plan->add_option("--min-obstacle-cells", command.min_obstacle_cells,
-                   "Grid maps: free the blobs of blocked cells smaller than N cells (default 0: "
-                   "keep all)");
+  add_grid_options(plan, command.unknown, command.min_obstacle_cells);
   plan->add_flag("-v,--verbose", command.verbose,
                  "Each phase (reading, validation, model, route search, widening, tracking, "
                  "exact check, writing) with its time on stderr");
@@ -839,10 +844,7 @@ CLI::App* add_validate_command(CLI::App& app, ValidateCommand& command) {
       ->required();
   validate->add_option("--robot-radius", command.robot_radius,
                        "Robot radius instead of the map's (grid maps: default 0)");
-  validate->add_option("--unknown", command.unknown,
-                       "Grid maps: unknown cells are occupied (default) or free");
-  validate->add_option("--min-obstacle-cells", command.min_obstacle_cells,
-                       "Grid maps: free the blobs of blocked cells smaller than N cells");
+  add_grid_options(validate, command.unknown, command.min_obstacle_cells);
   validate->footer(kExitCodesHelp);
   return validate;
 }
@@ -869,10 +871,7 @@ CLI::App* add_import_grid_command(CLI::App& app, ImportGridCommand& command) {
       ->type_name("X Y");
   import_grid->add_option("--robot-radius", command.robot_radius, "Robot radius")
       ->capture_default_str();
-  import_grid->add_option("--unknown", command.unknown,
-                          "Unknown cells are occupied (default) or free");
-  import_grid->add_option("--min-obstacle-cells", command.min_obstacle_cells,
-                          "Free the blobs of blocked cells smaller than N cells (default 0)");
+  add_grid_options(import_grid, command.unknown, command.min_obstacle_cells);
   import_grid->footer(kExitCodesHelp);
   return import_grid;
 }

@@ -385,9 +385,7 @@ GridFile read_grid_file(const std::string& yaml_path) {
   try {
     validate_grid(grid);
   } catch (const InvalidInput& e) {
-    const std::string what = e.what(), prefix = e.field() + ": ";
-    throw MapError(yaml_path, e.field(),
-                   what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+    throw MapError(yaml_path, e.field(), message_without_field(e));
   }
   return file;
 }

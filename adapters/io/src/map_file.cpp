@@ -822,13 +822,16 @@ MapFile read_map_document(const Json& document, const Reader& reader,
   return map;
 }
 
-// InvalidInput's what() is "field: message"; MapError adds the field itself.
+}  // namespace
+
 std::string message_without_field(const InvalidInput& e) {
   const std::string what = e.what();
   const std::string prefix = e.field() + ": ";
   if (!e.field().empty() && what.rfind(prefix, 0) == 0) return what.substr(prefix.size());
   return what;
 }
+
+namespace {
 
 // The option that set a field, for messages about values the command line gave.
 std::string overridden_field(const std::string& field, const MapOverrides& overrides) {

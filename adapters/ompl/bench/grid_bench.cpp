@@ -40,6 +40,7 @@
 #include "grid_astar.hpp"
 #include "homotopath/io/grid_file.hpp"
 #include "homotopath/occupancy_grid.hpp"
+#include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
 
@@ -69,13 +70,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-double polyline_length(const std::vector<Vec2d>& path) {
-  double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    length += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
-  return length;
 }
 
 struct Query {
@@ -151,12 +145,10 @@ Row bench_query(const std::string& map, int index, const homotopath::GridModel& 
   // OMPL on the grid's world box.
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
-  const double c = std::cos(model.yaw), s = std::sin(model.yaw);
   double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
   for (Vec2d g : {Vec2d{0, 0}, Vec2d{double(model.width), 0}, Vec2d{0, double(model.height)},
                   Vec2d{double(model.width), double(model.height)}}) {
-    const Vec2d w{model.origin.x + model.resolution * (c * g.x - s * g.y),
-                  model.origin.y + model.resolution * (s * g.x + c * g.y)};
+    const Vec2d w = model.to_world(g);
     lo_x = std::min(lo_x, w.x), lo_y = std::min(lo_y, w.y);
     hi_x = std::max(hi_x, w.x), hi_y = std::max(hi_y, w.y);
   }
@@ -189,7 +181,7 @@ Row bench_query(const std::string& map, int index, const homotopath::GridModel& 
     }
     ++runs.found;
     runs.ms.push_back(ms);
-    runs.length = polyline_length(path);
+    runs.length = homotopath::path_length(path);
   };
   // Run 0 warms every planner up and is not counted.
   for (int run = 0; run <= opt.runs; ++run) {

@@ -87,6 +87,10 @@ MapFile parse_map(const std::string& text, const std::string& source,
 MapFile parse_map(const std::string& text, const std::string& source,
                   const MapOverrides& overrides);
 
+/// InvalidInput's what() is "field: message": the message alone, for a MapError that
+/// names the field itself.
+std::string message_without_field(const InvalidInput& e);
+
 /// A number written in decimal, as JSON writes numbers (an optional leading '+'
 /// aside): "-1.5", "2e-3", "40". Empty when `text` is anything else (hexadecimal,
 /// "inf", "nan", spaces, a trailing character) or overflows a double.
