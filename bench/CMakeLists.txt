@@ -28,3 +28,12 @@ target_link_libraries(homotopath_suite_bench PRIVATE homotopath::homotopath homo
 add_executable(homotopath_scaling_bench bench_scaling.cpp)
 target_link_libraries(homotopath_scaling_bench PRIVATE homotopath::homotopath homotopath::maps
                       homotopath_warnings)
+
+# The first plan in a fresh process against the warm plans after it (docs/benchmarks.md,
+# "Cold start").
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(homotopath_cold_bench bench_cold.cpp)
+target_link_libraries(homotopath_cold_bench PRIVATE homotopath::homotopath homotopath::io
+                      nlohmann_json::nlohmann_json homotopath_warnings)
+target_compile_definitions(homotopath_cold_bench PRIVATE
+  HOMOTOPATH_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
