@@ -510,6 +510,28 @@ TEST_F(Cli, UnwritablePictureIsNamed) {
 #endif
 }
 
+// Pictures come from a module loaded only when a command draws: without it, commands
+// that draw nothing work, and a picture fails at once, naming the module, before the
+// plan runs (no result is written).
+TEST_F(Cli, RenderModuleIsLoadedOnlyToDraw) {
+#ifndef HOMOTOPATH_HAVE_RENDER
+  GTEST_SKIP() << "built without cairo";
+#else
+  const std::string missing = file("no-such-module.so");
+  ::setenv("HOMOTOPATH_RENDER_MODULE", missing.c_str(), 1);
+  const CliRun plain = run("plan " + quote(kSmallMap) + " -o " + quote(file("r.json")));
+  const CliRun drawn = run("plan " + quote(kSmallMap) + " -o " + quote(file("d.json")) +
+                           " --png " + quote(file("a.png")));
+  ::unsetenv("HOMOTOPATH_RENDER_MODULE");
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_TRUE(has(read_file(file("r.json")), "goal_reached"));
+  EXPECT_EQ(drawn.exit_code, 2);
+  EXPECT_TRUE(has(drawn.err, "--png: pictures need the render module " + missing)) << drawn.err;
+  EXPECT_FALSE(std::filesystem::exists(file("d.json")));
+  EXPECT_FALSE(std::filesystem::exists(file("a.png")));
+#endif
+}
+
 TEST_F(Cli, PicturesWithoutCairoAreUsageErrors) {
 #ifdef HOMOTOPATH_HAVE_RENDER
   GTEST_SKIP() << "built with cairo";

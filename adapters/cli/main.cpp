@@ -37,7 +37,7 @@
 #include "homotopath/problem.hpp"
 
 #ifdef HOMOTOPATH_HAVE_RENDER
-#include "homotopath/render/render.hpp"
+#include "render_loader.hpp"
 #endif
 
 #ifndef HOMOTOPATH_VERSION
@@ -174,14 +174,19 @@ void require_distinct(const std::vector<const OutputFile*>& outputs) {
   }
 }
 
+// Before any work: pictures need the render module (render_loader.hpp), loaded here so
+// that a missing one fails the command at once.
 void require_pictures_available(const OutputFile& png, const OutputFile& svg) {
+  if (!png.wanted() && !svg.wanted()) return;
+  const std::string option = png.wanted() ? "--png" : "--svg";
 #ifndef HOMOTOPATH_HAVE_RENDER
-  if (png.wanted() || svg.wanted())
-    throw UsageError(std::string(png.wanted() ? "--png" : "--svg") +
-                     ": pictures are not available: homotopath was built without cairo");
+  throw UsageError(option + ": pictures are not available: homotopath was built without cairo");
 #else
-  (void)png;
-  (void)svg;
+  try {
+    (void)homotopath::cli::render_module();
+  } catch (const std::exception& e) {
+    throw UsageError(option + ": " + e.what());
+  }
 #endif
 }
 
@@ -200,13 +205,12 @@ void write_pictures(const homotopath::Problem& problem, const homotopath::PlanRe
     options.grid = &raster;
   }
   // The renderer names the file it was given, the temporary one: name ours.
-  const auto render_one = [&](OutputFile& picture, auto render_function) {
+  const auto render_one = [&](OutputFile& picture, homotopath::render::DrawFunction draw) {
     if (!picture.wanted()) return;
     const std::string temporary = picture.temporary();
-    try {
-      render_function(problem, result, temporary, options);
-    } catch (const std::exception& e) {
-      std::string what = e.what();
+    char error[2048] = "";
+    if (!draw(problem, result, temporary.c_str(), options, error, sizeof error)) {
+      std::string what = error;
       for (std::size_t at = what.find(temporary); at != std::string::npos;
            at = what.find(temporary, at + picture.path().size()))
         what.replace(at, temporary.size(), picture.path());
@@ -214,8 +218,10 @@ void write_pictures(const homotopath::Problem& problem, const homotopath::PlanRe
           what.find(picture.path()) != std::string::npos ? what : picture.path() + ": " + what);
     }
   };
-  render_one(png, homotopath::render::render_png);
-  render_one(svg, homotopath::render::render_svg);
+  if (!png.wanted() && !svg.wanted()) return;
+  const homotopath::render::ModuleApi& module = homotopath::cli::render_module();
+  render_one(png, module.png);
+  render_one(svg, module.svg);
 #else
   (void)problem;
   (void)result;
@@ -433,6 +439,7 @@ int run_plan_on_grid(const PlanCommand& command, const homotopath::io::MapOverri
   homotopath::PlannerParameters parameters;
   for (const std::string& assignment : overrides.planner)
     homotopath::io::set_parameter(parameters, assignment);
+  require_pictures_available(out.png, out.svg);
   const LoadedGrid grid = load_grid(command.map, grid_opts);
 
   std::ofstream trace;

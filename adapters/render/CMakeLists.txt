@@ -19,3 +19,22 @@ target_include_directories(homotopath_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(homotopath_render PUBLIC homotopath PRIVATE PkgConfig::CAIRO
                       homotopath_warnings)
+set_target_properties(homotopath_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The same as a module the CLI loads only when it draws (render_module.hpp). It sits in
+# <libdir>/homotopath/, and HOMOTOPATH_RENDER_MODULE_FROM_BIN is its path relative to
+# the directory of the executable, in the build tree as once installed.
+file(RELATIVE_PATH _bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(HOMOTOPATH_RENDER_MODULE_FROM_BIN "${_bin_to_lib}/homotopath/libhomotopath-render.so"
+    CACHE INTERNAL "")
+add_library(homotopath_render_module MODULE src/render_module.cpp)
+target_link_libraries(homotopath_render_module PRIVATE homotopath_render homotopath_warnings)
+set_target_properties(homotopath_render_module PROPERTIES
+  OUTPUT_NAME homotopath-render PREFIX lib
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${_bin_to_lib}/homotopath)
+# Only the entry point is exported; the module's copies of the library, and of the C++
+# runtime (the CLI links its own statically: adapters/cli/CMakeLists.txt), stay its own.
+target_link_options(homotopath_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined
+                    $<$<NOT:$<BOOL:${HOMOTOPATH_SANITIZE}>>:-static-libstdc++ -static-libgcc>)
+install(TARGETS homotopath_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/homotopath)

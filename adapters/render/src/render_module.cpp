@@ -1,0 +1,39 @@
+// The render module's one exported symbol (render_module.hpp).
+#include "homotopath/render/render_module.hpp"
+
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+using homotopath::PlanResult;
+using homotopath::Problem;
+using homotopath::render::RenderOptions;
+
+template <void (*Render)(const Problem&, const PlanResult*, const std::string&,
+                         const RenderOptions&)>
+bool draw(const Problem& problem, const PlanResult* result, const char* path,
+          const RenderOptions& options, char* error, std::size_t error_size) noexcept {
+  try {
+    Render(problem, result, path, options);
+    return true;
+  } catch (const std::exception& e) {
+    std::snprintf(error, error_size, "%s", e.what());
+  } catch (...) {
+    std::snprintf(error, error_size, "%s: the picture could not be drawn", path);
+  }
+  return false;
+}
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const homotopath::render::ModuleApi*
+homotopath_render_module_api() {
+  static const homotopath::render::ModuleApi api = [] {
+    homotopath::render::ModuleApi a;
+    a.png = &draw<homotopath::render::render_png>;
+    a.svg = &draw<homotopath::render::render_svg>;
+    return a;
+  }();
+  return &api;
+}
