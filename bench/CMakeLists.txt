@@ -5,7 +5,7 @@ find_package(benchmark REQUIRED)
 option(HOMOTOPATH_BENCH_MAPS "Benchmark every maps/*.json (needs homotopath::io)" ON)
 
 file(GLOB HOMOTOPATH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_(suites|scaling)\\.cpp$")  # own mains, below
+list(FILTER HOMOTOPATH_BENCH_SOURCES EXCLUDE REGEX "/bench_(suites|scaling|cold)\\.cpp$")  # own mains, below
 find_package(Threads REQUIRED)
 add_executable(homotopath_bench ${HOMOTOPATH_BENCH_SOURCES})
 target_link_libraries(homotopath_bench PRIVATE homotopath::homotopath homotopath::maps

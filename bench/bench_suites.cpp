@@ -15,6 +15,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -63,6 +64,9 @@ struct Outcome {
   double wall_ms = 0;  ///< steady clock around plan()
   long legs = 0;
   std::size_t attempts = 0;
+  /// PlanStats::phases of the repeat with the median plan time, and that time.
+  std::vector<hp::PhaseTime> phases;
+  double phase_total_ms = 0;
   std::vector<std::string> defects;  ///< wrong answers: never expected, always printed
   /// FNV-1a digests of the bits of the reported path (failures too) and of the reference
   /// polyline: two builds planned the same paths when these agree.
@@ -155,6 +159,7 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
   hp::PlanOptions options;
   options.time_limit_s = time_limit_s;
   hp::PlanResult result;
+  std::vector<std::vector<hp::PhaseTime>> phases_of_repeat;
   for (int r = 0; r < repeat; ++r) {
     const auto plan_begin = Clock::now();
     try {
@@ -168,7 +173,15 @@ Outcome run_one(const hp::SuiteMap& map, const Configuration& configuration, dou
     }
     wall_ms.push_back(ms_since(plan_begin));
     time_ms.push_back(result.stats.time_ms);
+    phases_of_repeat.push_back(result.stats.phases);
   }
+  // The phases of the repeat whose plan time is the median: they add up to its time.
+  std::vector<std::size_t> order(time_ms.size());
+  for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return time_ms[a] < time_ms[b]; });
+  if (!order.empty()) out.phases = phases_of_repeat[order[order.size() / 2]];
+  out.phase_total_ms = order.empty() ? 0 : time_ms[order[order.size() / 2]];
   out.wall_ms = median(wall_ms);
   out.time_ms = median(time_ms);
   out.success = result.success();
@@ -289,6 +302,38 @@ void print_table_row(std::ostream& out, const Summary& s) {
 
 /// Failure reasons per suite: solvable maps not solved (by PlanReason) and unsolvable
 /// maps given another answer than no_path_exists.
+// Where the time goes: each phase's share of the summed plan times (PlanStats::phases),
+// per suite, over every map planned (failures too); "rest" is what no phase covers.
+void print_phase_table(std::ostream& out, const std::vector<std::string>& labels,
+                       std::map<std::string, std::vector<const Outcome*>>& by_label) {
+  const std::vector<std::string> columns = {
+      "validation",  "model",  "route search", "widening",    "legs",
+      "failed legs", "blends", "tracking",     "exact check", "barrier"};
+  out << "\nwhere the time goes (% of the summed plan time; \"tracking\" is paper mode's)\n";
+  out << std::left << std::setw(24) << "suite" << std::right << std::setw(10) << "ms/map";
+  for (const std::string& c : columns) out << std::setw(13) << c;
+  out << std::setw(8) << "rest"
+      << "\n";
+  for (const std::string& label : labels) {
+    double total = 0;
+    std::map<std::string, double> sums;
+    const std::vector<const Outcome*>& these = by_label[label];
+    for (const Outcome* o : these) {
+      total += o->phase_total_ms;
+      for (const hp::PhaseTime& p : o->phases) sums[p.phase] += p.ms;
+    }
+    if (these.empty() || !(total > 0)) continue;
+    out << std::left << std::setw(24) << label << std::right << std::setw(10)
+        << fixed(total / static_cast<double>(these.size()), 4);
+    double covered = 0;
+    for (const std::string& c : columns) {
+      covered += sums[c];
+      out << std::setw(13) << fixed(100 * sums[c] / total, 1);
+    }
+    out << std::setw(8) << fixed(100 * (total - covered) / total, 1) << "\n";
+  }
+}
+
 void print_failure_histogram(std::ostream& out, const std::vector<std::string>& labels,
                              const std::map<std::string, std::vector<const Outcome*>>& by_label) {
   out << "\nFailure reasons (solvable maps not solved; unsolvable maps not reported as "
@@ -658,6 +703,7 @@ int main(int argc, char** argv) {
          " unsolvable maps so reported; ratio = path length / reference optimum over solved"
          " maps; p95 is nearest-rank.\n";
 
+  print_phase_table(out, labels, by_label);
   print_failure_histogram(out, labels, by_label);
   print_defects(out, outcomes);
   if (args.compare_paper) {

@@ -520,8 +520,8 @@ TEST_F(Cli, RenderModuleIsLoadedOnlyToDraw) {
   const std::string missing = file("no-such-module.so");
   ::setenv("HOMOTOPATH_RENDER_MODULE", missing.c_str(), 1);
   const CliRun plain = run("plan " + quote(kSmallMap) + " -o " + quote(file("r.json")));
-  const CliRun drawn = run("plan " + quote(kSmallMap) + " -o " + quote(file("d.json")) +
-                           " --png " + quote(file("a.png")));
+  const CliRun drawn = run("plan " + quote(kSmallMap) + " -o " + quote(file("d.json")) + " --png " +
+                           quote(file("a.png")));
   ::unsetenv("HOMOTOPATH_RENDER_MODULE");
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_TRUE(has(read_file(file("r.json")), "goal_reached"));
@@ -813,8 +813,8 @@ TEST_F(Cli, VerbosePrintsEachPhaseWithItsTime) {
   EXPECT_FALSE(has(quiet.err, "route search")) << quiet.err;
   const CliRun r = run("plan " + quote(kSmallMap) + " --set mode=auto --verbose");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* phase : {"reading the map ", "validation ", "model ", "route search ",
-                            "tracking ", "exact check ", "writing the outputs "})
+  for (const char* phase : {"reading the map ", "validation ", "model ", "route search ", "legs ",
+                            "blends ", "exact check ", "writing the outputs "})
     EXPECT_TRUE(has(r.err, std::string("homotopath: ") + phase)) << phase << "\n" << r.err;
   // Paper mode has no route search.
   const CliRun paper = run("plan " + quote(kSmallMap) + " --set mode=paper -v");

@@ -5,6 +5,7 @@
 // test the budget, not speed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -221,8 +222,13 @@ TEST(TimeLimit, PhasesAddUpToThePlan) {
     sum += t.ms;
     names.push_back(t.phase);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"validation", "model", "route search", "widening",
-                                             "tracking", "exact check"}));
+  // Auto mode's tracking is its legs, failed legs (when a leg failed) and blends.
+  std::vector<std::string> expected{"validation", "model", "route search", "widening"};
+  for (const std::string& phase : names)
+    if (phase == "legs" || phase == "failed legs") expected.push_back(phase);
+  expected.insert(expected.end(), {"blends", "exact check"});
+  EXPECT_EQ(names, expected);
+  EXPECT_NE(std::find(names.begin(), names.end(), "legs"), names.end());
   EXPECT_LE(sum, r.stats.time_ms * (1 + 1e-9));
   EXPECT_GE(sum, 0.8 * r.stats.time_ms);
 }

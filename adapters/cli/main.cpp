@@ -835,8 +835,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommand& command) {
       ->capture_default_str();
   add_grid_options(plan, command.unknown, command.min_obstacle_cells);
   plan->add_flag("-v,--verbose", command.verbose,
-                 "Each phase (reading, validation, model, route search, widening, tracking, "
-                 "exact check, writing) with its time on stderr");
+                 "Each phase (reading, validation, model, route search, widening, tracking "
+                 "or legs, failed legs and blends, exact check, writing) with its time on "
+                 "stderr");
   plan->footer(planner_keys_help() + "\n" + kExitCodesHelp);
   return plan;
 }

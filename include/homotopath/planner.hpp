@@ -65,7 +65,11 @@ struct ModelObstacle {
 /// The wall time of one phase of a plan (PlanStats::phases).
 struct PhaseTime {
   /// "validation", "model" (the obstacle models), "route search" (auto mode's shortest
-  /// paths), "widening" (auto mode's route clearance), "tracking", "exact check".
+  /// paths), "widening" (auto mode's route clearance), "tracking" (paper mode's curve),
+  /// "legs" and "failed legs" (auto mode's curves: the legs that reached their target
+  /// and passed the exact check, and the others), "blends" (auto mode's joins of the
+  /// legs), "barrier" (auto mode's search for what walls the start off, on
+  /// no_path_exists), "exact check".
   std::string phase;
   double ms = 0;  ///< summed over the phase's runs (auto mode may search several routes)
 };

@@ -124,13 +124,12 @@ void AutoPlanner::run() {
   const double floor = 1.5 * model_protrusion_;
   const double room = std::max(clearance, floor);
   const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room, deadline_);
-  phase_start = detail::add_phase_time(phases, "widening", phase_start);
+  detail::add_phase_time(phases, "widening", phase_start);
   if (out_of_time()) {
     report_time_limit("widening", "the route was found and widened");
     return;
   }
   const bool traced = trace_route(widened, "exact route, widened");
-  detail::add_phase_time(phases, "tracking", phase_start);
   if (traced || result_.reason == PlanReason::time_limit) return;
   trace_route_with_clearance(exact_options, exact.length, room, floor);
 }
@@ -142,7 +141,9 @@ void AutoPlanner::report_time_limit(const char* phase, const std::string& what) 
 
 void AutoPlanner::report_no_path() {
   result_.reason = PlanReason::no_path_exists;
+  const auto phase_start = Clock::now();
   result_.barrier = find_barrier(problem_);
+  detail::add_phase_time(result_.stats.phases, "barrier", phase_start);
   result_.detail = result_.barrier.empty()
                        ? "the free space does not connect start and goal (the shortest path "
                          "search found none, but no barrier of overlapping obstacles was found)"
@@ -168,24 +169,27 @@ void AutoPlanner::trace_route_with_clearance(const ShortestPathOptions& exact_op
     last = clearance;
     ShortestPathOptions search = exact_options;
     search.extra_clearance = clearance;
-    auto phase_start = Clock::now();
+    const auto phase_start = Clock::now();
     const ShortestPath wide = shortest_path(problem_, search);
-    phase_start = detail::add_phase_time(phases, "route search", phase_start);
+    detail::add_phase_time(phases, "route search", phase_start);
     if (wide.timed_out) {
       report_time_limit("route search", "the first route failed; searching a route with clearance");
       return;
     }
     if (!wide.exists || wide.length > kSecondRouteLength * exact_length) continue;
     trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
-    detail::add_phase_time(phases, "tracking", phase_start);
     return;
   }
 }
 
 // Traces `route` leg by leg; on success fills the result's path. A whole route that
 // bends is split first at its corner; legs that fail are split at the middle of their
-// route (an intermediate target).
+// route (an intermediate target). The time goes to the phases "legs" (legs that reached
+// their target and passed the exact check), "failed legs" and "blends" (the joins); the
+// splitting of a route is charged to the leg traced after it.
 bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string& what) {
+  std::vector<PhaseTime>& phases = result_.stats.phases;
+  auto phase_start = Clock::now();
   LegQueue todo;
   todo.push_back({Polyline(route.begin(), route.end()), 0});
   ScratchVector<LegOutcome> done;
@@ -205,6 +209,8 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     }
     count_attempt(what, done.size(), leg.depth, *traced);
     // success: the curve reached the target and passed the exact check.
+    phase_start = detail::add_phase_time(
+        phases, traced->status == TrackStatus::success ? "legs" : "failed legs", phase_start);
     if (traced->status == TrackStatus::success) {
       done.push_back(std::move(*traced));
       continue;
@@ -222,6 +228,7 @@ bool AutoPlanner::trace_route(const std::vector<Vec2d>& route, const std::string
     split_leg(todo, leg, 0);
   }
   join_legs(done);
+  detail::add_phase_time(phases, "blends", phase_start);
   return true;
 }
 
