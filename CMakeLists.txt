@@ -94,6 +94,7 @@ add_subdirectory(adapters/ompl)
 if(HOMOTOPATH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)  # the Python module: HOMOTOPATH_BUILD_PYTHON, ON with pybind11 and numpy
 if(HOMOTOPATH_BUILD_EMBEDDED_TESTS)
   add_subdirectory(embedded)
 endif()
