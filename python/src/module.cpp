@@ -710,6 +710,27 @@ py::array_t<double> time_world_plans(const World& world, py::handle start_value,
   return py::array_t<double>(static_cast<py::ssize_t>(seconds.size()), seconds.data());
 }
 
+// Benchmark: `count` plans of homotopath::plan() on the map with one query, timed one by
+// one in C++ as plan_map() plans them (JSON maps). Seconds per plan.
+py::array_t<double> time_map_plans(const MapPtr& map, py::handle start_value, py::handle goal_value,
+                                   long count, double time_limit) {
+  if (map->grid) fail(map->source, "map", "a JSON map, not a grid");
+  const hp::Problem problem = query_problem(*map, to_point(start_value, "start"),
+                                            to_point(goal_value, "goal"), std::nullopt);
+  const hp::PlanOptions options = plan_options(time_limit);
+  std::vector<double> seconds(static_cast<std::size_t>(std::max(0L, count)));
+  {
+    py::gil_scoped_release release;
+    for (double& s : seconds) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const hp::PlanResult r = hp::plan(problem, map->parameters, options);
+      (void)r;
+      s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  }
+  return py::array_t<double>(static_cast<py::ssize_t>(seconds.size()), seconds.data());
+}
+
 // ---- path checks ------------------------------------------------------------------
 
 struct PathVerdict {
@@ -1160,6 +1181,8 @@ obstacle, or blocked cell, minus the robot radius) and a message saying what fai
         "time_limit"_a);
   m.def("_check_path", &check_map_path, "map"_a, "path"_a, "robot_radius"_a);
   m.def("_time_world_plans", &time_world_plans, "world"_a, "start"_a, "goal"_a, "count"_a,
+        "time_limit"_a = 1.0);
+  m.def("_time_map_plans", &time_map_plans, "map"_a, "start"_a, "goal"_a, "count"_a,
         "time_limit"_a = 1.0);
   m.def("planner_keys", &planner_keys, R"doc(
 The planner keys plan() and PreparedWorld take as keywords: [{'name', 'default',
