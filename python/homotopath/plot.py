@@ -25,6 +25,8 @@ BARRIER = (0.80, 0.10, 0.15)
 START = (0.00, 0.62, 0.45)
 GOAL = (0.84, 0.15, 0.16)
 BOUNDS = (0.25, 0.25, 0.25)
+# The CLI's widths are in pixels of a 900 px picture; a point here is about 1.33 of them.
+U = 0.75
 
 
 def _rectangle_corners(rectangles):
@@ -129,7 +131,7 @@ def plot(map, result=None, ax=None, *, show_model=True, legend=True, title=None)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal", adjustable="box")
     ax.set_axisbelow(True)
-    ax.grid(True, color=GRID, linewidth=0.6)
+    ax.grid(True, color=GRID, linewidth=0.6 * U)
     ax.set_xlabel("x", style="italic")
     ax.set_ylabel("y", style="italic", rotation=0, labelpad=10)
     handles = [Patch(facecolor=OBSTACLE_FILL, edgecolor=OBSTACLE_EDGE, label="obstacle")]
@@ -150,11 +152,11 @@ def plot(map, result=None, ax=None, *, show_model=True, legend=True, title=None)
         image = ax.imshow(_grid_shades(cells), cmap="gray", vmin=0, vmax=255, origin="lower",
                           extent=(0, w * r, 0, h * r), interpolation="nearest", zorder=1)
         image.set_transform(Affine2D().rotate(yaw).translate(ox, oy) + ax.transData)
-        ax.add_collection(PolyCollection(polygons, facecolors="none", edgecolors=[OBSTACLE_EDGE], linewidths=0.4, zorder=2))
+        ax.add_collection(PolyCollection(polygons, facecolors="none", edgecolors=[OBSTACLE_EDGE], linewidths=0.4 * U, zorder=2))
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
     else:
-        ax.add_collection(PolyCollection(polygons, facecolors=[OBSTACLE_FILL], edgecolors=[OBSTACLE_EDGE], linewidths=0.8, zorder=2))
+        ax.add_collection(PolyCollection(polygons, facecolors=[OBSTACLE_FILL], edgecolors=[OBSTACLE_EDGE], linewidths=0.8 * U, zorder=2))
 
     if show_model:
         models = result.model if result is not None else map.model()
@@ -165,13 +167,13 @@ def plot(map, result=None, ax=None, *, show_model=True, legend=True, title=None)
             else:
                 outlines.append(_super_ellipse_points(m))
         if outlines:
-            ax.add_collection(PolyCollection(outlines, facecolors="none", edgecolors=[MODEL], linewidths=1.3, linestyles=(0, (5 / 1.3, 3.5 / 1.3)), zorder=3))
-            handles.append(Line2D([], [], color=MODEL, linewidth=1.3, linestyle=(0, (5 / 1.3, 3.5 / 1.3)), label="planning model"))
+            ax.add_collection(PolyCollection(outlines, facecolors="none", edgecolors=[MODEL], linewidths=1.3 * U, linestyles=(0, (5 / 1.3, 3.5 / 1.3)), zorder=3))
+            handles.append(Line2D([], [], color=MODEL, linewidth=1.3 * U, linestyle=(0, (5 / 1.3, 3.5 / 1.3)), label="planning model"))
 
     if bounds is not None:
         (bx0, by0), (bx1, by1) = bounds
-        ax.add_patch(Rectangle((bx0, by0), bx1 - bx0, by1 - by0, facecolor="none", edgecolor=BOUNDS, linewidth=1.2, zorder=4))
-        handles.append(Patch(facecolor="none", edgecolor=BOUNDS, linewidth=1.2, label="bounds"))
+        ax.add_patch(Rectangle((bx0, by0), bx1 - bx0, by1 - by0, facecolor="none", edgecolor=BOUNDS, linewidth=1.2 * U, zorder=4))
+        handles.append(Patch(facecolor="none", edgecolor=BOUNDS, linewidth=1.2 * U, label="bounds"))
 
     if result is not None and result.barrier:
         # The certificate of no_path_exists: the obstacles that wall the start off, and
@@ -188,27 +190,27 @@ def plot(map, result=None, ax=None, *, show_model=True, legend=True, title=None)
             else:
                 walls.append(_rectangle_corners(np.array([[*o["center"], *o["size"], o["angle_deg"]]]))[0])
             curve.append([links[i - 1]["witness"], o["center"], link["witness"]])
-        ax.add_collection(PolyCollection(walls, facecolors="none", edgecolors=[BARRIER], linewidths=1.8, zorder=5))
-        ax.add_collection(LineCollection(curve, colors=[BARRIER], linewidths=1.4, linestyles=(0, (3 / 1.4, 2.5 / 1.4)), zorder=5))
-        handles.append(Line2D([], [], color=BARRIER, linewidth=1.4, linestyle=(0, (3 / 1.4, 2.5 / 1.4)), label="barrier (no path)"))
+        ax.add_collection(PolyCollection(walls, facecolors="none", edgecolors=[BARRIER], linewidths=1.8 * U, zorder=5))
+        ax.add_collection(LineCollection(curve, colors=[BARRIER], linewidths=1.4 * U, linestyles=(0, (3 / 1.4, 2.5 / 1.4)), zorder=5))
+        handles.append(Line2D([], [], color=BARRIER, linewidth=1.4 * U, linestyle=(0, (3 / 1.4, 2.5 / 1.4)), label="barrier (no path)"))
 
     if result is not None and len(result.path) >= 2:
         path = np.asarray(result.path)
         if result.success:
-            style = dict(color=PATH, linewidth=2.2, label="path")
+            style = dict(color=PATH, linewidth=2.2 * U, label="path")
         else:
-            style = dict(color=PARTIAL_PATH, linewidth=2.0, linestyle=(0, (7 / 2.0, 4 / 2.0)), label="partial path")
+            style = dict(color=PARTIAL_PATH, linewidth=2.0 * U, linestyle=(0, (7 / 2.0, 4 / 2.0)), label="partial path")
         ax.plot(path[:, 0], path[:, 1], solid_joinstyle="round", solid_capstyle="round", zorder=6, **style)
         handles.append(Line2D([], [], **style))
 
     for point, label, marker, colour, size, name in (
-        (start, "A", "o", START, 11, "start (A)"),
-        (goal, "B", "D", GOAL, 10, "goal (B)"),
+        (start, "A", "o", START, 11 * U, "start (A)"),
+        (goal, "B", "D", GOAL, 10 * U, "goal (B)"),
     ):
         if point is None:
             continue
         ax.plot([point[0]], [point[1]], marker=marker, markersize=size, markerfacecolor=colour,
-                markeredgecolor=BLACK, markeredgewidth=1.0, linestyle="none", zorder=7)
+                markeredgecolor=BLACK, markeredgewidth=1.0 * U, linestyle="none", zorder=7)
         ax.annotate(label, point, xytext=(-11, 11), textcoords="offset points", ha="center",
                     va="center", fontweight="bold", color=BLACK, zorder=8)
         handles.append(Line2D([], [], marker=marker, markersize=size * 0.8, markerfacecolor=colour,
