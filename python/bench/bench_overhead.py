@@ -19,7 +19,10 @@ import homotopath
 from homotopath import _core
 
 MAPS = pathlib.Path(__file__).resolve().parents[2] / "maps"
-CASES = ["paper-three-circles.json", "corridor.json", "paper-indoor-1.json", "random-circles-200.json"]
+# "open" is a square without obstacles: its plans take a few microseconds, so the
+# overhead stands out of the machine's noise; the shipped maps show it against real plans.
+OPEN = {"name": "open", "start": [0.1, 0.1], "goal": [0.9, 0.7], "bounds": {"min": [0, 0], "max": [1, 1]}}
+CASES = ["open", "paper-three-circles.json", "corridor.json", "paper-indoor-1.json", "random-circles-200.json"]
 
 
 def python_times(call, count):
@@ -33,7 +36,7 @@ def python_times(call, count):
 
 
 def measure(name, plans, rounds):
-    world_map = homotopath.Map.load(str(MAPS / name))
+    world_map = homotopath.Map.from_dict(OPEN) if name == "open" else homotopath.Map.load(str(MAPS / name))
     world = homotopath.PreparedWorld(world_map)
     start, goal = world_map.start, world_map.goal
     cpp_world, py_world, cpp_plan, py_plan = [], [], [], []
