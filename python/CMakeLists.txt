@@ -31,8 +31,14 @@ if(Python3_FOUND AND Python3_NumPy_FOUND)
   endif()
 endif()
 
+# Off by default in sanitizer and fuzzing builds: an instrumented module only loads into
+# a python3 started with the sanitizer's runtime preloaded.
+set(homotopath_python_default ${homotopath_python_found})
+if(HOMOTOPATH_SANITIZE OR HOMOTOPATH_BUILD_FUZZ)
+  set(homotopath_python_default OFF)
+endif()
 option(HOMOTOPATH_BUILD_PYTHON "Build the Python module (needs pybind11 and numpy)"
-       ${homotopath_python_found})
+       ${homotopath_python_default})
 if(NOT HOMOTOPATH_BUILD_PYTHON)
   return()
 endif()
