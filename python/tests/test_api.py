@@ -28,7 +28,7 @@ def test_plan_result_fields():
     assert result.lambdas.shape == (len(path),)
     stats = result.stats
     assert set(stats) == {"steps", "newton_iterations", "reversals", "rotations", "time_ms", "legs", "phases"}
-    assert stats["steps"] > 0 and stats["legs"] >= 1 and "tracking" in stats["phases"]
+    assert stats["steps"] > 0 and stats["legs"] >= 1 and "legs" in stats["phases"]
     assert result.attempts and set(result.attempts[0]) == {"what", "reason", "steps", "time_ms"}
     assert result.parameters["mode"] == "auto"
     assert result.model and result.model[0]["type"] in ("circle", "super_ellipse")
