@@ -8,7 +8,9 @@ packages=(build-essential cmake pkg-config nlohmann-json3-dev libyaml-cpp-dev li
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(python3 clang libclang-rt-dev clang-format
              gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
-             libompl-dev)
+             libompl-dev
+             python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest
+             python3-matplotlib python3-setuptools python3-wheel python3-venv python3-pip)
 fi
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One command: install what is missing, build with warnings as errors, plan the
 # shipped indoor room, and run the whole test suite:
-#   1. unit, CLI and shipped-map tests, and the find_package consumer (Release);
+#   1. unit, CLI, shipped-map and Python tests, and the find_package consumer (Release),
+#      then the Python module as `pip install` builds it, tested from outside the tree;
 #   2. every GoogleTest test (labels unit, suite, cli, ompl) under AddressSanitizer and
 #      UndefinedBehaviorSanitizer;
 #   3. a short libFuzzer run on the map parser (clang);
@@ -32,7 +33,13 @@ mkdir -p out
 build/bin/homotopath plan maps/indoor-room.json -o out/indoor-room.result.json --png out/indoor-room.png
 (cd build && ctest --output-on-failure -j"$jobs" --output-junit ctest-junit.xml)
 # The OMPL and firmware tests must have run: a missing dependency fails CI, not a skip.
-scripts/check-required-tests.py build/ctest-junit.xml ompl embedded
+scripts/check-required-tests.py build/ctest-junit.xml ompl embedded python
+
+echo "== the Python module as pip installs it from the clone, tested outside the tree"
+rm -rf build-venv && /usr/bin/python3 -m venv --system-site-packages build-venv
+HOMOTOPATH_PIP_BUILD_DIR="$root/build-pip" build-venv/bin/pip install --no-build-isolation .
+(cd /tmp && HOMOTOPATH_CLI="$root/build/bin/homotopath" MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 \
+  "$root/build-venv/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests")
 
 echo "== build without cairo (no pictures), the CLI tests"
 cmake -S . -B build-nocairo -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON \
