@@ -3,7 +3,7 @@
     >>> import homotopath
     >>> result = homotopath.plan("maps/paper-indoor-1.json")
     >>> result.success, result.path.shape
-    (True, (65, 2))
+    (True, (116, 2))
 
 plan() takes a map file (JSON or a map_server grid .yaml), a dict in the map format or a
 Map; PreparedWorld plans many queries on one map; Map.from_occupancy() makes a map from
