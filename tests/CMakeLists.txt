@@ -15,13 +15,17 @@ target_link_libraries(homotopath_independent_check PRIVATE homotopath_warnings)
 #   suite  the seeded suites and the barriers of their unsolvable maps
 #   cli    the homotopath tool, run as a program
 #   ompl   the OMPL adapter
+#   drive  the drive adapter (followers, simulators, the paper's robot scenarios) and the
+#          tool's drive command
 # The target homotopath_tests builds them all.
 set(suite_sources test_suites.cpp test_barrier.cpp)
 set(cli_sources test_cli.cpp)
 set(ompl_sources test_ompl.cpp)
+file(GLOB drive_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_drive*.cpp)
 file(GLOB unit_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(REMOVE_ITEM unit_sources ${suite_sources} ${cli_sources} ${ompl_sources})
+list(REMOVE_ITEM unit_sources ${suite_sources} ${cli_sources} ${ompl_sources} ${drive_sources})
 list(APPEND unit_sources independent/test_independent_check.cpp)
 
 add_custom_target(homotopath_tests)
@@ -69,6 +73,21 @@ if(TARGET homotopath_ompl)
   target_link_libraries(homotopath_ompl_tests PRIVATE homotopath_ompl homotopath::baselines
                         homotopath::io)
   target_compile_definitions(homotopath_ompl_tests PRIVATE HOMOTOPATH_HAVE_OMPL=1)
+endif()
+
+# The drive adapter's tests when adapters/drive was built; the drive command's tests run
+# the real binary when the tool has the command.
+if(TARGET homotopath::drive)
+  homotopath_add_tests(drive ${drive_sources})
+  target_link_libraries(homotopath_drive_tests PRIVATE homotopath::drive homotopath::io)
+  if(TARGET homotopath_cli)
+    target_compile_definitions(homotopath_drive_tests PRIVATE
+      HOMOTOPATH_CLI="$<TARGET_FILE:homotopath_cli>")
+    add_dependencies(homotopath_drive_tests homotopath_cli)
+    if(TARGET homotopath::render)
+      target_compile_definitions(homotopath_drive_tests PRIVATE HOMOTOPATH_HAVE_RENDER=1)
+    endif()
+  endif()
 endif()
 
 # find_package(homotopath) from an installed tree, as a consumer would use it.

@@ -37,7 +37,10 @@ struct DriveOptions {
   std::optional<double> start_heading;
   SimulatorKind simulator = default_simulator();
   SimulatorOptions simulator_options;  ///< its limits are set from drive()'s limits
-  FollowerOptions follower;  ///< smooth: cross_track_bound is set from the plan by drive()
+  /// Smooth: drive() gives each segment the tube smooth_cross_track_bound() of its own
+  /// exact clearance (check_path on the segment, and on the grid with one), at most
+  /// follower.max_tube; cross_track_bound is not used.
+  FollowerOptions follower;
   /// When set, the trajectory is also checked against the grid's blocked cells
   /// (check_path_on_grid), and DriveResult reports the smaller of the two clearances.
   /// Not owned.
@@ -89,9 +92,15 @@ struct DriveResult {
   /// from the planned polyline: segment_cross_track_bound() of each chord plus its
   /// deviation.
   double max_cross_track_error = 0;
-  /// Smooth: the tube radius the follower kept (FollowerOptions::cross_track_bound);
-  /// rotate-then-drive: infinity (no tube is used).
+  /// Smooth: the narrowest and the widest segment tube; rotate-then-drive: infinity (no
+  /// tube is used).
   double cross_track_bound = std::numeric_limits<double>::infinity();
+  double widest_tube = std::numeric_limits<double>::infinity();
+  /// Smooth: a lower bound on the room g (SmoothFollower) along the whole driven
+  /// trajectory, between samples too: for each chord, max over the segments j of
+  /// b_j - max(distance of either end from segment j), less the chord's deviation. >= 0:
+  /// the robot never left its tube. Rotate-then-drive: infinity.
+  double min_tube_room = std::numeric_limits<double>::infinity();
   TrajectoryCheck check;  ///< the disc's clearance along the trajectory
   /// The largest |v|, |omega|, |dv/dt|, |domega/dt| of the driven velocities (between
   /// consecutive steps, divided by dt).
@@ -103,8 +112,9 @@ struct DriveResult {
 /// simulator of options.simulator until the follower is done or timeout_s passes, then
 /// checks the trajectory (check_trajectory with limits.robot_radius). `path_min_clearance`
 /// is the path's verified clearance for a disc of world.robot_radius
-/// (PlanResult::min_clearance); smooth mode's tube comes from it
-/// (smooth_cross_track_bound). Throws InvalidInput for an invalid path ("path"), limits
+/// (PlanResult::min_clearance); smooth mode needs smooth_cross_track_bound() of it > 0, and
+/// gives each segment the tube of its own clearance (DriveOptions::follower). Throws InvalidInput
+/// for an invalid path ("path"), limits
 /// ("limits.*"), options ("options.dt", "options.timeout_s", ...), or, in smooth mode, a
 /// path whose clearance leaves no tube ("path_min_clearance").
 DriveResult drive(const Problem& world, const std::vector<Vec2d>& path, double path_min_clearance,
