@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "homotopath/generators.hpp"
 #include "homotopath/io/grid_file.hpp"
 #include "homotopath/io/map_file.hpp"
@@ -35,6 +36,10 @@
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/problem.hpp"
+
+#ifdef HOMOTOPATH_HAVE_DRIVE
+#include "drive_command.hpp"
+#endif
 
 #ifdef HOMOTOPATH_HAVE_RENDER
 #include "homotopath/render/render.hpp"
@@ -44,17 +49,7 @@
 #define HOMOTOPATH_VERSION "unknown"
 #endif
 
-namespace {
-
-constexpr int kExitSuccess = 0;
-constexpr int kExitNoPath = 1;
-constexpr int kExitInvalid = 2;
-
-// Bad usage or an output that cannot be written: exit 2 with this message.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace homotopath::cli {
 
 // Circles are drawn in the unit square, away from start and goal; beyond this
 // radius the generator could search forever for a place.
@@ -62,98 +57,6 @@ constexpr double kMaxGeneratorRadius = 0.5;
 constexpr int kMaxGeneratorCount = 1000000;
 
 // ---- output files ------------------------------------------------------------
-
-std::string lower_case(std::string text) {
-  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return text;
-}
-
-// An output file named by `option`: checked before any work is done (the extension,
-// and that its directory exists and is writable), written to a temporary file in
-// the same directory and renamed over the target only when complete, so that a
-// failure never leaves a half-written file. "" is no output; "-" (where allowed)
-// is standard output.
-class OutputFile {
- public:
-  OutputFile(std::string option, std::string path, std::string extension, bool stdout_allowed)
-      : option_(std::move(option)), path_(std::move(path)) {
-    if (path_.empty()) return;
-    if (path_ == "-") {
-      if (!stdout_allowed) throw UsageError(option_ + ": cannot write to standard output");
-      return;
-    }
-    const std::filesystem::path target(path_);
-    if (lower_case(target.extension().string()) != extension)
-      throw UsageError(option_ + ": " + path_ + ": expected a file name ending in " + extension);
-    std::error_code ec;
-    if (std::filesystem::is_directory(target, ec))
-      throw UsageError(option_ + ": " + path_ + ": is a directory");
-    directory_ = target.has_parent_path() ? target.parent_path().string() : std::string(".");
-    if (!std::filesystem::is_directory(directory_, ec))
-      throw UsageError(option_ + ": " + path_ + ": directory " + directory_ + " does not exist");
-    if (::access(directory_.c_str(), W_OK | X_OK) != 0)
-      throw UsageError(option_ + ": " + path_ + ": directory " + directory_ +
-                       " is not writable: " + std::strerror(errno));
-    // The temporary file now: where even root cannot create one (sysfs, a read-only
-    // mount), that is found before any work too.
-    temporary();
-  }
-  OutputFile(const OutputFile&) = delete;
-  OutputFile& operator=(const OutputFile&) = delete;
-  ~OutputFile() {
-    if (!temporary_.empty()) ::unlink(temporary_.c_str());
-  }
-
-  bool wanted() const { return !path_.empty(); }
-  bool to_stdout() const { return path_ == "-"; }
-  const std::string& path() const { return path_; }
-  const std::string& option() const { return option_; }
-
-  // Creates the temporary file and returns its name.
-  const std::string& temporary() {
-    if (!temporary_.empty()) return temporary_;
-    std::string name = (std::filesystem::path(directory_) /
-                        ("." + std::filesystem::path(path_).filename().string() + ".XXXXXX"))
-                           .string();
-    const int fd = ::mkstemp(name.data());
-    if (fd < 0)
-      throw UsageError(option_ + ": " + path_ + ": cannot create a file in " + directory_ + ": " +
-                       std::strerror(errno));
-    // mkstemp makes the file private; give it the permissions a new file would get.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    const int chmod_status = ::fchmod(fd, 0666 & ~mask);
-    ::close(fd);
-    temporary_ = name;
-    if (chmod_status != 0)
-      throw UsageError(path_ + ": cannot set permissions: " + std::strerror(errno));
-    return temporary_;
-  }
-
-  void write(const std::string& text) {
-    if (to_stdout()) {
-      std::cout << text << std::flush;
-      if (!std::cout) throw UsageError("cannot write to standard output");
-      return;
-    }
-    std::ofstream out(temporary(), std::ios::binary | std::ios::trunc);
-    if (!out) throw UsageError(path_ + ": cannot open for writing: " + std::strerror(errno));
-    out << text;
-    out.close();
-    if (!out) throw UsageError(path_ + ": cannot write: " + std::strerror(errno));
-  }
-
-  // Renames the complete temporary file over the target.
-  void commit() {
-    if (temporary_.empty()) return;
-    if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
-      throw UsageError(path_ + ": cannot write: " + std::strerror(errno));
-    temporary_.clear();
-  }
-
- private:
-  std::string option_, path_, directory_, temporary_;
-};
 
 // Two outputs naming one file would overwrite each other.
 void require_distinct(const std::vector<const OutputFile*>& outputs) {
@@ -324,13 +227,6 @@ double grid_robot_radius(const std::string& text) {
     throw UsageError("--robot-radius: must be a finite number >= 0");
   return radius;
 }
-
-// A grid read and modelled, with the time it took.
-struct LoadedGrid {
-  homotopath::io::GridFile file;
-  homotopath::GridModel model;
-  double read_ms = 0;
-};
 
 LoadedGrid load_grid(const std::string& path, const homotopath::GridOptions& options) {
   if (path == "-") throw UsageError("an occupancy grid cannot be read from standard input");
@@ -770,7 +666,11 @@ std::string planner_keys_help() {
   return text;
 }
 
-const char* const kSubcommands[] = {"plan", "validate", "render", "generate", "import-grid"};
+const char* const kSubcommands[] = {"plan", "validate", "render", "generate", "import-grid",
+#ifdef HOMOTOPATH_HAVE_DRIVE
+                                    "drive"
+#endif
+};
 const char* const kGenerators[] = {"random-circles"};
 
 // CLI11 answers an unknown subcommand with "A subcommand is required": name it
@@ -933,6 +833,10 @@ int run(int argc, char** argv) {
   CLI::App* render = add_render_command(app, render_command);
   CLI::App* import_grid = add_import_grid_command(app, import_command);
   CLI::App* random_circles = add_generate_command(app, generate_command);
+#ifdef HOMOTOPATH_HAVE_DRIVE
+  DriveCommand drive_command;
+  CLI::App* drive = add_drive_command(app, drive_command);
+#endif
   if (const std::optional<int> code = answer_first_words(app, argc, argv)) return *code;
 
   try {
@@ -953,16 +857,20 @@ int run(int argc, char** argv) {
   if (render->parsed()) return run_render(render_command);
   if (random_circles->parsed()) return run_generate_random_circles(generate_command);
   if (import_grid->parsed()) return run_import_grid(import_command);
+#ifdef HOMOTOPATH_HAVE_DRIVE
+  if (drive->parsed()) return run_drive(drive_command, drive->count("--robot-radius") > 0);
+#endif
   std::cerr << app.help();
-  return kExitInvalid;
+  return homotopath::cli::kExitInvalid;
 }
 
-}  // namespace
+}  // namespace homotopath::cli
 
 int main(int argc, char** argv) {
+  using homotopath::cli::UsageError;
   // Nothing escapes: every failure is a message and exit code 2.
   try {
-    return run(argc, argv);
+    return homotopath::cli::run(argc, argv);
   } catch (const homotopath::io::MapError& e) {
     std::cerr << "homotopath: error: " << e.what() << "\n";
   } catch (const UsageError& e) {
@@ -974,5 +882,5 @@ int main(int argc, char** argv) {
   } catch (...) {
     std::cerr << "homotopath: error: unexpected failure\n";
   }
-  return kExitInvalid;
+  return homotopath::cli::kExitInvalid;
 }

@@ -13,7 +13,7 @@ if(NOT CAIRO_FOUND)
   message(STATUS "homotopath: cairo not found, pictures disabled")
   return()
 endif()
-add_library(homotopath_render src/render.cpp)
+add_library(homotopath_render src/render.cpp src/drive_render.cpp)
 add_library(homotopath::render ALIAS homotopath_render)
 target_include_directories(homotopath_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
