@@ -9,10 +9,17 @@ if(TARGET homotopath::render)
   target_link_libraries(homotopath_cli PRIVATE homotopath::render)
   target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_HAVE_RENDER=1)
 endif()
-# `homotopath drive` when the drive adapter is built (adapters/drive).
+# `homotopath drive` when the drive adapter is built (adapters/drive). With MRPT its
+# simulator is the default; HOMOTOPATH_CLI_DRIVE_MRPT=OFF keeps MRPT's shared libraries
+# out of the tool (the drive command then has the kinematic simulator only).
+option(HOMOTOPATH_CLI_DRIVE_MRPT "homotopath drive links MRPT's simulator when it is built" ON)
 if(TARGET homotopath::drive)
   target_sources(homotopath_cli PRIVATE drive_command.cpp)
-  target_link_libraries(homotopath_cli PRIVATE homotopath::drive)
+  if(HOMOTOPATH_CLI_DRIVE_MRPT)
+    target_link_libraries(homotopath_cli PRIVATE homotopath::drive)
+  else()
+    target_link_libraries(homotopath_cli PRIVATE homotopath::drive_kinematic)
+  endif()
   target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_HAVE_DRIVE=1)
 endif()
 install(TARGETS homotopath_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -86,8 +86,9 @@ class PathFollower {
   /// one tick's acceleration of the previous command. No allocation. dt > 0 and finite
   /// (InvalidInput "dt"); a non-finite pose gives InvalidInput ("pose").
   virtual VelocityCommand update(const Pose& pose, double dt) = 0;
-  /// The robot is at the goal (FollowerOptions::goal_tolerance) and the last command was
-  /// zero.
+  /// The robot has arrived and the last command was zero: smooth, within
+  /// FollowerOptions::goal_tolerance of the goal; rotate-then-drive, at the end of its last
+  /// segment (along it; with noise the robot may stand off its line by the noise's drift).
   virtual bool done() const = 0;
   /// The command update() returned last (zero after reset()).
   virtual VelocityCommand last_command() const = 0;
