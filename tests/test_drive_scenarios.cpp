@@ -44,6 +44,12 @@ void expect_good_drive(const DriveResult& r, const std::string& what) {
   } else {
     EXPECT_LT(r.max_cross_track_error, 1e-3) << what;  // straight lines between vertices
   }
+  // The commands kept to the Pioneer's limits on every tick.
+  const RobotLimits l = p3dx();
+  EXPECT_LE(r.peak_v, l.max_linear_speed + 1e-12) << what;
+  EXPECT_LE(r.peak_omega, l.max_angular_speed + 1e-12) << what;
+  EXPECT_LE(r.peak_linear_acceleration, l.max_linear_acceleration * (1 + 1e-9)) << what;
+  EXPECT_LE(r.peak_angular_acceleration, l.max_angular_acceleration * (1 + 1e-9)) << what;
   std::cout << "[ drive    ] " << what << " " << to_string(r.mode) << " (" << to_string(r.simulator)
             << "): time to goal " << r.time_to_goal << " s, driven " << r.driven_length
             << " m, max cross-track " << r.max_cross_track_error << " m (tube "
@@ -79,12 +85,18 @@ TEST(DriveScenario, IndoorRoomFig30a) {
 TEST(DriveScenario, IndoorRoomBothSimulators) {
   const io::MapFile map = io::read_map_file(map_path("indoor-room.json"));
   const PlanResult planned = plan_map(map);
+  std::vector<DriveResult> runs;
   for (SimulatorKind kind : {SimulatorKind::kinematic, SimulatorKind::mrpt}) {
     if (!simulator_available(kind)) continue;
     DriveOptions o;
     o.simulator = kind;
-    expect_good_drive(drive(map.problem, planned, p3dx(), FollowMode::smooth, o),
-                      "indoor-room A->B");
+    runs.push_back(drive(map.problem, planned, p3dx(), FollowMode::smooth, o));
+    expect_good_drive(runs.back(), "indoor-room A->B");
+  }
+  // MRPT's Euler steps and the exact arcs drive nearly the same trajectory.
+  if (runs.size() == 2) {
+    EXPECT_NEAR(runs[0].driven_length, runs[1].driven_length, 5e-3);
+    EXPECT_NEAR(runs[0].time_to_goal, runs[1].time_to_goal, 1.0);
   }
 }
 
