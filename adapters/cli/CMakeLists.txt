@@ -9,10 +9,11 @@ if(TARGET homotopath::render)
   target_link_libraries(homotopath_cli PRIVATE homotopath::render)
   target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_HAVE_RENDER=1)
 endif()
-# `homotopath drive` when the drive adapter is built (adapters/drive). With MRPT its
-# simulator is the default; HOMOTOPATH_CLI_DRIVE_MRPT=OFF keeps MRPT's shared libraries
-# out of the tool (the drive command then has the kinematic simulator only).
-option(HOMOTOPATH_CLI_DRIVE_MRPT "homotopath drive links MRPT's simulator when it is built" ON)
+# `homotopath drive` when the drive adapter is built (adapters/drive), with the kinematic
+# simulator: MRPT's fifteen shared libraries (and their shared C++ runtime) would load at
+# every command's start. HOMOTOPATH_CLI_DRIVE_MRPT=ON links MRPT's simulator too (then the
+# default of `drive --simulator`).
+option(HOMOTOPATH_CLI_DRIVE_MRPT "homotopath drive links MRPT's simulator when it is built" OFF)
 if(TARGET homotopath::drive)
   target_sources(homotopath_cli PRIVATE drive_command.cpp)
   if(HOMOTOPATH_CLI_DRIVE_MRPT)

@@ -190,8 +190,8 @@ CLI::App* add_drive_command(CLI::App& app, DriveCommand& command) {
       ->capture_default_str();
   sub->add_option("--seed", command.seed, "Seed of the noise")->capture_default_str();
   sub->add_option("--simulator", command.simulator,
-                  "mrpt (MRPT's CVehicleSimul_DiffDriven) or kinematic; default mrpt when built "
-                  "with MRPT");
+                  "kinematic (exact arcs) or mrpt (MRPT's CVehicleSimul_DiffDriven, when the "
+                  "tool is built with it, then the default)");
   sub->add_option("--time-limit", command.time_limit, "Planning wall-clock limit, s")
       ->capture_default_str();
   sub->add_option("--set", command.overrides, "Override a planner key: key=value (see plan)")
