@@ -18,9 +18,11 @@ endif()
 # its time above an empty program's (symbol lookups at load: docs/benchmarks.md, "Process
 # start"). The CLI links them, libpng and zlib statically where Debian ships the archives;
 # placed before the shared ones on the link line, --as-needed then drops those.
-# Sanitizer builds keep the shared runtime.
+# Sanitizer builds keep the shared runtime, and so does a CLI linked with MRPT (below),
+# whose libraries bring the shared one: two C++ runtimes must not meet in one process.
 option(HOMOTOPATH_CLI_STATIC_RUNTIME "Link the CLI's C++ runtime, yaml-cpp, libpng and zlib statically" ON)
-if(HOMOTOPATH_CLI_STATIC_RUNTIME AND NOT HOMOTOPATH_SANITIZE)
+option(HOMOTOPATH_CLI_DRIVE_MRPT "homotopath drive links MRPT's simulator when it is built" OFF)
+if(HOMOTOPATH_CLI_STATIC_RUNTIME AND NOT HOMOTOPATH_SANITIZE AND NOT HOMOTOPATH_CLI_DRIVE_MRPT)
   set(_static_archives)
   foreach(_lib yaml-cpp png16 z)
     find_library(HOMOTOPATH_STATIC_${_lib} NAMES lib${_lib}.a)
@@ -32,4 +34,17 @@ if(HOMOTOPATH_CLI_STATIC_RUNTIME AND NOT HOMOTOPATH_SANITIZE)
   target_link_options(homotopath_cli PRIVATE -static-libstdc++ -static-libgcc -Wl,--as-needed)
 endif()
 
+# `homotopath drive` when the drive adapter is built (adapters/drive), with the kinematic
+# simulator: MRPT's fifteen shared libraries (and their shared C++ runtime) would load at
+# every command's start. HOMOTOPATH_CLI_DRIVE_MRPT=ON links MRPT's simulator too (then the
+# default of `drive --simulator`).
+if(TARGET homotopath::drive)
+  target_sources(homotopath_cli PRIVATE drive_command.cpp)
+  if(HOMOTOPATH_CLI_DRIVE_MRPT)
+    target_link_libraries(homotopath_cli PRIVATE homotopath::drive)
+  else()
+    target_link_libraries(homotopath_cli PRIVATE homotopath::drive_kinematic)
+  endif()
+  target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_HAVE_DRIVE=1)
+endif()
 install(TARGETS homotopath_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -32,7 +32,7 @@ const render::ModuleApi& load() {
   using Entry = const render::ModuleApi* (*)();
   auto entry = reinterpret_cast<Entry>(dlsym(handle, HOMOTOPATH_RENDER_MODULE_ENTRY));
   const render::ModuleApi* api = entry ? entry() : nullptr;
-  if (!api || !api->matches_caller() || !api->png || !api->svg)
+  if (!api || !api->matches_caller() || !api->png || !api->svg || !api->drive_png)
     throw std::runtime_error("pictures: the render module " + path +
                              " belongs to another build of homotopath");
   return *api;  // the module stays loaded until the process ends

@@ -25,6 +25,19 @@ bool draw(const Problem& problem, const PlanResult* result, const char* path,
   return false;
 }
 
+bool draw_drive(const Problem& problem, const homotopath::render::DrivePlot& plot, const char* path,
+                const RenderOptions& options, char* error, std::size_t error_size) noexcept {
+  try {
+    homotopath::render::render_drive_png(problem, plot, path, options);
+    return true;
+  } catch (const std::exception& e) {
+    std::snprintf(error, error_size, "%s", e.what());
+  } catch (...) {
+    std::snprintf(error, error_size, "%s: the picture could not be drawn", path);
+  }
+  return false;
+}
+
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) const homotopath::render::ModuleApi*
@@ -33,6 +46,7 @@ homotopath_render_module_api() {
     homotopath::render::ModuleApi a;
     a.png = &draw<homotopath::render::render_png>;
     a.svg = &draw<homotopath::render::render_svg>;
+    a.drive_png = &draw_drive;
     return a;
   }();
   return &api;

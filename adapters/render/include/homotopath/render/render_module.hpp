@@ -6,12 +6,13 @@
 
 #include <cstddef>
 
+#include "homotopath/render/drive_render.hpp"
 #include "homotopath/render/render.hpp"
 
 namespace homotopath::render {
 
 /// Raised when the layout of ModuleApi or of the types it passes changes.
-inline constexpr int kModuleVersion = 1;
+inline constexpr int kModuleVersion = 2;
 
 /// render_png() or render_svg() behind a C boundary: no exception leaves the module (it
 /// carries its own C++ runtime, as the CLI does). Returns true when the picture was
@@ -21,6 +22,11 @@ using DrawFunction = bool (*)(const Problem& problem, const PlanResult* result, 
                               const RenderOptions& options, char* error,
                               std::size_t error_size) noexcept;
 
+/// render_drive_png() behind the same C boundary.
+using DriveDrawFunction = bool (*)(const Problem& problem, const DrivePlot& plot, const char* path,
+                                   const RenderOptions& options, char* error,
+                                   std::size_t error_size) noexcept;
+
 /// The module's entry points, and the sizes of the types they take as the module was
 /// built with them: a loader refuses a module whose figures differ from its own (a
 /// module of another build).
@@ -29,13 +35,16 @@ struct ModuleApi {
   std::size_t problem_size = sizeof(Problem);
   std::size_t result_size = sizeof(PlanResult);
   std::size_t options_size = sizeof(RenderOptions);
+  std::size_t drive_plot_size = sizeof(DrivePlot);
   DrawFunction png = nullptr;
   DrawFunction svg = nullptr;
+  DriveDrawFunction drive_png = nullptr;
 
   /// The module was built against the same types as the caller.
   bool matches_caller() const {
     return version == kModuleVersion && problem_size == sizeof(Problem) &&
-           result_size == sizeof(PlanResult) && options_size == sizeof(RenderOptions);
+           result_size == sizeof(PlanResult) && options_size == sizeof(RenderOptions) &&
+           drive_plot_size == sizeof(DrivePlot);
   }
 };
 
