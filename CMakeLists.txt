@@ -15,6 +15,7 @@ option(HOMOTOPATH_BUILD_EXAMPLES "Build the examples" ON)
 option(HOMOTOPATH_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(HOMOTOPATH_BUILD_EMBEDDED_TESTS "Cross-build the firmware and test it under QEMU" ON)
 option(HOMOTOPATH_WERROR "Treat warnings as errors" OFF)
+option(HOMOTOPATH_BUILD_ROS "Build the ROS 1 nodes (adapters/ros) where ROS 1 is found" ON)
 set(HOMOTOPATH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 include(GNUInstallDirs)
@@ -91,6 +92,8 @@ if(HOMOTOPATH_BUILD_TESTS)
 endif()
 # The OMPL adapter and homotopath-bench, when Debian's libompl-dev is present.
 add_subdirectory(adapters/ompl)
+# The grid planner service, and the ROS 1 nodes when Debian's ROS 1 packages are present.
+add_subdirectory(adapters/ros)
 if(HOMOTOPATH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

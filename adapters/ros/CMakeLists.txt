@@ -1,0 +1,75 @@
+# homotopath_nav: the planner service on an occupancy grid, without ROS (what a ROS node,
+# a nav_core or a nav2 plugin wraps). Always built: it needs only homotopath.
+add_library(homotopath_nav planning/src/grid_planning_service.cpp)
+add_library(homotopath::nav ALIAS homotopath_nav)
+target_include_directories(homotopath_nav PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/planning/include>)
+target_link_libraries(homotopath_nav PUBLIC homotopath PRIVATE homotopath_warnings)
+set_target_properties(homotopath_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(HOMOTOPATH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(homotopath_nav_tests test/test_grid_planning_service.cpp)
+  target_link_libraries(homotopath_nav_tests PRIVATE homotopath_nav homotopath::io GTest::gtest
+                        GTest::gtest_main homotopath_warnings)
+  target_compile_definitions(homotopath_nav_tests PRIVATE
+    HOMOTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(homotopath_nav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ros)
+endif()
+
+# The ROS 1 nodes, where Debian's ROS 1 packages are installed: ros-core-dev,
+# libroscpp-dev, libnav-msgs-dev, libgeometry-msgs-dev, libtf2-ros-dev (pkg-config).
+if(NOT HOMOTOPATH_BUILD_ROS)
+  return()
+endif()
+find_package(PkgConfig)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(HOMOTOPATH_ROS QUIET IMPORTED_TARGET roscpp nav_msgs geometry_msgs tf2_ros)
+endif()
+if(NOT HOMOTOPATH_ROS_FOUND)
+  message(STATUS "homotopath: ROS 1 (roscpp, nav_msgs, geometry_msgs, tf2_ros) not found, "
+                 "the ROS nodes are skipped")
+  if(HOMOTOPATH_BUILD_TESTS)
+    # A record that the nodes' test did not run: ctest reports it as skipped.
+    add_test(NAME ros_nodes_not_built
+      COMMAND ${CMAKE_COMMAND} -E echo "HOMOTOPATH_ROS_SKIP: ROS 1 not found (ros-core-dev)")
+    set_tests_properties(ros_nodes_not_built PROPERTIES LABELS ros
+      SKIP_REGULAR_EXPRESSION HOMOTOPATH_ROS_SKIP)
+  endif()
+  return()
+endif()
+message(STATUS "homotopath: ROS 1 roscpp ${HOMOTOPATH_ROS_roscpp_VERSION} found, building the "
+               "ROS nodes")
+
+# The nodes go into the build tree's copy of the package (package.xml), so that with
+# ROS_PACKAGE_PATH=<build>/adapters/ros roslaunch finds them by pkg="homotopath_ros".
+set(HOMOTOPATH_ROS_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR})
+configure_file(package.xml ${HOMOTOPATH_ROS_PACKAGE_DIR}/package.xml COPYONLY)
+
+add_library(homotopath_ros_conversions STATIC nodes/ros_conversions.cpp)
+target_include_directories(homotopath_ros_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/nodes)
+target_link_libraries(homotopath_ros_conversions PUBLIC homotopath PkgConfig::HOMOTOPATH_ROS
+                      PRIVATE homotopath_warnings)
+
+function(homotopath_ros_node target name)
+  add_executable(${target} ${ARGN})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name}
+                        RUNTIME_OUTPUT_DIRECTORY ${HOMOTOPATH_ROS_PACKAGE_DIR}/bin)
+  target_link_libraries(${target} PRIVATE homotopath_ros_conversions homotopath_warnings)
+endfunction()
+
+homotopath_ros_node(homotopath_ros_planner homotopath_planner nodes/planner_node.cpp)
+target_link_libraries(homotopath_ros_planner PRIVATE homotopath_nav)
+homotopath_ros_node(homotopath_ros_map_publisher homotopath_map_publisher
+                    nodes/map_publisher_node.cpp)
+target_link_libraries(homotopath_ros_map_publisher PRIVATE homotopath::io)
+add_custom_target(homotopath_ros_nodes)
+add_dependencies(homotopath_ros_nodes homotopath_ros_planner homotopath_ros_map_publisher)
+
+if(HOMOTOPATH_BUILD_TESTS)
+  add_executable(homotopath_ros_conversion_tests test/test_ros_conversions.cpp)
+  target_link_libraries(homotopath_ros_conversion_tests PRIVATE homotopath_ros_conversions
+                        GTest::gtest GTest::gtest_main homotopath_warnings)
+  gtest_discover_tests(homotopath_ros_conversion_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ros)
+endif()
