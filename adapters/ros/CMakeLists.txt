@@ -15,7 +15,7 @@ if(HOMOTOPATH_BUILD_TESTS)
                         GTest::gtest_main homotopath_warnings)
   target_compile_definitions(homotopath_nav_tests PRIVATE
     HOMOTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(homotopath_nav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ros)
+  gtest_discover_tests(homotopath_nav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "ros;unit")
 endif()
 
 # The ROS 1 nodes, where Debian's ROS 1 packages are installed: ros-core-dev,
@@ -72,4 +72,39 @@ if(HOMOTOPATH_BUILD_TESTS)
   target_link_libraries(homotopath_ros_conversion_tests PRIVATE homotopath_ros_conversions
                         GTest::gtest GTest::gtest_main homotopath_warnings)
   gtest_discover_tests(homotopath_ros_conversion_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ros)
+endif()
+
+# The nodes end to end (test/ros_world_test.py): roscore on a free port, the launch file's
+# world, make_plan, bad input and (with the follower and the simulator) a driven goal.
+# Needs a Python with rospy: Debian's /usr/bin/python3 (python3-rospy, python3-nav-msgs,
+# python3-geometry-msgs), which another python3 on PATH may not be.
+if(HOMOTOPATH_BUILD_TESTS AND TARGET homotopath_cli)
+  set(HOMOTOPATH_ROS_PYTHON "" CACHE FILEPATH "A Python 3 that imports rospy (for the ros tests)")
+  if(NOT HOMOTOPATH_ROS_PYTHON)
+    foreach(candidate /usr/bin/python3 python3)
+      execute_process(COMMAND ${candidate} -c "import rospy, nav_msgs.srv, geometry_msgs.msg"
+                      RESULT_VARIABLE rospy_missing OUTPUT_QUIET ERROR_QUIET)
+      if(rospy_missing EQUAL 0)
+        set(HOMOTOPATH_ROS_PYTHON ${candidate} CACHE FILEPATH
+            "A Python 3 that imports rospy (for the ros tests)" FORCE)
+        break()
+      endif()
+    endforeach()
+  endif()
+  if(HOMOTOPATH_ROS_PYTHON)
+    set(ros_world_robot "")
+    if(TARGET homotopath_ros_follower AND TARGET homotopath_ros_p3dx_sim)
+      set(ros_world_robot --robot)
+    endif()
+    add_test(NAME ros_world
+      COMMAND ${HOMOTOPATH_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_world_test.py
+              --source-dir ${PROJECT_SOURCE_DIR} --package-dir ${HOMOTOPATH_ROS_PACKAGE_DIR}
+              --cli $<TARGET_FILE:homotopath_cli> ${ros_world_robot})
+    set_tests_properties(ros_world PROPERTIES LABELS ros TIMEOUT 180)
+  else()
+    add_test(NAME ros_world_not_run
+      COMMAND ${CMAKE_COMMAND} -E echo "HOMOTOPATH_ROS_SKIP: no python3 imports rospy")
+    set_tests_properties(ros_world_not_run PROPERTIES LABELS ros
+      SKIP_REGULAR_EXPRESSION HOMOTOPATH_ROS_SKIP)
+  endif()
 endif()
