@@ -66,6 +66,17 @@ homotopath_ros_node(homotopath_ros_map_publisher homotopath_map_publisher
 target_link_libraries(homotopath_ros_map_publisher PRIVATE homotopath::io)
 add_custom_target(homotopath_ros_nodes)
 add_dependencies(homotopath_ros_nodes homotopath_ros_planner homotopath_ros_map_publisher)
+# The follower and the simulated Pioneer 3-DX wrap homotopath::drive (adapters/drive).
+if(TARGET homotopath_drive)
+  homotopath_ros_node(homotopath_ros_follower homotopath_follower nodes/follower_node.cpp)
+  homotopath_ros_node(homotopath_ros_p3dx_sim homotopath_p3dx_sim nodes/p3dx_sim_node.cpp)
+  foreach(target homotopath_ros_follower homotopath_ros_p3dx_sim)
+    target_link_libraries(${target} PRIVATE homotopath_drive)
+    add_dependencies(homotopath_ros_nodes ${target})
+  endforeach()
+else()
+  message(STATUS "homotopath: homotopath::drive not built, no follower or simulator node")
+endif()
 
 if(HOMOTOPATH_BUILD_TESTS)
   add_executable(homotopath_ros_conversion_tests test/test_ros_conversions.cpp)

@@ -36,4 +36,25 @@
     <param name="global_frame" value="map"/>
     <param name="robot_frame" value="base_link"/>
   </node>
+
+  <group if="$(arg robot)">
+    <node pkg="homotopath_ros" type="homotopath_follower" name="homotopath_follower"
+          output="screen">
+      <remap from="plan" to="homotopath_planner/plan"/>
+      <param name="mode" value="$(arg follower_mode)"/>
+      <param name="robot" value="p3dx"/>
+      <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="unknown_is_free" value="$(arg unknown_is_free)"/>
+      <param name="min_obstacle_cells" value="$(arg min_obstacle_cells)"/>
+    </node>
+    <node pkg="homotopath_ros" type="homotopath_p3dx_sim" name="homotopath_p3dx_sim"
+          output="screen">
+      <param name="robot" value="p3dx"/>
+      <param name="x" value="$(arg x)"/>
+      <param name="y" value="$(arg y)"/>
+      <param name="theta" value="$(arg theta)"/>
+      <param name="wheel_noise" value="$(arg wheel_noise)"/>
+      <param name="map_frame" value="map"/>
+    </node>
+  </group>
 </launch>
