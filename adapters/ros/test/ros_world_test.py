@@ -277,8 +277,9 @@ try:
 
         def on_odom(message):
             p = message.pose.pose.position
+            v = message.twist.twist
             with odom_lock:
-                odometry.append((message.header.stamp.to_sec(), p.x, p.y))
+                odometry.append((message.header.stamp.to_sec(), p.x, p.y, v.linear.x, v.angular.z))
 
         plans = []
         rospy.Subscriber("/odom", Odometry, on_odom, queue_size=100)
@@ -298,7 +299,7 @@ try:
         time.sleep(1)
         with odom_lock:
             after = odometry[-1]
-        check(math.dist(before[1:], after[1:]) < 1e-6, "the robot stays where it was")
+        check(math.dist(before[1:3], after[1:3]) < 1e-6, "the robot stays where it was")
 
         plans.clear()
         t0 = time.monotonic()
@@ -308,7 +309,7 @@ try:
 
         def distance_to_goal():
             with odom_lock:
-                return math.dist(odometry[-1][1:], DRIVE_GOAL)
+                return math.dist(odometry[-1][1:3], DRIVE_GOAL)
 
         arrived = wait_for(lambda: distance_to_goal() < ARRIVAL_TOLERANCE, DRIVE_TIMEOUT_S, 0.1)
         drive_s = time.monotonic() - t0
@@ -316,7 +317,7 @@ try:
               % (ARRIVAL_TOLERANCE, distance_to_goal(), drive_s))
         time.sleep(1)  # it stops there
         with odom_lock:
-            trajectory = [(x, y) for _, x, y in odometry]
+            trajectory = [(x, y) for _, x, y, _, _ in odometry]
             recorded = list(odometry)
         check(math.dist(trajectory[-1], DRIVE_GOAL) < ARRIVAL_TOLERANCE,
               "the robot stays within %.2f m of the goal" % ARRIVAL_TOLERANCE)
@@ -327,9 +328,9 @@ try:
         if args.keep:
             os.makedirs(args.keep, exist_ok=True)
             with open(os.path.join(args.keep, "ros-trajectory.csv"), "w") as f:
-                f.write("t,x,y\n")
-                for t, x, y in recorded:
-                    f.write("%.6f,%.6f,%.6f\n" % (t, x, y))
+                f.write("t,x,y,v,omega\n")
+                for t, x, y, v, w in recorded:
+                    f.write("%.6f,%.6f,%.6f,%.6f,%.6f\n" % (t, x, y, v, w))
             with open(os.path.join(args.keep, "ros-plan.csv"), "w") as f:
                 f.write("x,y\n")
                 for p in plans[-1].poses:
