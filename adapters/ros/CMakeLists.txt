@@ -107,11 +107,19 @@ if(HOMOTOPATH_BUILD_TESTS AND TARGET homotopath_cli)
     if(TARGET homotopath_ros_follower AND TARGET homotopath_ros_p3dx_sim)
       set(ros_world_robot --robot)
     endif()
-    add_test(NAME ros_world
-      COMMAND ${HOMOTOPATH_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_world_test.py
-              --source-dir ${PROJECT_SOURCE_DIR} --package-dir ${HOMOTOPATH_ROS_PACKAGE_DIR}
-              --cli $<TARGET_FILE:homotopath_cli> ${ros_world_robot})
+    set(ros_world_command ${HOMOTOPATH_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_world_test.py
+        --source-dir ${PROJECT_SOURCE_DIR} --package-dir ${HOMOTOPATH_ROS_PACKAGE_DIR}
+        --cli $<TARGET_FILE:homotopath_cli>)
+    # Smooth mode, the planner's robot pose from tf, 14 m out of the room.
+    add_test(NAME ros_world COMMAND ${ros_world_command} ${ros_world_robot})
     set_tests_properties(ros_world PROPERTIES LABELS ros TIMEOUT 180)
+    if(ros_world_robot)
+      # Rotate-then-drive, the robot pose from odom, a short goal (the mode stops at every
+      # vertex).
+      add_test(NAME ros_world_rotate COMMAND ${ros_world_command} --robot --follower-mode rotate
+               --pose-source odom --drive-goal -14.5 -15)
+      set_tests_properties(ros_world_rotate PROPERTIES LABELS ros TIMEOUT 180)
+    endif()
   else()
     add_test(NAME ros_world_not_run
       COMMAND ${CMAKE_COMMAND} -E echo "HOMOTOPATH_ROS_SKIP: no python3 imports rospy")

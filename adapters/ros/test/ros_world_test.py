@@ -26,6 +26,9 @@ parser.add_argument("--package-dir", required=True, help="<build>/adapters/ros (
 parser.add_argument("--cli", required=True, help="the homotopath command")
 parser.add_argument("--robot", action="store_true", help="also drive the simulated robot")
 parser.add_argument("--follower-mode", default="smooth", help="rotate or smooth")
+parser.add_argument("--pose-source", default="tf", help="the planner's ~pose_source: tf or odom")
+parser.add_argument("--drive-goal", type=float, nargs=2, default=(-13.0, -4.0), metavar=("X", "Y"),
+                    help="where the robot drives (default: out of its room into the corridor)")
 parser.add_argument("--keep", help="copy the recorded trajectory and plan (CSV) to this folder")
 args = parser.parse_args()
 
@@ -33,9 +36,9 @@ ROBOT_RADIUS = 0.25
 GRID = os.path.join(args.source_dir, "maps", "grids", "office.yaml")
 LAUNCH = os.path.join(args.source_dir, "adapters", "ros", "launch", "homotopath_world.launch")
 # Where the simulated robot starts (the first office query's start, facing +y) and the
-# goal it drives to: out of its room through the door into the corridor.
+# goal it drives to.
 START = (-15.975, -17.475, math.pi / 2)
-DRIVE_GOAL = (-13.0, -4.0)
+DRIVE_GOAL = tuple(args.drive_goal)
 ARRIVAL_TOLERANCE = 0.1
 DRIVE_TIMEOUT_S = 60
 
@@ -158,6 +161,7 @@ try:
         raise RuntimeError("roscore did not come up on port %d" % port)
     launch_args = ["robot:=%s" % ("true" if args.robot else "false"),
                    "follower_mode:=" + args.follower_mode,
+                   "pose_source:=" + args.pose_source,
                    "x:=%r" % START[0], "y:=%r" % START[1], "theta:=%r" % START[2],
                    "robot_radius:=%r" % ROBOT_RADIUS]
     start("roslaunch", ["roslaunch", LAUNCH] + launch_args)

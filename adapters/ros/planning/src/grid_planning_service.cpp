@@ -36,6 +36,12 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 std::string point_text(Vec2d p) {
   std::ostringstream text;
   text << "(" << p.x << ", " << p.y << ")";
@@ -167,13 +173,13 @@ ServicePlan GridPlanningService::plan(Vec2d start, Vec2d goal) const {
   const GridPathCheck start_check = check_path_on_grid(model, {start}, radius);
   if (!start_check.ok)
     return fail(PlanFailure::start_blocked,
-                "start " + point_text(start) + ": the robot's disc (radius " +
-                    std::to_string(radius) + " m) is not free: " + start_check.message);
+                "start " + point_text(start) + ": the robot's disc (radius " + number_text(radius) +
+                    " m) is not free: " + start_check.message);
   const GridPathCheck goal_check = check_path_on_grid(model, {goal}, radius);
   if (!goal_check.ok)
-    return fail(PlanFailure::goal_blocked,
-                "goal " + point_text(goal) + ": the robot's disc (radius " +
-                    std::to_string(radius) + " m) is not free: " + goal_check.message);
+    return fail(PlanFailure::goal_blocked, "goal " + point_text(goal) +
+                                               ": the robot's disc (radius " + number_text(radius) +
+                                               " m) is not free: " + goal_check.message);
 
   const auto t = std::chrono::steady_clock::now();
   PlanOptions options;
