@@ -53,7 +53,8 @@ FollowerNodeParameters read_parameters(const ros::NodeHandle& private_node) {
   private_node.param("robot", robot, robot);
   if (robot != "p3dx") ROS_ERROR_STREAM("~robot: '" << robot << "' is unknown; using p3dx");
   private_node.param("robot_radius", p.limits.robot_radius, p.limits.robot_radius);
-  private_node.param("goal_tolerance", p.options.goal_tolerance, 0.02);
+  private_node.param("goal_tolerance", p.options.goal_tolerance, 0.05);
+  private_node.param("max_tube", p.options.max_tube, p.options.max_tube);
   private_node.param("rate", p.rate_hz, p.rate_hz);
   if (!(p.rate_hz > 0) || !std::isfinite(p.rate_hz)) {
     ROS_ERROR_STREAM("~rate: " << p.rate_hz << " is not a positive number; using 20");
@@ -135,23 +136,33 @@ class FollowerNode {
     return points;
   }
 
-  // Smooth mode's tube: the path's clearance on the map's cells, for the robot's disc,
-  // less the margin; the fallback without a map in the path's frame.
-  double tube_for(const nav_msgs::Path& path) {
-    if (map_ && path.header.frame_id == map_frame_) {
-      std::vector<Vec2d> points;
-      for (const auto& pose : path.poses)
-        points.push_back({pose.pose.position.x, pose.pose.position.y});
-      const double radius = parameters_.limits.robot_radius;
-      const homotopath::GridPathCheck check = homotopath::check_path_on_grid(*map_, points, radius);
-      if (!check.ok)
-        throw homotopath::InvalidInput("plan", "crosses the map's blocked cells: " + check.message);
-      return homotopath::drive::smooth_cross_track_bound(check.min_clearance, radius, radius);
+  // Smooth mode's tubes, one per segment: the segment's exact clearance on the map's cells
+  // for the robot's disc, less the margin (smooth_cross_track_bound), at most max_tube;
+  // without a map in the path's frame, ~cross_track_bound for every segment. A path that
+  // touches a blocked cell is refused.
+  std::vector<double> tubes_for(const nav_msgs::Path& path) {
+    const std::size_t segments = path.poses.size() - 1;
+    if (!map_ || path.header.frame_id != map_frame_) {
+      ROS_WARN_STREAM("homotopath_follower: no map in the path's frame '"
+                      << path.header.frame_id << "': smooth mode keeps within ~cross_track_bound = "
+                      << parameters_.fallback_cross_track_bound << " m of the path");
+      return std::vector<double>(segments, parameters_.fallback_cross_track_bound);
     }
-    ROS_WARN_STREAM("homotopath_follower: no map in the path's frame '"
-                    << path.header.frame_id << "': smooth mode keeps within ~cross_track_bound = "
-                    << parameters_.fallback_cross_track_bound << " m of the path");
-    return parameters_.fallback_cross_track_bound;
+    const double radius = parameters_.limits.robot_radius;
+    std::vector<double> tubes(segments);
+    for (std::size_t j = 0; j < segments; ++j) {
+      const auto& a = path.poses[j].pose.position;
+      const auto& b = path.poses[j + 1].pose.position;
+      const homotopath::GridPathCheck check =
+          homotopath::check_path_on_grid(*map_, {{a.x, a.y}, {b.x, b.y}}, radius);
+      if (!check.ok)
+        throw homotopath::InvalidInput(
+            "plan",
+            "segment " + std::to_string(j) + " crosses the map's blocked cells: " + check.message);
+      tubes[j] = std::min(parameters_.options.max_tube, homotopath::drive::smooth_cross_track_bound(
+                                                            check.min_clearance, radius, radius));
+    }
+    return tubes;
   }
 
   void on_path(const nav_msgs::Path::ConstPtr& message) {
@@ -165,27 +176,37 @@ class FollowerNode {
         return;
       }
       const std::vector<Vec2d> points = in_odom_frame(*message);
-      homotopath::drive::FollowerOptions options = parameters_.options;
       FollowMode mode = parameters_.mode;
+      std::vector<double> tubes;
       if (mode == FollowMode::smooth) {
-        options.cross_track_bound = tube_for(*message);
-        if (!(options.cross_track_bound > 0)) {
+        tubes = tubes_for(*message);
+        if (*std::min_element(tubes.begin(), tubes.end()) <= 0) {
           ROS_WARN_STREAM(
               "homotopath_follower: the path's clearance leaves no tube for smooth "
               "mode; following it with rotate-then-drive");
           mode = FollowMode::rotate_then_drive;
         }
       }
-      follower_ = homotopath::drive::make_follower(mode, parameters_.limits, options);
-      follower_->reset(points);
+      if (mode == FollowMode::smooth) {
+        auto smooth = std::make_unique<homotopath::drive::SmoothFollower>(parameters_.limits,
+                                                                          parameters_.options);
+        smooth->reset(points, tubes);
+        follower_ = std::move(smooth);
+      } else {
+        follower_ = homotopath::drive::make_follower(mode, parameters_.limits, parameters_.options);
+        follower_->reset(points);
+      }
       goal_ = points.back();
       last_tick_.reset();
-      ROS_INFO_STREAM("homotopath_follower: following a path of "
-                      << points.size() << " points (" << homotopath::drive::to_string(mode)
-                      << (mode == FollowMode::smooth
-                              ? ", tube " + std::to_string(options.cross_track_bound) + " m"
-                              : std::string())
-                      << ")");
+      ROS_INFO_STREAM(
+          "homotopath_follower: following a path of "
+          << points.size() << " points (" << homotopath::drive::to_string(mode)
+          << (mode == FollowMode::smooth
+                  ? ", tubes " + std::to_string(*std::min_element(tubes.begin(), tubes.end())) +
+                        " .. " + std::to_string(*std::max_element(tubes.begin(), tubes.end())) +
+                        " m"
+                  : std::string())
+          << ")");
     } catch (const std::exception& e) {
       follower_.reset();
       cmd_publisher_.publish(geometry_msgs::Twist());

@@ -27,7 +27,7 @@ parser.add_argument("--cli", required=True, help="the homotopath command")
 parser.add_argument("--robot", action="store_true", help="also drive the simulated robot")
 parser.add_argument("--follower-mode", default="smooth", help="rotate or smooth")
 parser.add_argument("--pose-source", default="tf", help="the planner's ~pose_source: tf or odom")
-parser.add_argument("--drive-goal", type=float, nargs=2, default=(-13.0, -4.0), metavar=("X", "Y"),
+parser.add_argument("--drive-goal", type=float, nargs=2, default=(-14.0, 0.0), metavar=("X", "Y"),
                     help="where the robot drives (default: out of its room into the corridor)")
 parser.add_argument("--keep", help="copy the recorded trajectory and plan (CSV) to this folder")
 args = parser.parse_args()
@@ -315,11 +315,17 @@ try:
             with odom_lock:
                 return math.dist(odometry[-1][1:3], DRIVE_GOAL)
 
-        arrived = wait_for(lambda: distance_to_goal() < ARRIVAL_TOLERANCE, DRIVE_TIMEOUT_S, 0.1)
+        def stopped():  # the last half second of odometry (25 poses at 50 Hz) at rest
+            with odom_lock:
+                last = odometry[-25:]
+            return len(last) == 25 and all(abs(v) < 1e-9 and abs(w) < 1e-9 for *_, v, w in last)
+
+        arrived = wait_for(lambda: distance_to_goal() < ARRIVAL_TOLERANCE and stopped(),
+                           DRIVE_TIMEOUT_S, 0.1)
         drive_s = time.monotonic() - t0
-        check(arrived, "the robot reaches the goal within %.2f m (%.2f m away after %.1f s)"
+        check(arrived, "the robot stops within %.2f m of the goal (%.3f m away after %.1f s)"
               % (ARRIVAL_TOLERANCE, distance_to_goal(), drive_s))
-        time.sleep(1)  # it stops there
+        time.sleep(1)
         with odom_lock:
             trajectory = [(x, y) for _, x, y, _, _ in odometry]
             recorded = list(odometry)
