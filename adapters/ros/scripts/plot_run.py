@@ -93,7 +93,7 @@ def main():
     ax.set_aspect("equal")
     ax.set_xlabel("x (m, map frame)")
     ax.set_ylabel("y (m)")
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1), fontsize=8)
     ax.set_title("homotopath_planner + homotopath_follower + homotopath_p3dx_sim on %s"
                  % os.path.basename(grid_yaml), fontsize=10)
     for i, (key, label) in enumerate([("v", "v (m/s)"), ("omega", "ω (rad/s)")]):
