@@ -11,8 +11,9 @@ if(HOMOTOPATH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(homotopath_nav_tests test/test_grid_planning_service.cpp)
+  find_package(Threads REQUIRED)
   target_link_libraries(homotopath_nav_tests PRIVATE homotopath_nav homotopath::io GTest::gtest
-                        GTest::gtest_main homotopath_warnings)
+                        GTest::gtest_main Threads::Threads homotopath_warnings)
   target_compile_definitions(homotopath_nav_tests PRIVATE
     HOMOTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(homotopath_nav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "ros;unit")

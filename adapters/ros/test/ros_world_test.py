@@ -221,6 +221,7 @@ try:
         ("goal outside the map", first["start"], (40.0, 40.0), "goal outside the map"),
         ("start outside the map", (-30.0, 0.0), first["goal"], "start outside the map"),
         ("goal in another frame without a transform", first["start"], first["goal"], "no transform"),
+        ("goal with a NaN coordinate", first["start"], (float("nan"), 0.0), "not a finite number"),
     ]
     for what, s, g, text in cases:
         mark = log_mark()

@@ -2,8 +2,10 @@
 // with the reason, and re-models when the grid changes.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "homotopath/io/grid_file.hpp"
@@ -172,6 +174,33 @@ TEST(GridPlanningService, MapWithoutAFreeCell) {
   const ServicePlan p = service.plan(kLeft, kRight);
   EXPECT_EQ(p.failure, PlanFailure::no_free_cell);
   EXPECT_NE(p.message.find("no free cell"), std::string::npos);
+}
+
+// Plans on two threads while a third swaps the map: each plan runs on the world it began
+// with, so each answer is that of one of the two maps (run under ASan/TSan to see more).
+TEST(GridPlanningService, PlansWhileTheMapChanges) {
+  GridPlanningService service(settings());
+  ASSERT_TRUE(service.set_map(room()).ok);
+  std::atomic<bool> stop{false};
+  std::atomic<int> paths{0}, no_paths{0}, others{0};
+  const auto planner = [&] {
+    while (!stop) {
+      const ServicePlan p = service.plan(kLeft, kRight);
+      if (p.success())
+        ++paths;
+      else if (p.failure == PlanFailure::planner_failed)
+        ++no_paths;
+      else
+        ++others;
+    }
+  };
+  std::thread a(planner), b(planner);
+  for (int i = 0; i < 40; ++i) ASSERT_TRUE(service.set_map(room(/*closed=*/i % 2 == 0)).ok);
+  stop = true;
+  a.join();
+  b.join();
+  EXPECT_EQ(others, 0);
+  EXPECT_GT(paths + no_paths, 0);
 }
 
 TEST(GridPlanningService, RefusesABadRobotRadius) {
