@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -195,12 +196,18 @@ TEST(GridPlanningService, PlansWhileTheMapChanges) {
     }
   };
   std::thread a(planner), b(planner);
-  for (int i = 0; i < 40; ++i) ASSERT_TRUE(service.set_map(room(/*closed=*/i % 2 == 0)).ok);
+  // Swap until both maps have answered plans (at most 10 s).
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (int i = 0; (paths < 20 || no_paths < 20) && std::chrono::steady_clock::now() < end; ++i) {
+    if (!service.set_map(room(/*closed=*/i % 2 == 0)).ok) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
   stop = true;
   a.join();
   b.join();
   EXPECT_EQ(others, 0);
-  EXPECT_GT(paths + no_paths, 0);
+  EXPECT_GE(paths, 20);
+  EXPECT_GE(no_paths, 20);
 }
 
 TEST(GridPlanningService, RefusesABadRobotRadius) {
