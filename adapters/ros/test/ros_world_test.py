@@ -59,7 +59,7 @@ os.environ.pop("ROS_HOSTNAME", None)
 import rospy  # noqa: E402  (after the environment: rospy reads it)
 from geometry_msgs.msg import PoseStamped  # noqa: E402
 from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
-from nav_msgs.srv import GetPlan, GetPlanRequest  # noqa: E402
+from nav_msgs.srv import GetMap, GetPlan, GetPlanRequest  # noqa: E402
 from rosgraph_msgs.msg import Log  # noqa: E402
 import rosgraph  # noqa: E402
 
@@ -184,6 +184,12 @@ try:
     check(wait_for(lambda: len(plan(first["start"], first["goal"]).poses) > 0, 20, 0.2),
           "make_plan answers with a path once the map is in")
     grid = rospy.wait_for_message("/map", OccupancyGrid, timeout=10)
+    check((grid.info.width, grid.info.height, grid.header.frame_id) == (1000, 1000, "map"),
+          "map: the office grid, 1000 x 1000 cells in frame map")
+    rospy.wait_for_service("/static_map", timeout=10)
+    served = rospy.ServiceProxy("/static_map", GetMap)().map
+    check(served.info == grid.info and served.data == grid.data,
+          "static_map serves the same grid as map")
 
     # ---- make_plan on the office floor's queries
     for i, q in enumerate(queries):
