@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -367,4 +368,8 @@ finally:
     stop_all()
 
 print("%d failure(s)" % len(failures))
+if failures:
+    print("logs kept in", work)
+else:
+    shutil.rmtree(work, ignore_errors=True)
 sys.exit(1 if failures else 0)
