@@ -464,29 +464,28 @@
     return n === 0 ? NaN : n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
   };
 
-  // Plans the current map `runs` times after `warm` plans, in batches of `batch` plans.
-  // Returns the planner's own time of each plan (PlanStats::time_ms, whose clock the
-  // browser may coarsen to 0.1 ms unless the page is cross-origin isolated) and each
-  // batch's wall time per plan, which the coarse clock cannot blur.
-  function benchmark(runs, warm, batch) {
-    runs = runs || 200;
-    batch = batch || 20;
+  // Times the current map the way a drag plans it: `warm` untimed calls, then `calls`
+  // calls of one plan each. Returns the planner's own time of each plan
+  // (PlanStats::time_ms) and the wall time of each whole call (map JSON in, answer JSON
+  // out and parsed). The browser coarsens both clocks (to 0.1 ms) unless the page is
+  // cross-origin isolated (served with COOP and COEP headers).
+  function benchmark(calls, warm) {
+    calls = calls || 200;
     if (warm === undefined) warm = 50;
-    if (warm > 0) callPlanner(state.text, warm);
-    const runsMs = [], batchMs = [];
+    for (let i = 0; i < warm; ++i) state.planner(state.text, state.name, overridesJson(), 1);
+    const planMs = [], callMs = [];
     let answer = null;
-    for (let done = 0; done < runs; done += batch) {
+    for (let i = 0; i < calls; ++i) {
       const begin = performance.now();
-      answer = JSON.parse(state.planner(state.text, state.name, overridesJson(), batch));
-      batchMs.push((performance.now() - begin) / batch);
+      answer = JSON.parse(state.planner(state.text, state.name, overridesJson(), 1));
+      callMs.push(performance.now() - begin);
       if (!answer.ok) return {ok: false, error: answer.error};
-      runsMs.push(...answer.runs_ms);
-      state.plans += batch;
+      planMs.push(answer.runs_ms[0]);
     }
+    state.plans += warm + calls;
     return {
-      ok: true, runs: runsMs.length, median_ms: median(runsMs), batch_median_ms: median(batchMs),
-      runs_ms: runsMs, batch_ms: batchMs, same_path: answer.same_path,
-      isolated: self.crossOriginIsolated === true,
+      ok: true, calls, warm, plan_median_ms: median(planMs), call_median_ms: median(callMs),
+      plan_ms: planMs, call_ms: callMs, isolated: self.crossOriginIsolated === true,
     };
   }
 
@@ -518,6 +517,8 @@
       const tFirst = performance.now();
       await loadShippedMap(first);
       const firstPlanMs = performance.now() - tFirst;
+      const firstPlanOwnMs = state.answer && state.answer.ok ? state.answer.runs_ms[0] : NaN;
+      const firstCallMs = state.callMs;
       // The engine compiles the module with its fast baseline compiler first and the
       // optimised code only for functions that have run hot; the first plans run in the
       // baseline code (several times slower). Planning the first map a few dozen times
@@ -525,7 +526,7 @@
       const tWarm = performance.now();
       const warmPlans = 40;
       callPlanner(state.text, warmPlans);
-      state.startup = {loadMs, firstPlanMs, warmPlans, warmMs: performance.now() - tWarm};
+      state.startup = {loadMs, firstPlanMs, firstPlanOwnMs, firstCallMs, warmPlans, warmMs: performance.now() - tWarm};
       state.answer = callPlanner(state.text, 1);
       render();
     } else {
@@ -556,8 +557,8 @@
   });
   $('selected').addEventListener('input', onSelectedInput);
   $('bench').addEventListener('click', () => {
-    const b = benchmark(200, 50, 20);
-    state.bench = b.ok ? `median ${fmt(b.median_ms, 3)} ms (batches: ${fmt(b.batch_median_ms, 3)} ms per plan) over ${b.runs} plans` : b.error;
+    const b = benchmark(200, 50);
+    state.bench = b.ok ? `plan ${fmt(b.plan_median_ms, 3)} ms, call ${fmt(b.call_median_ms, 3)} ms (medians of ${b.calls})` : b.error;
     state.answer = callPlanner(state.text, 1);
     render();
   });
