@@ -316,7 +316,8 @@
       ['steps', r.stats.steps],
       ['Newton iterations', r.stats.newton_iterations],
       ['legs', r.stats.legs],
-      ['plan time', `<span id="plan-ms">${fmt(r.stats.time_ms, 3)}</span> ms (the planner's clock)`],
+      // Without cross-origin isolation the browser's clock ticks in steps of 0.1 ms.
+      ['plan time', `<span id="plan-ms">${r.stats.time_ms === 0 && !self.crossOriginIsolated ? '&lt; 0.1' : fmt(r.stats.time_ms, 3)}</span> ms (the planner's clock)`],
       ['call time', `${fmt(state.callMs, 3)} ms (JSON in and out)`],
       ['checked', answer.verified ? 'path passes the exact check' : esc(answer.check || 'no path')],
       ['plans run', `<span id="plans">${state.plans}</span>`],
@@ -489,6 +490,25 @@
     };
   }
 
+  // Plans `text` `plans` times in both modes, a few milliseconds at a time between
+  // frames, pausing while something is dragged; the answers are dropped.
+  function warmInBackground(text, name, plans) {
+    const modes = ['["mode=auto"]', '["mode=paper"]'];
+    let done = 0;
+    const chunk = () => {
+      if (!state.drag) {
+        const begin = performance.now();
+        while (done < plans && performance.now() - begin < 6) {
+          state.planner(text, name, modes[done % 2], 1);
+          ++done;
+        }
+      }
+      if (done < plans) setTimeout(chunk, 0);
+      else state.startup.backgroundPlans = done;
+    };
+    setTimeout(chunk, 0);
+  }
+
   // ---- Start ---------------------------------------------------------------------------
 
   async function start() {
@@ -519,22 +539,24 @@
       const firstPlanMs = performance.now() - tFirst;
       const firstPlanOwnMs = state.answer && state.answer.ok ? state.answer.runs_ms[0] : NaN;
       const firstCallMs = state.callMs;
-      // The engine compiles the module with its fast baseline compiler first and the
-      // optimised code only for functions that have run hot; the first plans run in the
-      // baseline code (several times slower). Planning the first map a few dozen times
-      // at load puts the planner in optimised code before the user drags anything.
+      // The engine compiles each function with its fast baseline compiler when it first
+      // runs and optimises it only once it has run hot; the first plans run in baseline
+      // code, 10-50 x slower. A few dozen plans of the first map at load, and then, in
+      // the background, a few hundred more in both modes, bring the planner to its
+      // optimised code before and while the user starts dragging.
       const tWarm = performance.now();
       const warmPlans = 40;
       callPlanner(state.text, warmPlans);
       state.startup = {loadMs, firstPlanMs, firstPlanOwnMs, firstCallMs, warmPlans, warmMs: performance.now() - tWarm};
       state.answer = callPlanner(state.text, 1);
       render();
+      warmInBackground(state.text, state.name, 600);
     } else {
       newMap();
     }
     const s = state.startup;
     $('footer').textContent = `planner: ${buildInfo}; module loaded in ${fmt(loadMs, 3)} ms` +
-      (s ? `; first plan ${fmt(s.firstPlanMs, 3)} ms, then ${s.warmPlans} warm-up plans in ${fmt(s.warmMs, 3)} ms` : '') +
+      (s ? `; first map read and planned in ${fmt(s.firstPlanMs, 3)} ms (plan ${fmt(s.firstPlanOwnMs, 3)} ms, in code not yet optimised), then ${s.warmPlans} warm-up plans in ${fmt(s.warmMs, 3)} ms` : '') +
       (self.crossOriginIsolated ? '; fine-grained clock' : '; the browser\'s clock is coarsened to ~0.1 ms here');
     document.body.dataset.ready = 'true';
   }

@@ -15,7 +15,7 @@ import path from 'node:path';
 
 import {cliPath, launchBrowser, nativePlan, openPage, repoRoot, shippedMaps, siteDir as defaultSite, startServer} from './harness.mjs';
 
-const options = {calls: 50, warm: 100, rounds: 8, cliRuns: 16, site: defaultSite,
+const options = {calls: 50, warm: 500, rounds: 8, cliRuns: 16, site: defaultSite,
   native: path.join(repoRoot, 'build-web/homotopath-web-native'), json: '', check: 0};
 for (let i = 2; i < process.argv.length; i += 2) {
   const key = process.argv[i].replace(/^--/, '').replace(/-(.)/g, (_, c) => c.toUpperCase());

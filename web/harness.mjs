@@ -8,7 +8,7 @@ import os from 'node:os';
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
-import {chromium} from 'playwright-core';
+
 
 export const webDir = path.dirname(fileURLToPath(import.meta.url));
 export const repoRoot = path.resolve(webDir, '..');
@@ -22,9 +22,9 @@ const TYPES = {
   '.json': 'application/json', '.wasm': 'application/wasm', '.png': 'image/png',
 };
 
-/// Serves `dir` on 127.0.0.1 at a free port. With `isolated`, the page is cross-origin
+/// Serves `dir` on 127.0.0.1 at `port` (0: a free one). With `isolated`, the page is cross-origin
 /// isolated (COOP/COEP), which gives it a fine-grained performance.now().
-export function startServer(dir, {isolated = false} = {}) {
+export function startServer(dir, {isolated = false, port = 0} = {}) {
   const root = path.resolve(dir);
   const server = http.createServer((request, response) => {
     const url = new URL(request.url, 'http://127.0.0.1');
@@ -48,7 +48,7 @@ export function startServer(dir, {isolated = false} = {}) {
     });
   });
   return new Promise((resolve) => {
-    server.listen(0, '127.0.0.1', () => {
+    server.listen(port, '127.0.0.1', () => {
       const {port} = server.address();
       resolve({url: `http://127.0.0.1:${port}/`, close: () => new Promise((done) => server.close(done))});
     });
@@ -57,13 +57,16 @@ export function startServer(dir, {isolated = false} = {}) {
 
 /// Debian's Chromium, headless, with a fresh profile that is removed on close.
 export async function launchBrowser() {
+  const {chromium} = await import('playwright-core');
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'homotopath-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: chromiumPath,
     headless: true,
     viewport: {width: 1280, height: 800},
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      // Extra switches for experiments, e.g. --js-flags=--no-liftoff (docs/web.md).
+      ...(process.env.HOMOTOPATH_CHROMIUM_ARGS || '').split(' ').filter(Boolean)],
   });
   return {
     context,

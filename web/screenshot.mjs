@@ -7,7 +7,7 @@ import path from 'node:path';
 import {launchBrowser, openPage, repoRoot, siteDir, startServer} from './harness.mjs';
 
 const outDir = path.resolve(process.argv[2] || path.join(repoRoot, 'docs/img'));
-const server = await startServer(siteDir);
+const server = await startServer(siteDir, {isolated: true});  // fine-grained times
 const browser = await launchBrowser();
 try {
   const page = await openPage(browser.context, server.url + '?map=paper-indoor-1.json');

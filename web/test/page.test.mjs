@@ -10,7 +10,14 @@ import {after, before, describe, test} from 'node:test';
 
 import {launchBrowser, maxVertexDifference, nativePlan, openPage, repoRoot, shippedMaps, siteDir, startServer} from '../harness.mjs';
 
+// The shipped maps give the CLI's vertices to 1e-9. On any other map the two can differ by
+// a little more: emscripten's libm (musl's) and glibc's round sin, cos, atan2, pow, exp
+// and log differently in the last bit, and the tracker carries such a difference along a
+// leg (1.3e-9 after 30 steps on paper-indoor-1 with circle 10 at (7.5, 9.5)). The maps the
+// tests make (dragged, drawn) are compared to 1e-6, the corrector's tolerance (eq. 26),
+// with the same number of vertices, steps and legs.
 const TOLERANCE = 1e-9;
+const MADE_MAP_TOLERANCE = 1e-6;
 let server, browser, page;
 
 before(async () => {
@@ -37,7 +44,7 @@ function writeTemp(name, text) {
 
 // The page's result and the CLI's for the same map text and mode: same outcome, same
 // vertices to 1e-9, same legs.
-function assertSameAsNative(pageAnswer, mapFile, overrides, label) {
+function assertSameAsNative(pageAnswer, mapFile, overrides, label, tolerance = TOLERANCE) {
   const native = nativePlan(mapFile, overrides);
   assert.ok(native.result, `${label}: the CLI wrote no result (exit ${native.status}): ${native.stderr}`);
   assert.equal(pageAnswer.ok, true, `${label}: ${pageAnswer.error}`);
@@ -46,7 +53,8 @@ function assertSameAsNative(pageAnswer, mapFile, overrides, label) {
   assert.equal(r.reason, native.result.reason, `${label}: reason`);
   assert.equal(r.path.length, native.result.path.length, `${label}: number of vertices`);
   const worst = maxVertexDifference(r.path, native.result.path);
-  assert.ok(worst <= TOLERANCE, `${label}: vertices differ by ${worst}`);
+  assert.ok(worst <= tolerance, `${label}: vertices differ by ${worst}`);
+  assert.equal(r.stats.steps, native.result.stats.steps, `${label}: steps`);
   assert.equal(r.stats.legs, native.result.stats.legs, `${label}: legs`);
   assert.equal(r.attempts.length, native.result.attempts.length, `${label}: attempts`);
   assert.equal(pageAnswer.verified, r.status === 'success', `${label}: a success passes the exact check`);
@@ -66,7 +74,7 @@ describe('the page', () => {
     assert.equal(await page.locator('#canvas .model').count(), a.model.length);
     assert.equal(await page.locator('#canvas #start').count(), 1);
     assert.equal(await page.locator('#canvas #goal').count(), 1);
-    assert.match(await page.textContent('#plan-ms'), /^[0-9.e-]+$/);
+    assert.match(await page.textContent('#plan-ms'), /^([0-9.e-]+|< 0\.1)$/);
     assert.deepEqual(page.problems, []);
   });
 
@@ -127,7 +135,7 @@ describe('the page', () => {
     assert.notEqual(maxVertexDifference(moved.result.path, before.result.path), 0, 'the path changed');
     // The page's map text, planned by the CLI, gives the page's path.
     const text = await page.evaluate(() => window.homotopathPage.state.text);
-    assertSameAsNative(moved, writeTemp('dragged.json', text), [], 'dragged map');
+    assertSameAsNative(moved, writeTemp('dragged.json', text), [], 'dragged map', MADE_MAP_TOLERANCE);
   });
 
   test('dragging the goal replans, and into an obstacle shows why it cannot plan', async () => {
@@ -171,7 +179,7 @@ describe('the page', () => {
     const a = await answer();
     assert.equal(a.model.length, 2);
     const text = await page.evaluate(() => window.homotopathPage.state.text);
-    assertSameAsNative(a, writeTemp('drawn.json', text), [], 'drawn map');
+    assertSameAsNative(a, writeTemp('drawn.json', text), [], 'drawn map', MADE_MAP_TOLERANCE);
   });
 
   test('a bad map shows the reader\'s message, as the CLI gives it', async () => {
