@@ -39,6 +39,7 @@ wasm_build="$(dirname "$out")/wasm"
 [[ "$simd" == ON ]] || wasm_build+="-nosimd"
 [[ "$exceptions" == wasm ]] || wasm_build+="-eh-$exceptions"
 
+mkdir -p "$(dirname "$wasm_build")"
 echo "== build-web: emscripten $(em++ --version | head -1 | sed 's/.*) //')"
 emcmake cmake -S web -B "$wasm_build" -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON \
   -DHOMOTOPATH_WEB_SIMD="$simd" -DHOMOTOPATH_WEB_EXCEPTIONS="$exceptions" >"$wasm_build.configure.log" 2>&1 ||
