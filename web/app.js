@@ -27,7 +27,8 @@
     drag: null,          // {kind, index, dx, dy}
     selected: -1,        // the obstacle shown in "Selected obstacle"
     pending: false,      // a replan is scheduled for the next frame
-    startup: null,       // {loadMs, firstPlanMs, warmPlans, warmMs}
+    startup: null,       // {loadMs, firstPlanMs, firstPlanOwnMs, firstCallMs, warmPlans, warmMs}
+    bench: null,         // what "Time it" measured on the map shown
     maps: [],            // the shipped maps (maps/index.json)
   };
 
@@ -76,6 +77,7 @@
       state.map = null;  // the planner's reader names the line and column
     }
     state.selected = -1;
+    state.bench = null;  // "Time it" timed the previous map
     state.view = state.map ? viewBox(state.map) : null;
     state.answer = callPlanner(text, 1);
     $('map-text').value = text;
@@ -570,7 +572,7 @@
     loadMapText(await file.text(), file.name);
     e.target.value = '';
   });
-  $('mode-select').addEventListener('change', (e) => { state.mode = e.target.value; replan(); });
+  $('mode-select').addEventListener('change', (e) => { state.mode = e.target.value; state.bench = null; replan(); });
   $('show-model').addEventListener('change', render);
   $('show-legs').addEventListener('change', render);
   $('map-apply').addEventListener('click', () => {
