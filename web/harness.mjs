@@ -8,7 +8,8 @@ import os from 'node:os';
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
-
+// playwright-core is imported when a browser is launched, so that serve.mjs runs
+// without `npm ci`.
 
 export const webDir = path.dirname(fileURLToPath(import.meta.url));
 export const repoRoot = path.resolve(webDir, '..');

@@ -203,6 +203,24 @@ describe('the page', () => {
     assert.equal(await page.textContent('#status'), 'map refused');
   });
 
+  test('served cross-origin isolated (web/serve.mjs, the speed comparison), the clock is fine', async () => {
+    const isolated = await startServer(siteDir, {isolated: true});
+    try {
+      const other = await openPage(browser.context, isolated.url + '?map=corridor.json');
+      assert.equal(await other.evaluate(() => self.crossOriginIsolated), true);
+      assert.match(await other.textContent('#footer'), /fine-grained clock/);
+      const b = await other.evaluate(() => window.homotopathPage.benchmark(20, 5));
+      assert.equal(b.ok, true);
+      assert.equal(b.plan_ms.length, 20);
+      // 5 us steps: a plan of corridor (about 0.05 ms) is not rounded to 0 or 0.1 ms.
+      assert.ok(b.plan_ms.some((ms) => ms > 0 && Math.abs(ms * 10 - Math.round(ms * 10)) > 1e-9), `plan times ${b.plan_ms}`);
+      assert.deepEqual(other.problems, []);
+      await other.close();
+    } finally {
+      await isolated.close();
+    }
+  });
+
   test('a file that is not JSON names the line and column, and the page plans on', async () => {
     await page.setInputFiles('#map-file', {name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{\n  "start": [1, 1],\n  "goal": [2, 2\n}\n')});
     await page.waitForFunction(() => window.homotopathPage.state.name === 'broken.json');
