@@ -19,6 +19,7 @@ import {launchBrowser, maxVertexDifference, nativePlan, openPage, repoRoot, ship
 const TOLERANCE = 1e-9;
 const MADE_MAP_TOLERANCE = 1e-6;
 let server, browser, page;
+const tempDirs = [];
 
 before(async () => {
   assert.ok(fs.existsSync(path.join(siteDir, 'homotopath.wasm')), `no built page in ${siteDir} (scripts/build-web.sh)`);
@@ -28,6 +29,7 @@ before(async () => {
 });
 
 after(async () => {
+  for (const dir of tempDirs) fs.rmSync(dir, {recursive: true, force: true});
   if (browser) await browser.close();
   if (server) await server.close();
 });
@@ -37,6 +39,7 @@ const plansRun = () => page.evaluate(() => window.homotopathPage.state.plans);
 
 function writeTemp(name, text) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'homotopath-web-test-'));
+  tempDirs.push(dir);
   const file = path.join(dir, name);
   fs.writeFileSync(file, text);
   return file;
