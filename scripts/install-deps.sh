@@ -10,7 +10,11 @@ if [[ "${1:-}" == "--test" ]]; then
              gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
              libompl-dev
              python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest
-             python3-matplotlib python3-setuptools python3-wheel python3-venv python3-pip)
+             python3-matplotlib python3-setuptools python3-wheel python3-venv python3-pip
+             libmrpt-kinematics-dev
+             ros-core-dev libroscpp-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-ros-dev
+             python3-rospy python3-nav-msgs python3-geometry-msgs
+             emscripten chromium)
 fi
 
 missing=()

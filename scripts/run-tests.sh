@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # One command: install what is missing, build with warnings as errors, plan the
 # shipped indoor room, and run the whole test suite:
-#   1. unit, CLI, shipped-map and Python tests, and the find_package consumer (Release),
-#      then the Python module as `pip install` builds it, tested from outside the tree;
-#   2. every GoogleTest test (labels unit, suite, cli, ompl) under AddressSanitizer and
+#   1. unit, CLI, shipped-map, drive, ROS and Python tests, and the find_package consumer
+#      (Release), then the Python module as `pip install` builds it, tested from outside
+#      the tree, and the WebAssembly page in headless Chromium (scripts/test-web.sh);
+#   2. every GoogleTest test (labels unit, suite, cli, ompl, drive) under AddressSanitizer and
 #      UndefinedBehaviorSanitizer;
 #   3. a short libFuzzer run on the map parser (clang);
 #   4. the CLI tests (label cli) of a build without cairo;
 #   5. a smoke run of every benchmark (success counters checked) and a clang-format check.
-# It fails when the OMPL or firmware tests did not run (scripts/check-required-tests.py).
+# It fails when the OMPL, firmware, Python, drive or ROS tests did not run
+# (scripts/check-required-tests.py).
 # Options: --long-fuzz SECONDS  fuzz for longer than the default 20 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,13 +35,16 @@ mkdir -p out
 build/bin/homotopath plan maps/indoor-room.json -o out/indoor-room.result.json --png out/indoor-room.png
 (cd build && ctest --output-on-failure -j"$jobs" --output-junit ctest-junit.xml)
 # The OMPL and firmware tests must have run: a missing dependency fails CI, not a skip.
-scripts/check-required-tests.py build/ctest-junit.xml ompl embedded python
+scripts/check-required-tests.py build/ctest-junit.xml ompl embedded python drive ros
 
 echo "== the Python module as pip installs it from the clone, tested outside the tree"
 rm -rf build-venv && /usr/bin/python3 -m venv --system-site-packages build-venv
 HOMOTOPATH_PIP_BUILD_DIR="$root/build-pip" build-venv/bin/pip install --no-build-isolation .
 (cd /tmp && HOMOTOPATH_CLI="$root/build/bin/homotopath" MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 \
   "$root/build-venv/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests")
+
+echo "== the browser: the WebAssembly page in headless Chromium"
+scripts/test-web.sh --native-build build
 
 echo "== build without cairo (no pictures), the CLI tests"
 cmake -S . -B build-nocairo -DCMAKE_BUILD_TYPE=Release -DHOMOTOPATH_WERROR=ON \
@@ -54,7 +59,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMOTOPATH_WERROR=O
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
-  ctest --output-on-failure -j"$jobs" -L '^(unit|suite|cli|ompl)$' -LE '^(export|comparison)$')
+  ctest --output-on-failure -j"$jobs" -L '^(unit|suite|cli|ompl|drive)$' -LE '^(export|comparison)$')
 
 echo "== fuzzing the map and grid parsers for ${fuzz_seconds} s each"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
