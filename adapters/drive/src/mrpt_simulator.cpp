@@ -66,8 +66,7 @@ class MrptSimulator final : public DiffDriveSimulator {
     noise_.reseed(seed_);
   }
   void set_command(const VelocityCommand& command) override {
-    if (!std::isfinite(command.v) || !std::isfinite(command.omega))
-      throw InvalidInput("command", "must be finite");
+    check_command(command);
     command_ = command;
   }
   StepMotion advance(double dt) override {

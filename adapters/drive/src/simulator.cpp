@@ -29,8 +29,7 @@ class KinematicSimulator final : public DiffDriveSimulator {
     noise_.reseed(seed_);
   }
   void set_command(const VelocityCommand& command) override {
-    if (!std::isfinite(command.v) || !std::isfinite(command.omega))
-      throw InvalidInput("command", "must be finite");
+    detail::check_command(command);
     command_ = command;
   }
   StepMotion advance(double dt) override {

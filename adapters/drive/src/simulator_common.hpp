@@ -53,4 +53,9 @@ inline void check_dt(double dt) {
   if (!std::isfinite(dt) || !(dt > 0)) throw InvalidInput("dt", "must be a finite number > 0");
 }
 
+inline void check_command(const VelocityCommand& command) {
+  if (!std::isfinite(command.v) || !std::isfinite(command.omega))
+    throw InvalidInput("command", "must be finite");
+}
+
 }  // namespace homotopath::drive::detail

@@ -10,12 +10,12 @@ using homotopath::PlanResult;
 using homotopath::Problem;
 using homotopath::render::RenderOptions;
 
-template <void (*Render)(const Problem&, const PlanResult*, const std::string&,
-                         const RenderOptions&)>
-bool draw(const Problem& problem, const PlanResult* result, const char* path,
-          const RenderOptions& options, char* error, std::size_t error_size) noexcept {
+// Runs one renderer with no exception leaving it: true when it drew, else false with
+// the message in `error`.
+template <class Draw>
+bool guarded(const char* path, char* error, std::size_t error_size, Draw draw) noexcept {
   try {
-    Render(problem, result, path, options);
+    draw();
     return true;
   } catch (const std::exception& e) {
     std::snprintf(error, error_size, "%s", e.what());
@@ -25,17 +25,17 @@ bool draw(const Problem& problem, const PlanResult* result, const char* path,
   return false;
 }
 
+template <void (*Render)(const Problem&, const PlanResult*, const std::string&,
+                         const RenderOptions&)>
+bool draw(const Problem& problem, const PlanResult* result, const char* path,
+          const RenderOptions& options, char* error, std::size_t error_size) noexcept {
+  return guarded(path, error, error_size, [&] { Render(problem, result, path, options); });
+}
+
 bool draw_drive(const Problem& problem, const homotopath::render::DrivePlot& plot, const char* path,
                 const RenderOptions& options, char* error, std::size_t error_size) noexcept {
-  try {
-    homotopath::render::render_drive_png(problem, plot, path, options);
-    return true;
-  } catch (const std::exception& e) {
-    std::snprintf(error, error_size, "%s", e.what());
-  } catch (...) {
-    std::snprintf(error, error_size, "%s: the picture could not be drawn", path);
-  }
-  return false;
+  return guarded(path, error, error_size,
+                 [&] { homotopath::render::render_drive_png(problem, plot, path, options); });
 }
 
 }  // namespace
