@@ -47,6 +47,12 @@ message(STATUS "homotopath: ROS 1 roscpp ${HOMOTOPATH_ROS_roscpp_VERSION} found,
 # ROS_PACKAGE_PATH=<build>/adapters/ros roslaunch finds them by pkg="homotopath_ros".
 set(HOMOTOPATH_ROS_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR})
 configure_file(package.xml ${HOMOTOPATH_ROS_PACKAGE_DIR}/package.xml COPYONLY)
+# The launch file's default map, found as $(find homotopath_ros)/maps/office.yaml in the
+# build tree and once installed.
+foreach(file office.yaml office.pgm)
+  configure_file(${PROJECT_SOURCE_DIR}/maps/grids/${file} ${HOMOTOPATH_ROS_PACKAGE_DIR}/maps/${file}
+                 COPYONLY)
+endforeach()
 
 add_library(homotopath_ros_conversions STATIC nodes/ros_conversions.cpp)
 target_include_directories(homotopath_ros_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/nodes)
@@ -78,6 +84,18 @@ if(TARGET homotopath_drive)
 else()
   message(STATUS "homotopath: homotopath::drive not built, no follower or simulator node")
 endif()
+
+# Installed as a ROS package without catkin: <prefix>/share/homotopath_ros holds
+# package.xml, the launch file, the default map and the nodes (bin/), as the build tree's
+# copy does; ROS_PACKAGE_PATH=<prefix>/share finds it.
+set(HOMOTOPATH_ROS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/homotopath_ros)
+install(FILES package.xml DESTINATION ${HOMOTOPATH_ROS_INSTALL_DIR})
+install(FILES launch/homotopath_world.launch DESTINATION ${HOMOTOPATH_ROS_INSTALL_DIR}/launch)
+install(FILES ${PROJECT_SOURCE_DIR}/maps/grids/office.yaml ${PROJECT_SOURCE_DIR}/maps/grids/office.pgm
+        DESTINATION ${HOMOTOPATH_ROS_INSTALL_DIR}/maps)
+get_property(homotopath_ros_node_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+list(FILTER homotopath_ros_node_targets INCLUDE REGEX "^homotopath_ros_(planner|map_publisher|follower|p3dx_sim)$")
+install(TARGETS ${homotopath_ros_node_targets} RUNTIME DESTINATION ${HOMOTOPATH_ROS_INSTALL_DIR}/bin)
 
 if(HOMOTOPATH_BUILD_TESTS)
   add_executable(homotopath_ros_conversion_tests test/test_ros_conversions.cpp)

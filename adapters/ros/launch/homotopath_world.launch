@@ -5,7 +5,7 @@
          roslaunch adapters/ros/launch/homotopath_world.launch
      then send a goal with RViz's 2D Nav Goal (move_base_simple/goal). -->
 <launch>
-  <arg name="map" default="$(dirname)/../../../maps/grids/office.yaml"/>
+  <arg name="map" default="$(find homotopath_ros)/maps/office.yaml"/>
   <arg name="robot_radius" default="0.25"/>
   <arg name="planner_mode" default="auto"/>
   <arg name="time_limit" default="1.0"/>
