@@ -159,8 +159,10 @@ class PlannerNode {
   }
 
   // Plans between two stamped poses; logs why when there is no path.
+  // `tolerance`: GetPlan's (GridPlanningService::plan's goal_tolerance).
   nav_msgs::Path plan_between(const PlanarPose& start, const std::string& start_frame,
-                              const geometry_msgs::PoseStamped& goal, const char* request) {
+                              const geometry_msgs::PoseStamped& goal, const char* request,
+                              double tolerance = 0) {
     const ros::Time now = ros::Time::now();
     std::string why;
     try {
@@ -172,9 +174,14 @@ class PlannerNode {
                                    goal.header.frame_id, "the goal", why);
       }
       if (start_in_map && goal_in_map) {
-        const ServicePlan result =
-            service_.plan({start_in_map->x, start_in_map->y}, {goal_in_map->x, goal_in_map->y});
+        const ServicePlan result = service_.plan({start_in_map->x, start_in_map->y},
+                                                 {goal_in_map->x, goal_in_map->y}, tolerance);
         if (result.success()) {
+          if (result.goal.x != goal_in_map->x || result.goal.y != goal_in_map->y)
+            ROS_INFO_STREAM("homotopath_planner: "
+                            << request << ": the goal is not free; planning to (" << result.goal.x
+                            << ", " << result.goal.y << "), within the tolerance " << tolerance
+                            << " m");
           ROS_INFO_STREAM("homotopath_planner: " << request << ": path of " << result.path.size()
                                                  << " points, " << result.length << " m, clearance "
                                                  << result.min_clearance << " m, " << result.plan_ms
@@ -193,7 +200,8 @@ class PlannerNode {
   bool on_make_plan(nav_msgs::GetPlan::Request& request, nav_msgs::GetPlan::Response& response) {
     try {
       const PlanarPose start = homotopath::ros_nodes::planar_pose(request.start.pose, "start.pose");
-      response.plan = plan_between(start, request.start.header.frame_id, request.goal, "make_plan");
+      response.plan = plan_between(start, request.start.header.frame_id, request.goal, "make_plan",
+                                   request.tolerance);
     } catch (const std::exception& e) {
       ROS_WARN_STREAM("homotopath_planner: make_plan: no path: " << e.what());
       response.plan = homotopath::ros_nodes::path_message({}, map_frame_, ros::Time::now());

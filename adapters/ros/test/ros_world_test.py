@@ -172,10 +172,11 @@ try:
     rospy.wait_for_service("/homotopath_planner/make_plan", timeout=30)
     make_plan = rospy.ServiceProxy("/homotopath_planner/make_plan", GetPlan)
 
-    def plan(start_xy, goal_xy, frame="map"):
+    def plan(start_xy, goal_xy, frame="map", tolerance=0.0):
         request = GetPlanRequest()
         request.start = pose_stamped(start_xy[0], start_xy[1], frame=frame)
         request.goal = pose_stamped(goal_xy[0], goal_xy[1], frame=frame)
+        request.tolerance = tolerance
         return make_plan(request).plan
 
     with open(os.path.join(args.source_dir, "maps", "grids", "queries.json")) as f:
@@ -242,6 +243,16 @@ try:
             path = make_plan(request).plan
         check(len(path.poses) == 0, what + ": empty plan")
         check(logged_since(mark, text), what + ": the planner logs '%s'" % text)
+
+    # GetPlan's tolerance: with the goal in an obstacle, a path to the nearest free point.
+    mark = log_mark()
+    path = plan(first["start"], inside, tolerance=1.5)
+    points = [(p.pose.position.x, p.pose.position.y) for p in path.poses]
+    if check(len(points) >= 2, "goal in an obstacle, tolerance 1.5 m: a path"):
+        check(math.dist(points[-1], inside) <= 1.5, "... ending within 1.5 m of the goal")
+        code, text = validate(points, "tolerance")
+        check(code == 0, "... that passes homotopath validate: %s" % text)
+        check(logged_since(mark, "within the tolerance"), "... and the planner says it moved the goal")
 
     map_publisher = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
     check(wait_for(lambda: map_publisher.get_num_connections() > 0, 10),

@@ -129,6 +129,39 @@ TEST(GridPlanningService, GoalOrStartInAnObstacleOrTooCloseToIt) {
   EXPECT_EQ(service.plan({2.5, 2.5}, kRight).failure, PlanFailure::start_blocked);
 }
 
+// GetPlan's tolerance: a goal the disc does not fit at (or off the grid) is replaced by
+// the nearest cell centre within the tolerance where it fits.
+TEST(GridPlanningService, GoalToleranceFindsTheNearestFreePoint) {
+  GridPlanningService service(settings());
+  ASSERT_TRUE(service.set_map(room()).ok);
+  const Vec2d in_wall{2.55, 2.5};
+  // The disc of 0.2 m fits from 0.2 m off the wall: the cell centres at x = 2.25 and
+  // 2.85, y = 2.45 or 2.55, all hypot(0.3, 0.05) from the goal.
+  const ServicePlan too_tight = service.plan(kLeft, in_wall, 0.25);
+  EXPECT_EQ(too_tight.failure, PlanFailure::goal_blocked);
+  EXPECT_NE(too_tight.message.find("tolerance 0.25"), std::string::npos) << too_tight.message;
+  const ServicePlan relaxed = service.plan(kLeft, in_wall, 0.5);
+  ASSERT_TRUE(relaxed.success()) << relaxed.message;
+  EXPECT_NEAR(std::hypot(relaxed.goal.x - in_wall.x, relaxed.goal.y - in_wall.y),
+              std::hypot(0.3, 0.05), 1e-9);
+  ASSERT_FALSE(relaxed.path.empty());
+  EXPECT_EQ(relaxed.path.back().x, relaxed.goal.x);
+  EXPECT_EQ(relaxed.path.back().y, relaxed.goal.y);
+  EXPECT_TRUE(homotopath::check_path_on_grid(*service.model(), relaxed.path, 0.2).ok);
+  // A free goal is kept as it is, whatever the tolerance.
+  const ServicePlan kept = service.plan(kLeft, kRight, 1);
+  ASSERT_TRUE(kept.success()) << kept.message;
+  EXPECT_EQ(kept.goal.x, kRight.x);
+  EXPECT_EQ(kept.goal.y, kRight.y);
+  // Off the grid: the nearest centre the disc fits at inside it (x = 4.75, 0.2 m off the
+  // edge at 5).
+  const ServicePlan outside = service.plan(kLeft, {5.5, 2.6}, 1);
+  ASSERT_TRUE(outside.success()) << outside.message;
+  EXPECT_NEAR(outside.goal.x, 4.75, 1e-9);
+  for (const double bad : {-1.0, double(NAN), double(INFINITY)})
+    EXPECT_EQ(service.plan(kLeft, in_wall, bad).failure, PlanFailure::invalid_query) << bad;
+}
+
 TEST(GridPlanningService, InvalidQueries) {
   GridPlanningService service(settings());
   ASSERT_TRUE(service.set_map(room()).ok);

@@ -1,7 +1,9 @@
 #include "homotopath/nav/grid_planning_service.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -137,7 +139,37 @@ std::shared_ptr<const GridPlanningService::World> GridPlanningService::world() c
   return world_;
 }
 
-ServicePlan GridPlanningService::plan(Vec2d start, Vec2d goal) const {
+namespace {
+
+// The centres of the cells within `tolerance` of `goal` where the robot's disc fits, the
+// nearest first; the first found, or nothing.
+std::optional<Vec2d> nearest_free_goal(const GridModel& model, Vec2d goal, double tolerance,
+                                       double radius) {
+  const Vec2d g = model.to_grid(goal);
+  const double reach = tolerance / model.resolution + 1;
+  const auto first = [](double v, int size) {
+    return static_cast<int>(std::clamp(std::floor(v), 0.0, static_cast<double>(size)));
+  };
+  const int x0 = first(g.x - reach, model.width), x1 = first(g.x + reach, model.width);
+  const int y0 = first(g.y - reach, model.height), y1 = first(g.y + reach, model.height);
+  std::vector<std::pair<double, Vec2d>> candidates;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      if (model.is_blocked(x, y)) continue;
+      const Vec2d centre = model.to_world({x + 0.5, y + 0.5});
+      const double d = std::hypot(centre.x - goal.x, centre.y - goal.y);
+      if (d <= tolerance) candidates.emplace_back(d, centre);
+    }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [distance, centre] : candidates)
+    if (check_path_on_grid(model, {centre}, radius).ok) return centre;
+  return std::nullopt;
+}
+
+}  // namespace
+
+ServicePlan GridPlanningService::plan(Vec2d start, Vec2d goal, double goal_tolerance) const {
   ServicePlan out;
   std::shared_ptr<const World> w;
   {
@@ -160,6 +192,9 @@ ServicePlan GridPlanningService::plan(Vec2d start, Vec2d goal) const {
     return fail(PlanFailure::invalid_query, "start: the coordinates must be finite numbers");
   if (!std::isfinite(goal.x) || !std::isfinite(goal.y))
     return fail(PlanFailure::invalid_query, "goal: the coordinates must be finite numbers");
+  if (!std::isfinite(goal_tolerance) || goal_tolerance < 0)
+    return fail(PlanFailure::invalid_query, "tolerance: must be a finite number >= 0 (got " +
+                                                number_text(goal_tolerance) + ")");
   if (w->free_cells == 0)
     return fail(PlanFailure::no_free_cell, "the map has no free cell (all " +
                                                std::to_string(model.blocked_cells) +
@@ -167,19 +202,33 @@ ServicePlan GridPlanningService::plan(Vec2d start, Vec2d goal) const {
   if (!on_grid(model, start))
     return fail(PlanFailure::start_outside,
                 "start " + point_text(start) + " is outside the map: " + extent_text(model));
-  if (!on_grid(model, goal))
-    return fail(PlanFailure::goal_outside,
-                "goal " + point_text(goal) + " is outside the map: " + extent_text(model));
   const GridPathCheck start_check = check_path_on_grid(model, {start}, radius);
   if (!start_check.ok)
     return fail(PlanFailure::start_blocked,
                 "start " + point_text(start) + ": the robot's disc (radius " + number_text(radius) +
                     " m) is not free: " + start_check.message);
-  const GridPathCheck goal_check = check_path_on_grid(model, {goal}, radius);
-  if (!goal_check.ok)
+  const bool goal_on_grid = on_grid(model, goal);
+  const GridPathCheck goal_check =
+      goal_on_grid ? check_path_on_grid(model, {goal}, radius) : GridPathCheck{};
+  if (!goal_check.ok && goal_tolerance > 0) {
+    if (const std::optional<Vec2d> relaxed =
+            nearest_free_goal(model, goal, goal_tolerance, radius)) {
+      goal = *relaxed;
+    } else {
+      return fail(goal_on_grid ? PlanFailure::goal_blocked : PlanFailure::goal_outside,
+                  "goal " + point_text(goal) + ": no point within the tolerance " +
+                      number_text(goal_tolerance) + " m where the robot's disc (radius " +
+                      number_text(radius) + " m) is free");
+    }
+  } else if (!goal_on_grid) {
+    return fail(PlanFailure::goal_outside,
+                "goal " + point_text(goal) + " is outside the map: " + extent_text(model));
+  } else if (!goal_check.ok) {
     return fail(PlanFailure::goal_blocked, "goal " + point_text(goal) +
                                                ": the robot's disc (radius " + number_text(radius) +
                                                " m) is not free: " + goal_check.message);
+  }
+  out.goal = goal;
 
   const auto t = std::chrono::steady_clock::now();
   PlanOptions options;

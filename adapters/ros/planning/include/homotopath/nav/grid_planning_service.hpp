@@ -55,6 +55,9 @@ struct ServicePlan {
   /// What went wrong in words (empty on success): the field, the coordinates, the cell.
   std::string message;
   std::vector<Vec2d> path;  ///< world units, start to goal; empty unless success()
+  /// The goal the path ends at: the requested one, or with a goal tolerance the free
+  /// point nearest to it (plan()).
+  Vec2d goal{};
   PlanReason reason = PlanReason::corrector_failed;  ///< the planner's, when it ran
   double length = 0;
   /// The path's smallest distance to a blocked cell or the grid's edge, minus the robot
@@ -88,7 +91,13 @@ class GridPlanningService {
   /// A path from start to goal (world units, the grid's frame) whose robot disc keeps off
   /// every blocked cell (check_path_on_grid, exact), or the failure and its message.
   /// Never throws for any start or goal.
-  ServicePlan plan(Vec2d start, Vec2d goal) const;
+  ///
+  /// goal_tolerance (metres, nav_msgs/GetPlan's `tolerance`): when the robot's disc does
+  /// not fit at the goal, or the goal is off the grid, the plan goes to the nearest point
+  /// within goal_tolerance of it where the disc fits, taken among the centres of the
+  /// cells (ServicePlan::goal says which); 0 takes the goal as it is. A tolerance that is
+  /// not finite or < 0 is an invalid_query.
+  ServicePlan plan(Vec2d start, Vec2d goal, double goal_tolerance = 0) const;
 
  private:
   struct World;
