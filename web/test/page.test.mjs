@@ -1,5 +1,6 @@
 // The page in a real browser (Debian's Chromium through playwright-core): it loads, plans
-// every shipped map as the native CLI does (same vertices to 1e-9) in each mode, replans
+// every shipped map as the native CLI does (same vertices to 1e-9 of the map's size) in
+// each mode, replans
 // while an obstacle is dragged, lets a map be drawn, and shows a bad map's error.
 // Run by scripts/test-web.sh after scripts/build-web.sh and a native build of the CLI.
 import assert from 'node:assert/strict';
@@ -10,13 +11,15 @@ import {after, before, describe, test} from 'node:test';
 
 import {launchBrowser, maxVertexDifference, nativePlan, openPage, repoRoot, shippedMaps, siteDir, startServer} from '../harness.mjs';
 
-// The shipped maps give the CLI's vertices to 1e-9. On any other map the two can differ by
-// a little more: emscripten's libm (musl's) and glibc's round sin, cos, atan2, pow, exp
-// and log differently in the last bit, and the tracker carries such a difference along a
-// leg (1.3e-9 after 30 steps on paper-indoor-1 with circle 10 at (7.5, 9.5)). The maps the
-// tests make (dragged, drawn) are compared to 1e-6, the corrector's tolerance (eq. 26),
-// with the same number of vertices, steps and legs.
-const TOLERANCE = 1e-9;
+// The shipped maps give the CLI's vertices to 1e-9 of the map's size (its bounds, else
+// the box of its start and goal; at least 1): emscripten's libm (musl's) and glibc's
+// round sin, cos, atan2, pow, exp and log differently in the last bit, and the tracker
+// carries such a difference along a leg, in proportion to the coordinates (1.03e-8 m on
+// the 20 m field-200-20m.json, 5e-10 of its size; 1.3e-9 after 30 steps on paper-indoor-1
+// with circle 10 moved to (7.5, 9.5)). The maps the tests make (dragged, drawn) are
+// compared to 1e-6, the corrector's tolerance (eq. 26), with the same number of
+// vertices, steps and legs.
+const RELATIVE_TOLERANCE = 1e-9;
 const MADE_MAP_TOLERANCE = 1e-6;
 let server, browser, page;
 const tempDirs = [];
@@ -46,8 +49,17 @@ function writeTemp(name, text) {
 }
 
 // The page's result and the CLI's for the same map text and mode: same outcome, same
-// vertices to 1e-9, same legs.
-function assertSameAsNative(pageAnswer, mapFile, overrides, label, tolerance = TOLERANCE) {
+// vertices to `tolerance`, same legs.
+// 1e-9 of a map file's size (RELATIVE_TOLERANCE).
+function shippedMapTolerance(mapFile) {
+  const map = JSON.parse(fs.readFileSync(mapFile, 'utf8'));
+  const [lo, hi] = map.bounds ? [map.bounds.min, map.bounds.max] :
+                                [[0, 1].map((k) => Math.min(map.start[k], map.goal[k])),
+                                 [0, 1].map((k) => Math.max(map.start[k], map.goal[k]))];
+  return RELATIVE_TOLERANCE * Math.max(1, hi[0] - lo[0], hi[1] - lo[1]);
+}
+
+function assertSameAsNative(pageAnswer, mapFile, overrides, label, tolerance) {
   const native = nativePlan(mapFile, overrides);
   assert.ok(native.result, `${label}: the CLI wrote no result (exit ${native.status}): ${native.stderr}`);
   assert.equal(pageAnswer.ok, true, `${label}: ${pageAnswer.error}`);
@@ -89,7 +101,8 @@ describe('the page', () => {
         await page.waitForFunction((f) => window.homotopathPage.state.name === 'maps/' + f, file);
         const a = await answer();
         const overrides = mode === 'map' ? [] : [`mode=${mode}`];
-        assertSameAsNative(a, path.join(repoRoot, 'maps', file), overrides, `${file} (${mode})`);
+        const mapFile = path.join(repoRoot, 'maps', file);
+        assertSameAsNative(a, mapFile, overrides, `${file} (${mode})`, shippedMapTolerance(mapFile));
 
         // Each leg of the path is a homotopy curve whose lambda runs up to 1.
         const legs = await page.locator('#legs li').count();
