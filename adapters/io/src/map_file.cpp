@@ -901,15 +901,38 @@ std::string dump_compact(const Json& value) {
   return out + (value.is_object() ? "}" : "]");
 }
 
+// Whether dump_compact(value) has at most `budget` characters. Stops as soon as it has
+// more, so that asking at every level of a large document (write_json) costs only the
+// characters of one line per level, not the whole subtree each time.
+bool compact_fits(const Json& value, std::size_t& budget) {
+  const auto take = [&budget](std::size_t n) {
+    if (n > budget) return false;
+    budget -= n;
+    return true;
+  };
+  if (!value.is_structured())
+    return take(value.dump(-1, ' ', false, Json::error_handler_t::replace).size());
+  if (!take(2)) return false;  // the brackets
+  bool first = true;
+  for (const auto& item : value.items()) {
+    if (!first && !take(2)) return false;  // ", "
+    first = false;
+    if (value.is_object() &&
+        !take(Json(item.key()).dump(-1, ' ', false, Json::error_handler_t::replace).size() + 2))
+      return false;  // "key":
+    if (!compact_fits(item.value(), budget)) return false;
+  }
+  return true;
+}
+
 // Writes `value` on one line when it fits in kLineWidth from `column`, and
 // items of arrays (obstacles, path points) always on one line each; larger
 // objects get one key per line.
 void write_json(std::string& out, const Json& value, std::size_t indent, std::size_t column,
                 bool array_item) {
-  const std::string compact = dump_compact(value);
-  if (!value.is_structured() || value.empty() || array_item ||
-      column + compact.size() <= kLineWidth) {
-    out += compact;
+  std::size_t budget = column < kLineWidth ? kLineWidth - column : 0;
+  if (!value.is_structured() || value.empty() || array_item || compact_fits(value, budget)) {
+    out += dump_compact(value);
     return;
   }
   const std::string inner(indent + 2, ' ');
