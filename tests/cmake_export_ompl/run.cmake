@@ -29,7 +29,8 @@ set(prefix ${BUILD_DIR}/prefix)
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR}/lib -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${COMPILER} -DHOMOTOPATH_BUILD_TESTS=OFF -DHOMOTOPATH_BUILD_BENCH=OFF
     -DHOMOTOPATH_BUILD_CLI=OFF -DHOMOTOPATH_BUILD_EXAMPLES=OFF
-    -DHOMOTOPATH_BUILD_EMBEDDED_TESTS=OFF -DCMAKE_INSTALL_PREFIX=${prefix})
+    -DHOMOTOPATH_BUILD_EMBEDDED_TESTS=OFF -DHOMOTOPATH_BUILD_ROS=OFF -DHOMOTOPATH_BUILD_PYTHON=OFF
+    -DHOMOTOPATH_BUILD_DRIVE=OFF -DCMAKE_INSTALL_PREFIX=${prefix})
 # The installed libraries only (not homotopath-bench).
 run(${CMAKE_COMMAND} --build ${BUILD_DIR}/lib -j2 --target homotopath_core homotopath
     homotopath_maps homotopath_baselines homotopath_io homotopath_ompl)
