@@ -618,6 +618,25 @@ TEST(OccupancyGrid, MinClearanceFindsFarCells) {
   EXPECT_EQ(d.closest_y, 150);
 }
 
+// The message names what failed: a point inside a blocked cell enters it; a point near
+// one comes within its distance; a point beyond the edge reaches the outside.
+TEST(OccupancyGrid, CheckMessagesSayHowThePathFails) {
+  OccupancyGrid g = empty_grid(20, 10, 0.1);
+  set(g, 10, 5, 100);
+  const GridPathCheck inside = check_path_on_grid(g, {}, {{1.05, 0.55}}, 0.2);
+  EXPECT_FALSE(inside.ok);
+  EXPECT_NE(inside.message.find("enters blocked cell (10, 5)"), std::string::npos)
+      << inside.message;
+  const GridPathCheck near = check_path_on_grid(g, {}, {{1.25, 0.55}}, 0.2);
+  EXPECT_FALSE(near.ok);
+  EXPECT_NE(near.message.find("comes within 0.15 of blocked cell (10, 5)"), std::string::npos)
+      << near.message;
+  const GridPathCheck outside = check_path_on_grid(g, {}, {{2.5, 0.55}}, 0.2);
+  EXPECT_FALSE(outside.ok);
+  EXPECT_NE(outside.message.find("reaches the outside of the grid"), std::string::npos)
+      << outside.message;
+}
+
 // ---- Plans on grids ---------------------------------------------------------------------
 
 // Two rooms 3 m x 4 m at 0.05 m per cell, a wall 0.2 m thick between them with a door,

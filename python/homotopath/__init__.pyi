@@ -96,7 +96,8 @@ class Map:
         min_obstacle_cells: int = 0,
         name: str = "",
     ) -> Map:
-        """A map from a (height, width) occupancy array; row0='bottom': grid[y, x] is cell (x, y)."""
+        """A map from a (height, width) occupancy array; row0='bottom': grid[y, x] is cell (x, y);
+        origin is (x, y), or map_server's (x, y, yaw)."""
     @property
     def name(self) -> str: ...
     @property

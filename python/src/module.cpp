@@ -908,6 +908,24 @@ A map from JSON text in the map format; source names it in error messages.)doc")
           [](const py::array& grid, double resolution, py::handle origin, double yaw,
              py::handle robot_radius, const std::string& row0, int occupied_threshold,
              bool unknown_is_free, long long min_obstacle_cells, const std::string& name) {
+            // map_server's origin [x, y, yaw] is taken as it is written in a YAML file.
+            if (py::isinstance<py::sequence>(origin) && !py::isinstance<py::str>(origin) &&
+                py::len(origin) == 3) {
+              const py::sequence xyz = py::reinterpret_borrow<py::sequence>(origin);
+              if (yaw != 0) fail("", "yaw", "given twice: as yaw and as origin[2]");
+              try {
+                yaw = xyz[2].cast<double>();
+              } catch (const py::cast_error&) {
+                PyErr_Clear();
+                fail("", "origin[2]", "expected a number (the yaw, radians)");
+              }
+              const py::tuple xy = py::make_tuple(xyz[0], xyz[1]);
+              return map_from_occupancy(
+                  grid, resolution, to_point(xy, "origin"), yaw,
+                  robot_radius.is_none() ? std::nullopt
+                                         : std::optional<double>(robot_radius.cast<double>()),
+                  row0, occupied_threshold, unknown_is_free, min_obstacle_cells, name);
+            }
             return map_from_occupancy(
                 grid, resolution, to_point(origin, "origin"), yaw,
                 robot_radius.is_none() ? std::nullopt
@@ -933,7 +951,7 @@ message means it. With row0="top", grid[0] is the map's top row, as in an image 
 from a file or drawn by imshow's default origin="upper".
 
 Cell (x, y) covers origin + R(yaw) [x, x+1] x [y, y+1] * resolution (world units per
-cell). Raises InvalidInput naming the field (grid[row, column], resolution, origin[0],
+cell). origin may also be map_server's [x, y, yaw]. Raises InvalidInput naming the field (grid[row, column], resolution, origin[0],
 yaw, occupied_threshold, ...).)doc")
       .def_property_readonly(
           "name", [](const MapData& map) { return map.problem.name; }, "The map's name.")

@@ -145,6 +145,19 @@ def test_rotated_grid_origin():
     assert result.success and homotopath.check_path(m, result.path)
 
 
+def test_map_server_origin_with_yaw():
+    # map_server writes origin: [x, y, yaw]; taken as it is, it plans as the yaw argument does.
+    with_yaw = homotopath.Map.from_occupancy(wall_grid(), 0.1, (10.0, 5.0), math.pi / 2, robot_radius=0.15)
+    triple = homotopath.Map.from_occupancy(wall_grid(), 0.1, (10.0, 5.0, math.pi / 2), robot_radius=0.15)
+    a = homotopath.plan(with_yaw, (9.0, 6.0), (9.0, 10.0))
+    b = homotopath.plan(triple, (9.0, 6.0), (9.0, 10.0))
+    assert a.success and np.array_equal(a.path, b.path)
+    with pytest.raises(homotopath.InvalidInput, match="yaw: given twice"):
+        homotopath.Map.from_occupancy(wall_grid(), 0.1, (10.0, 5.0, 1.0), 1.0)
+    with pytest.raises(homotopath.InvalidInput, match=r"origin\[2\]: expected a number"):
+        homotopath.Map.from_occupancy(wall_grid(), 0.1, (10.0, 5.0, "north"))
+
+
 def test_grid_file_and_options():
     m = homotopath.Map.load(str(MAPS / "grids" / "maze.yaml"), robot_radius=0.25)
     assert m.is_grid and m.grid.shape == (401, 401) and m.rectangles.shape[1] == 4

@@ -183,7 +183,10 @@ GridPathCheck check_path_on_grid(const GridModel& m, const std::vector<Vec2d>& p
       const std::string where = cell_nearer ? "blocked cell (" + std::to_string(near.x) + ", " +
                                                   std::to_string(near.y) + ")"
                                             : "the outside of the grid";
-      out.message = what + " comes within " + detail::number_text(d_cells * m.resolution) + " of " +
+      const double distance = d_cells * m.resolution;
+      out.message = what +
+                    (distance > 0 ? " comes within " + detail::number_text(distance) + " of "
+                                  : (cell_nearer ? " enters " : " reaches ")) +
                     where + " (robot radius " + detail::number_text(robot_radius) + ")";
     }
   }
