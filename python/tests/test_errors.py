@@ -140,7 +140,7 @@ def test_map_without_a_query_needs_one():
     ("resolution", (np.zeros((4, 4), np.int8), -0.1), {}),
     ("resolution", (np.zeros((4, 4), np.int8), float("nan")), {}),
     ("origin[0]", (np.zeros((4, 4), np.int8), 0.1, (float("inf"), 0)), {}),
-    ("origin", (np.zeros((4, 4), np.int8), 0.1, (1, 2, 3)), {}),
+    ("origin", (np.zeros((4, 4), np.int8), 0.1, (1, 2, 3, 4)), {}),
     ("yaw", (np.zeros((4, 4), np.int8), 0.1, (0, 0), float("nan")), {}),
     ("row0", (np.zeros((4, 4), np.int8), 0.1), {"row0": "left"}),
     ("occupied_threshold", (np.zeros((4, 4), np.int8), 0.1), {"occupied_threshold": 0}),
