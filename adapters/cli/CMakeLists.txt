@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(homotopath_cli main.cpp render_loader.cpp)
+add_executable(homotopath_cli main.cpp)
 set_target_properties(homotopath_cli PROPERTIES OUTPUT_NAME homotopath)
 # homotopath::maps: `homotopath generate` writes the generators' maps.
 target_link_libraries(homotopath_cli PRIVATE homotopath::homotopath homotopath::maps homotopath::io
@@ -8,6 +8,7 @@ target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_VERSION="${PROJECT_
 # Pictures come from the render module, loaded when a command draws (render_loader.hpp):
 # the CLI links neither cairo nor homotopath::render, only their header.
 if(TARGET homotopath_render_module)
+  target_sources(homotopath_cli PRIVATE render_loader.cpp)
   add_dependencies(homotopath_cli homotopath_render_module)
   target_include_directories(homotopath_cli PRIVATE ${PROJECT_SOURCE_DIR}/adapters/render/include)
   target_compile_definitions(homotopath_cli PRIVATE HOMOTOPATH_HAVE_RENDER=1
