@@ -35,6 +35,8 @@ set_target_properties(homotopath_render_module PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${_bin_to_lib}/homotopath)
 # Only the entry point is exported; the module's copies of the library, and of the C++
 # runtime (the CLI links its own statically: adapters/cli/CMakeLists.txt), stay its own.
-target_link_options(homotopath_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined
-                    $<$<NOT:$<BOOL:${HOMOTOPATH_SANITIZE}>>:-static-libstdc++ -static-libgcc>)
+target_link_options(homotopath_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+if(NOT HOMOTOPATH_SANITIZE)
+  target_link_options(homotopath_render_module PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 install(TARGETS homotopath_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/homotopath)
