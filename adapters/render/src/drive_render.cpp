@@ -1,5 +1,5 @@
-// render_drive_png(): render_png() draws the map with the trajectory; this file adds the
-// velocity panels (Fig. 29) and the caption below it on a taller canvas.
+// render_drive_png(): render_png()'s picture of the map with the trajectory, and below it
+// the velocity panels (Fig. 29) and the caption, on a taller canvas.
 #include "homotopath/render/drive_render.hpp"
 
 #include <cairo.h>
@@ -8,21 +8,16 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <memory>
 #include <stdexcept>
+
+#include "cairo_picture.hpp"
 
 namespace homotopath::render {
 
 namespace {
 
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+using detail::ContextPtr;
+using detail::SurfacePtr;
 
 std::string number(double value, int decimals) {
   char text[64];
@@ -148,11 +143,7 @@ void render_drive_png(const Problem& problem, const DrivePlot& plot, const std::
   RenderOptions map_options = options;
   map_options.show_caption = false;
   map_options.show_model = false;
-  render_png(problem, &shown, path, map_options);
-
-  Surface map(cairo_image_surface_create_from_png(path.c_str()));
-  if (cairo_surface_status(map.get()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot read back PNG file '" + path + "'");
+  const SurfacePtr map = detail::render_image(problem, &shown, path, map_options);
   const int width = cairo_image_surface_get_width(map.get());
   const int map_height = cairo_image_surface_get_height(map.get());
   const double unit = std::max(width / 900.0, 0.75);
@@ -160,11 +151,11 @@ void render_drive_png(const Problem& problem, const DrivePlot& plot, const std::
   const double caption_h = (40 + 18 * static_cast<double>(plot.caption.size())) * unit;
   const int height = map_height + static_cast<int>(2 * panel_h + gap + 44 * unit + caption_h);
 
-  Surface canvas(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  SurfacePtr canvas(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
   if (cairo_surface_status(canvas.get()) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot create a picture for '" + path + "'");
   {
-    Context cr(cairo_create(canvas.get()));
+    ContextPtr cr(cairo_create(canvas.get()));
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_paint(cr.get());
     cairo_set_source_surface(cr.get(), map.get(), 0, 0);

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "cairo_picture.hpp"
+
 namespace homotopath::render {
 namespace {
 
@@ -42,14 +44,8 @@ void set_colour(cairo_t* cr, const Rgb& c) {
   cairo_set_source_rgb(cr, c.r, c.g, c.b);
 }
 
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+using detail::ContextPtr;
+using detail::SurfacePtr;
 
 bool finite(Vec2d p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
@@ -903,8 +899,8 @@ std::string status_text(cairo_status_t status) {
 
 }  // namespace
 
-void render_png(const Problem& problem, const PlanResult* result, const std::string& path,
-                const RenderOptions& options) {
+SurfacePtr detail::render_image(const Problem& problem, const PlanResult* result,
+                                const std::string& path, const RenderOptions& options) {
   const std::vector<ModelObstacle> models = models_for(problem, result, options);
   const Layout layout = make_layout(problem, result, models, options);
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(layout.width),
@@ -916,6 +912,12 @@ void render_png(const Problem& problem, const PlanResult* result, const std::str
     ContextPtr cr(cairo_create(surface.get()));
     draw_figure(cr.get(), layout, problem, result, models, options);
   }
+  return surface;
+}
+
+void render_png(const Problem& problem, const PlanResult* result, const std::string& path,
+                const RenderOptions& options) {
+  const SurfacePtr surface = detail::render_image(problem, result, path, options);
   const cairo_status_t status = cairo_surface_write_to_png(surface.get(), path.c_str());
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot write PNG file '" + path + "': " + status_text(status));
