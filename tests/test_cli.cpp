@@ -18,6 +18,7 @@
 
 #include "bad_map_cases.hpp"
 #include "homotopath/io/map_file.hpp"
+#include "homotopath/parameter_table.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "independent_assertions.hpp"
@@ -571,7 +572,7 @@ TEST_F(Cli, PlanHelpListsEveryPlannerKeyWithItsDefaultAndTheExitCodes) {
   const CliRun r = run("plan --help");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto& keys = homotopath::io::planner_key_help();
-  ASSERT_EQ(keys.size(), 15u);
+  ASSERT_EQ(keys.size(), homotopath::kPlannerKeyCount);
   for (const homotopath::io::PlannerKeyHelp& key : keys) {
     EXPECT_FALSE(key.meaning.empty()) << key.name;
     EXPECT_TRUE(has(r.out, "  " + key.name + "=" + key.default_value + " ")) << key.name << "\n"

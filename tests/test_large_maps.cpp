@@ -119,5 +119,37 @@ TEST(LargeMaps, PlanOnTenThousandCircles) {
   EXPECT_TRUE(independent::independently_valid(p, r.path));
 }
 
+// On a large map auto mode searches its route with a weighted A*
+// (PlannerParameters::large_map_route_weight): the route is within the weight of the
+// shortest and needs a fraction of the graph; with weight 1 the plan searches the
+// shortest. Both plans succeed, verified; the default's path stays near the optimum.
+TEST(LargeMaps, LargeMapRouteWeightBoundsTheRoute) {
+  const Problem p = circles(3000, 2);
+  ASSERT_GT(p.obstacles.size(), kLargeMapObstacles);
+  const ShortestPath shortest = shortest_path(p);
+  ASSERT_TRUE(shortest.exists);
+  ShortestPathOptions weighted_options;
+  weighted_options.heuristic_weight = PlannerParameters{}.large_map_route_weight;
+  const ShortestPath weighted = shortest_path(p, weighted_options);
+  ASSERT_TRUE(weighted.exists);
+  EXPECT_GE(weighted.length, shortest.length * (1 - 1e-9));
+  EXPECT_LE(weighted.length, shortest.length * weighted_options.heuristic_weight);
+  EXPECT_LT(weighted.graph_nodes, shortest.graph_nodes);
+  for (const double weight : {PlannerParameters{}.large_map_route_weight, 1.0}) {
+    SCOPED_TRACE(weight);
+    PlannerParameters k;
+    k.large_map_route_weight = weight;
+    PlanOptions o;
+    o.time_limit_s = 60;
+    const PlanResult r = plan(p, k, o);
+    ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
+    EXPECT_EQ(r.parameters.large_map_route_weight, weight);
+    EXPECT_TRUE(independent::independently_valid(p, r.path));
+    if (weight > 1) {
+      EXPECT_LE(r.length, 1.05 * shortest.length);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace homotopath

@@ -18,6 +18,7 @@
 
 #include "bad_map_cases.hpp"
 #include "homotopath/io/map_file.hpp"
+#include "homotopath/parameter_table.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 
@@ -117,6 +118,7 @@ PlannerParameters unusual_parameters() {
   k.reversal_angle_deg = 45.5;
   k.workspace_margin = 0.25;
   k.clearance = 0.0375;
+  k.large_map_route_weight = 1.25;
   return k;
 }
 
@@ -136,6 +138,7 @@ void expect_same_parameters(const PlannerParameters& a, const PlannerParameters&
   EXPECT_EQ(a.reversal_angle_deg, b.reversal_angle_deg);
   EXPECT_EQ(a.workspace_margin, b.workspace_margin);
   EXPECT_EQ(a.clearance, b.clearance);
+  EXPECT_EQ(a.large_map_route_weight, b.large_map_route_weight);
 }
 
 // ---- good maps ------------------------------------------------------------
@@ -956,7 +959,7 @@ TEST(MapIoPathFile, LongCsvLineIsRefused) {
 
 TEST(MapIo, PlannerKeyHelpCoversEveryKeyWithItsDefault) {
   const auto& keys = homotopath::io::planner_key_help();
-  ASSERT_EQ(keys.size(), 15u);
+  ASSERT_EQ(keys.size(), homotopath::kPlannerKeyCount);
   // Setting every listed default, as printed, onto parameters that differ in every key
   // gives PlannerParameters{}: the list is complete and its defaults are true.
   PlannerParameters k = unusual_parameters();

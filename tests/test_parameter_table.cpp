@@ -29,12 +29,13 @@ using homotopath::Problem;
 // declaration order. The structured bindings need exactly one name per member, so a
 // member added to the struct stops this from compiling until it is counted here, and
 // then EveryMemberIsInTheTableExactlyOnce asks the table for it.
-constexpr std::size_t kMemberCount = 15;
+constexpr std::size_t kMemberCount = 16;
 std::vector<bool> differing_members(const PlannerParameters& a, const PlannerParameters& b) {
-  const auto& [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14] = a;
-  const auto& [b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12, b13, b14] = b;
-  return {a0 != b0, a1 != b1, a2 != b2,   a3 != b3,   a4 != b4,   a5 != b5,   a6 != b6,  a7 != b7,
-          a8 != b8, a9 != b9, a10 != b10, a11 != b11, a12 != b12, a13 != b13, a14 != b14};
+  const auto& [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15] = a;
+  const auto& [b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12, b13, b14, b15] = b;
+  return {a0 != b0,   a1 != b1,   a2 != b2,   a3 != b3,  a4 != b4,   a5 != b5,
+          a6 != b6,   a7 != b7,   a8 != b8,   a9 != b9,  a10 != b10, a11 != b11,
+          a12 != b12, a13 != b13, a14 != b14, a15 != b15};
 }
 
 bool same_parameters(const PlannerParameters& a, const PlannerParameters& b) {
@@ -111,6 +112,10 @@ TEST(ParameterTable, EveryMemberIsInTheTableExactlyOnce) {
   }
   EXPECT_EQ(members.size(), kMemberCount);
   EXPECT_EQ(homotopath::find_planner_key("m3"), nullptr);
+  // The large-map key's meaning names the threshold the planner uses.
+  EXPECT_NE(std::string(homotopath::find_planner_key("large_map_route_weight")->doc)
+                .find(std::to_string(homotopath::kLargeMapObstacles) + " obstacles"),
+            std::string::npos);
 }
 
 TEST(ParameterTable, MapFilesKeepEveryKeyAtOnce) {
@@ -154,7 +159,9 @@ TEST(ParameterTable, TheWriterWritesEveryKeyInTheTablesOrder) {
                       "\n"
                       R"(    "workspace_margin": 0.5,)"
                       "\n"
-                      R"(    "clearance": 0.01)"
+                      R"(    "clearance": 0.01,)"
+                      "\n"
+                      R"(    "large_map_route_weight": 1.05)"
                       "\n  }"),
             std::string::npos)
       << text;
@@ -231,8 +238,8 @@ TEST(ParameterTable, NumericRangesAreTheOnesValidateChecks) {
     EXPECT_NE(std::string(key.range), "");
   }
   // r0, delta, tolerance, max_newton, rotation_deg (2), eta (2), max_steps,
-  // reversal_angle_deg (2), workspace_margin, clearance.
-  EXPECT_EQ(ends_checked, 13);
+  // reversal_angle_deg (2), workspace_margin, clearance, large_map_route_weight.
+  EXPECT_EQ(ends_checked, 14);
 }
 
 TEST(ParameterTable, ChoicesAreTheNamesToStringGives) {

@@ -236,6 +236,10 @@ inline constexpr PlannerKey kPlannerKeys[] = {
     detail::number_key("clearance", &PlannerParameters::clearance, "normalised", "> 0",
                        detail::above(0), {0.001, 0.001, 0.1},
                        "auto mode: the room the route keeps from the inflated obstacles"),
+    detail::number_key("large_map_route_weight", &PlannerParameters::large_map_route_weight, "",
+                       ">= 1", detail::at_least(1), {1, 0.05, 2},
+                       "auto mode, maps of more than 2000 obstacles: the route is at most this "
+                       "many times the shortest (A* weight; 1: the shortest)"),
 };
 
 inline constexpr std::size_t kPlannerKeyCount = sizeof kPlannerKeys / sizeof kPlannerKeys[0];

@@ -1,6 +1,7 @@
 // A planning problem in world units (e.g. metres) and the planner's parameters.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,10 @@ enum class RectangleModel {
 
 /// Planner parameters with the paper's values as defaults. Lengths (r0,
 /// workspace_margin) are in normalised units, where the workspace is the unit square.
+/// Maps of more than this many obstacles are large: auto mode's route search there uses
+/// PlannerParameters::large_map_route_weight.
+inline constexpr std::size_t kLargeMapObstacles = 2000;
+
 struct PlannerParameters {
   PlannerMode mode = PlannerMode::automatic;
   double m1 = 1;                ///< slope of L1 (eq. 9); Section VII-B prefers m1 = 1, m2 = 4
@@ -98,6 +103,11 @@ struct PlannerParameters {
   /// where the free space has it (normalised units); the second route keeps it, or a
   /// quarter or a twentieth of it, everywhere.
   double clearance = 0.01;
+  /// Auto mode, on maps of more than kLargeMapObstacles obstacles: the weight of the
+  /// route search's A* heuristic. The route is then at most this many times as long as
+  /// the shortest, and found with far fewer graph nodes; 1 searches the shortest route
+  /// on every map. Smaller maps always search the shortest.
+  double large_map_route_weight = 1.05;
 
   /// eta with 0 resolved to the mode's default.
   int resolved_eta() const { return eta > 0 ? eta : mode == PlannerMode::automatic ? 8 : 2; }

@@ -86,7 +86,7 @@ void ShortestPathSolver::meet_obstacle(std::uint32_t k) {
   const InflatedObstacle& obstacle = obstacles_[k];
   // A rounded rectangle holds the discs of radius (shorter half side + inflation)
   // centred on its long axis up to (longer - shorter half side) from its centre.
-  const RectangleFrame& frame = obstacle.frame;
+  const RectangleFrame frame = obstacle.frame();
   const bool wide = frame.half_width >= frame.half_height;
   const double shorter = wide ? frame.half_height : frame.half_width;
   const double along = (wide ? frame.half_width : frame.half_height) - shorter;

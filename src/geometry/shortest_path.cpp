@@ -136,9 +136,9 @@ InflatedObstacle ShortestPathSolver::inflated(const Obstacle& obstacle, double i
     result.box = {{obstacle.center.x - r, obstacle.center.y - r},
                   {obstacle.center.x + r, obstacle.center.y + r}};
   } else {
-    result.frame = RectangleFrame(obstacle);
+    const RectangleFrame frame = result.frame();
     for (int su = -1; su <= 1; su += 2)
-      for (int sv = -1; sv <= 1; sv += 2) result.box.include(result.frame.corner(su, sv));
+      for (int sv = -1; sv <= 1; sv += 2) result.box.include(frame.corner(su, sv));
     result.box = result.box.padded(inflation);
   }
   return result;
@@ -267,7 +267,7 @@ bool ShortestPathSolver::inflated_overlap(std::uint32_t k, std::uint32_t j) cons
   if (second_shape.shape == ObstacleShape::circle)
     return point_distance(second_shape.center, first.prepared) <
            second_shape.radius + first.inflation + second.inflation;
-  const RectangleFrame &fa = first.frame, &fb = second.frame;
+  const RectangleFrame fa = first.frame(), fb = second.frame();
   for (int su = -1; su <= 1; su += 2)
     for (int sv = -1; sv <= 1; sv += 2)
       if (point_distance(fa.corner(su, sv), second.prepared) < first.inflation + second.inflation ||

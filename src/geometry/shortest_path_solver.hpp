@@ -101,6 +101,13 @@ struct RectangleFrame {
         axis_v{-axis_u.y, axis_u.x},
         half_width(obstacle.size.x / 2),
         half_height(obstacle.size.y / 2) {}
+  // The same frame from the prepared shape's sine and cosine (the same bits).
+  explicit RectangleFrame(const PreparedObstacle& obstacle)
+      : center(obstacle.center),
+        axis_u{obstacle.cos_angle, obstacle.sin_angle},
+        axis_v{-axis_u.y, axis_u.x},
+        half_width(obstacle.half_width),
+        half_height(obstacle.half_height) {}
   // The corner on the sides sign_u, sign_v (each +1 or -1).
   Vec2d corner(int sign_u, int sign_v) const {
     return center + ((axis_u * (sign_u * half_width)) + (axis_v * (sign_v * half_height)));
@@ -131,22 +138,13 @@ struct InflatedObstacle {
   PreparedObstacle prepared;  // the true shape, for the distance queries
   double inflation = 0;       // robot radius + extra clearance
   Box box;                    // of the inflated shape
-  RectangleFrame frame;       // rectangles: made once (a sine and a cosine), used often
+  // Rectangles: the frame, from the sine and cosine `prepared` holds.
+  RectangleFrame frame() const { return RectangleFrame(prepared); }
 };
 
-// A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
-// an inflated rectangle (radius 0 when nothing inflates it: a plain corner point).
-struct Disc {
-  Vec2d center{};
-  double radius = 0;
-  std::size_t obstacle = 0;
-  // The part of the circle on its own obstacle's boundary, ccw from arc_begin: the
-  // whole circle, or a corner's outer quarter.
-  double arc_begin = 0;
-  double arc_span = kTwoPi;
-  Vec2d quarter_first{}, quarter_second{};  // corners: the quarter is where both dots are >= 0
-  Vec2d outward{};  // corner points: the diagonal direction away from the rectangle
-  bool fully_blocked = false;
+// The blocked ranges of a built disc with a radius (ShortestPathSolver::ensure_built()),
+// kept beside the discs: on a large map most discs are never built.
+struct DiscRanges {
   // [begin, begin + span) angle ranges of the circle inside other obstacles.
   ScratchVector<std::pair<double, double>> blocked;
   // The active obstacles that reach into the circle: a tangent segment from it is
@@ -161,7 +159,24 @@ struct Disc {
     bool wide;  // more than half a turn
   };
   ScratchVector<Sector> deep_blocked;
-  std::size_t ranges_indexed = 0;      // of `blocked`, those deep_blocked has seen
+  std::size_t ranges_indexed = 0;  // of `blocked`, those deep_blocked has seen
+};
+
+constexpr std::uint32_t kNoRanges = std::numeric_limits<std::uint32_t>::max();
+
+// A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
+// an inflated rectangle (radius 0 when nothing inflates it: a plain corner point).
+struct Disc {
+  Vec2d center{};
+  double radius = 0;
+  // The part of the circle on its own obstacle's boundary, ccw from arc_begin: the
+  // whole circle, or a corner's outer quarter.
+  double arc_begin = 0;
+  double arc_span = kTwoPi;
+  Vec2d quarter_first{}, quarter_second{};  // corners: the quarter is where both dots are >= 0
+  Vec2d outward{};  // corner points: the diagonal direction away from the rectangle
+  std::uint32_t obstacle = 0;
+  std::uint32_t ranges = kNoRanges;    // in ShortestPathSolver::disc_ranges_, once built
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
   // The graph persists across rounds. Common tangents with discs [0, paired_upto)
   // exist once the disc has been expanded; its arcs are brought up to date in every
@@ -169,11 +184,12 @@ struct Disc {
   // ranges split them.
   std::uint32_t paired_upto = 0;
   std::uint32_t expanded_round = 0;
+  std::uint32_t sorted_upto = 0;  // of the disc's tangent nodes, those in its sorted order
+  bool fully_blocked = false;
   // The arcs built last stay right while no tangent point was added or died and no
   // range was blocked since.
   bool arcs_built = false, arcs_stale = false;
-  std::size_t sorted_upto = 0;  // of the disc's tangent nodes, those in its sorted order
-  bool built = false;           // ShortestPathSolver::ensure_built()
+  bool built = false;  // ShortestPathSolver::ensure_built()
 };
 
 constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
@@ -367,8 +383,13 @@ class ShortestPathSolver {
   void ensure_built(std::size_t i);
   void find_blocked_arcs(Disc& disc);
   void add_blocker(Disc& disc, std::uint32_t k);
-  void index_blocked(Disc& disc) const;
-  static bool deep_in_a_blocked_range(const Disc& disc, Vec2d normal);
+  void index_blocked(Disc& disc);
+  static bool deep_in_a_blocked_range(const DiscRanges& ranges, Vec2d normal);
+  // A built disc's ranges; none for a disc not built (or a point).
+  const DiscRanges& ranges_of(const Disc& disc) const {
+    static const DiscRanges kNone{};
+    return disc.ranges == kNoRanges ? kNone : disc_ranges_[disc.ranges];
+  }
   bool add_blocked_ranges(const Disc& disc, std::size_t k,
                           ScratchVector<std::pair<double, double>>& ranges);
   std::uint32_t add_node(const Node& node);
@@ -444,6 +465,7 @@ class ShortestPathSolver {
   BoxGrid grid_;                              // every obstacle
   BoxGrid active_grid_;                       // the active ones, from the start of each round
   ScratchVector<Disc> discs_;
+  ScratchVector<DiscRanges> disc_ranges_;  // Disc::ranges
   SearchArrays& arrays_;
   std::vector<Node>& nodes_;
   std::vector<Edge>& edges_;

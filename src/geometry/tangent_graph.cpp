@@ -148,7 +148,7 @@ void ShortestPathSolver::build_discs() {
       discs_.push_back(disc);
       continue;
     }
-    const RectangleFrame& frame = obstacles_[k].frame;
+    const RectangleFrame frame = obstacles_[k].frame();
     const double frame_angle = obstacle.angle_deg * kPi / 180;
     // Corners ccw from (+u, +v); each one's outer quarter starts a quarter turn later.
     const int signs[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
@@ -167,6 +167,7 @@ void ShortestPathSolver::build_discs() {
   }
   if (on_disc_.size() < discs_.size()) on_disc_.resize(discs_.size());
   if (disc_order_.size() < discs_.size()) disc_order_.resize(discs_.size());
+  if (!lazy_discs_) disc_ranges_.reserve(discs_.size());
   for (std::size_t i = first; i < discs_.size(); ++i) {
     if ((i - first) % kDiscsPerClockRead == 0 && options_.deadline_passed()) {
       timed_out_ = true;
@@ -184,6 +185,8 @@ void ShortestPathSolver::ensure_built(std::size_t i) {
   if (disc.built) return;
   disc.built = true;
   if (disc.radius > 0) {
+    disc.ranges = static_cast<std::uint32_t>(disc_ranges_.size());
+    disc_ranges_.emplace_back();
     find_blocked_arcs(disc);
   } else if (point_is_free(disc.center)) {
     disc.point_node = add_hub(disc.center, static_cast<std::int32_t>(i));
@@ -202,29 +205,31 @@ void ShortestPathSolver::find_blocked_arcs(Disc& disc) {
 // The disc's ranges inside active obstacle k, if it reaches into the circle.
 void ShortestPathSolver::add_blocker(Disc& disc, std::uint32_t k) {
   if (disc.fully_blocked) return;
-  const std::size_t before = disc.blocked.size();
-  disc.fully_blocked = add_blocked_ranges(disc, k, disc.blocked);
-  if (disc.blocked.size() > before) disc.neighbours.push_back(k);
+  DiscRanges& ranges = disc_ranges_[disc.ranges];
+  const std::size_t before = ranges.blocked.size();
+  disc.fully_blocked = add_blocked_ranges(disc, k, ranges.blocked);
+  if (ranges.blocked.size() > before) ranges.neighbours.push_back(k);
 }
 
 // Disc::deep_blocked for the ranges not yet in it. The slack, 1e-6 rad plus the
 // tolerance's angle, is above arc_overlaps()'s (an arc into a range by more is
 // blocked) and far above the rounding of the ranges' ends.
-void ShortestPathSolver::index_blocked(Disc& disc) const {
+void ShortestPathSolver::index_blocked(Disc& disc) {
   const double slack = 1e-6 + tolerance_ / disc.radius;
-  for (; disc.ranges_indexed < disc.blocked.size(); ++disc.ranges_indexed) {
-    const auto [begin, span] = disc.blocked[disc.ranges_indexed];
+  DiscRanges& ranges = disc_ranges_[disc.ranges];
+  for (; ranges.ranges_indexed < ranges.blocked.size(); ++ranges.ranges_indexed) {
+    const auto [begin, span] = ranges.blocked[ranges.ranges_indexed];
     const double deep_span = span - 2 * slack;
     if (deep_span > 0)
-      disc.deep_blocked.push_back(
+      ranges.deep_blocked.push_back(
           {unit_at(begin + slack), unit_at(begin + span - slack), deep_span > kPi});
   }
 }
 
 // Whether the direction lies in one of the disc's shrunk blocked ranges.
-bool ShortestPathSolver::deep_in_a_blocked_range(const Disc& disc, Vec2d normal) {
+bool ShortestPathSolver::deep_in_a_blocked_range(const DiscRanges& ranges, Vec2d normal) {
   const auto cross = [](Vec2d a, Vec2d b) { return a.x * b.y - a.y * b.x; };
-  for (const Disc::Sector& sector : disc.deep_blocked) {
+  for (const DiscRanges::Sector& sector : ranges.deep_blocked) {
     const bool inside = sector.wide
                             ? !(cross(sector.last, normal) >= 0 && cross(normal, sector.first) >= 0)
                             : cross(sector.first, normal) > 0 && cross(normal, sector.last) > 0;
@@ -247,7 +252,7 @@ bool ShortestPathSolver::add_blocked_ranges(const Disc& disc, std::size_t k,
     add_circle_crossings(disc.center, disc.radius, obstacle.center, obstacle.radius + inflation,
                          cuts);
   } else {
-    const RectangleFrame& frame = obstacles_[k].frame;
+    const RectangleFrame frame = obstacles_[k].frame();
     const double side_u = frame.half_width + inflation, side_v = frame.half_height + inflation;
     for (int s = -1; s <= 1; s += 2) {
       add_line_crossings(disc.center, disc.radius, (frame.center + (frame.axis_u * (s * side_u))),
@@ -305,7 +310,7 @@ bool ShortestPathSolver::tangent_point_is_free(std::size_t j, Vec2d normal) cons
   if (disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
                                  dot(normal, disc.quarter_second) < -kQuadrantSlack))
     return false;
-  return !deep_in_a_blocked_range(disc, normal) &&
+  return !deep_in_a_blocked_range(ranges_of(disc), normal) &&
          inside_bounds(disc.center + (normal * disc.radius));
 }
 
@@ -344,7 +349,7 @@ bool ShortestPathSolver::tangent_is_free_now(Vec2d p, Vec2d q, const Disc& from_
                                              const Disc& to_disc) {
   const SegmentProbe probe(p, q);
   for (const Disc* disc : {&from_disc, &to_disc})
-    for (const std::uint32_t k : disc->neighbours)
+    for (const std::uint32_t k : ranges_of(*disc).neighbours)
       if (segment_enters(probe, k, tolerance_)) {
         ++segments_checked_;
         return false;
@@ -462,7 +467,7 @@ bool ShortestPathSolver::arc_overlaps(
 }
 
 bool ShortestPathSolver::arc_is_blocked(const Disc& disc, double begin, double span) const {
-  if (arc_overlaps(disc, begin, span, disc.blocked)) return true;
+  if (arc_overlaps(disc, begin, span, ranges_of(disc).blocked)) return true;
   if (!problem_.bounds) return false;
   // The arc's ends are free nodes; its other extreme points are where it crosses an axis.
   for (int quarter = 0; quarter < 8; ++quarter) {

@@ -98,6 +98,9 @@ void check_parameters(const PlannerParameters& parameters) {
     throw InvalidInput("planner.reversal_angle_deg", "must be in (0, 180)");
   require_finite(parameters.clearance, "planner.clearance");
   if (!(parameters.clearance > 0)) throw InvalidInput("planner.clearance", "must be > 0");
+  require_finite(parameters.large_map_route_weight, "planner.large_map_route_weight");
+  if (!(parameters.large_map_route_weight >= 1))
+    throw InvalidInput("planner.large_map_route_weight", "must be >= 1");
   require_finite(parameters.workspace_margin, "planner.workspace_margin");
   if (parameters.workspace_margin < 0)
     throw InvalidInput("planner.workspace_margin", "must be >= 0");

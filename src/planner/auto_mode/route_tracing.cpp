@@ -102,9 +102,15 @@ bool split_before_tracing(LegQueue& todo, const PendingLeg& leg) {
 void AutoPlanner::run() {
   std::vector<PhaseTime>& phases = result_.stats.phases;
   ShortestPathOptions exact_options;
+  // On a large map the shortest route's proof costs most of the plan (a third of a
+  // random field's tangent graph is built for a route 2 % longer than the straight
+  // line); a weighted A* finds one at most w times as long with a tenth of the nodes.
+  // Whether a route exists is decided all the same.
+  if (problem_.obstacles.size() > kLargeMapObstacles)
+    exact_options.heuristic_weight = parameters_.large_map_route_weight;
   exact_options.deadline = deadline_.at();
   if (deadline_.stop()) exact_options.should_stop = *deadline_.stop();
-  // The exact shortest path decides whether a path exists at all.
+  // The route search decides whether a path exists at all.
   auto phase_start = Clock::now();
   const ShortestPath exact = shortest_path(problem_, exact_options);
   phase_start = detail::add_phase_time(phases, "route search", phase_start);

@@ -214,6 +214,8 @@ class EHPPM : public ob::Planner {
   int getEta() const { return parameters_.eta; }
   void setClearance(double v) { set_parameter(parameters_.clearance, v); }
   double getClearance() const { return parameters_.clearance; }
+  void setLargeMapRouteWeight(double v) { set_parameter(parameters_.large_map_route_weight, v); }
+  double getLargeMapRouteWeight() const { return parameters_.large_map_route_weight; }
   void setMaxSteps(long v) { set_parameter(parameters_.max_steps, v); }
   long getMaxSteps() const { return parameters_.max_steps; }
 
