@@ -7,7 +7,8 @@
 // 0.001 sqrt(200 / n)). Start (0, 0), goal (1, 1), bounds the unit square.
 //
 // Each case runs in a child process (fork), so that its peak resident memory is its own:
-// the table gives the median plan() time over --repeat plans, the child's peak RSS and
+// the table gives the median plan() time over --repeat plans, the path's length over the
+// exact shortest path's (shortest_path(), in a child of its own), the child's peak RSS and
 // that peak per obstacle, and the growth exponents fitted to the times (log-log least
 // squares over the circle sizes, and between consecutive sizes). --time-limits gives,
 // for every case and budget, the wall time of plan() against the budget, the reason and
@@ -162,8 +163,10 @@ struct Arguments {
 };
 
 void scaling_table(const Arguments& a) {
-  std::cout << "| map | obstacles | median plan() ms | reason | legs | peak RSS MB | bytes / "
-               "obstacle | phases (ms, last plan) |\n|---|---:|---:|---|---:|---:|---:|---|\n";
+  std::cout
+      << "| map | obstacles | median plan() ms | reason | legs | length / shortest | peak RSS "
+         "MB | bytes / obstacle | phases (ms, last plan) |\n"
+         "|---|---:|---:|---|---:|---:|---:|---:|---|\n";
   std::vector<double> circle_n, circle_t, rect_n, rect_t;
   for (const Case& c : a.cases) {
     double peak_mb = 0;
@@ -181,14 +184,25 @@ void scaling_table(const Arguments& a) {
             times.push_back(ms_since(t));
           }
           return fixed(median(times), 3) + "\t" + hp::to_string(r.reason) + "\t" +
-                 std::to_string(r.legs) + "\t" + phases_of(r);
+                 std::to_string(r.legs) + "\t" + phases_of(r) + "\t" +
+                 (r.success() ? fixed(r.length, 12) : "-");
         },
         peak_mb);
     const std::vector<std::string> f = split_tabs(line);
-    if (f.size() < 4) continue;
+    if (f.size() < 5) continue;
     const double ms = std::stod(f[0]);
+    // The exact shortest path's length, in a child of its own (its graph is not the plan's
+    // memory).
+    std::string ratio = "-";
+    if (f[4] != "-") {
+      double unused_mb = 0;
+      const std::string shortest = run_in_child(
+          c.kind + " " + std::to_string(c.count) + " (shortest path)",
+          [&]() { return fixed(hp::shortest_path(make_map(c, a.seed)).length, 12); }, unused_mb);
+      if (!shortest.empty()) ratio = fixed(std::stod(f[4]) / std::stod(shortest), 4);
+    }
     std::cout << "| " << c.kind << " | " << c.count << " | " << f[0] << " | " << f[1] << " | "
-              << f[2] << " | " << fixed(peak_mb, 1) << " | "
+              << f[2] << " | " << ratio << " | " << fixed(peak_mb, 1) << " | "
               << fixed(peak_mb * 1024 * 1024 / c.count, 0) << " | " << f[3] << " |\n";
     std::cout.flush();
     (c.kind == "circles" ? circle_n : rect_n).push_back(c.count);

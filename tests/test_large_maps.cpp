@@ -108,8 +108,8 @@ TEST(LargeMaps, NearPathChecksGiveTheWholeMapAnswers) {
   }
 }
 
-// A plan on a map of 10000 circles succeeds and passes the exact check (the legs take
-// their obstacles from a grid there).
+// A plan on a map of 10000 circles succeeds, passes the exact check (the legs take
+// their obstacles from a grid there) and stays near the shortest path.
 TEST(LargeMaps, PlanOnTenThousandCircles) {
   const Problem p = circles(10000, 1);
   PlanOptions o;
@@ -117,6 +117,9 @@ TEST(LargeMaps, PlanOnTenThousandCircles) {
   const PlanResult r = plan(p, {}, o);
   ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
+  // The route's room is capped on large maps: the full room made this path 1.51 times
+  // the shortest.
+  EXPECT_LE(r.length, 1.05 * shortest_path(p).length);
 }
 
 // On a large map auto mode searches its route with a weighted A*

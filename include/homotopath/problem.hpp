@@ -101,7 +101,9 @@ struct PlannerParameters {
   double workspace_margin = 0.5;   ///< without bounds: how far the curve may leave the map's box
   /// Auto mode: the room the route gets from the inflated obstacles and the bounds
   /// where the free space has it (normalised units); the second route keeps it, or a
-  /// quarter or a twentieth of it, everywhere.
+  /// quarter or a twentieth of it, everywhere. On a map of more than kLargeMapObstacles
+  /// obstacles the room is at most what lengthens the route by about 0.5 % (a dense
+  /// field's shortest route turns by hundreds of radians, and room on every turn adds up).
   double clearance = 0.01;
   /// Auto mode, on maps of more than kLargeMapObstacles obstacles: the weight of the
   /// route search's A* heuristic. The route is then at most this many times as long as

@@ -47,6 +47,24 @@ constexpr long kStepsBeforeFallback = 400;
 // tracking steps (docs/auto-mode.md, § 5).
 constexpr double kMostRouteDetour = 1.5;
 
+// On a large map the route's room is at most what lengthens it by about this fraction:
+// pushing a route that turns by theta round an obstacle out by t adds about theta t, and
+// the shortest route through a dense field turns by hundreds of radians. 10^5 random
+// circles: the default room made the route 2.5 times as long and the path 1.81 times
+// the shortest; with this cap 1.03 (0.05 gave 1.12, 0.02 1.06; 3 seeds, 3000 to 10^5
+// circles and rectangles, all solved either way; docs/benchmarks.md, "Scaling").
+constexpr double kLargeMapRouteGrowth = 0.005;
+
+// The route's total turning: the sum of the absolute angles at its inner vertices.
+double total_turning(const std::vector<Vec2d>& route) {
+  double turning = 0;
+  for (std::size_t i = 1; i + 1 < route.size(); ++i) {
+    const Vec2d a = route[i] - route[i - 1], b = route[i + 1] - route[i];
+    turning += std::fabs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+  }
+  return turning;
+}
+
 // A stretch of the route still to trace, and how many splits made it.
 struct PendingLeg {
   Polyline route;
@@ -128,7 +146,12 @@ void AutoPlanner::run() {
   // the largest protrusion.
   const double clearance = parameters_.clearance / normalisation_.scale;  // world units
   const double floor = 1.5 * model_protrusion_;
-  const double room = std::max(clearance, floor);
+  double room = std::max(clearance, floor);
+  if (problem_.obstacles.size() > kLargeMapObstacles) {
+    const double turning = total_turning(exact.polyline);
+    if (turning > 0)
+      room = std::max(floor, std::min(room, kLargeMapRouteGrowth * exact.length / turning));
+  }
   const std::vector<Vec2d> widened = widen_route(problem_, exact.polyline, room, deadline_);
   detail::add_phase_time(phases, "widening", phase_start);
   if (out_of_time()) {
