@@ -133,7 +133,7 @@ void AutoPlanner::run() {
   const ShortestPath exact = shortest_path(problem_, exact_options);
   phase_start = detail::add_phase_time(phases, "route search", phase_start);
   if (exact.timed_out) {
-    report_time_limit("route search", "before the shortest path was known");
+    report_time_limit("route search", "before a route was known");
     return;
   }
   if (!exact.exists) {
