@@ -88,12 +88,15 @@ TEST(TimeLimit, ModelPhase) {
 }
 
 TEST(TimeLimit, RouteSearchPhase) {
-  // 30000 circles: the route search takes seconds, validation and models milliseconds.
+  // 30000 circles: the shortest route's search takes seconds (weight 1; the default
+  // large-map weight finds one in about 0.1 s), validation and models milliseconds.
   const Problem p = circles(30000);
+  PlannerParameters k;
+  k.large_map_route_weight = 1;
   PlanOptions o;
   o.time_limit_s = 0.1;
   const auto t = Clock::now();
-  const PlanResult r = plan(p, {}, o);
+  const PlanResult r = plan(p, k, o);
   EXPECT_LT(seconds_since(t), 0.6);
   EXPECT_EQ(r.reason, PlanReason::time_limit);
   EXPECT_TRUE(names_phase(r, "route search")) << r.detail;
