@@ -8,11 +8,12 @@
 //
 // Each case runs in a child process (fork), so that its peak resident memory is its own:
 // the table gives the median plan() time over --repeat plans, the path's length over the
-// exact shortest path's (shortest_path(), in a child of its own), the child's peak RSS and
-// that peak per obstacle, and the growth exponents fitted to the times (log-log least
-// squares over the circle sizes, and between consecutive sizes). --time-limits gives,
-// for every case and budget, the wall time of plan() against the budget, the reason and
-// the detail (which phase the budget ran out in).
+// exact shortest path's (shortest_path(), in a child of its own), the child's peak RSS,
+// that peak per obstacle and its excess over the peak of the same plans on an empty map
+// (the process's own memory) per obstacle, and the growth exponents fitted to the times (log-log
+// least squares over the circle sizes, and between consecutive sizes). --time-limits gives, for
+// every case and budget, the wall time of plan() against the budget, the reason and the detail
+// (which phase the budget ran out in).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -165,9 +166,21 @@ struct Arguments {
 void scaling_table(const Arguments& a) {
   std::cout
       << "| map | obstacles | median plan() ms | reason | legs | length / shortest | peak RSS "
-         "MB | bytes / obstacle | phases (ms, last plan) |\n"
-         "|---|---:|---:|---|---:|---:|---:|---:|---|\n";
-  std::vector<double> circle_n, circle_t, rect_n, rect_t;
+         "MB | bytes / obstacle | above an empty map's | phases (ms, last plan) |\n"
+         "|---|---:|---:|---|---:|---:|---:|---:|---:|---|\n";
+  std::vector<double> circle_n, circle_t, rect_n, rect_t, circle_mb, rect_mb;
+  // The same plans on a map without obstacles: the process's own memory (code, the C++
+  // runtime, the pools' first blocks), which no obstacle adds.
+  double empty_mb = 0;
+  run_in_child(
+      "empty map",
+      [&]() {
+        hp::Problem p = make_map({"circles", 1}, a.seed);
+        p.obstacles.clear();
+        for (int i = 0; i < a.repeat; ++i) hp::plan(p, {});
+        return std::string("done");
+      },
+      empty_mb);
   for (const Case& c : a.cases) {
     double peak_mb = 0;
     const std::string line = run_in_child(
@@ -203,13 +216,17 @@ void scaling_table(const Arguments& a) {
     }
     std::cout << "| " << c.kind << " | " << c.count << " | " << f[0] << " | " << f[1] << " | "
               << f[2] << " | " << ratio << " | " << fixed(peak_mb, 1) << " | "
-              << fixed(peak_mb * 1024 * 1024 / c.count, 0) << " | " << f[3] << " |\n";
+              << fixed(peak_mb * 1024 * 1024 / c.count, 0) << " | "
+              << fixed((peak_mb - empty_mb) * 1024 * 1024 / c.count, 0) << " | " << f[3] << " |\n";
     std::cout.flush();
     (c.kind == "circles" ? circle_n : rect_n).push_back(c.count);
     (c.kind == "circles" ? circle_t : rect_t).push_back(ms);
+    (c.kind == "circles" ? circle_mb : rect_mb).push_back(peak_mb - empty_mb);
   }
-  for (const auto& [name, n, t] : {std::make_tuple("circles", circle_n, circle_t),
-                                   std::make_tuple("rectangles", rect_n, rect_t)}) {
+  std::cout << "\nA map without obstacles, planned the same way: peak RSS " << fixed(empty_mb, 1)
+            << " MB (the process's own).\n";
+  for (const auto& [name, n, t, mb] : {std::make_tuple("circles", circle_n, circle_t, circle_mb),
+                                       std::make_tuple("rectangles", rect_n, rect_t, rect_mb)}) {
     if (n.size() < 2) continue;
     std::cout << "\n"
               << name << ": fitted growth exponent " << fixed(fitted_exponent(n, t), 2)
@@ -217,6 +234,12 @@ void scaling_table(const Arguments& a) {
     for (std::size_t i = 1; i < n.size(); ++i)
       std::cout << " " << n[i - 1] << "->" << n[i] << " "
                 << fixed(std::log(t[i] / t[i - 1]) / std::log(n[i] / n[i - 1]), 2);
+    std::cout << "\n"
+              << name << ": memory above the empty map's, fitted growth exponent "
+              << fixed(fitted_exponent(n, mb), 2) << "; between sizes:";
+    for (std::size_t i = 1; i < n.size(); ++i)
+      std::cout << " " << n[i - 1] << "->" << n[i] << " "
+                << fixed(std::log(mb[i] / mb[i - 1]) / std::log(n[i] / n[i - 1]), 2);
     std::cout << "\n";
   }
 }

@@ -51,8 +51,8 @@ constexpr double kMostRouteDetour = 1.5;
 // pushing a route that turns by theta round an obstacle out by t adds about theta t, and
 // the shortest route through a dense field turns by hundreds of radians. 10^5 random
 // circles: the default room made the route 2.5 times as long and the path 1.81 times
-// the shortest; with this cap 1.03 (0.05 gave 1.12, 0.02 1.06; 3 seeds, 3000 to 10^5
-// circles and rectangles, all solved either way; docs/benchmarks.md, "Scaling").
+// the shortest; with this cap 1.03 (0.05 gave 1.12, 0.02 1.06; docs/benchmarks.md,
+// "Scaling and the time budget", has the other sizes and seeds).
 constexpr double kLargeMapRouteGrowth = 0.005;
 
 // The route's total turning: the sum of the absolute angles at its inner vertices.
