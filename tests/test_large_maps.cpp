@@ -2,6 +2,7 @@
 // answer, and the checks among the obstacles near a path give check_path()'s answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -151,6 +152,48 @@ TEST(LargeMaps, LargeMapRouteWeightBoundsTheRoute) {
     if (weight > 1) {
       EXPECT_LE(r.length, 1.05 * shortest.length);
     }
+  }
+}
+
+// The map moved, scaled, mirrored and run backwards: on a large map (the weighted route
+// search, the capped room) every variant is solved, verified, near the shortest path.
+TEST(LargeMaps, PlansHoldWhenTheMapIsMovedScaledMirroredOrReversed) {
+  const Problem base = circles(3000, 1);
+  const double shortest = shortest_path(base).length;
+  struct Variant {
+    double scale;
+    Vec2d shift;
+    bool mirror, reverse;
+  };
+  for (const Variant v :
+       {Variant{1, {0, 0}, false, true}, Variant{1, {0, 0}, true, false},
+        Variant{1e-3, {0, 0}, false, false}, Variant{1e3, {0, 0}, true, true},
+        Variant{1, {1e6, -1e6}, false, false}, Variant{1e4, {3e7, 3e7}, true, true}}) {
+    SCOPED_TRACE(testing::Message()
+                 << "scale " << v.scale << " shift " << v.shift.x << ", " << v.shift.y << " mirror "
+                 << v.mirror << " reverse " << v.reverse);
+    const auto moved = [&](Vec2d p) {
+      if (v.mirror) p.x = 1 - p.x;
+      return Vec2d{p.x * v.scale + v.shift.x, p.y * v.scale + v.shift.y};
+    };
+    Problem q = base;
+    q.start = moved(base.start);
+    q.goal = moved(base.goal);
+    if (v.reverse) std::swap(q.start, q.goal);
+    const Vec2d a = moved(base.bounds->min), b = moved(base.bounds->max);
+    q.bounds =
+        Bounds{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+    q.robot_radius = base.robot_radius * v.scale;
+    for (Obstacle& o : q.obstacles) {
+      o.center = moved(o.center);
+      o.radius *= v.scale;
+    }
+    PlanOptions o;
+    o.time_limit_s = 60;
+    const PlanResult r = plan(q, {}, o);
+    ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
+    EXPECT_TRUE(independent::independently_valid(q, r.path));
+    EXPECT_LE(r.length / v.scale, 1.05 * shortest);
   }
 }
 
