@@ -726,6 +726,35 @@ TEST(OccupancyGrid, PlanAcrossTheOfficeFloor) {
   EXPECT_NEAR(rectangles.min_clearance, p.grid_check.min_clearance, 1e-9);
 }
 
+// Speckle leaves gaps exactly as wide as the robot (cells 0.5 m apart, radius 0.25): the
+// route search passes them within its tolerance, the exact check does not. These
+// queries failed (collision) until the planner's last route kept a hair's breadth from
+// every obstacle; each now succeeds, checked against the cells.
+TEST(OccupancyGrid, SpeckleGapsAsWideAsTheRobotAreNotTaken) {
+  struct Query {
+    std::uint64_t seed;
+    Vec2d start, goal;
+  };
+  for (const Query& q :
+       {Query{2, {11.925, 14.625}, {10.975, 3.275}}, Query{2, {13.575, 4.075}, {1.275, 12.575}},
+        Query{2, {12.625, 6.775}, {3.625, 5.225}}, Query{2, {9.825, 5.575}, {3.525, 10.225}},
+        Query{3, {3.175, 4.225}, {1.375, 10.075}}, Query{4, {15.625, 7.625}, {10.025, 8.825}}}) {
+    SCOPED_TRACE(testing::Message() << "seed " << q.seed << " (" << q.start.x << ", " << q.start.y
+                                    << ") to (" << q.goal.x << ", " << q.goal.y << ")");
+    detail::OfficeFloorOptions f;
+    f.width = 400;
+    f.height = 320;
+    f.speckles = 600;
+    f.seed = q.seed;
+    const GridModel m = model_grid(detail::office_floor(f));
+    PlanOptions po;
+    po.time_limit_s = 0;  // no budget: the sanitizer builds run this too
+    const GridPlan p = plan(m, q.start, q.goal, 0.25, {}, po);
+    ASSERT_TRUE(p.result.success()) << to_string(p.result.reason) << ": " << p.result.detail;
+    EXPECT_TRUE(p.grid_check.ok) << p.grid_check.message;
+  }
+}
+
 // The planner's check against the rectangles and the grid's check against the cells
 // give the same verdict and clearance on random polylines in the rooms.
 TEST(OccupancyGrid, RectangleCheckAgreesWithGridCheck) {

@@ -21,6 +21,8 @@ namespace {
 // A second route is tried only when it is at most this much longer than the shortest
 // path: a longer one would make a path far from the shortest.
 constexpr double kSecondRouteLength = 1.25;
+// The last route's clearance, normalised (a map's box is the unit square).
+constexpr double kHairline = 1e-6;
 
 // Legs split this many times are not split again (their budget is the widest).
 constexpr int kMaxSplitDepth = 8;
@@ -183,18 +185,23 @@ void AutoPlanner::report_no_path() {
 
 // The second try: the shortest route that keeps `room` (or a quarter or a twentieth of
 // it, never less than `floor`) everywhere, when one exists and is not much longer: it
-// may take another gap, with more room on both sides.
+// may take another gap, with more room on both sides. The last try keeps only a hair's
+// breadth, kHairline of the map, whatever its length: the route search lets a path touch
+// an obstacle within its tolerance, and a route through a gap exactly as wide as the
+// robot touches both sides, which the exact check refuses (on occupancy grids such gaps
+// are common: a robot of radius 0.25 m between cells 0.5 m apart).
 void AutoPlanner::trace_route_with_clearance(const ShortestPathOptions& exact_options,
                                              double exact_length, double room, double floor) {
   std::vector<PhaseTime>& phases = result_.stats.phases;
+  const double hairline = kHairline / normalisation_.scale;  // world units
   double last = -1;
-  for (const double fraction : {1.0, 0.25, 0.05}) {
-    const double clearance = std::max(room * fraction, floor);
+  for (const double fraction : {1.0, 0.25, 0.05, 0.0}) {
+    const double clearance = fraction > 0 ? std::max(room * fraction, floor) : hairline;
     if (out_of_time()) {
       report_time_limit("route search", "the first route failed");
       return;
     }
-    if (clearance == last) break;
+    if (fraction > 0 ? clearance == last : hairline >= last) continue;
     last = clearance;
     ShortestPathOptions search = exact_options;
     search.extra_clearance = clearance;
@@ -205,8 +212,20 @@ void AutoPlanner::trace_route_with_clearance(const ShortestPathOptions& exact_op
       report_time_limit("route search", "the first route failed; searching a route with clearance");
       return;
     }
-    if (!wide.exists || wide.length > kSecondRouteLength * exact_length) continue;
-    trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
+    if (!wide.exists || (fraction > 0 && wide.length > kSecondRouteLength * exact_length)) continue;
+    if (fraction > 0) {
+      trace_route(wide.polyline, "route with clearance " + std::to_string(clearance));
+      return;
+    }
+    // The hair's-breadth route hugs the obstacles as the first did: widened likewise.
+    const auto widen_start = Clock::now();
+    const std::vector<Vec2d> widened = widen_route(problem_, wide.polyline, room, deadline_);
+    detail::add_phase_time(phases, "widening", widen_start);
+    if (out_of_time()) {
+      report_time_limit("widening", "the route with a hair's breadth of clearance was widened");
+      return;
+    }
+    trace_route(widened, "route with clearance " + std::to_string(clearance) + ", widened");
     return;
   }
 }
