@@ -56,8 +56,11 @@ struct ShortestPath {
   /// start..goal, for pictures and for seeding planners. Each arc is replaced by the
   /// polygon circumscribed about it, and every point except start and goal is moved
   /// outwards by a safety margin of 4e-9 of the map size: every piece of the polyline
-  /// stays outside the inflated obstacles, so check_path() accepts it. Its vertices lie
-  /// up to R (1 / cos(d/2) - 1) + margin outside the exact arcs (d: the angle of one piece).
+  /// stays outside the inflated obstacles, so check_path() accepts it, except where the
+  /// path touches two obstacles at once (a gap exactly as wide as the robot, passed
+  /// within the tolerance): moved off one, the polyline lies up to the margin inside the
+  /// other there. Its vertices lie up to R (1 / cos(d/2) - 1) + margin outside the exact
+  /// arcs (d: the angle of one piece).
   std::vector<Vec2d> polyline;
   /// start, the exact turning points (tangent points and arc ends, on the inflated
   /// boundaries), goal.
