@@ -131,7 +131,11 @@ void check_point_free(const Problem& problem, Vec2d point, const std::string& fi
 void validate(const Problem& problem, const PlannerParameters& parameters) {
   const detail::MapExtent extent = detail::validate_map(problem, parameters);
   const detail::MapFrame frame = detail::frame_for(detail::validate_query_values(problem, extent));
-  detail::validate_query(detail::to_frame(problem, frame), parameters, nullptr, 1 / frame.scale);
+  // In the map's own frame no copy is needed (a large map's copy is megabytes).
+  if (frame.identity)
+    detail::validate_query(problem, parameters, nullptr, 1 / frame.scale);
+  else
+    detail::validate_query(detail::to_frame(problem, frame), parameters, nullptr, 1 / frame.scale);
 }
 
 namespace detail {
