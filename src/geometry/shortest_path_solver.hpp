@@ -385,6 +385,14 @@ class ShortestPathSolver {
   void add_blocker(Disc& disc, std::uint32_t k);
   void index_blocked(Disc& disc);
   static bool deep_in_a_blocked_range(const DiscRanges& ranges, Vec2d normal);
+  // Whether a tangent touching the disc in the unit direction `normal` from its centre
+  // touches it on its own obstacle's boundary: anywhere on a circle, on a rectangle
+  // corner's outer quarter (a point corner has no quarter to test).
+  static bool on_its_quarter(const Disc& disc, Vec2d normal) {
+    return disc.radius == 0 ||
+           !(disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
+                                        dot(normal, disc.quarter_second) < -kQuadrantSlack));
+  }
   // A built disc's ranges; none for a disc not built (or a point).
   const DiscRanges& ranges_of(const Disc& disc) const {
     static const DiscRanges kNone{};

@@ -307,9 +307,7 @@ std::uint32_t ShortestPathSolver::add_hub(Vec2d position, std::int32_t disc) {
 bool ShortestPathSolver::tangent_point_is_free(std::size_t j, Vec2d normal) const {
   const Disc& disc = discs_[j];
   if (disc.radius == 0) return disc.point_node != kNoNode;
-  if (disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
-                                 dot(normal, disc.quarter_second) < -kQuadrantSlack))
-    return false;
+  if (!on_its_quarter(disc, normal)) return false;
   return !deep_in_a_blocked_range(ranges_of(disc), normal) &&
          inside_bounds(disc.center + (normal * disc.radius));
 }
@@ -439,8 +437,11 @@ void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
       const Vec2d normal_b = normal * b_side;
       const Vec2d p = disc_i.center + (normal * disc_i.radius),
                   q = disc_j.center + (normal_b * disc_j.radius);
-      // A tangent in a shadow is blocked whatever its ends (the cheaper test first).
-      if (in_a_shadow(p, q)) {
+      // A tangent point off a corner's quarter makes no segment (the cheapest test, and
+      // most corner pairs fail it); a tangent in a shadow is blocked whatever its ends.
+      if (!on_its_quarter(disc_i, normal) || !on_its_quarter(disc_j, normal_b)) {
+        // no segment
+      } else if (in_a_shadow(p, q)) {
         ++segments_checked_;
       } else if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
                  tangent_is_free_now(p, q, disc_i, disc_j)) {
