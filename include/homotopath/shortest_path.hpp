@@ -57,9 +57,9 @@ struct ShortestPath {
   /// polygon circumscribed about it, and every point except start and goal is moved
   /// outwards by a safety margin of 4e-9 of the map size: every piece of the polyline
   /// stays outside the inflated obstacles, so check_path() accepts it, except where the
-  /// path touches two obstacles at once (a gap exactly as wide as the robot, passed
-  /// within the tolerance): moved off one, the polyline lies up to the margin inside the
-  /// other there. Its vertices lie up to R (1 / cos(d/2) - 1) + margin outside the exact
+  /// path touches a second obstacle within the tolerance (a gap exactly as wide as the
+  /// robot, or a tangent that grazes a third obstacle): the polyline may lie up to the
+  /// margin inside that one there. Its vertices lie up to R (1 / cos(d/2) - 1) + margin outside the exact
   /// arcs (d: the angle of one piece).
   std::vector<Vec2d> polyline;
   /// start, the exact turning points (tangent points and arc ends, on the inflated
