@@ -59,8 +59,8 @@ struct ShortestPath {
   /// stays outside the inflated obstacles, so check_path() accepts it, except where the
   /// path touches a second obstacle within the tolerance (a gap exactly as wide as the
   /// robot, or a tangent that grazes a third obstacle): the polyline may lie up to the
-  /// margin inside that one there. Its vertices lie up to R (1 / cos(d/2) - 1) + margin outside the exact
-  /// arcs (d: the angle of one piece).
+  /// margin inside that one there. Its vertices lie up to R (1 / cos(d/2) - 1) + margin
+  /// outside the exact arcs (d: the angle of one piece).
   std::vector<Vec2d> polyline;
   /// start, the exact turning points (tangent points and arc ends, on the inflated
   /// boundaries), goal.

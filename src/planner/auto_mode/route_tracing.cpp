@@ -122,10 +122,10 @@ bool split_before_tracing(LegQueue& todo, const PendingLeg& leg) {
 void AutoPlanner::run() {
   std::vector<PhaseTime>& phases = result_.stats.phases;
   ShortestPathOptions exact_options;
-  // On a large map the shortest route's proof costs most of the plan (a third of a
-  // random field's tangent graph is built for a route 2 % longer than the straight
-  // line); a weighted A* finds one at most w times as long with a tenth of the nodes.
-  // Whether a route exists is decided all the same.
+  // On a large map the shortest route's proof costs most of the plan (10^5 random
+  // circles: 587k graph nodes for a route 2 % longer than the straight line); a weighted
+  // A* finds one at most w times as long with far fewer (40k at w = 1.05). Whether a
+  // route exists is decided all the same.
   if (problem_.obstacles.size() > kLargeMapObstacles)
     exact_options.heuristic_weight = parameters_.large_map_route_weight;
   exact_options.deadline = deadline_.at();
