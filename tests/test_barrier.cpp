@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "homotopath/barrier.hpp"
+#include "homotopath/generators.hpp"
 #include "homotopath/io/map_file.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/suites.hpp"
@@ -184,6 +185,24 @@ TEST(Barrier, HeldOutUnsolvableMapsHaveValidBarriers) {
         EXPECT_EQ(barrier_fault(m.problem, r.barrier), "") << m.name;
       }
   EXPECT_GT(unsolvable, 10);
+}
+
+// On a large map the barrier is looked for before the route search, whose proof that no
+// path exists would build its whole graph (this map: 1.4 s; one of 10^5 circles: 17 s):
+// the walled-off map is answered within the default budget, with a valid certificate.
+TEST(Barrier, ALargeWalledOffMapIsAnsweredBeforeTheRouteSearch) {
+  const Problem p = random_circles(RandomCirclesOptions::at_density_of_200(10000, 2));
+  ASSERT_GT(p.obstacles.size(), kLargeMapObstacles);
+  const PlanResult r = plan(p);
+  ASSERT_EQ(r.reason, PlanReason::no_path_exists) << r.detail;
+  EXPECT_EQ(barrier_fault(p, r.barrier), "");
+  bool searched_a_route = false;
+  for (const PhaseTime& phase : r.stats.phases) searched_a_route |= phase.phase == "route search";
+  EXPECT_FALSE(searched_a_route);
+  // The same map with a path: the barrier search finds none and the plan goes on.
+  const Problem open = random_circles(RandomCirclesOptions::at_density_of_200(10000, 1));
+  const PlanResult solved = plan(open);
+  EXPECT_TRUE(solved.success()) << solved.detail;
 }
 
 TEST(Barrier, IsWrittenInTheResultFileAndReadBack) {

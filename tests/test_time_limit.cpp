@@ -87,6 +87,19 @@ TEST(TimeLimit, ModelPhase) {
   EXPECT_TRUE(names_phase(r, "model")) << r.detail << " (budget " << o.time_limit_s << " s)";
 }
 
+TEST(TimeLimit, BarrierPhase) {
+  // 10^5 circles: validation and models take a few milliseconds, the barrier search,
+  // which comes first on a large map, about 90.
+  const Problem p = circles(100000);
+  PlanOptions o;
+  o.time_limit_s = 0.05;
+  const auto t = Clock::now();
+  const PlanResult r = plan(p, {}, o);
+  EXPECT_LT(seconds_since(t), 0.5);
+  EXPECT_EQ(r.reason, PlanReason::time_limit);
+  EXPECT_TRUE(names_phase(r, "barrier")) << r.detail;
+}
+
 TEST(TimeLimit, RouteSearchPhase) {
   // 30000 circles: the shortest route's search takes seconds (weight 1; the default
   // large-map weight finds one in about 0.1 s), validation and models milliseconds.

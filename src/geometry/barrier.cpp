@@ -5,8 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
-#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "geometry/barrier_search.hpp"
 
 namespace homotopath {
 
@@ -246,13 +250,16 @@ struct OverlapGraph {
   }
 };
 
+// The clock is read once per this many grid cells of the overlap search.
+constexpr std::size_t kCellsPerClockRead = 1024;
+
 constexpr BoundsSide kSideOrder[4] = {BoundsSide::left, BoundsSide::bottom, BoundsSide::right,
                                       BoundsSide::top};
 
 // The links between overlapping shapes, the candidate pairs from a uniform grid of their
 // boxes (cells of about twice the mean box, at most 2048 a side).
-void link_overlapping_shapes(const std::vector<Shape>& shapes, Vec2d s, Vec2d g,
-                             OverlapGraph& graph) {
+bool link_overlapping_shapes(const std::vector<Shape>& shapes, Vec2d s, Vec2d g,
+                             OverlapGraph& graph, const std::function<bool()>& stop) {
   const std::size_t n = shapes.size();
   Vec2d lo = shapes[0].lo, hi = shapes[0].hi;
   double mean = 0;
@@ -267,20 +274,30 @@ void link_overlapping_shapes(const std::vector<Shape>& shapes, Vec2d s, Vec2d g,
   const auto index = [&](double v, double origin) {
     return static_cast<std::int64_t>(std::floor((v - origin) / cell));
   };
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  // (cell, shape) for every cell a shape's box touches, sorted: each cell's shapes in
+  // order, the cells in order of their keys.
+  std::vector<std::pair<std::int64_t, int>> entries;
+  entries.reserve(n);
   const std::int64_t columns = index(hi.x, lo.x) + 1;
   for (std::size_t i = 0; i < n; ++i) {
     const Shape& shape = shapes[i];
     for (std::int64_t cy = index(shape.lo.y, lo.y); cy <= index(shape.hi.y, lo.y); ++cy)
       for (std::int64_t cx = index(shape.lo.x, lo.x); cx <= index(shape.hi.x, lo.x); ++cx)
-        grid[cy * columns + cx].push_back(static_cast<int>(i));
+        entries.push_back({cy * columns + cx, static_cast<int>(i)});
   }
-  for (const auto& [key, members] : grid) {
+  std::sort(entries.begin(), entries.end());
+  std::size_t cells = 0;
+  for (std::size_t begin = 0, end = 0; begin < entries.size(); begin = end) {
+    const std::int64_t key = entries[begin].first;
+    for (end = begin; end < entries.size() && entries[end].first == key; ++end) {
+    }
+    if (stop && ++cells % kCellsPerClockRead == 0 && stop()) return false;
     const std::int64_t cx = key % columns, cy = key / columns;
-    for (std::size_t x = 0; x < members.size(); ++x)
-      for (std::size_t y = x + 1; y < members.size(); ++y) {
-        const Shape &a = shapes[static_cast<std::size_t>(members[x])],
-                    &b = shapes[static_cast<std::size_t>(members[y])];
+    for (std::size_t x = begin; x < end; ++x)
+      for (std::size_t y = x + 1; y < end; ++y) {
+        const int first = entries[x].second, second = entries[y].second;
+        const Shape &a = shapes[static_cast<std::size_t>(first)],
+                    &b = shapes[static_cast<std::size_t>(second)];
         if (a.lo.x > b.hi.x || b.lo.x > a.hi.x || a.lo.y > b.hi.y || b.lo.y > a.hi.y) continue;
         // Each pair once: in the cell of its boxes' common lower corner.
         if (index(std::max(a.lo.x, b.lo.x), lo.x) != cx ||
@@ -288,10 +305,11 @@ void link_overlapping_shapes(const std::vector<Shape>& shapes, Vec2d s, Vec2d g,
           continue;
         Vec2d w;
         if (!overlap_witness(a, b, w)) continue;
-        graph.add(members[x], members[y],
-                  (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2, w);
+        graph.add(first, second, (crossings(a.center, w, s, g) + crossings(w, b.center, s, g)) % 2,
+                  w);
       }
   }
+  return true;
 }
 
 // The four sides of the bounds (nodes n .. n + 3), linked round the corners, and the
@@ -392,6 +410,14 @@ Barrier first_odd_cycle(const OverlapGraph& graph, std::size_t obstacles) {
 // with the parity of its crossings of start -> goal: an edge that closes an odd cycle of
 // a spanning forest gives a closed curve that separates start from goal.
 Barrier find_barrier(const Problem& problem) {
+  bool stopped = false;
+  return detail::find_barrier(problem, {}, stopped);
+}
+
+namespace detail {
+
+Barrier find_barrier(const Problem& problem, const std::function<bool()>& stop, bool& stopped) {
+  stopped = false;
   const std::size_t n = problem.obstacles.size();
   std::vector<Shape> shapes;
   shapes.reserve(n);
@@ -401,10 +427,15 @@ Barrier find_barrier(const Problem& problem) {
   const int sides = problem.bounds ? 4 : 0;
   OverlapGraph graph;
   graph.adjacent.resize(n + static_cast<std::size_t>(sides));
-  if (n > 1) link_overlapping_shapes(shapes, problem.start, problem.goal, graph);
+  if (n > 1 && !link_overlapping_shapes(shapes, problem.start, problem.goal, graph, stop)) {
+    stopped = true;
+    return {};
+  }
   if (problem.bounds)
     link_bounds_sides(shapes, *problem.bounds, problem.start, problem.goal, graph);
   return first_odd_cycle(graph, n);
 }
+
+}  // namespace detail
 
 }  // namespace homotopath

@@ -38,7 +38,8 @@ class AutoPlanner {
  private:
   // route_tracing.cpp
   void report_time_limit(const char* phase, const std::string& what);
-  void report_no_path();
+  // no_path_exists, with the barrier found (or none).
+  void report_no_path(Barrier barrier);
   // The shortest route that keeps a clearance everywhere, traced when it is not much
   // longer than the exact shortest path (of `exact_length`).
   void trace_route_with_clearance(const ShortestPathOptions& exact_options, double exact_length,

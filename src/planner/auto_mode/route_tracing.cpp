@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "geometry/barrier_search.hpp"
 #include "geometry/scratch_paths.hpp"
 #include "homotopath/barrier.hpp"
 #include "planner/auto_mode/auto_planner.hpp"
@@ -121,6 +122,26 @@ bool split_before_tracing(LegQueue& todo, const PendingLeg& leg) {
 
 void AutoPlanner::run() {
   std::vector<PhaseTime>& phases = result_.stats.phases;
+  // On a large map a missing path costs the route search its whole graph (10^5 random
+  // circles walled off: 17 s and 521 MB); a barrier, when there is one, is found in
+  // about 1 microsecond per obstacle and is the certificate the answer carries anyway.
+  bool barrier_searched = false;
+  if (problem_.obstacles.size() > kLargeMapObstacles) {
+    const auto barrier_start = Clock::now();
+    bool stopped = false;
+    Barrier barrier = detail::find_barrier(
+        problem_, [this] { return out_of_time(); }, stopped);
+    detail::add_phase_time(phases, "barrier", barrier_start);
+    if (stopped) {
+      report_time_limit("barrier", "before the search for a wall of obstacles ended");
+      return;
+    }
+    if (!barrier.empty()) {
+      report_no_path(std::move(barrier));
+      return;
+    }
+    barrier_searched = true;
+  }
   ShortestPathOptions exact_options;
   // On a large map the shortest route's proof costs most of the plan (10^5 random
   // circles: 587k graph nodes for a route 2 % longer than the straight line); a weighted
@@ -139,7 +160,14 @@ void AutoPlanner::run() {
     return;
   }
   if (!exact.exists) {
-    report_no_path();
+    if (barrier_searched) {
+      report_no_path({});
+    } else {
+      const auto barrier_start = Clock::now();
+      Barrier barrier = find_barrier(problem_);
+      detail::add_phase_time(phases, "barrier", barrier_start);
+      report_no_path(std::move(barrier));
+    }
     return;
   }
   // Its polyline hugs the obstacles; the legs want room, `clearance` where the free
@@ -170,11 +198,9 @@ void AutoPlanner::report_time_limit(const char* phase, const std::string& what) 
   result_.detail = detail::out_of_time(phase, what);
 }
 
-void AutoPlanner::report_no_path() {
+void AutoPlanner::report_no_path(Barrier barrier) {
   result_.reason = PlanReason::no_path_exists;
-  const auto phase_start = Clock::now();
-  result_.barrier = find_barrier(problem_);
-  detail::add_phase_time(result_.stats.phases, "barrier", phase_start);
+  result_.barrier = std::move(barrier);
   result_.detail = result_.barrier.empty()
                        ? "the free space does not connect start and goal (the shortest path "
                          "search found none, but no barrier of overlapping obstacles was found)"
