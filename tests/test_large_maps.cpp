@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "geometry/path_check_near.hpp"
@@ -106,6 +107,36 @@ TEST(LargeMaps, NearPathChecksGiveTheWholeMapAnswers) {
     EXPECT_EQ(found.closest_segment, whole.closest_segment);
     EXPECT_EQ(found.message, whole.message);
     EXPECT_EQ(near.path_is_clear(paths[i]), path_is_clear(p, paths[i]));
+  }
+}
+
+// The exact check stops when asked (the plan's deadline): the check is then marked
+// stopped and not ok; never asked to stop, it gives check_path()'s answer.
+TEST(LargeMaps, TheExactCheckStopsWhenAsked) {
+  const Problem p = circles(10000, 1);
+  const ShortestPath route = shortest_path(p);
+  ASSERT_TRUE(route.exists);
+  const PathCheck whole = check_path(p, route.polyline);
+  int asked = 0;
+  const std::function<bool()> never = [&asked] {
+    ++asked;
+    return false;
+  };
+  detail::CheckStop keep_going;
+  keep_going.asked = &never;
+  const PathCheck kept = detail::check_path_near(p, route.polyline, keep_going);
+  EXPECT_FALSE(keep_going.stopped);
+  EXPECT_GT(asked, 0);
+  EXPECT_EQ(kept.ok, whole.ok);
+  EXPECT_EQ(kept.min_clearance, whole.min_clearance);
+  const std::function<bool()> now = [] { return true; };
+  for (const bool near : {true, false}) {
+    detail::CheckStop stop;
+    stop.asked = &now;
+    const PathCheck cut = near ? detail::check_path_near(p, route.polyline, stop)
+                               : detail::check_path(p, route.polyline, 1e-9, stop);
+    EXPECT_TRUE(stop.stopped) << near;
+    EXPECT_FALSE(cut.ok) << near;
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "geometry/map_frame.hpp"
 #include "geometry/number_text.hpp"
+#include "geometry/path_check_near.hpp"
 #include "geometry/scratch_paths.hpp"
 
 namespace homotopath {
@@ -63,6 +64,8 @@ bool far_from_box(const Obstacle& obstacle, const std::pair<Vec2d, Vec2d>& box, 
 // (last): an obstacle that no box comes near enough to matter is skipped, most of
 // them by the path's box alone.
 constexpr std::size_t kGroup = 8;
+// The clock is read (CheckStop) once per this many obstacles.
+constexpr std::size_t kObstaclesPerClockRead = 64;
 
 using BoxList = detail::ScratchVector<std::pair<Vec2d, Vec2d>>;
 
@@ -206,10 +209,14 @@ namespace {
 // and obstacle it is found at (in `check`). An obstacle that no box comes nearer to than
 // the best distance so far cannot change the minimum: the result is exact.
 double nearest_obstacle_distance(const Problem& problem, const std::vector<Vec2d>& path,
-                                 PathCheck& check) {
+                                 PathCheck& check, const detail::CheckStop& stop) {
   const BoxList groups = group_boxes(path);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+    if (stop.asked && k % kObstaclesPerClockRead == 0 && (*stop.asked)()) {
+      stop.stopped = true;
+      return best;
+    }
     if (far_from_box(problem.obstacles[k], groups.back(), best)) continue;
     const PreparedObstacle prepared(problem.obstacles[k]);
     const ObstacleReach reach(prepared);
@@ -245,7 +252,8 @@ std::string failure_message(const PathCheck& check, long outside_vertex, double 
 // check_path() of a problem and path in their frame; `endpoint_tolerance` in the frame's
 // units, `length_to_world` for the clearance in the message.
 PathCheck check_path_in_frame(const Problem& problem, const std::vector<Vec2d>& path,
-                              double endpoint_tolerance, double length_to_world) {
+                              double endpoint_tolerance, double length_to_world,
+                              const detail::CheckStop& stop) {
   PathCheck check;
   check.min_clearance = std::numeric_limits<double>::infinity();
   if (path.empty()) {
@@ -264,7 +272,9 @@ PathCheck check_path_in_frame(const Problem& problem, const std::vector<Vec2d>& 
   const long outside_vertex = first_outside(problem, path);
   check.inside_bounds = outside_vertex < 0;
 
-  check.min_clearance = nearest_obstacle_distance(problem, path, check) - problem.robot_radius;
+  check.min_clearance =
+      nearest_obstacle_distance(problem, path, check, stop) - problem.robot_radius;
+  if (stop.stopped) return PathCheck{};
   check.collision_free = check.min_clearance >= 0;  // NaN is no clearance
   check.message = failure_message(check, outside_vertex, length_to_world);
   check.ok =
@@ -276,6 +286,13 @@ PathCheck check_path_in_frame(const Problem& problem, const std::vector<Vec2d>& 
 
 PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
                      double endpoint_tolerance) {
+  return detail::check_path(problem, path, endpoint_tolerance, detail::CheckStop{});
+}
+
+namespace detail {
+
+PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
+                     double endpoint_tolerance, const CheckStop& stop) {
   const long far_vertex = first_non_finite(path) >= 0 ? -1 : first_out_of_range(path);
   if (far_vertex >= 0) {
     PathCheck unchecked;
@@ -297,12 +314,14 @@ PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
   if (!box.empty())
     endpoint_tolerance =
         std::min(endpoint_tolerance, 1e-9 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y));
-  if (frame.identity) return check_path_in_frame(problem, path, endpoint_tolerance, 1);
+  if (frame.identity) return check_path_in_frame(problem, path, endpoint_tolerance, 1, stop);
   PathCheck check =
       check_path_in_frame(detail::to_frame(problem, frame), detail::to_frame(path, frame),
-                          endpoint_tolerance * frame.scale, 1 / frame.scale);
+                          endpoint_tolerance * frame.scale, 1 / frame.scale, stop);
   check.min_clearance /= frame.scale;
   return check;
 }
+
+}  // namespace detail
 
 }  // namespace homotopath

@@ -90,27 +90,30 @@ bool NearPathChecks::path_is_clear(const std::vector<Vec2d>& path) {
   return whole_map_ ? homotopath::path_is_clear(problem_, path) : clear_of_near(path);
 }
 
-PathCheck NearPathChecks::check_path(const std::vector<Vec2d>& path) {
-  if (whole_map_ || path.empty()) return homotopath::check_path(problem_, path);
+PathCheck NearPathChecks::check_path(const std::vector<Vec2d>& path, const CheckStop& stop) {
+  if (whole_map_ || path.empty()) return detail::check_path(problem_, path, 1e-9, stop);
   // The margin: a fiftieth of the path's box, and at least the robot radius.
   const AxisBox box = run_box(path, 0, path.size() - 1);
   const double margin =
       problem_.robot_radius + 0.02 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
   select_near(path, margin);
-  PathCheck check = homotopath::check_path(near_, path);
+  PathCheck check = detail::check_path(near_, path, 1e-9, stop);
+  if (stop.stopped) return check;
   // Every obstacle left out is farther than `margin` from every segment: none is nearer
   // than the nearest found when that one is within the margin. A failed check is worked
   // out on the whole map, for its message's obstacle index.
   const double nearest = check.min_clearance + problem_.robot_radius;
-  if (!check.collision_free || !(nearest <= margin)) return homotopath::check_path(problem_, path);
+  if (!check.collision_free || !(nearest <= margin))
+    return detail::check_path(problem_, path, 1e-9, stop);
   if (check.closest_obstacle >= 0)
     check.closest_obstacle = selected_[static_cast<std::size_t>(check.closest_obstacle)];
   return check;
 }
 
-PathCheck check_path_near(const Problem& problem, const std::vector<Vec2d>& path) {
+PathCheck check_path_near(const Problem& problem, const std::vector<Vec2d>& path,
+                          const CheckStop& stop) {
   NearPathChecks checks(problem);
-  return checks.check_path(path);
+  return checks.check_path(path, stop);
 }
 
 }  // namespace homotopath::detail

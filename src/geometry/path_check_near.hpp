@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "geometry/box_grid.hpp"
@@ -11,6 +12,17 @@
 #include "scratch/scratch_memory.hpp"
 
 namespace homotopath::detail {
+
+// A check that stops when `asked` (when set) says so, read every 64 obstacles: then
+// `stopped` is set and the PathCheck returned is the default one (not ok).
+struct CheckStop {
+  const std::function<bool()>* asked = nullptr;
+  mutable bool stopped = false;
+};
+
+// check_path() that stops when asked.
+PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
+                     double endpoint_tolerance, const CheckStop& stop);
 
 class NearPathChecks {
  public:
@@ -25,7 +37,7 @@ class NearPathChecks {
   // check_path(problem, path): found among the obstacles within a margin of the path,
   // which is the whole answer when the path's clearance is below that margin and no
   // segment cuts an obstacle (else the whole map is checked).
-  PathCheck check_path(const std::vector<Vec2d>& path);
+  PathCheck check_path(const std::vector<Vec2d>& path, const CheckStop& stop = {});
 
  private:
   template <class Path>
@@ -42,7 +54,8 @@ class NearPathChecks {
   ScratchVector<char> marked_;
 };
 
-// NearPathChecks(problem).check_path(path), for one path.
-PathCheck check_path_near(const Problem& problem, const std::vector<Vec2d>& path);
+// NearPathChecks(problem).check_path(path, stop), for one path.
+PathCheck check_path_near(const Problem& problem, const std::vector<Vec2d>& path,
+                          const CheckStop& stop = {});
 
 }  // namespace homotopath::detail

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include "geometry/map_frame.hpp"
@@ -115,9 +116,20 @@ void verify(const ValidatedQuery& query, const detail::Deadline& deadline, PlanR
   const auto t_check = Clock::now();
   // A map near the origin: the obstacles near the path (check_path()'s answer). A map
   // the frame moves: check_path() itself, which computes in the frame, exactly.
-  const PathCheck check = frame.identity ? detail::check_path_near(query.world(), result.path)
-                                         : check_path(query.world(), result.path);
+  // The check stops at the deadline: a path not fully checked is no success.
+  const std::function<bool()> out_of_time = [&deadline] { return deadline.passed(); };
+  detail::CheckStop stop;
+  stop.asked = &out_of_time;
+  const PathCheck check = frame.identity
+                              ? detail::check_path_near(query.world(), result.path, stop)
+                              : detail::check_path(query.world(), result.path, 1e-9, stop);
   detail::add_phase_time(result.stats.phases, "exact check", t_check);
+  if (stop.stopped) {
+    if (!reached_goal) return;
+    result.reason = PlanReason::time_limit;
+    result.detail = detail::out_of_time("exact check", "the path's check was cut off");
+    return;
+  }
   result.min_clearance = check.min_clearance;
   if (!reached_goal) return;
   if (check.ok) {
