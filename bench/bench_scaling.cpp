@@ -163,6 +163,13 @@ struct Arguments {
   double plan_limit = 600;  ///< the scaling table's budget (large: the time it takes)
 };
 
+// The growth exponent between each two consecutive sizes.
+void print_steps(const std::vector<double>& n, const std::vector<double>& values) {
+  for (std::size_t i = 1; i < n.size(); ++i)
+    std::cout << " " << n[i - 1] << "->" << n[i] << " "
+              << fixed(std::log(values[i] / values[i - 1]) / std::log(n[i] / n[i - 1]), 2);
+}
+
 void scaling_table(const Arguments& a) {
   std::cout
       << "| map | obstacles | median plan() ms | reason | legs | length / shortest | peak RSS "
@@ -231,15 +238,11 @@ void scaling_table(const Arguments& a) {
     std::cout << "\n"
               << name << ": fitted growth exponent " << fixed(fitted_exponent(n, t), 2)
               << " (time ~ n^k over " << n.front() << ".." << n.back() << "); between sizes:";
-    for (std::size_t i = 1; i < n.size(); ++i)
-      std::cout << " " << n[i - 1] << "->" << n[i] << " "
-                << fixed(std::log(t[i] / t[i - 1]) / std::log(n[i] / n[i - 1]), 2);
+    print_steps(n, t);
     std::cout << "\n"
               << name << ": memory above the empty map's, fitted growth exponent "
               << fixed(fitted_exponent(n, mb), 2) << "; between sizes:";
-    for (std::size_t i = 1; i < n.size(); ++i)
-      std::cout << " " << n[i - 1] << "->" << n[i] << " "
-                << fixed(std::log(mb[i] / mb[i - 1]) / std::log(n[i] / n[i - 1]), 2);
+    print_steps(n, mb);
     std::cout << "\n";
   }
 }

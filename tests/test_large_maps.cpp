@@ -149,8 +149,8 @@ TEST(LargeMaps, PlanOnTenThousandCircles) {
   const PlanResult r = plan(p, {}, o);
   ASSERT_TRUE(r.success()) << to_string(r.reason) << ": " << r.detail;
   EXPECT_TRUE(independent::independently_valid(p, r.path));
-  // The route's room is capped on large maps: the full room made this path 1.51 times
-  // the shortest.
+  // The route's room is capped on large maps: with the full room this path is 1.51
+  // times the shortest.
   EXPECT_LE(r.length, 1.05 * shortest_path(p).length);
 }
 

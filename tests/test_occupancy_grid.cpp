@@ -728,8 +728,8 @@ TEST(OccupancyGrid, PlanAcrossTheOfficeFloor) {
 
 // Speckle leaves gaps exactly as wide as the robot (cells 0.5 m apart, radius 0.25): the
 // route search passes them within its tolerance, the exact check does not. These
-// queries failed (collision) until the planner's last route kept a hair's breadth from
-// every obstacle; each now succeeds, checked against the cells.
+// queries are solved only by the planner's last route, which keeps a hair's breadth from
+// every obstacle; each succeeds, checked against the cells.
 TEST(OccupancyGrid, SpeckleGapsAsWideAsTheRobotAreNotTaken) {
   struct Query {
     std::uint64_t seed;

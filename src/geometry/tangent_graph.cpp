@@ -301,13 +301,13 @@ std::uint32_t ShortestPathSolver::add_hub(Vec2d position, std::int32_t disc) {
   return add_node(node);
 }
 
-// Whether a tangent touching disc j in the unit direction `normal` from its centre
-// may touch it on the free boundary: on a corner's quarter, inside the bounds, not
-// deep in a blocked range (segment_is_free_now() does the rest).
+// Whether a tangent touching disc j in the unit direction `normal` from its centre, on
+// its quarter (on_its_quarter(), which the callers test first), may touch it on the free
+// boundary: inside the bounds, not deep in a blocked range (segment_is_free_now() does
+// the rest).
 bool ShortestPathSolver::tangent_point_is_free(std::size_t j, Vec2d normal) const {
   const Disc& disc = discs_[j];
   if (disc.radius == 0) return disc.point_node != kNoNode;
-  if (!on_its_quarter(disc, normal)) return false;
   return !deep_in_a_blocked_range(ranges_of(disc), normal) &&
          inside_bounds(disc.center + (normal * disc.radius));
 }
@@ -398,7 +398,7 @@ void ShortestPathSolver::add_tangents(std::uint32_t endpoint, std::size_t j) {
   const Vec2d u = offset * (1 / d), v{-u.y, u.x};
   for (const double side : {-1.0, 1.0}) {
     const Vec2d normal = (u * along) + (v * (side * across));
-    if (tangent_point_is_free(j, normal) &&
+    if (on_its_quarter(disc, normal) && tangent_point_is_free(j, normal) &&
         segment_is_free_now(nodes_[endpoint].position, disc.center + (normal * disc.radius)))
       add_segment(endpoint, tangent_node(j, normal));
     if (across == 0) break;
@@ -439,13 +439,13 @@ void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
                   q = disc_j.center + (normal_b * disc_j.radius);
       // A tangent point off a corner's quarter makes no segment (the cheapest test, and
       // most corner pairs fail it); a tangent in a shadow is blocked whatever its ends.
-      if (!on_its_quarter(disc_i, normal) || !on_its_quarter(disc_j, normal_b)) {
-        // no segment
-      } else if (in_a_shadow(p, q)) {
-        ++segments_checked_;
-      } else if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
-                 tangent_is_free_now(p, q, disc_i, disc_j)) {
-        add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+      if (on_its_quarter(disc_i, normal) && on_its_quarter(disc_j, normal_b)) {
+        if (in_a_shadow(p, q)) {
+          ++segments_checked_;
+        } else if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
+                   tangent_is_free_now(p, q, disc_i, disc_j)) {
+          add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+        }
       }
       if (across == 0) break;
     }

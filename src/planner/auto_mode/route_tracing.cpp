@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -125,13 +126,17 @@ void AutoPlanner::run() {
   // On a large map a missing path costs the route search its whole graph (10^5 random
   // circles walled off: 17 s and 521 MB); a barrier, when there is one, is found in
   // about 1 microsecond per obstacle and is the certificate the answer carries anyway.
-  bool barrier_searched = false;
-  if (problem_.obstacles.size() > kLargeMapObstacles) {
+  // The barrier phase: stopped at the deadline when `stop` is set.
+  const auto search_barrier = [&](const std::function<bool()>& stop, bool& stopped) {
     const auto barrier_start = Clock::now();
-    bool stopped = false;
-    Barrier barrier = detail::find_barrier(
-        problem_, [this] { return out_of_time(); }, stopped);
+    Barrier barrier = detail::find_barrier(problem_, stop, stopped);
     detail::add_phase_time(phases, "barrier", barrier_start);
+    return barrier;
+  };
+  bool stopped = false;
+  const bool large_map = problem_.obstacles.size() > kLargeMapObstacles;
+  if (large_map) {
+    Barrier barrier = search_barrier([this] { return out_of_time(); }, stopped);
     if (stopped) {
       report_time_limit("barrier", "before the search for a wall of obstacles ended");
       return;
@@ -140,15 +145,13 @@ void AutoPlanner::run() {
       report_no_path(std::move(barrier));
       return;
     }
-    barrier_searched = true;
   }
   ShortestPathOptions exact_options;
   // On a large map the shortest route's proof costs most of the plan (10^5 random
   // circles: 587k graph nodes for a route 2 % longer than the straight line); a weighted
   // A* finds one at most w times as long with far fewer (40k at w = 1.05). Whether a
   // route exists is decided all the same.
-  if (problem_.obstacles.size() > kLargeMapObstacles)
-    exact_options.heuristic_weight = parameters_.large_map_route_weight;
+  if (large_map) exact_options.heuristic_weight = parameters_.large_map_route_weight;
   exact_options.deadline = deadline_.at();
   if (deadline_.stop()) exact_options.should_stop = *deadline_.stop();
   // The route search decides whether a path exists at all.
@@ -160,14 +163,8 @@ void AutoPlanner::run() {
     return;
   }
   if (!exact.exists) {
-    if (barrier_searched) {
-      report_no_path({});
-    } else {
-      const auto barrier_start = Clock::now();
-      Barrier barrier = find_barrier(problem_);
-      detail::add_phase_time(phases, "barrier", barrier_start);
-      report_no_path(std::move(barrier));
-    }
+    // A large map's barrier search found none above; a small map's runs to its end.
+    report_no_path(large_map ? Barrier{} : search_barrier({}, stopped));
     return;
   }
   // Its polyline hugs the obstacles; the legs want room, `clearance` where the free
@@ -177,7 +174,7 @@ void AutoPlanner::run() {
   const double clearance = parameters_.clearance / normalisation_.scale;  // world units
   const double floor = 1.5 * model_protrusion_;
   double room = std::max(clearance, floor);
-  if (problem_.obstacles.size() > kLargeMapObstacles) {
+  if (large_map) {
     const double turning = total_turning(exact.polyline);
     if (turning > 0)
       room = std::max(floor, std::min(room, kLargeMapRouteGrowth * exact.length / turning));
