@@ -164,18 +164,24 @@ struct DiscRanges {
 
 constexpr std::uint32_t kNoRanges = std::numeric_limits<std::uint32_t>::max();
 
+constexpr std::uint32_t kNoCorner = std::numeric_limits<std::uint32_t>::max();
+
+// A rectangle corner's outer quarter, the part of its circle on its own obstacle's
+// boundary: ccw from arc_begin over a quarter turn (a circle's disc has the whole circle
+// and no CornerQuarter, which keeps the discs of a large field of circles small).
+struct CornerQuarter {
+  double arc_begin = 0;
+  Vec2d first{}, second{};  // the quarter is where both dots are >= 0
+  Vec2d outward{};          // corner points: the diagonal direction away from the rectangle
+};
+
 // A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
 // an inflated rectangle (radius 0 when nothing inflates it: a plain corner point).
 struct Disc {
   Vec2d center{};
   double radius = 0;
-  // The part of the circle on its own obstacle's boundary, ccw from arc_begin: the
-  // whole circle, or a corner's outer quarter.
-  double arc_begin = 0;
-  double arc_span = kTwoPi;
-  Vec2d quarter_first{}, quarter_second{};  // corners: the quarter is where both dots are >= 0
-  Vec2d outward{};  // corner points: the diagonal direction away from the rectangle
   std::uint32_t obstacle = 0;
+  std::uint32_t corner = kNoCorner;    // in ShortestPathSolver::corners_, for a corner
   std::uint32_t ranges = kNoRanges;    // in ShortestPathSolver::disc_ranges_, once built
   std::uint32_t point_node = kNoNode;  // radius 0: the one node of the corner
   // The graph persists across rounds. Common tangents with discs [0, paired_upto)
@@ -198,8 +204,8 @@ constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
 // tangent, and up to two arcs; the others ("hubs") have lists of segments.
 struct Node {
   Vec2d position{};
-  std::int32_t disc = -1;  // -1 for start and goal
   double angle = 0;        // of position on its disc
+  std::int32_t disc = -1;  // -1 for start and goal
   std::int32_t hub = -1;   // index into the hubs' segment lists
   std::uint32_t segment = kNoEdge;
   std::uint32_t arcs[2] = {kNoEdge, kNoEdge};
@@ -252,10 +258,14 @@ struct SearchArrays {
     for (auto& list : hub_segments) list.clear();
     for (auto& list : disc_order) list.clear();
   }
-  // Above this many nodes the arrays are returned to the system after the call.
-  static constexpr std::size_t kKeptNodes = std::size_t{1} << 18;
+  // Above this many nodes or discs the arrays are returned to the system after the
+  // call: a large map's arrays (tens of megabytes at 10^5 obstacles) would stay with
+  // the process between plans, and there the page faults of fresh memory cost little
+  // beside the search. The suites' and the shipped grids' searches stay below both.
+  static constexpr std::size_t kKeptNodes = std::size_t{1} << 16;
+  static constexpr std::size_t kKeptDiscs = std::size_t{1} << 13;
   void release_if_large() {
-    if (nodes.capacity() > kKeptNodes) *this = SearchArrays{};
+    if (nodes.capacity() > kKeptNodes || on_disc.size() > kKeptDiscs) *this = SearchArrays{};
   }
 };
 
@@ -388,11 +398,18 @@ class ShortestPathSolver {
   // Whether a tangent touching the disc in the unit direction `normal` from its centre
   // touches it on its own obstacle's boundary: anywhere on a circle, on a rectangle
   // corner's outer quarter (a point corner has no quarter to test).
-  static bool on_its_quarter(const Disc& disc, Vec2d normal) {
-    return disc.radius == 0 ||
-           !(disc.arc_span < kTwoPi && (dot(normal, disc.quarter_first) < -kQuadrantSlack ||
-                                        dot(normal, disc.quarter_second) < -kQuadrantSlack));
+  bool on_its_quarter(const Disc& disc, Vec2d normal) const {
+    if (disc.radius == 0 || disc.corner == kNoCorner) return true;
+    const CornerQuarter& quarter = corners_[disc.corner];
+    return dot(normal, quarter.first) >= -kQuadrantSlack &&
+           dot(normal, quarter.second) >= -kQuadrantSlack;
   }
+  // The part of the disc's circle on its own obstacle's boundary: ccw from arc_begin
+  // over arc_span (the whole circle, or a corner's outer quarter).
+  double arc_begin(const Disc& disc) const {
+    return disc.corner == kNoCorner ? 0 : corners_[disc.corner].arc_begin;
+  }
+  static double arc_span(const Disc& disc) { return disc.corner == kNoCorner ? kTwoPi : kPi / 2; }
   // A built disc's ranges; none for a disc not built (or a point).
   const DiscRanges& ranges_of(const Disc& disc) const {
     static const DiscRanges kNone{};
@@ -473,6 +490,7 @@ class ShortestPathSolver {
   BoxGrid grid_;                              // every obstacle
   BoxGrid active_grid_;                       // the active ones, from the start of each round
   ScratchVector<Disc> discs_;
+  ScratchVector<CornerQuarter> corners_;   // Disc::corner
   ScratchVector<DiscRanges> disc_ranges_;  // Disc::ranges
   SearchArrays& arrays_;
   std::vector<Node>& nodes_;

@@ -129,9 +129,13 @@ void ShortestPathSolver::build_discs() {
                activation_order_.end());
   std::sort(added.begin(), added.end());
   if (lazy_discs_) {
-    std::size_t more = 0;
-    for (const std::uint32_t k : added) more += discs_of(k);
+    std::size_t more = 0, more_corners = 0;
+    for (const std::uint32_t k : added) {
+      more += discs_of(k);
+      if (problem_.obstacles[k].shape != ObstacleShape::circle) more_corners += 4;
+    }
     discs_.reserve(discs_.size() + more);
+    corners_.reserve(corners_.size() + more_corners);
   }
   for (const std::uint32_t k : added) {
     if (discs_.size() % kObstaclesPerClockRead == 0 && options_.deadline_passed()) {
@@ -157,17 +161,21 @@ void ShortestPathSolver::build_discs() {
       disc.center = frame.corner(signs[c][0], signs[c][1]);
       disc.radius = inflation_;
       disc.obstacle = k;
-      disc.arc_begin = wrapped(frame_angle + c * kPi / 2);
-      disc.arc_span = kPi / 2;
-      disc.quarter_first = unit_at(disc.arc_begin);
-      disc.quarter_second = unit_at(disc.arc_begin + kPi / 2);
-      disc.outward = unit_at(frame_angle + c * kPi / 2 + kPi / 4);
+      CornerQuarter quarter;
+      quarter.arc_begin = wrapped(frame_angle + c * kPi / 2);
+      quarter.first = unit_at(quarter.arc_begin);
+      quarter.second = unit_at(quarter.arc_begin + kPi / 2);
+      quarter.outward = unit_at(frame_angle + c * kPi / 2 + kPi / 4);
+      disc.corner = static_cast<std::uint32_t>(corners_.size());
+      corners_.push_back(quarter);
       discs_.push_back(disc);
     }
   }
   if (on_disc_.size() < discs_.size()) on_disc_.resize(discs_.size());
   if (disc_order_.size() < discs_.size()) disc_order_.resize(discs_.size());
-  if (!lazy_discs_) disc_ranges_.reserve(discs_.size());
+  // Reserved whole even on a large map: the pages of the discs never built are never
+  // touched, and a vector that grew instead would hold its old and new blocks at once.
+  disc_ranges_.reserve(discs_.size());
   for (std::size_t i = first; i < discs_.size(); ++i) {
     if ((i - first) % kDiscsPerClockRead == 0 && options_.deadline_passed()) {
       timed_out_ = true;
@@ -545,12 +553,13 @@ void ShortestPathSolver::order_disc_nodes(std::size_t j, bool recheck) {
                                [&](const auto& entry) { return nodes_[entry.second].dead; }),
                 order.end());
   const std::size_t old_size = order.size();
+  const double begin = arc_begin(disc), span = arc_span(disc);
   for (std::size_t i = disc.sorted_upto; i < on_disc.size(); ++i) {
     const std::uint32_t n = on_disc[i];
     if (nodes_[n].dead) continue;
-    double along = wrapped(nodes_[n].angle - disc.arc_begin);
-    if (along > disc.arc_span) along = along > kPi ? 0 : disc.arc_span;  // quadrant slack
-    nodes_[n].angle = wrapped(disc.arc_begin + along);
+    double along = wrapped(nodes_[n].angle - begin);
+    if (along > span) along = along > kPi ? 0 : span;  // quadrant slack
+    nodes_[n].angle = wrapped(begin + along);
     order.push_back({along, n});
   }
   disc.sorted_upto = on_disc.size();
@@ -574,7 +583,7 @@ void ShortestPathSolver::link_arcs(std::size_t j, bool recheck) {
       nodes_[entry.second].arcs[0] = nodes_[entry.second].arcs[1] = kNoEdge;
     return;
   }
-  const bool closed = disc.arc_span == kTwoPi;
+  const bool closed = disc.corner == kNoCorner;
   if (!closed) {
     nodes_[order.front().second].arcs[0] = kNoEdge;
     nodes_[order.back().second].arcs[1] = kNoEdge;
@@ -588,7 +597,7 @@ void ShortestPathSolver::link_arcs(std::size_t j, bool recheck) {
     if (same && !recheck) continue;
     const double span =
         i + 1 < order.size() ? along_next - along_from : kTwoPi - along_from + along_next;
-    if (arc_is_blocked(disc, wrapped(disc.arc_begin + along_from), span)) {
+    if (arc_is_blocked(disc, wrapped(arc_begin(disc) + along_from), span)) {
       nodes_[from].arcs[1] = kNoEdge;
       nodes_[next].arcs[0] = kNoEdge;
       continue;

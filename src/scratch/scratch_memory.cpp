@@ -1,6 +1,5 @@
 #include "scratch/scratch_memory.hpp"
 
-#include <algorithm>
 #include <cstdint>
 
 #include "scratch/object_pool.hpp"
@@ -25,17 +24,40 @@ std::uintptr_t address(const void* p) {
 
 }  // namespace
 
-void* ScratchArena::allocate(std::size_t bytes, std::size_t alignment) {
-  if (bytes == 0) bytes = 1;
+std::size_t ScratchArena::size_class(std::size_t bytes) {
+  if (bytes <= 64) return bytes <= 16 ? 0 : (bytes - 1) / 16;
+  // 2^(b-1) < bytes <= 2^b: steps of 2^(b-3), the class m * 2^(b-3) with m in 5..8.
+  std::size_t b = 7;
+  while ((std::size_t(1) << b) < bytes) ++b;
+  const std::size_t step = std::size_t(1) << (b - 3);
+  const std::size_t m = (bytes + step - 1) / step;
+  return 4 + (b - 7) * 4 + (m - 5);
+}
+
+std::size_t ScratchArena::class_bytes(std::size_t size_class) {
+  if (size_class < 4) return (size_class + 1) * 16;
+  const std::size_t b = 7 + (size_class - 4) / 4, m = 5 + (size_class - 4) % 4;
+  return m << (b - 3);
+}
+
+void* ScratchArena::allocate(std::size_t bytes) {
+  const std::size_t c = size_class(bytes);
+  if (void* block = free_[c]) {
+    free_[c] = *static_cast<void**>(block);
+    return block;
+  }
+  return bump(class_bytes(c));
+}
+
+// Every class's size is a multiple of kAlignment, and so is every chunk's start.
+void* ScratchArena::bump(std::size_t bytes) {
   for (;;) {
     if (current_ < chunks_.size()) {
       Chunk& chunk = chunks_[current_];
-      const std::uintptr_t base = address(chunk.data.get());
-      const std::uintptr_t at = (base + used_ + alignment - 1) & ~(std::uintptr_t(alignment) - 1);
-      if (at + bytes <= base + chunk.size) {
-        used_ = at + bytes - base;
-        last_ = reinterpret_cast<unsigned char*>(at);
-        return last_;
+      if (used_ + bytes <= chunk.size) {
+        void* block = chunk.data.get() + used_;
+        used_ += bytes;
+        return block;
       }
       if (current_ + 1 < chunks_.size()) {
         ++current_;
@@ -43,9 +65,8 @@ void* ScratchArena::allocate(std::size_t bytes, std::size_t alignment) {
         continue;
       }
     }
-    // A new chunk, twice the last one's size and large enough for this block.
-    const std::size_t last = chunks_.empty() ? kFirstChunk / 2 : chunks_.back().size;
-    const std::size_t size = std::max(2 * last, bytes + alignment);
+    // A new chunk, twice the last one's size (a block is smaller than the first).
+    const std::size_t size = chunks_.empty() ? kFirstChunk : 2 * chunks_.back().size;
     chunks_.push_back({std::unique_ptr<unsigned char[]>(new unsigned char[size]), size});
     current_ = chunks_.size() - 1;
     used_ = 0;
@@ -53,10 +74,9 @@ void* ScratchArena::allocate(std::size_t bytes, std::size_t alignment) {
 }
 
 void ScratchArena::deallocate(void* p, std::size_t bytes) {
-  if (p != last_ || current_ >= chunks_.size()) return;
-  const std::uintptr_t base = address(chunks_[current_].data.get());
-  if (address(p) + bytes - base == used_) used_ = address(p) - base;
-  last_ = nullptr;
+  const std::size_t c = size_class(bytes);
+  *static_cast<void**>(p) = free_[c];
+  free_[c] = p;
 }
 
 bool ScratchArena::owns(const void* p) const {
@@ -76,7 +96,7 @@ void ScratchArena::reset() {
   chunks_.resize(kept);
   current_ = 0;
   used_ = 0;
-  last_ = nullptr;
+  for (void*& head : free_) head = nullptr;
 }
 
 ScratchArena* current_scratch_arena() {

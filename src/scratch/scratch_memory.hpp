@@ -23,16 +23,19 @@
 
 namespace homotopath::detail {
 
-/// Bump allocation in chunks that are kept when the arena is reset.
+/// Bump allocation in chunks that are kept when the arena is reset, with the freed
+/// blocks of each size class kept for reuse.
 class ScratchArena {
  public:
   ScratchArena() = default;
   ScratchArena(const ScratchArena&) = delete;
   ScratchArena& operator=(const ScratchArena&) = delete;
 
-  void* allocate(std::size_t bytes, std::size_t alignment);
-  /// Frees the last allocation for reuse when `p` is it (a vector's growth then reuses
-  /// its own old block's room); any other block waits for reset().
+  /// A block of at least `bytes` (below kDirectBytes), aligned to kAlignment.
+  void* allocate(std::size_t bytes);
+  /// `p` (of `bytes`, as allocated) is free for the next block of its size class. Why:
+  /// a growing vector frees its old block; without reuse the many small vectors of a
+  /// route search on 10^4 obstacles left as much behind as they held.
   void deallocate(void* p, std::size_t bytes);
   bool owns(const void* p) const;
   /// Everything allocated is free again. Chunks beyond kKeptBytes are released.
@@ -41,16 +44,29 @@ class ScratchArena {
   /// The first chunk's size, and how much the arena keeps between plans.
   static constexpr std::size_t kFirstChunk = std::size_t(256) << 10;
   static constexpr std::size_t kKeptBytes = std::size_t(4) << 20;
+  /// Blocks of this size and more bypass the arena (ScratchAllocator): only large maps
+  /// make them, operator new returns them to the system when they are freed, and cache
+  /// locality does not matter at that size.
+  static constexpr std::size_t kDirectBytes = std::size_t(256) << 10;
+  static constexpr std::size_t kAlignment = 16;
+
+  /// The size classes: multiples of 16 up to 64 bytes, then four to each doubling (a
+  /// block wastes at most a fifth of itself), up to kDirectBytes.
+  static std::size_t size_class(std::size_t bytes);
+  static std::size_t class_bytes(std::size_t size_class);
+  static constexpr std::size_t kSizeClasses = 52;
 
  private:
   struct Chunk {
     std::unique_ptr<unsigned char[]> data;
     std::size_t size = 0;
   };
+  void* bump(std::size_t bytes);
   std::vector<Chunk> chunks_;
-  std::size_t current_ = 0;        // the chunk being filled
-  std::size_t used_ = 0;           // bytes used in it
-  unsigned char* last_ = nullptr;  // the last allocation, for deallocate()
+  std::size_t current_ = 0;  // the chunk being filled
+  std::size_t used_ = 0;     // bytes used in it
+  // Each class's freed blocks, linked through their first bytes.
+  void* free_[kSizeClasses] = {};
 };
 
 /// The arena of the calling thread's innermost ScratchScope, or nullptr.
@@ -79,9 +95,11 @@ struct ScratchAllocator {
   template <class U>
   ScratchAllocator(const ScratchAllocator<U>&) {}
 
+  static_assert(alignof(T) <= ScratchArena::kAlignment);
   T* allocate(std::size_t n) {
-    if (ScratchArena* arena = current_scratch_arena())
-      return static_cast<T*>(arena->allocate(n * sizeof(T), alignof(T)));
+    ScratchArena* arena = current_scratch_arena();
+    if (arena && n * sizeof(T) < ScratchArena::kDirectBytes)
+      return static_cast<T*>(arena->allocate(n * sizeof(T)));
     return static_cast<T*>(::operator new(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) {
