@@ -1,7 +1,9 @@
 // Internal: the memory a plan works in. Each plan() takes a ScratchArena from a small
 // process-wide pool (ScratchScope) and its working containers (ScratchVector) allocate
-// by bumping a pointer in it; at the end of the plan the arena is reset and handed back,
-// so the next plan, on any thread, works in the same few hundred kilobytes again.
+// in it: a freed block of the same size class, else by bumping a pointer. At the end of
+// the plan the arena is reset and handed back, so the next plan, on any thread, works in
+// the same few hundred kilobytes again. Blocks of kDirectBytes and more (large maps
+// only) come from operator new.
 //
 // Why: a plan makes hundreds of short-lived allocations. Through malloc they land
 // wherever the heap has room. On a new thread whose malloc arena another thread left
