@@ -240,9 +240,10 @@ struct SearchArrays {
   std::vector<std::uint32_t> via_edge, via_state;  // of each search state
   std::vector<char> settled;
   std::vector<OpenEntry> open;
-  // Lists of each disc and each hub: they stay (emptied, with their capacity) from call
-  // to call, so that a call fills them without allocating; a call uses the first as many
-  // as it has discs and hubs.
+  // Lists of each built disc with a radius (by Disc::ranges, as a large map builds few
+  // of its discs) and of each hub: they stay (emptied, with their capacity) from call to
+  // call, so that a call fills them without allocating; a call uses the first as many as
+  // it has built discs and hubs.
   std::vector<std::vector<std::uint32_t>> on_disc, hub_segments;
   std::vector<std::vector<std::pair<double, std::uint32_t>>> disc_order;
 
@@ -501,8 +502,9 @@ class ShortestPathSolver {
   std::vector<char>& settled_;
   std::vector<OpenEntry>& open_;
   ScratchVector<std::uint32_t> incident_;
-  std::vector<std::vector<std::uint32_t>>& on_disc_;  // tangent nodes of each disc
-  // Each disc's live tangent nodes, ccw from its arc's beginning: (angle along, node).
+  // Of each built disc with a radius, by Disc::ranges: its tangent nodes, and its live
+  // tangent nodes ccw from its arc's beginning, as (angle along, node).
+  std::vector<std::vector<std::uint32_t>>& on_disc_;
   std::vector<std::vector<std::pair<double, std::uint32_t>>>& disc_order_;
   ScratchVector<std::pair<double, std::uint32_t>> merged_;
   std::vector<std::vector<std::uint32_t>>& hub_segments_;  // segments of each hub

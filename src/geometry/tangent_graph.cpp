@@ -113,7 +113,7 @@ void ShortestPathSolver::block_by_new_obstacles(std::size_t d) {
   for (const std::uint32_t k : near) add_blocker(disc, k);
   index_blocked(disc);
   disc.arcs_stale = true;
-  for (const std::uint32_t n : on_disc_[d]) {
+  for (const std::uint32_t n : on_disc_[disc.ranges]) {
     Node& node = nodes_[n];
     if (disc.fully_blocked) node.dead = true;
     for (std::size_t i = 0; i < near.size() && !node.dead; ++i)
@@ -171,8 +171,6 @@ void ShortestPathSolver::build_discs() {
       discs_.push_back(disc);
     }
   }
-  if (on_disc_.size() < discs_.size()) on_disc_.resize(discs_.size());
-  if (disc_order_.size() < discs_.size()) disc_order_.resize(discs_.size());
   // Reserved whole even on a large map: the pages of the discs never built are never
   // touched, and a vector that grew instead would hold its old and new blocks at once.
   disc_ranges_.reserve(discs_.size());
@@ -195,6 +193,10 @@ void ShortestPathSolver::ensure_built(std::size_t i) {
   if (disc.radius > 0) {
     disc.ranges = static_cast<std::uint32_t>(disc_ranges_.size());
     disc_ranges_.emplace_back();
+    if (on_disc_.size() < disc_ranges_.size()) {
+      on_disc_.resize(std::max(disc_ranges_.size(), std::min(discs_.size(), 2 * on_disc_.size())));
+      disc_order_.resize(on_disc_.size());
+    }
     find_blocked_arcs(disc);
   } else if (point_is_free(disc.center)) {
     disc.point_node = add_hub(disc.center, static_cast<std::int32_t>(i));
@@ -295,7 +297,7 @@ std::uint32_t ShortestPathSolver::add_node(const Node& node) {
     settled_.push_back(0);
   }
   if (node.disc >= 0 && node.hub < 0)
-    on_disc_[static_cast<std::size_t>(node.disc)].push_back(index);
+    on_disc_[discs_[static_cast<std::size_t>(node.disc)].ranges].push_back(index);
   return index;
 }
 
@@ -416,10 +418,13 @@ void ShortestPathSolver::add_tangents(std::uint32_t endpoint, std::size_t j) {
 // The outer and inner common tangents of discs i and j.
 void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
   ensure_built(i);
-  ensure_built(j);
   const Disc& disc_i = discs_[i];
   const Disc& disc_j = discs_[j];
-  if (disc_i.fully_blocked || disc_j.fully_blocked) return;
+  if (disc_i.fully_blocked) return;
+  // Disc j is built once one of its tangents passes the quarter and shadow tests: most
+  // fail them, and on a large map most discs are then never built.
+  if (disc_j.radius == 0) ensure_built(j);
+  if (disc_j.fully_blocked) return;
   if (disc_i.radius == 0 && disc_j.radius == 0) {
     if (segment_is_free_now(disc_i.center, disc_j.center))
       add_segment(disc_i.point_node, disc_j.point_node);
@@ -450,9 +455,12 @@ void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
       if (on_its_quarter(disc_i, normal) && on_its_quarter(disc_j, normal_b)) {
         if (in_a_shadow(p, q)) {
           ++segments_checked_;
-        } else if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
-                   tangent_is_free_now(p, q, disc_i, disc_j)) {
-          add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
+        } else {
+          ensure_built(j);
+          if (disc_j.fully_blocked) return;
+          if (tangent_point_is_free(i, normal) && tangent_point_is_free(j, normal_b) &&
+              tangent_is_free_now(p, q, disc_i, disc_j))
+            add_segment(tangent_node(i, normal), tangent_node(j, normal_b));
         }
       }
       if (across == 0) break;
@@ -532,13 +540,14 @@ void ShortestPathSolver::expand(std::size_t j) {
 // all of them) are worked out again.
 void ShortestPathSolver::add_arcs(std::size_t j) {
   Disc& disc = discs_[j];
-  const bool added = on_disc_[j].size() > disc.sorted_upto;
+  // A point's node is a hub, with no arcs.
+  if (disc.ranges == kNoRanges) return;
+  const bool added = on_disc_[disc.ranges].size() > disc.sorted_upto;
   if (disc.arcs_built && !disc.arcs_stale && !added) return;
   const bool recheck = disc.arcs_stale;
   disc.arcs_built = true;
   disc.arcs_stale = false;
   order_disc_nodes(j, recheck);
-  if (disc.radius == 0) return;
   link_arcs(j, recheck);
 }
 
@@ -546,8 +555,8 @@ void ShortestPathSolver::add_arcs(std::size_t j) {
 // (when `recheck`), the new ones sorted and merged in.
 void ShortestPathSolver::order_disc_nodes(std::size_t j, bool recheck) {
   Disc& disc = discs_[j];
-  const std::vector<std::uint32_t>& on_disc = on_disc_[j];
-  std::vector<std::pair<double, std::uint32_t>>& order = disc_order_[j];
+  const std::vector<std::uint32_t>& on_disc = on_disc_[disc.ranges];
+  std::vector<std::pair<double, std::uint32_t>>& order = disc_order_[disc.ranges];
   if (recheck)
     order.erase(std::remove_if(order.begin(), order.end(),
                                [&](const auto& entry) { return nodes_[entry.second].dead; }),
@@ -577,7 +586,7 @@ void ShortestPathSolver::order_disc_nodes(std::size_t j, bool recheck) {
 // is blocked.
 void ShortestPathSolver::link_arcs(std::size_t j, bool recheck) {
   const Disc& disc = discs_[j];
-  const std::vector<std::pair<double, std::uint32_t>>& order = disc_order_[j];
+  const std::vector<std::pair<double, std::uint32_t>>& order = disc_order_[disc.ranges];
   if (order.size() < 2) {
     for (const auto& entry : order)
       nodes_[entry.second].arcs[0] = nodes_[entry.second].arcs[1] = kNoEdge;
