@@ -171,8 +171,12 @@ constexpr std::uint32_t kNoCorner = std::numeric_limits<std::uint32_t>::max();
 // and no CornerQuarter, which keeps the discs of a large field of circles small).
 struct CornerQuarter {
   double arc_begin = 0;
-  Vec2d first{}, second{};  // the quarter is where both dots are >= 0
-  Vec2d outward{};          // corner points: the diagonal direction away from the rectangle
+  Vec2d first{};  // its first direction; the quarter is where the dots with it and with
+                  // second() are >= 0
+  Vec2d second() const { return {-first.y, first.x}; }
+  // Corner points: the diagonal direction away from the rectangle.
+  Vec2d outward() const { return (first + second()) * kSqrtHalf; }
+  static constexpr double kSqrtHalf = 0.70710678118654752440;
 };
 
 // A circle of the tangent graph: an inflated circle obstacle, or one corner circle of
@@ -403,7 +407,7 @@ class ShortestPathSolver {
     if (disc.radius == 0 || disc.corner == kNoCorner) return true;
     const CornerQuarter& quarter = corners_[disc.corner];
     return dot(normal, quarter.first) >= -kQuadrantSlack &&
-           dot(normal, quarter.second) >= -kQuadrantSlack;
+           dot(normal, quarter.second()) >= -kQuadrantSlack;
   }
   // The part of the disc's circle on its own obstacle's boundary: ccw from arc_begin
   // over arc_span (the whole circle, or a corner's outer quarter).

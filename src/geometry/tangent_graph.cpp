@@ -164,8 +164,6 @@ void ShortestPathSolver::build_discs() {
       CornerQuarter quarter;
       quarter.arc_begin = wrapped(frame_angle + c * kPi / 2);
       quarter.first = unit_at(quarter.arc_begin);
-      quarter.second = unit_at(quarter.arc_begin + kPi / 2);
-      quarter.outward = unit_at(frame_angle + c * kPi / 2 + kPi / 4);
       disc.corner = static_cast<std::uint32_t>(corners_.size());
       corners_.push_back(quarter);
       discs_.push_back(disc);

@@ -150,7 +150,7 @@ Vec2d ShortestPathSolver::polyline_point(std::uint32_t n) const {
     if (disc.radius > 0)
       p = disc.center + (unit_at(node.angle) * (disc.radius + margin_));
     else
-      p = p + (corners_[disc.corner].outward * margin_);
+      p = p + (corners_[disc.corner].outward() * margin_);
   }
   return clamped_to_bounds(p);
 }
