@@ -99,3 +99,30 @@ TEST(ScratchArena, LargeBlocksBypassTheArena) {
   EXPECT_FALSE(arena->owns(growing.data()));
   for (int i = 0; i < 100000; i += 997) ASSERT_EQ(growing[static_cast<std::size_t>(i)], i);
 }
+
+TEST(ScratchArena, ItHoldsAtMostItsBoundAndKeepsOnlyTheFirstChunk) {
+  Arena arena;
+  void* first = arena.allocate(1000);
+  void* later = nullptr;
+  std::size_t held = 0;
+  for (;;) {
+    void* p = arena.allocate(100000);
+    if (!p) break;
+    held += Arena::class_bytes(Arena::size_class(100000));
+    later = p;
+    ASSERT_LE(held, Arena::kMaxBytes);
+  }
+  EXPECT_GT(held, Arena::kMaxBytes / 2);
+  ASSERT_NE(later, nullptr);
+  EXPECT_TRUE(arena.owns(later));
+  arena.reset();
+  EXPECT_TRUE(arena.owns(first));
+  EXPECT_FALSE(arena.owns(later));  // in a later chunk, released
+  // A full arena's vectors come from operator new, and still work.
+  const hd::ScratchScope scope;
+  hd::ScratchVector<std::vector<int>> many;
+  for (int i = 0; i < 20000; ++i) many.emplace_back(std::vector<int>{i});
+  std::vector<hd::ScratchVector<char>> blocks(40, hd::ScratchVector<char>(100000, 'x'));
+  for (const auto& block : blocks) ASSERT_EQ(block.back(), 'x');
+  EXPECT_EQ(many[12345].front(), 12345);
+}

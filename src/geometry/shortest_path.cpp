@@ -36,6 +36,7 @@ class SearchArraysLease {
   SearchArraysLease() : arrays_(search_arrays_pool().take()) { arrays_->clear(); }
   ~SearchArraysLease() {
     try {
+      if (release_) *arrays_ = SearchArrays{};
       arrays_->release_if_large();
       search_arrays_pool().give_back(std::move(arrays_));
     } catch (...) {  // no memory or no lock: the arrays are freed instead of kept
@@ -44,9 +45,12 @@ class SearchArraysLease {
   SearchArraysLease(const SearchArraysLease&) = delete;
   SearchArraysLease& operator=(const SearchArraysLease&) = delete;
   SearchArrays& arrays() { return *arrays_; }
+  // The arrays go back to the system when the search ends, however small.
+  void release_when_done() { release_ = true; }
 
  private:
   std::unique_ptr<SearchArrays> arrays_;
+  bool release_ = false;
 };
 
 }  // namespace
@@ -313,9 +317,13 @@ ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& op
   detail::tangent_graph::SearchArraysLease lease;
   // A large map's search works in an arena of its own, given back when it ends: the
   // plan's arena would keep every search's memory (auto mode searches up to four
-  // routes) until the plan ends.
+  // routes) until the plan ends. Its arrays are not kept for the next search either:
+  // kept, they would add to the peak of the next plan's other phases.
   std::optional<detail::ScratchScope> own_arena;
-  if (problem.obstacles.size() > detail::tangent_graph::kIncrementalObstacles) own_arena.emplace();
+  if (problem.obstacles.size() > detail::tangent_graph::kIncrementalObstacles) {
+    own_arena.emplace();
+    lease.release_when_done();
+  }
   return detail::tangent_graph::ShortestPathSolver(problem, options, lease.arrays()).solve();
 }
 

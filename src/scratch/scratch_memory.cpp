@@ -65,8 +65,12 @@ void* ScratchArena::bump(std::size_t bytes) {
         continue;
       }
     }
-    // A new chunk, twice the last one's size (a block is smaller than the first).
+    // A new chunk, twice the last one's size (a block is smaller than the first), while
+    // they total at most kMaxBytes.
     const std::size_t size = chunks_.empty() ? kFirstChunk : 2 * chunks_.back().size;
+    std::size_t total = size;
+    for (const Chunk& chunk : chunks_) total += chunk.size;
+    if (total > kMaxBytes) return nullptr;
     chunks_.push_back({std::unique_ptr<unsigned char[]>(new unsigned char[size]), size});
     current_ = chunks_.size() - 1;
     used_ = 0;
@@ -89,11 +93,7 @@ bool ScratchArena::owns(const void* p) const {
 }
 
 void ScratchArena::reset() {
-  // Keep the chunks while they total at most kKeptBytes (the first always).
-  std::size_t kept = 0, total = 0;
-  while (kept < chunks_.size() && (kept == 0 || total + chunks_[kept].size <= kKeptBytes))
-    total += chunks_[kept++].size;
-  chunks_.resize(kept);
+  if (chunks_.size() > 1) chunks_.resize(1);
   current_ = 0;
   used_ = 0;
   for (void*& head : free_) head = nullptr;

@@ -33,19 +33,25 @@ class ScratchArena {
   ScratchArena(const ScratchArena&) = delete;
   ScratchArena& operator=(const ScratchArena&) = delete;
 
-  /// A block of at least `bytes` (below kDirectBytes), aligned to kAlignment.
+  /// A block of at least `bytes` (below kDirectBytes), aligned to kAlignment; nullptr
+  /// when the arena is full (kMaxBytes).
   void* allocate(std::size_t bytes);
   /// `p` (of `bytes`, as allocated) is free for the next block of its size class. Why:
   /// a growing vector frees its old block; without reuse the many small vectors of a
   /// route search on 10^4 obstacles left as much behind as they held.
   void deallocate(void* p, std::size_t bytes);
   bool owns(const void* p) const;
-  /// Everything allocated is free again. Chunks beyond kKeptBytes are released.
+  /// Everything allocated is free again; the first chunk stays for the next plan.
   void reset();
 
-  /// The first chunk's size, and how much the arena keeps between plans.
+  /// The first chunk's size, and the most the chunks total. A plan on a small map works
+  /// in the first chunk; one on a maze of a few thousand rectangles fills about 2 MB, and
+  /// a larger one allocates the rest with operator new. Why only the first chunk is
+  /// kept: kept chunks are memory that every later plan carries through all its phases,
+  /// and with 4 MB kept a process that planned repeatedly on 10^4 obstacles peaked 3 MB
+  /// higher than one that planned once.
   static constexpr std::size_t kFirstChunk = std::size_t(256) << 10;
-  static constexpr std::size_t kKeptBytes = std::size_t(4) << 20;
+  static constexpr std::size_t kMaxBytes = std::size_t(2) << 20;
   /// Blocks of this size and more bypass the arena (ScratchAllocator): only large maps
   /// make them, operator new returns them to the system when they are freed, and cache
   /// locality does not matter at that size.
@@ -101,7 +107,7 @@ struct ScratchAllocator {
   T* allocate(std::size_t n) {
     ScratchArena* arena = current_scratch_arena();
     if (arena && n * sizeof(T) < ScratchArena::kDirectBytes)
-      return static_cast<T*>(arena->allocate(n * sizeof(T)));
+      if (void* block = arena->allocate(n * sizeof(T))) return static_cast<T*>(block);
     return static_cast<T*>(::operator new(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) {
