@@ -9,6 +9,8 @@
 
 #include "geometry/path_check_near.hpp"
 #include "homotopath/generators.hpp"
+#include "homotopath/io/grid_file.hpp"
+#include "homotopath/occupancy_grid.hpp"
 #include "homotopath/path_check.hpp"
 #include "homotopath/planner.hpp"
 #include "homotopath/shortest_path.hpp"
@@ -57,6 +59,61 @@ TEST(LargeMaps, ShadowPruningKeepsTheShortestPath) {
     EXPECT_NEAR(b.length, a.length, 1e-12 * a.length);
     EXPECT_EQ(b.graph_nodes, a.graph_nodes);  // the same graph
     EXPECT_LT(b.segments_checked, a.segments_checked / 2);
+    EXPECT_TRUE(check_path(p, b.polyline).ok);
+  }
+  EXPECT_EQ(solved, maps.size());
+}
+
+// Long thin walls at any angle and axis-aligned, crossing and apart: their shadows are
+// stadiums along the walls' axes, cut where an end is too near the viewer.
+Problem walls(int count, std::uint64_t seed, double robot_radius) {
+  Problem p;
+  p.start = {0, 0};
+  p.goal = {1, 1};
+  p.bounds = Bounds{{0, 0}, {1, 1}};
+  p.robot_radius = robot_radius;
+  SplitMix64 rng(seed);
+  while (static_cast<int>(p.obstacles.size()) < count) {
+    const Vec2d c{rng.uniform(0, 1), rng.uniform(0, 1)};
+    const Vec2d size{rng.uniform(0.03, 0.12), rng.uniform(0.001, 0.004)};
+    const double angle =
+        rng.uniform(0, 1) < 0.5 ? 90.0 * std::floor(rng.uniform(0, 2)) : rng.uniform(0, 180);
+    if (std::hypot(c.x, c.y) < 0.15 || std::hypot(c.x - 1, c.y - 1) < 0.15) continue;
+    p.obstacles.push_back(Obstacle::rectangle(c, size, angle));
+  }
+  return p;
+}
+
+// The same on maps of long walls, where a wall's discs are shadows in a few stadiums,
+// and on the shipped maze grid (its walls merged into 306 rectangles) for every query.
+TEST(LargeMaps, StadiumShadowsKeepTheShortestPath) {
+  std::vector<Problem> maps{walls(400, 1, 0.002), walls(700, 2, 0.0005), walls(300, 3, 0)};
+  const io::GridFile maze =
+      io::read_grid_file(std::string(HOMOTOPATH_SOURCE_DIR) + "/maps/grids/maze.yaml");
+  const GridModel model = model_grid(maze.grid);
+  for (const auto& [start, goal] :
+       std::vector<std::pair<Vec2d, Vec2d>>{{{1.05, 1.05}, {39.05, 39.05}},
+                                            {{39.05, 1.05}, {1.05, 39.05}},
+                                            {{19.05, 19.05}, {1.05, 1.05}}})
+    maps.push_back(grid_problem(model, start, goal, 0.25));
+  std::size_t solved = 0;
+  for (const Problem& p : maps) {
+    SCOPED_TRACE(std::to_string(p.obstacles.size()) + " obstacles from (" +
+                 std::to_string(p.start.x) + ", " + std::to_string(p.start.y) + ")");
+    // Every obstacle at once, so that the discs to pair with are many enough to prune.
+    ShortestPathOptions pruned;
+    pruned.incremental = false;
+    ShortestPathOptions plain = pruned;
+    plain.shadow_pruning = false;
+    const ShortestPath a = shortest_path(p, plain);
+    const ShortestPath b = shortest_path(p, pruned);
+    ASSERT_EQ(a.exists, b.exists);
+    if (!a.exists) continue;
+    ++solved;
+    EXPECT_EQ(b.length, a.length);
+    EXPECT_EQ(b.graph_nodes, a.graph_nodes);  // the same graph
+    EXPECT_EQ(b.graph_edges, a.graph_edges);
+    EXPECT_LT(b.segments_checked, a.segments_checked);
     EXPECT_TRUE(check_path(p, b.polyline).ok);
   }
   EXPECT_EQ(solved, maps.size());

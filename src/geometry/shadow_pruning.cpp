@@ -67,11 +67,22 @@ void ShortestPathSolver::add_shadow(Vec2d c, double rho) {
   const double margin = 2 * tolerance_;
   rho -= margin;
   if (!(rho > 0)) return;
-  pending_shadows_.push_back({c, rho, norm(c - viewer_center_) + rho});
+  pending_shadows_.push_back({c, c, rho, norm(c - viewer_center_) + rho});
   std::push_heap(pending_shadows_.begin(), pending_shadows_.end(), std::greater<>());
 }
 
-// Obstacle k met by the walk: its discs listed, the discs it holds kept as shadows.
+// The same for the discs of radius rho centred along the segment [a, b], less the margin.
+void ShortestPathSolver::add_stadium_shadow(Vec2d a, Vec2d b, double rho) {
+  const double margin = 2 * tolerance_;
+  rho -= margin;
+  if (!(rho > 0)) return;
+  const double reach = std::max(norm(a - viewer_center_), norm(b - viewer_center_)) + rho;
+  pending_shadows_.push_back({a, b, rho, reach});
+  std::push_heap(pending_shadows_.begin(), pending_shadows_.end(), std::greater<>());
+}
+
+// Obstacle k met by the walk: its discs listed, the discs it holds kept as shadows (a
+// rectangle's as stadiums along its long axis).
 void ShortestPathSolver::meet_obstacle(std::uint32_t k) {
   const double margin = 2 * tolerance_;
   const CircleOrNot& circle = circle_of_[k];
@@ -93,11 +104,41 @@ void ShortestPathSolver::meet_obstacle(std::uint32_t k) {
   const Vec2d axis = wide ? frame.axis_u : frame.axis_v;
   const double rho = shorter + obstacle.inflation;
   if (!(rho > margin)) return;
-  const int pieces = std::min(kMostShadowDiscs - 1, static_cast<int>(std::ceil(2 * along / rho)));
-  for (int i = 0; i <= pieces; ++i) {
-    const double u = pieces > 0 ? -along + 2 * along * i / pieces : 0;
-    add_shadow(frame.center + (axis * u), rho);
+  if (!(along > 0)) {
+    add_shadow(frame.center, rho);
+    return;
   }
+  const int pieces = std::clamp(static_cast<int>(std::ceil(2 * along / (kStadiumLength * rho))), 1,
+                                kMostShadowPieces);
+  for (int i = 0; i < pieces; ++i)
+    add_stadium_shadow(frame.center + (axis * (-along + 2 * along * i / pieces)),
+                       frame.center + (axis * (-along + 2 * along * (i + 1) / pieces)), rho);
+}
+
+// The ranges of theta of one side's lines that pass within rho of the segment [a, b]
+// ahead of the viewer, where both ends are farther than |s| + rho: with t = theta -
+// phi_a, end a's disc blocks t in (-high_a, -low_a) (see Shadow), end b's the same
+// shifted by delta = phi_b - phi_a, and every t between the two ranges too: there the
+// offset (q - centre) . n - s of the points q of the segment, linear in q, is beyond
+// -rho at one end and beyond rho at the other (it decreases with theta while the
+// angle alpha stays within a quarter turn, which the ranges must then keep), so it
+// is 0 at some q. False when the ends or the quarter turns do not allow that.
+bool ShortestPathSolver::stadium_range(const Shadow& shadow, double s, double& begin,
+                                       double& span) const {
+  const Vec2d wa = shadow.center - viewer_center_, wb = shadow.other_end - viewer_center_;
+  const double rho = shadow.radius, da = norm(wa), db = norm(wb);
+  if (!(da > std::fabs(s) + rho && db > std::fabs(s) + rho)) return false;
+  const double phi_a = angle_of(wa);
+  double delta = angle_of(wb) - phi_a;
+  if (delta > kPi) delta -= kTwoPi;
+  if (delta < -kPi) delta += kTwoPi;
+  const double low = std::min(-std::asin((s + rho) / da), delta - std::asin((s + rho) / db));
+  const double high = std::max(-std::asin((s - rho) / da), delta - std::asin((s - rho) / db));
+  if (!(low >= -kPi / 2 && high <= kPi / 2 && low >= delta - kPi / 2 && high <= delta + kPi / 2))
+    return false;
+  begin = wrapped(phi_a + low);
+  span = high - low;
+  return true;
 }
 
 // The shadows of the obstacles met whose discs lie within `distance`.
@@ -108,6 +149,10 @@ void ShortestPathSolver::promote_shadows(double distance) {
     std::pop_heap(pending_shadows_.begin(), pending_shadows_.end(), std::greater<>());
     const Shadow shadow = pending_shadows_.back();
     pending_shadows_.pop_back();
+    if (shadow.other_end.x != shadow.center.x || shadow.other_end.y != shadow.center.y) {
+      promote_stadium(shadow);
+      continue;
+    }
     const Vec2d w = shadow.center - center;
     const double d = norm(w), phi = angle_of(w);
     for (int side = 0; side < viewer_sides(); ++side) {
@@ -119,6 +164,27 @@ void ShortestPathSolver::promote_shadows(double distance) {
       add_to_buckets(side, {wrapped(phi - high), high - low, shadow.reach});
     }
   }
+}
+
+// A stadium's shadow on each side; where a side's range cannot be had so (an end near
+// the viewer), the discs along the segment instead, a rho apart, each for itself.
+void ShortestPathSolver::promote_stadium(const Shadow& shadow) {
+  bool every_side = true;
+  for (int side = 0; side < viewer_sides(); ++side) {
+    double begin = 0, span = 0;
+    if (!stadium_range(shadow, side == 0 ? viewer_radius_ : -viewer_radius_, begin, span)) {
+      every_side = false;
+      continue;
+    }
+    add_range(shadow_ranges_[side], begin, span);
+    add_to_buckets(side, {begin, span, shadow.reach});
+  }
+  if (every_side) return;
+  const Vec2d along = shadow.other_end - shadow.center;
+  const int discs = static_cast<int>(std::ceil(norm(along) / shadow.radius));
+  const double margin = 2 * tolerance_;
+  for (int i = 0; i <= discs; ++i)
+    add_shadow(shadow.center + (along * (static_cast<double>(i) / discs)), shadow.radius + margin);
 }
 
 // Every line from the circle that may meet the box (at `distance` > radius) is in

@@ -61,8 +61,12 @@ constexpr std::size_t kSmallCluster = 16;
 // than it saves.
 constexpr std::size_t kPairWithEveryDisc = 1024;
 constexpr std::size_t kIncrementalObstacles = 5000;
-// The most discs held in one rectangle that cast shadows for reachable_discs().
-constexpr int kMostShadowDiscs = 16;
+// reachable_discs()'s shadows of a rectangle: the discs held along its long axis, as
+// stadiums at most this many of the discs' radii long (long ones cast shadows sooner,
+// short ones are cheaper: 8 is where the shipped maze searches fastest), at most
+// kMostShadowPieces of them.
+constexpr double kStadiumLength = 8;
+constexpr int kMostShadowPieces = 16;
 constexpr std::uint32_t kNoDisc = std::numeric_limits<std::uint32_t>::max();
 // The clock is read once per this many tangent pairs, and per this many search states.
 constexpr std::size_t kPairsPerClockRead = 64;
@@ -278,11 +282,13 @@ struct SearchArrays {
 struct ShadowRange {
   double begin, span, reach;
 };
-// A disc held in an active inflated obstacle, seen from the viewer's circle.
+// A disc held in an active inflated obstacle, seen from the viewer's circle; or the
+// discs of one radius centred along a segment (a stadium: center to other_end).
 struct Shadow {
   Vec2d center;
-  double radius;  // rho, less the margin
-  double reach;   // |c - centre| + rho
+  Vec2d other_end;  // == center for a disc
+  double radius;    // rho, less the margin
+  double reach;     // the farthest end's distance from the viewer's centre + rho
   bool operator>(const Shadow& other) const { return reach > other.reach; }
 };
 
@@ -447,6 +453,9 @@ class ShortestPathSolver {
   void start_viewing(Vec2d center, double radius);
   int viewer_sides() const { return viewer_radius_ > 0 ? 2 : 1; }
   void add_shadow(Vec2d center, double rho);
+  void add_stadium_shadow(Vec2d a, Vec2d b, double rho);
+  bool stadium_range(const Shadow& shadow, double s, double& begin, double& span) const;
+  void promote_stadium(const Shadow& shadow);
   void meet_obstacle(std::uint32_t k);
   void promote_shadows(double distance);
   bool box_in_shadows(const Box& box, double distance) const;
