@@ -85,11 +85,11 @@ void ShortestPathSolver::add_stadium_shadow(Vec2d a, Vec2d b, double rho) {
 // rectangle's as stadiums along its long axis).
 void ShortestPathSolver::meet_obstacle(std::uint32_t k) {
   const double margin = 2 * tolerance_;
-  const CircleOrNot& circle = circle_of_[k];
+  const Obstacle& shape = problem_.obstacles[k];
   const std::uint32_t first = first_disc_[k];
-  if (circle.radius > 0) {
+  if (shape.shape == ObstacleShape::circle) {
     if (first != kNoDisc) reachable_.push_back(first);
-    add_shadow(circle.center, circle.radius);
+    add_shadow(shape.center, shape.radius + inflation_);
     return;
   }
   if (first != kNoDisc)
@@ -102,7 +102,7 @@ void ShortestPathSolver::meet_obstacle(std::uint32_t k) {
   const double shorter = wide ? frame.half_height : frame.half_width;
   const double along = (wide ? frame.half_width : frame.half_height) - shorter;
   const Vec2d axis = wide ? frame.axis_u : frame.axis_v;
-  const double rho = shorter + obstacle.inflation;
+  const double rho = shorter + inflation_;
   if (!(rho > margin)) return;
   if (!(along > 0)) {
     add_shadow(frame.center, rho);

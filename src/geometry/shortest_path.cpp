@@ -70,12 +70,6 @@ bool ShortestPathSolver::prepare() {
   grid_ = BoxGrid(padded_boxes(obstacles_, 2 * margin_),
                   map_extent(problem_, obstacles_).padded(4 * margin_ + tolerance_), 2.0,
                   kMaxGridCells);
-  circle_of_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Obstacle& obstacle = problem_.obstacles[k];
-    circle_of_[k] = {obstacle.center,
-                     obstacle.shape == ObstacleShape::circle ? obstacle.radius + inflation_ : 0};
-  }
   active_.assign(n, 0);
   round_of_.assign(n, 0);
   first_disc_.assign(n, kNoDisc);
@@ -132,9 +126,7 @@ ShortestPath ShortestPathSolver::solve() {
 
 InflatedObstacle ShortestPathSolver::inflated(const Obstacle& obstacle, double inflation) {
   InflatedObstacle result;
-  result.shape = &obstacle;
   result.prepared = PreparedObstacle(obstacle);
-  result.inflation = inflation;
   if (obstacle.shape == ObstacleShape::circle) {
     const double r = obstacle.radius + inflation;
     result.box = {{obstacle.center.x - r, obstacle.center.y - r},
@@ -222,7 +214,7 @@ const ScratchVector<std::uint32_t>& ShortestPathSolver::inactive_overlapping(std
   const InflatedObstacle& obstacle = obstacles_[k];
   ScratchVector<std::uint32_t>& near = cluster_near_;
   near.clear();
-  grid_.for_each_in_box(obstacle.box.padded(obstacle.inflation), [&](std::uint32_t j) {
+  grid_.for_each_in_box(obstacle.box.padded(inflation_), [&](std::uint32_t j) {
     if (!active_[j] && inflated_overlap(k, j)) near.push_back(j);
   });
   return near;
@@ -263,22 +255,22 @@ void ShortestPathSolver::activate_with_cluster(std::uint32_t first) {
 bool ShortestPathSolver::inflated_overlap(std::uint32_t k, std::uint32_t j) const {
   const InflatedObstacle& first = obstacles_[k];
   const InflatedObstacle& second = obstacles_[j];
-  const Obstacle& first_shape = *first.shape;
-  const Obstacle& second_shape = *second.shape;
+  const Obstacle& first_shape = problem_.obstacles[k];
+  const Obstacle& second_shape = problem_.obstacles[j];
   if (first_shape.shape == ObstacleShape::circle)
     return point_distance(first_shape.center, second.prepared) <
-           first_shape.radius + first.inflation + second.inflation;
+           first_shape.radius + inflation_ + inflation_;
   if (second_shape.shape == ObstacleShape::circle)
     return point_distance(second_shape.center, first.prepared) <
-           second_shape.radius + first.inflation + second.inflation;
+           second_shape.radius + inflation_ + inflation_;
   const RectangleFrame fa = first.frame(), fb = second.frame();
   for (int su = -1; su <= 1; su += 2)
     for (int sv = -1; sv <= 1; sv += 2)
-      if (point_distance(fa.corner(su, sv), second.prepared) < first.inflation + second.inflation ||
-          point_distance(fb.corner(su, sv), first.prepared) < first.inflation + second.inflation)
+      if (point_distance(fa.corner(su, sv), second.prepared) < inflation_ + inflation_ ||
+          point_distance(fb.corner(su, sv), first.prepared) < inflation_ + inflation_)
         return true;
-  return segment_enters(fa.corner(1, 1), fa.corner(-1, -1), j, -first.inflation) ||
-         segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -first.inflation);
+  return segment_enters(fa.corner(1, 1), fa.corner(-1, -1), j, -inflation_) ||
+         segment_enters(fa.corner(1, -1), fa.corner(-1, 1), j, -inflation_);
 }
 
 // Activates the inactive obstacles that the path found enters (its segments or

@@ -137,10 +137,10 @@ struct SegmentProbe {
   }
 };
 
+// Obstacle k of the problem, inflated by the solver's inflation_ (robot radius + extra
+// clearance).
 struct InflatedObstacle {
-  const Obstacle* shape = nullptr;
   PreparedObstacle prepared;  // the true shape, for the distance queries
-  double inflation = 0;       // robot radius + extra clearance
   Box box;                    // of the inflated shape
   // Rectangles: the frame, from the sine and cosine `prepared` holds.
   RectangleFrame frame() const { return RectangleFrame(prepared); }
@@ -350,7 +350,7 @@ class ShortestPathSolver {
 
   // Strictly inside the inflated obstacle k, deeper than `slack`.
   bool point_in_obstacle(Vec2d p, std::size_t k, double slack) const {
-    return point_distance(p, obstacles_[k].prepared) < obstacles_[k].inflation - slack;
+    return point_distance(p, obstacles_[k].prepared) < inflation_ - slack;
   }
 
   // Free of the active obstacles (of all of them with `every_obstacle`).
@@ -362,12 +362,11 @@ class ShortestPathSolver {
   }
 
   bool segment_enters(Vec2d a, Vec2d b, std::size_t k, double slack) const {
-    return segment_within(a, b, obstacles_[k].prepared, obstacles_[k].inflation - slack);
+    return segment_within(a, b, obstacles_[k].prepared, inflation_ - slack);
   }
   bool segment_enters(const SegmentProbe& probe, std::size_t k, double slack) const {
     const PreparedObstacle& prepared = obstacles_[k].prepared;
-    if (prepared.circle)
-      return probe.within(prepared.center, prepared.radius + obstacles_[k].inflation - slack);
+    if (prepared.circle) return probe.within(prepared.center, prepared.radius + inflation_ - slack);
     return segment_enters(probe.a, probe.b, k, slack);
   }
 
@@ -382,7 +381,7 @@ class ShortestPathSolver {
 
   // The discs obstacle k brings to the graph: a circle one, a rectangle its four corners.
   std::size_t discs_of(std::uint32_t k) const {
-    return obstacles_[k].shape->shape == ObstacleShape::circle ? 1 : 4;
+    return problem_.obstacles[k].shape == ObstacleShape::circle ? 1 : 4;
   }
 
   bool new_this_round(std::uint32_t k) const { return active_[k] && round_of_[k] == rounds_; }
@@ -532,13 +531,6 @@ class ShortestPathSolver {
   ScratchVector<std::uint32_t> cluster_stack_, cluster_near_, cluster_members_;
   std::size_t segments_checked_ = 0;
   ScratchVector<std::uint32_t> first_disc_;
-  // Each obstacle's inflated circle (radius 0 for a rectangle), packed for
-  // reachable_discs().
-  struct CircleOrNot {
-    Vec2d center;
-    double radius;
-  };
-  ScratchVector<CircleOrNot> circle_of_;  // of each obstacle with discs (kNoDisc: none)
   // reachable_discs()'s
   ScratchVector<std::uint32_t> reachable_;
   ScratchVector<Shadow> pending_shadows_;

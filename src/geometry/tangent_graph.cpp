@@ -142,7 +142,7 @@ void ShortestPathSolver::build_discs() {
       timed_out_ = true;
       return;
     }
-    const Obstacle& obstacle = *obstacles_[k].shape;
+    const Obstacle& obstacle = problem_.obstacles[k];
     first_disc_[k] = static_cast<std::uint32_t>(discs_.size());
     if (obstacle.shape == ObstacleShape::circle) {
       Disc disc;
@@ -250,8 +250,8 @@ bool ShortestPathSolver::deep_in_a_blocked_range(const DiscRanges& ranges, Vec2d
 // k's boundary and test the middle of every piece. True when all of it is inside.
 bool ShortestPathSolver::add_blocked_ranges(const Disc& disc, std::size_t k,
                                             ScratchVector<std::pair<double, double>>& ranges) {
-  const Obstacle& obstacle = *obstacles_[k].shape;
-  const double inflation = obstacles_[k].inflation;
+  const Obstacle& obstacle = problem_.obstacles[k];
+  const double inflation = inflation_;
   if (point_distance(disc.center, obstacles_[k].prepared) >= disc.radius + inflation - tolerance_)
     return false;
   ScratchVector<double>& cuts = cuts_;
