@@ -414,6 +414,20 @@ class ShortestPathSolver {
     return dot(normal, quarter.first) >= -kQuadrantSlack &&
            dot(normal, quarter.second()) >= -kQuadrantSlack;
   }
+  // Whether no common tangent with a disc at `offset` from this one, their radii
+  // adding up to `radii`, touches this one on its quarter. A tangent's normal is
+  // along u + across v (u = offset / d, v its quarter turn) with |along| <= radii / d
+  // and across <= 1, so for the quarter's diagonal o, n . o <= (radii + |offset x o|) / d;
+  // on_its_quarter() needs n . o >= cos 45 degrees less the slack. Squared, so that the
+  // test comes before the square root (with a margin far above rounding; a product
+  // that overflows refuses nothing).
+  bool off_its_quarter_for_every_tangent(const Disc& disc, Vec2d offset, double radii) const {
+    if (disc.radius == 0 || disc.corner == kNoCorner) return false;
+    constexpr double kLeast = 0.70710678118654752440 - kQuadrantSlack - 1e-7;
+    const Vec2d o = corners_[disc.corner].outward();
+    const double reach = radii + std::fabs(offset.x * o.y - offset.y * o.x);
+    return reach * reach < kLeast * kLeast * dot(offset, offset);
+  }
   // The part of the disc's circle on its own obstacle's boundary: ccw from arc_begin
   // over arc_span (the whole circle, or a corner's outer quarter).
   double arc_begin(const Disc& disc) const {

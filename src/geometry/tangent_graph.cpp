@@ -429,6 +429,11 @@ void ShortestPathSolver::add_bitangents(std::size_t i, std::size_t j) {
     return;
   }
   const Vec2d offset = disc_j.center - disc_i.center;
+  // Most corner pairs have no tangent on both quarters: known before the tangents.
+  const double radii = disc_i.radius + disc_j.radius;
+  if (off_its_quarter_for_every_tangent(disc_i, offset, radii) ||
+      off_its_quarter_for_every_tangent(disc_j, offset, radii))
+    return;
   const double d = norm(offset);
   if (!(d > 0)) return;
   const Vec2d u = offset * (1 / d), v{-u.y, u.x};
