@@ -128,9 +128,14 @@ bool segment_within(Vec2d a, Vec2d b, const PreparedObstacle& obstacle, double d
   // Chebyshev distance <= Euclidean: a segment that misses the box grown by `distance`
   // on every side is no nearer than that; one that meets the box itself is at 0.
   const Vec2d la = to_local(obstacle, a), lb = to_local(obstacle, b);
-  double t0, t1;
-  if (!clip_to_box(la, lb, obstacle.half_width + distance, obstacle.half_height + distance, t0, t1))
+  // The same gap test in the rectangle's frame (a rotated one's box above is loose),
+  // before the clipping's divisions.
+  const double grown_x = obstacle.half_width + distance, grown_y = obstacle.half_height + distance;
+  if ((la.x > grown_x && lb.x > grown_x) || (la.x < -grown_x && lb.x < -grown_x) ||
+      (la.y > grown_y && lb.y > grown_y) || (la.y < -grown_y && lb.y < -grown_y))
     return false;
+  double t0, t1;
+  if (!clip_to_box(la, lb, grown_x, grown_y, t0, t1)) return false;
   if (clip_to_box(la, lb, obstacle.half_width, obstacle.half_height, t0, t1)) return true;
   return segment_box_distance(la, lb, obstacle.half_width, obstacle.half_height) < distance;
 }
