@@ -24,12 +24,18 @@ Problem circles(int count, std::uint64_t seed) {
   return random_circles(RandomCirclesOptions::at_density_of_200(count, seed));
 }
 
-Problem rectangles(int count, std::uint64_t seed, double robot_radius) {
+// An empty map of the unit square, from (0, 0) to (1, 1).
+Problem unit_square(double robot_radius) {
   Problem p;
   p.start = {0, 0};
   p.goal = {1, 1};
   p.bounds = Bounds{{0, 0}, {1, 1}};
   p.robot_radius = robot_radius;
+  return p;
+}
+
+Problem rectangles(int count, std::uint64_t seed, double robot_radius) {
+  Problem p = unit_square(robot_radius);
   SplitMix64 rng(seed);
   const double s = std::sqrt(200.0 / count);
   while (static_cast<int>(p.obstacles.size()) < count) {
@@ -43,7 +49,7 @@ Problem rectangles(int count, std::uint64_t seed, double robot_radius) {
 
 // The pruned search finds the length of the unpruned one with far fewer collision tests
 // on maps of the one-round size (pruning applies above 1024 discs to pair with), of
-// circles and of rectangles (shadows of the discs along their axes).
+// circles and of rectangles (shadows of stadiums along their axes).
 TEST(LargeMaps, ShadowPruningKeepsTheShortestPath) {
   std::vector<Problem> maps{circles(5200, 1), rectangles(5200, 3, 0.0005)};
   std::size_t solved = 0;
@@ -67,11 +73,7 @@ TEST(LargeMaps, ShadowPruningKeepsTheShortestPath) {
 // Long thin walls at any angle and axis-aligned, crossing and apart: their shadows are
 // stadiums along the walls' axes, cut where an end is too near the viewer.
 Problem walls(int count, std::uint64_t seed, double robot_radius) {
-  Problem p;
-  p.start = {0, 0};
-  p.goal = {1, 1};
-  p.bounds = Bounds{{0, 0}, {1, 1}};
-  p.robot_radius = robot_radius;
+  Problem p = unit_square(robot_radius);
   SplitMix64 rng(seed);
   while (static_cast<int>(p.obstacles.size()) < count) {
     const Vec2d c{rng.uniform(0, 1), rng.uniform(0, 1)};

@@ -25,7 +25,7 @@
 
 namespace homotopath::detail {
 
-/// Bump allocation in chunks that are kept when the arena is reset, with the freed
+/// Bump allocation in chunks (the first kept when the arena is reset), with the freed
 /// blocks of each size class kept for reuse.
 class ScratchArena {
  public:
@@ -45,8 +45,8 @@ class ScratchArena {
   void reset();
 
   /// The first chunk's size, and the most the chunks total. A plan on a small map works
-  /// in the first chunk; one on a maze of a few thousand rectangles fills about 2 MB, and
-  /// a larger one allocates the rest with operator new. Why only the first chunk is
+  /// in the first chunk; one on the shipped maze (306 rectangles) uses 1.6-2 MB, and a
+  /// larger one allocates the rest with operator new. Why only the first chunk is
   /// kept: kept chunks are memory that every later plan carries through all its phases,
   /// and with 4 MB kept a process that planned repeatedly on 10^4 obstacles peaked 3 MB
   /// higher than one that planned once.
