@@ -95,8 +95,9 @@ struct ShortestPath {
 /// obstacle or outside the bounds. Throws InvalidInput for a negative or non-finite
 /// extra_clearance or a heuristic_weight below 1. Thread-safe. The search's big arrays
 /// are kept from one call to the next in a small process-wide pool (4 sets of up to
-/// 2^18 graph nodes' worth), so replanning, on any thread, allocates next to nothing;
-/// the first calls pay for them.
+/// 2^16 graph nodes' and 2^13 built discs' worth; none from a map of more than 5000
+/// obstacles), so replanning, on any thread, allocates next to nothing; the first calls
+/// pay for them.
 ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options = {});
 
 }  // namespace homotopath
