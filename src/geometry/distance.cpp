@@ -45,9 +45,16 @@ bool clip_to_box(Vec2d a, Vec2d b, double hw, double hh, double& t0, double& t1)
   return true;
 }
 
+// Whether the segment lies wholly beyond one side of the box (then it misses it: a
+// test without the clipping's divisions).
+bool beside_box(Vec2d a, Vec2d b, double hw, double hh) {
+  return (a.x > hw && b.x > hw) || (a.x < -hw && b.x < -hw) || (a.y > hh && b.y > hh) ||
+         (a.y < -hh && b.y < -hh);
+}
+
 double segment_box_distance(Vec2d a, Vec2d b, double hw, double hh) {
   double t0, t1;
-  if (clip_to_box(a, b, hw, hh, t0, t1)) {
+  if (!beside_box(a, b, hw, hh) && clip_to_box(a, b, hw, hh, t0, t1)) {
     // Inside, the signed distance max(|u| - hw, |v| - hh) is piecewise linear in t:
     // its minimum is at the clip ends or where a piece changes.
     const Vec2d d = b - a;
@@ -128,15 +135,14 @@ bool segment_within(Vec2d a, Vec2d b, const PreparedObstacle& obstacle, double d
   // Chebyshev distance <= Euclidean: a segment that misses the box grown by `distance`
   // on every side is no nearer than that; one that meets the box itself is at 0.
   const Vec2d la = to_local(obstacle, a), lb = to_local(obstacle, b);
-  // The same gap test in the rectangle's frame (a rotated one's box above is loose),
-  // before the clipping's divisions.
+  // The same gap test in the rectangle's frame (a rotated one's box above is loose).
   const double grown_x = obstacle.half_width + distance, grown_y = obstacle.half_height + distance;
-  if ((la.x > grown_x && lb.x > grown_x) || (la.x < -grown_x && lb.x < -grown_x) ||
-      (la.y > grown_y && lb.y > grown_y) || (la.y < -grown_y && lb.y < -grown_y))
-    return false;
   double t0, t1;
-  if (!clip_to_box(la, lb, grown_x, grown_y, t0, t1)) return false;
-  if (clip_to_box(la, lb, obstacle.half_width, obstacle.half_height, t0, t1)) return true;
+  if (beside_box(la, lb, grown_x, grown_y) || !clip_to_box(la, lb, grown_x, grown_y, t0, t1))
+    return false;
+  if (!beside_box(la, lb, obstacle.half_width, obstacle.half_height) &&
+      clip_to_box(la, lb, obstacle.half_width, obstacle.half_height, t0, t1))
+    return true;
   return segment_box_distance(la, lb, obstacle.half_width, obstacle.half_height) < distance;
 }
 
