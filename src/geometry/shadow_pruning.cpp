@@ -64,19 +64,22 @@ void ShortestPathSolver::start_viewing(Vec2d center, double radius) {
 // A shadow of the disc (c, rho), less the margin of two tolerances, waiting (by reach)
 // until the walk has met everything nearer than it.
 void ShortestPathSolver::add_shadow(Vec2d c, double rho) {
-  const double margin = 2 * tolerance_;
-  rho -= margin;
-  if (!(rho > 0)) return;
-  pending_shadows_.push_back({c, c, rho, norm(c - viewer_center_) + rho});
-  std::push_heap(pending_shadows_.begin(), pending_shadows_.end(), std::greater<>());
+  rho -= 2 * tolerance_;
+  if (rho > 0) push_shadow(c, c, rho);
 }
 
-// The same for the discs of radius rho centred along the segment [a, b], less the margin.
+// The same for the discs of radius rho centred along the segment [a, b].
 void ShortestPathSolver::add_stadium_shadow(Vec2d a, Vec2d b, double rho) {
-  const double margin = 2 * tolerance_;
-  rho -= margin;
-  if (!(rho > 0)) return;
-  const double reach = std::max(norm(a - viewer_center_), norm(b - viewer_center_)) + rho;
+  rho -= 2 * tolerance_;
+  if (rho > 0) push_shadow(a, b, rho);
+}
+
+// The shadow of radius rho (the margin already taken off) of the discs centred from a
+// to b, by its reach.
+void ShortestPathSolver::push_shadow(Vec2d a, Vec2d b, double rho) {
+  const double near = norm(a - viewer_center_);
+  const double reach =
+      (a.x == b.x && a.y == b.y ? near : std::max(near, norm(b - viewer_center_))) + rho;
   pending_shadows_.push_back({a, b, rho, reach});
   std::push_heap(pending_shadows_.begin(), pending_shadows_.end(), std::greater<>());
 }
@@ -182,9 +185,10 @@ void ShortestPathSolver::promote_stadium(const Shadow& shadow) {
   if (every_side) return;
   const Vec2d along = shadow.other_end - shadow.center;
   const int discs = static_cast<int>(std::ceil(norm(along) / shadow.radius));
-  const double margin = 2 * tolerance_;
-  for (int i = 0; i <= discs; ++i)
-    add_shadow(shadow.center + (along * (static_cast<double>(i) / discs)), shadow.radius + margin);
+  for (int i = 0; i <= discs; ++i) {
+    const Vec2d c = shadow.center + (along * (static_cast<double>(i) / discs));
+    push_shadow(c, c, shadow.radius);
+  }
 }
 
 // Every line from the circle that may meet the box (at `distance` > radius) is in

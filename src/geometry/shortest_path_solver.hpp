@@ -467,6 +467,7 @@ class ShortestPathSolver {
   int viewer_sides() const { return viewer_radius_ > 0 ? 2 : 1; }
   void add_shadow(Vec2d center, double rho);
   void add_stadium_shadow(Vec2d a, Vec2d b, double rho);
+  void push_shadow(Vec2d a, Vec2d b, double rho);
   bool stadium_range(const Shadow& shadow, double s, double& begin, double& span) const;
   void promote_stadium(const Shadow& shadow);
   void meet_obstacle(std::uint32_t k);
