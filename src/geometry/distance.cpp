@@ -140,9 +140,7 @@ bool segment_within(Vec2d a, Vec2d b, const PreparedObstacle& obstacle, double d
   double t0, t1;
   if (beside_box(la, lb, grown_x, grown_y) || !clip_to_box(la, lb, grown_x, grown_y, t0, t1))
     return false;
-  if (!beside_box(la, lb, obstacle.half_width, obstacle.half_height) &&
-      clip_to_box(la, lb, obstacle.half_width, obstacle.half_height, t0, t1))
-    return true;
+  // A segment that meets the box has a distance <= 0 < distance.
   return segment_box_distance(la, lb, obstacle.half_width, obstacle.half_height) < distance;
 }
 
