@@ -26,13 +26,16 @@ struct PathCheck {
   std::string message;              ///< what failed, naming segment and obstacle
 };
 
+/// check_path()'s default endpoint tolerance, world units.
+inline constexpr double kDefaultEndpointTolerance = 1e-9;
+
 /// Checks a path: endpoints equal to start and goal (within `endpoint_tolerance`,
 /// world units, or 1e-9 of the map's size where that is less), clearance >= 0 along
 /// every segment, vertices inside the bounds. Exact at every position and size: the
 /// check computes in a frame where the map is about 1 wide (src/geometry/map_frame.hpp). A
 /// vertex beyond +-1e300 fails unchecked.
 PathCheck check_path(const Problem& problem, const std::vector<Vec2d>& path,
-                     double endpoint_tolerance = 1e-9);
+                     double endpoint_tolerance = kDefaultEndpointTolerance);
 
 /// check_path()'s verdict without the endpoint tests: every vertex finite, within
 /// +-1e300 and inside the bounds, every segment at least robot_radius from every true

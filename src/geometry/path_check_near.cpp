@@ -91,20 +91,21 @@ bool NearPathChecks::path_is_clear(const std::vector<Vec2d>& path) {
 }
 
 PathCheck NearPathChecks::check_path(const std::vector<Vec2d>& path, const CheckStop& stop) {
-  if (whole_map_ || path.empty()) return detail::check_path(problem_, path, 1e-9, stop);
+  if (whole_map_ || path.empty())
+    return detail::check_path(problem_, path, kDefaultEndpointTolerance, stop);
   // The margin: a fiftieth of the path's box, and at least the robot radius.
   const AxisBox box = run_box(path, 0, path.size() - 1);
   const double margin =
       problem_.robot_radius + 0.02 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
   select_near(path, margin);
-  PathCheck check = detail::check_path(near_, path, 1e-9, stop);
+  PathCheck check = detail::check_path(near_, path, kDefaultEndpointTolerance, stop);
   if (stop.stopped) return check;
   // Every obstacle left out is farther than `margin` from every segment: none is nearer
   // than the nearest found when that one is within the margin. A failed check is worked
   // out on the whole map, for its message's obstacle index.
   const double nearest = check.min_clearance + problem_.robot_radius;
   if (!check.collision_free || !(nearest <= margin))
-    return detail::check_path(problem_, path, 1e-9, stop);
+    return detail::check_path(problem_, path, kDefaultEndpointTolerance, stop);
   if (check.closest_obstacle >= 0)
     check.closest_obstacle = selected_[static_cast<std::size_t>(check.closest_obstacle)];
   return check;

@@ -120,9 +120,9 @@ void verify(const ValidatedQuery& query, const detail::Deadline& deadline, PlanR
   const std::function<bool()> out_of_time = [&deadline] { return deadline.passed(); };
   detail::CheckStop stop;
   stop.asked = &out_of_time;
-  const PathCheck check = frame.identity
-                              ? detail::check_path_near(query.world(), result.path, stop)
-                              : detail::check_path(query.world(), result.path, 1e-9, stop);
+  const PathCheck check = frame.identity ? detail::check_path_near(query.world(), result.path, stop)
+                                         : detail::check_path(query.world(), result.path,
+                                                              kDefaultEndpointTolerance, stop);
   detail::add_phase_time(result.stats.phases, "exact check", t_check);
   if (stop.stopped) {
     if (!reached_goal) return;
