@@ -47,6 +47,39 @@ void expect_valid(const Problem& p, const ShortestPath& sp) {
   EXPECT_EQ(sp.vertices.back().y, p.goal.y);
 }
 
+// A map moved far from the origin and shrunk: the search works in plan()'s frame, so it
+// finds the path it finds at home. In its own coordinates it found none with the map
+// 10^-3 wide at 10^5 and 10^6 from the origin. Up to 10^4 the polyline also passes the
+// exact check; beyond, its margin is below the coordinates' rounding
+// (shortest_path.hpp).
+TEST(ShortestPath, MapsFarFromTheOriginAndSmallAreSearchedInTheirFrame) {
+  Problem home = random_circles(RandomCirclesOptions::at_density_of_200(200, 3));
+  home.robot_radius = 0.002;
+  const ShortestPath at_home = shortest_path(home);
+  ASSERT_TRUE(at_home.exists);
+  const double scale = 1e-3;
+  for (const double shift : {1e3, -1e4, 1e5, -1e6}) {
+    SCOPED_TRACE(shift);
+    Problem moved = home;
+    const auto move = [&](Vec2d v) { return Vec2d{v.x * scale + shift, v.y * scale - shift}; };
+    moved.start = move(home.start);
+    moved.goal = move(home.goal);
+    moved.robot_radius = home.robot_radius * scale;
+    if (home.bounds) moved.bounds = Bounds{move(home.bounds->min), move(home.bounds->max)};
+    for (Obstacle& o : moved.obstacles) {
+      o.center = move(o.center);
+      o.radius *= scale;
+    }
+    const ShortestPath far = shortest_path(moved);
+    ASSERT_TRUE(far.exists);
+    // The moved map is the map up to its coordinates' rounding (1e-7 of it at 10^6).
+    EXPECT_NEAR(far.length / scale, at_home.length, 1e-6 * at_home.length);
+    EXPECT_EQ(far.polyline.front().x, moved.start.x);
+    EXPECT_EQ(far.polyline.back().y, moved.goal.y);
+    if (std::fabs(shift) <= 1e4) expect_valid(moved, far);
+  }
+}
+
 TEST(ShortestPath, EmptyMapIsTheStraightSegment) {
   Problem p;
   p.start = {0.1, 0.2};

@@ -93,7 +93,11 @@ struct ShortestPath {
 /// start, goal, bounds and inflated obstacles). `exists` is false when the free space
 /// does not connect start and goal, and when start or goal lies inside an inflated
 /// obstacle or outside the bounds. Throws InvalidInput for a negative or non-finite
-/// extra_clearance or a heuristic_weight below 1. Thread-safe. The search's big arrays
+/// extra_clearance or a heuristic_weight below 1. A map far from the origin or far
+/// from unit size is searched in plan()'s frame (moved and scaled by powers of two) and
+/// the answer mapped back; where the map is smaller than about 10^-7 of its distance
+/// from the origin, the polyline's margin is below the coordinates' rounding and
+/// check_path() may refuse it by that rounding. Thread-safe. The search's big arrays
 /// are kept from one call to the next in a small process-wide pool (4 sets of up to
 /// 2^16 graph nodes' and 2^13 built discs' worth; none from a map of more than 5000
 /// obstacles), so replanning, on any thread, allocates next to nothing; the first calls

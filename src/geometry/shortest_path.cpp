@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/map_frame.hpp"
 #include "geometry/shortest_path_solver.hpp"
 #include "scratch/object_pool.hpp"
 #include "scratch/scratch_memory.hpp"
@@ -301,11 +302,10 @@ bool ShortestPathSolver::activate_blockers_of_route() {
 
 }  // namespace detail::tangent_graph
 
-ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options) {
-  if (!std::isfinite(options.extra_clearance) || options.extra_clearance < 0)
-    throw InvalidInput("extra_clearance", "must be finite and >= 0");
-  if (!std::isfinite(options.heuristic_weight) || options.heuristic_weight < 1)
-    throw InvalidInput("heuristic_weight", "must be finite and >= 1");
+namespace {
+
+// The search in the problem's own coordinates.
+ShortestPath search_in_place(const Problem& problem, const ShortestPathOptions& options) {
   detail::tangent_graph::SearchArraysLease lease;
   // A large map's search works in an arena of its own, given back when it ends: the
   // plan's arena would keep every search's memory (auto mode searches up to four
@@ -317,6 +317,38 @@ ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& op
     lease.release_when_done();
   }
   return detail::tangent_graph::ShortestPathSolver(problem, options, lease.arrays()).solve();
+}
+
+}  // namespace
+
+ShortestPath shortest_path(const Problem& problem, const ShortestPathOptions& options) {
+  if (!std::isfinite(options.extra_clearance) || options.extra_clearance < 0)
+    throw InvalidInput("extra_clearance", "must be finite and >= 0");
+  if (!std::isfinite(options.heuristic_weight) || options.heuristic_weight < 1)
+    throw InvalidInput("heuristic_weight", "must be finite and >= 1");
+  // A map far from the origin or far from unit size is searched in the frame plan()
+  // computes in (geometry/map_frame.hpp), where the tolerance of 1e-9 of the map's size
+  // is above the coordinates' rounding: at 10^6 from the origin a maze 0.04 wide had no
+  // path in its own coordinates.
+  const detail::MapFrame frame = detail::frame_for(problem);
+  if (frame.identity || !std::isfinite(frame.offset.x) || !std::isfinite(frame.offset.y) ||
+      !(frame.scale > 0 && std::isfinite(frame.scale)))
+    return search_in_place(problem, options);
+  ShortestPathOptions in_frame = options;
+  in_frame.extra_clearance *= frame.scale;
+  ShortestPath path = search_in_place(detail::to_frame(problem, frame), in_frame);
+  path.length /= frame.scale;
+  for (Vec2d& p : path.polyline) p = frame.to_world(p);
+  for (Vec2d& p : path.vertices) p = frame.to_world(p);
+  // The ends exactly where they were asked.
+  if (path.exists) {
+    for (std::vector<Vec2d>* points : {&path.polyline, &path.vertices})
+      if (!points->empty()) {
+        points->front() = problem.start;
+        points->back() = problem.goal;
+      }
+  }
+  return path;
 }
 
 }  // namespace homotopath
